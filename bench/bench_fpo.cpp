@@ -58,7 +58,7 @@ void BM_PassGlobalHilbert(benchmark::State& s) { pass(s, SearchScope::Global, Vi
 void BM_PassLocal(benchmark::State& s) { pass(s, SearchScope::Hole, VisitOrder::Index); }
 void BM_PassLocalHilbert(benchmark::State& s) { pass(s, SearchScope::Hole, VisitOrder::Hilbert); }
 
-#define FPO_PASS_SIZES                                                                                  \
+#define FPO_PASS_SIZES \
   ->ArgsProduct({{1024, 4096, 16384, 65536}, {0, 1}})->ArgNames({"n", "flat"})->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_PassGlobal) FPO_PASS_SIZES;
 BENCHMARK(BM_PassGlobalHilbert) FPO_PASS_SIZES;

@@ -5,25 +5,24 @@
 // cold n = 4096 lookup <= 200 us, float32 shift >= 300 M points/s per core.
 // The store is written to a temporary file at start (random points: speed
 // does not depend on their quality).
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-#include "support/runtime_store_builder.h"
-
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <unistd.h>
 #include <vector>
+
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
+#include "support/runtime_store_builder.h"
 
 namespace {
 
-std::string &store_path() {
+std::string& store_path() {
   static std::string path = [] {
     char dir[] = "/tmp/fpo-bench-XXXXXX";
-    if (::mkdtemp(dir) == nullptr)
-      std::abort();
+    if (::mkdtemp(dir) == nullptr) std::abort();
     const std::string p = std::string(dir) + "/bench.fpo";
     fpo_rt::StoreBuilder b(p);
     b.exec("BEGIN");
@@ -38,32 +37,30 @@ std::string &store_path() {
   return path;
 }
 
-fpo_store *open_store(size_t cache_bytes) {
+fpo_store* open_store(size_t cache_bytes) {
   fpo_open_options o;
   fpo_open_options_init(&o);
   o.cache_bytes = cache_bytes;
-  fpo_store *s = nullptr;
-  if (fpo_store_open(store_path().c_str(), &o, &s) != FPO_OK)
-    std::abort();
+  fpo_store* s = nullptr;
+  if (fpo_store_open(store_path().c_str(), &o, &s) != FPO_OK) std::abort();
   return s;
 }
 
-fpo_set *must_find(fpo_store *s, const fpo_query &q) {
-  fpo_set *set = nullptr;
-  if (fpo_store_lookup(s, &q, &set) != FPO_OK)
-    std::abort();
+fpo_set* must_find(fpo_store* s, const fpo_query& q) {
+  fpo_set* set = nullptr;
+  if (fpo_store_lookup(s, &q, &set) != FPO_OK) std::abort();
   return set;
 }
 
 // A repeated lookup: served from the cache, no SQLite.
-void BM_CachedLookup(benchmark::State &state) {
-  static fpo_store *store = open_store(FPO_DEFAULT_CACHE_BYTES);
+void BM_CachedLookup(benchmark::State& state) {
+  static fpo_store* store = open_store(FPO_DEFAULT_CACHE_BYTES);
   fpo_query q;
   fpo_query_init(&q, static_cast<uint32_t>(state.range(0)));
   q.k = static_cast<uint32_t>(state.range(1));
-  fpo_set_release(must_find(store, q)); // warm
+  fpo_set_release(must_find(store, q));  // warm
   for (auto _ : state) {
-    fpo_set *set = must_find(store, q);
+    fpo_set* set = must_find(store, q);
     benchmark::DoNotOptimize(set);
     fpo_set_release(set);
   }
@@ -71,44 +68,40 @@ void BM_CachedLookup(benchmark::State &state) {
 BENCHMARK(BM_CachedLookup)->Args({1024, 1})->Args({4096, 4})->ThreadRange(1, 2);
 
 // A lookup with the cache off: SQLite query, BLOB read, decode and checks.
-void BM_ColdLookup(benchmark::State &state) {
-  fpo_store *store = open_store(0);
+void BM_ColdLookup(benchmark::State& state) {
+  fpo_store* store = open_store(0);
   fpo_query q;
   fpo_query_init(&q, static_cast<uint32_t>(state.range(0)));
   q.k = static_cast<uint32_t>(state.range(1));
   uint32_t i = 0;
   for (auto _ : state) {
     q.seed_index = i++ % 8;
-    fpo_set *set = must_find(store, q);
+    fpo_set* set = must_find(store, q);
     benchmark::DoNotOptimize(set);
     fpo_set_release(set);
   }
   fpo_store_close(store);
 }
-BENCHMARK(BM_ColdLookup)
-    ->Args({4096, 1})
-    ->Args({4096, 4})
-    ->Args({256, 1})
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ColdLookup)->Args({4096, 1})->Args({4096, 4})->Args({256, 1})->Unit(benchmark::kMicrosecond);
 
 // Opening a store: checks, and preparing the statements.
-void BM_Open(benchmark::State &state) {
+void BM_Open(benchmark::State& state) {
   for (auto _ : state) {
-    fpo_store *s = open_store(FPO_DEFAULT_CACHE_BYTES);
+    fpo_store* s = open_store(FPO_DEFAULT_CACHE_BYTES);
     fpo_store_close(s);
   }
 }
 BENCHMARK(BM_Open)->Unit(benchmark::kMicrosecond);
 
-fpo_set *set_of(uint32_t n) {
-  static fpo_store *store = open_store(64 << 20);
+fpo_set* set_of(uint32_t n) {
+  static fpo_store* store = open_store(64 << 20);
   fpo_query q;
   fpo_query_init(&q, n);
   return must_find(store, q);
 }
 
-void BM_ShiftF32(benchmark::State &state) {
-  fpo_set *set = set_of(static_cast<uint32_t>(state.range(0)));
+void BM_ShiftF32(benchmark::State& state) {
+  fpo_set* set = set_of(static_cast<uint32_t>(state.range(0)));
   const size_t n = fpo_set_size(set);
   std::vector<float> out(2 * n);
   double u = 0.1;
@@ -122,8 +115,8 @@ void BM_ShiftF32(benchmark::State &state) {
 }
 BENCHMARK(BM_ShiftF32)->Arg(1024)->Arg(4096);
 
-void BM_ShiftF64(benchmark::State &state) {
-  fpo_set *set = set_of(static_cast<uint32_t>(state.range(0)));
+void BM_ShiftF64(benchmark::State& state) {
+  fpo_set* set = set_of(static_cast<uint32_t>(state.range(0)));
   const size_t n = fpo_set_size(set);
   std::vector<double> out(2 * n);
   double u = 0.1;
@@ -137,7 +130,7 @@ void BM_ShiftF64(benchmark::State &state) {
 }
 BENCHMARK(BM_ShiftF64)->Arg(4096);
 
-void BM_PixelOffset(benchmark::State &state) {
+void BM_PixelOffset(benchmark::State& state) {
   uint32_t x = 0;
   double u, v;
   for (auto _ : state) {
@@ -149,10 +142,10 @@ void BM_PixelOffset(benchmark::State &state) {
 }
 BENCHMARK(BM_PixelOffset);
 
-void BM_TileCreate(benchmark::State &state) {
-  fpo_set *set = set_of(4096);
+void BM_TileCreate(benchmark::State& state) {
+  fpo_set* set = set_of(4096);
   for (auto _ : state) {
-    fpo_tile *tile = nullptr;
+    fpo_tile* tile = nullptr;
     fpo_tile_create(set, static_cast<uint32_t>(state.range(0)), &tile);
     fpo_tile_destroy(tile);
   }
@@ -161,13 +154,13 @@ void BM_TileCreate(benchmark::State &state) {
 BENCHMARK(BM_TileCreate)->Arg(16)->Unit(benchmark::kMicrosecond);
 
 // Pixel queries over an image, n = 4096 over 16 x 16 pixels (16 spp).
-void BM_TilePixel(benchmark::State &state) {
-  fpo_set *set = set_of(4096);
-  fpo_tile *tile = nullptr;
+void BM_TilePixel(benchmark::State& state) {
+  fpo_set* set = set_of(4096);
+  fpo_tile* tile = nullptr;
   fpo_tile_create(set, 16, &tile);
   uint32_t px = 0, samples = 0;
   for (auto _ : state) {
-    const double *pts;
+    const double* pts;
     size_t count;
     fpo_tile_pixel(tile, px % 1920, px / 1920 % 1080, &pts, nullptr, &count);
     benchmark::DoNotOptimize(pts);
@@ -182,9 +175,9 @@ void BM_TilePixel(benchmark::State &state) {
 BENCHMARK(BM_TilePixel);
 
 // The same with a per-tile hashed shift, into a float32 buffer.
-void BM_TilePixelShifted(benchmark::State &state) {
-  fpo_set *set = set_of(4096);
-  fpo_tile *tile = nullptr;
+void BM_TilePixelShifted(benchmark::State& state) {
+  fpo_set* set = set_of(4096);
+  fpo_tile* tile = nullptr;
   fpo_tile_create(set, 16, &tile);
   std::vector<float> out(2 * fpo_tile_max_samples(tile));
   uint32_t px = 0;
@@ -193,8 +186,7 @@ void BM_TilePixelShifted(benchmark::State &state) {
     double u, v;
     fpo_pixel_offset(x / 16, y / 16, 0, 7, &u, &v);
     size_t count;
-    fpo_tile_pixel_shifted_f32(tile, x, y, u, v, out.data(), nullptr, fpo_tile_max_samples(tile),
-                               &count);
+    fpo_tile_pixel_shifted_f32(tile, x, y, u, v, out.data(), nullptr, fpo_tile_max_samples(tile), &count);
     benchmark::DoNotOptimize(out.data());
     ++px;
   }
@@ -206,22 +198,21 @@ BENCHMARK(BM_TilePixelShifted);
 
 // The sampler: one 2D sample per iteration, a renderer's access pattern
 // (pixel by pixel, every index, 4 dimensions per index). Items are samples.
-fpo_sampler *sampler_of(uint32_t spp) {
-  static fpo_store *store = open_store(64 << 20);
+fpo_sampler* sampler_of(uint32_t spp) {
+  static fpo_store* store = open_store(64 << 20);
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, spp);
   o.seed = 7;
-  fpo_sampler *s = nullptr;
-  if (fpo_sampler_create(store, &o, &s) != FPO_OK)
-    std::abort();
+  fpo_sampler* s = nullptr;
+  if (fpo_sampler_create(store, &o, &s) != FPO_OK) std::abort();
   return s;
 }
 
 // The C call: each sample hashes pixel, dimension and index from scratch.
-void BM_Sampler2D(benchmark::State &state) {
+void BM_Sampler2D(benchmark::State& state) {
   static fpo_sampler *const s16 = sampler_of(16), *const s64 = sampler_of(64);
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
-  const fpo_sampler *sampler = spp == 16 ? s16 : s64;
+  const fpo_sampler* sampler = spp == 16 ? s16 : s64;
   uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 0;
   float xy[2];
   for (auto _ : state) {
@@ -241,7 +232,7 @@ BENCHMARK(BM_Sampler2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
 
 // pbrt's flow through fpo::PixelSampler: start_pixel_sample once per index,
 // then get_2d per dimension (inline; the pixel key computed once per index).
-void BM_PixelSamplerGet2D(benchmark::State &state) {
+void BM_PixelSamplerGet2D(benchmark::State& state) {
   static const fpo::Store store = fpo::Store::open(store_path());
   static const fpo::Sampler sampler(store, fpo::SamplerOptions(16).seed(7));
   static const fpo::Sampler sampler64(store, fpo::SamplerOptions(64).seed(7));
@@ -265,8 +256,8 @@ void BM_PixelSamplerGet2D(benchmark::State &state) {
 }
 BENCHMARK(BM_PixelSamplerGet2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
 
-void BM_Sampler1D(benchmark::State &state) {
-  static fpo_sampler *sampler = sampler_of(16);
+void BM_Sampler1D(benchmark::State& state) {
+  static fpo_sampler* sampler = sampler_of(16);
   uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0;
   float x;
   for (auto _ : state) {
@@ -281,6 +272,6 @@ void BM_Sampler1D(benchmark::State &state) {
 }
 BENCHMARK(BM_Sampler1D)->ThreadRange(1, 2);
 
-} // namespace
+}  // namespace
 
 BENCHMARK_MAIN();

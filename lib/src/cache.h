@@ -3,14 +3,14 @@
 #ifndef FPO_SRC_CACHE_H
 #define FPO_SRC_CACHE_H
 
-#include "fpo/fpo.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <list>
 #include <mutex>
 #include <string>
 #include <unordered_map>
+
+#include "fpo/fpo.h"
 
 namespace fpo::internal {
 
@@ -23,43 +23,43 @@ struct CacheKey {
   bool nested = false, best_order = true;
   std::string method, partition_method, order_method;
 
-  explicit CacheKey(const fpo_query &q);
-  bool operator==(const CacheKey &o) const noexcept;
+  explicit CacheKey(const fpo_query& q);
+  bool operator==(const CacheKey& o) const noexcept;
 };
 
 struct CacheKeyHash {
-  size_t operator()(const CacheKey &key) const noexcept;
+  size_t operator()(const CacheKey& key) const noexcept;
 };
 
 // Thread-safe: one mutex guards everything, held only for map and list
 // operations (never during SQLite work). The cache holds one reference to
 // each set it keeps.
 class SetCache {
-public:
+ public:
   explicit SetCache(size_t limit) : limit_(limit) {}
   ~SetCache();
-  SetCache(const SetCache &) = delete;
-  SetCache &operator=(const SetCache &) = delete;
+  SetCache(const SetCache&) = delete;
+  SetCache& operator=(const SetCache&) = delete;
 
   // A new reference to the cached set of `key`, or NULL (a miss).
-  fpo_set *find(const CacheKey &key) noexcept;
+  fpo_set* find(const CacheKey& key) noexcept;
 
   // Records a miss and keeps `set` (taking a reference) if it fits. Failing
   // to cache is not an error: the caller's reference stays valid either way.
-  void insert(const CacheKey &key, fpo_set *set) noexcept;
+  void insert(const CacheKey& key, fpo_set* set) noexcept;
 
   void set_limit(size_t limit) noexcept;
   fpo_cache_stats stats() const noexcept;
 
-private:
+ private:
   struct Entry {
     CacheKey key;
-    fpo_set *set;
+    fpo_set* set;
     size_t bytes;
   };
-  using List = std::list<Entry>; // front: most recently used
+  using List = std::list<Entry>;  // front: most recently used
 
-  void evict_to(size_t limit); // mutex_ held
+  void evict_to(size_t limit);  // mutex_ held
 
   mutable std::mutex mutex_;
   List lru_;
@@ -69,6 +69,6 @@ private:
   uint64_t hits_ = 0, misses_ = 0, evictions_ = 0;
 };
 
-} // namespace fpo::internal
+}  // namespace fpo::internal
 
-#endif // FPO_SRC_CACHE_H
+#endif  // FPO_SRC_CACHE_H

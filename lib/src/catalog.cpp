@@ -1,8 +1,5 @@
 // SPDX-License-Identifier: MIT
 // The catalogue: what a store holds, per (method, n, k).
-#include "sql.h"
-#include "store.h"
-
 #include <sqlite3.h>
 
 #include <algorithm>
@@ -14,30 +11,33 @@
 #include <tuple>
 #include <vector>
 
+#include "sql.h"
+#include "store.h"
+
 // A snapshot owning its strings; a deque keeps their addresses stable.
 struct fpo_catalog {
   std::vector<fpo_catalog_entry> entries;
   std::deque<std::string> strings;
 
-  const char *keep(std::string s) { return strings.emplace_back(std::move(s)).c_str(); }
+  const char* keep(std::string s) { return strings.emplace_back(std::move(s)).c_str(); }
 };
 
 namespace {
 
 using fpo::internal::store_fail;
 
-std::string text(sqlite3_stmt *stmt, int col) {
-  const unsigned char *t = sqlite3_column_text(stmt, col);
-  return t ? reinterpret_cast<const char *>(t) : "";
+std::string text(sqlite3_stmt* stmt, int col) {
+  const unsigned char* t = sqlite3_column_text(stmt, col);
+  return t ? reinterpret_cast<const char*>(t) : "";
 }
 
-uint32_t count_column(sqlite3_stmt *stmt, int col) {
+uint32_t count_column(sqlite3_stmt* stmt, int col) {
   const long long v = sqlite3_column_int64(stmt, col);
   return v < 0 ? 0 : v > UINT32_MAX ? UINT32_MAX : static_cast<uint32_t>(v);
 }
 
 // group_concat's order is unspecified: sort "refined,greedy" to "greedy,refined".
-std::string sorted_list(const std::string &list) {
+std::string sorted_list(const std::string& list) {
   std::vector<std::string> parts;
   size_t start = 0;
   while (start <= list.size() && !list.empty()) {
@@ -47,86 +47,73 @@ std::string sorted_list(const std::string &list) {
   }
   std::sort(parts.begin(), parts.end());
   std::string out;
-  for (const std::string &p : parts)
-    out += (out.empty() ? "" : ",") + p;
+  for (const std::string& p : parts) out += (out.empty() ? "" : ",") + p;
   return out;
 }
 
 // A stored n or k, which the format bounds to 2..UINT32_MAX; false for a row
 // of a damaged store (never truncated into another size).
-bool size_column(sqlite3_stmt *stmt, int col, uint32_t &out) {
+bool size_column(sqlite3_stmt* stmt, int col, uint32_t& out) {
   const long long v = sqlite3_column_int64(stmt, col);
-  if (sqlite3_column_type(stmt, col) != SQLITE_INTEGER || v < 2 ||
-      v > static_cast<long long>(UINT32_MAX))
-    return false;
+  if (sqlite3_column_type(stmt, col) != SQLITE_INTEGER || v < 2 || v > static_cast<long long>(UINT32_MAX)) return false;
   out = static_cast<uint32_t>(v);
   return true;
 }
 
 // Appends one entry per row of `sql`: method, n, [k], seeds, [methods].
-int read_rows(const fpo_store *store, const char *sql, bool partitions, fpo_catalog &cat) {
-  sqlite3_stmt *raw = nullptr;
+int read_rows(const fpo_store* store, const char* sql, bool partitions, fpo_catalog& cat) {
+  sqlite3_stmt* raw = nullptr;
   int rc = sqlite3_prepare_v2(store->db, sql, -1, &raw, nullptr);
-  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt *)> stmt(raw, sqlite3_finalize);
+  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
   while (rc == SQLITE_OK || rc == SQLITE_ROW) {
-    if ((rc = sqlite3_step(raw)) != SQLITE_ROW)
-      break;
+    if ((rc = sqlite3_step(raw)) != SQLITE_ROW) break;
     fpo_catalog_entry e{};
     e.method = cat.keep(text(raw, 0));
     if (!size_column(raw, 1, e.n))
       return store_fail(store, FPO_CORRUPT,
-                        "catalogue: a set with n = " + text(raw, 1) +
-                            " (the format allows 2 to 4294967295)");
+                        "catalogue: a set with n = " + text(raw, 1) + " (the format allows 2 to 4294967295)");
     e.k = 1;
     if (partitions && !size_column(raw, 2, e.k))
       return store_fail(store, FPO_CORRUPT,
-                        "catalogue: a partition with k = " + text(raw, 2) +
-                            " (the format allows 2 to 4294967295)");
+                        "catalogue: a partition with k = " + text(raw, 2) + " (the format allows 2 to 4294967295)");
     e.seeds = count_column(raw, partitions ? 3 : 2);
     e.partition_methods = cat.keep(partitions ? sorted_list(text(raw, 4)) : "");
     cat.entries.push_back(e);
   }
-  if (rc == SQLITE_DONE)
-    return FPO_OK;
+  if (rc == SQLITE_DONE) return FPO_OK;
   return store_fail(store, fpo::internal::from_sqlite(rc),
                     std::string("catalogue: SQLite: ") + sqlite3_errmsg(store->db));
 }
 
-} // namespace
+}  // namespace
 
-extern "C" int fpo_store_catalog(fpo_store *store, fpo_catalog **out_catalog) {
-  if (out_catalog != nullptr)
-    *out_catalog = nullptr;
-  if (store == nullptr)
-    return FPO_INVALID_HANDLE;
-  if (out_catalog == nullptr)
-    return fpo::internal::invalid_argument(store, "fpo_store_catalog: out_catalog is NULL");
+extern "C" int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog) {
+  if (out_catalog != nullptr) *out_catalog = nullptr;
+  if (store == nullptr) return FPO_INVALID_HANDLE;
+  if (out_catalog == nullptr) return fpo::internal::invalid_argument(store, "fpo_store_catalog: out_catalog is NULL");
   return fpo::internal::with_db_locked(store, [&]() -> int {
     auto cat = std::make_unique<fpo_catalog>();
-    if (const int rc = read_rows(store, fpo::internal::kCatalogSetsSql, false, *cat))
-      return rc;
+    if (const int rc = read_rows(store, fpo::internal::kCatalogSetsSql, false, *cat)) return rc;
     if (store->has_partitions)
-      if (const int rc = read_rows(store, fpo::internal::kCatalogPartitionsSql, true, *cat))
-        return rc;
-    std::sort(cat->entries.begin(), cat->entries.end(),
-              [](const fpo_catalog_entry &a, const fpo_catalog_entry &b) {
-                const int m = std::strcmp(a.method, b.method);
-                return m != 0 ? m < 0 : std::tie(a.n, a.k) < std::tie(b.n, b.k);
-              });
+      if (const int rc = read_rows(store, fpo::internal::kCatalogPartitionsSql, true, *cat)) return rc;
+    std::sort(cat->entries.begin(), cat->entries.end(), [](const fpo_catalog_entry& a, const fpo_catalog_entry& b) {
+      const int m = std::strcmp(a.method, b.method);
+      return m != 0 ? m < 0 : std::tie(a.n, a.k) < std::tie(b.n, b.k);
+    });
     *out_catalog = cat.release();
     return FPO_OK;
   });
 }
 
-extern "C" void fpo_catalog_destroy(fpo_catalog *catalog) { delete catalog; }
+extern "C" void fpo_catalog_destroy(fpo_catalog* catalog) { delete catalog; }
 
 // The deprecated old name.
-extern "C" void fpo_catalog_release(fpo_catalog *catalog) { delete catalog; }
+extern "C" void fpo_catalog_release(fpo_catalog* catalog) { delete catalog; }
 
-extern "C" size_t fpo_catalog_size(const fpo_catalog *catalog) {
+extern "C" size_t fpo_catalog_size(const fpo_catalog* catalog) {
   return catalog != nullptr ? catalog->entries.size() : 0;
 }
 
-extern "C" const fpo_catalog_entry *fpo_catalog_entry_at(const fpo_catalog *catalog, size_t i) {
+extern "C" const fpo_catalog_entry* fpo_catalog_entry_at(const fpo_catalog* catalog, size_t i) {
   return catalog != nullptr && i < catalog->entries.size() ? &catalog->entries[i] : nullptr;
 }

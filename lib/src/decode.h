@@ -12,14 +12,13 @@ namespace fpo::internal {
 
 // n points as 2n little-endian float64, each in [0,1). Fills `points` and
 // `points_f32`; returns "" or why the BLOB breaks the format.
-std::string decode_points(const unsigned char *blob, size_t bytes, uint32_t n,
-                          std::vector<double> &points, std::vector<float> &points_f32);
+std::string decode_points(const unsigned char* blob, size_t bytes, uint32_t n, std::vector<double>& points,
+                          std::vector<float>& points_f32);
 
 // n little-endian uint32 forming a permutation of 0..n-1. Fills `perm`;
 // returns "" or why the BLOB breaks the format.
-std::string decode_permutation(const unsigned char *blob, size_t bytes, uint32_t n,
-                               std::vector<uint32_t> &perm);
+std::string decode_permutation(const unsigned char* blob, size_t bytes, uint32_t n, std::vector<uint32_t>& perm);
 
-} // namespace fpo::internal
+}  // namespace fpo::internal
 
-#endif // FPO_SRC_DECODE_H
+#endif  // FPO_SRC_DECODE_H

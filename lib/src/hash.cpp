@@ -16,7 +16,7 @@ inline uint64_t mix(uint64_t z) {
 
 inline double unit(uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1p-53; }
 
-} // namespace
+}  // namespace
 
 extern "C" uint64_t fpo_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed) {
   // Each word is mixed in before the next; the golden-ratio increments keep
@@ -26,10 +26,8 @@ extern "C" uint64_t fpo_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t se
   return mix(h ^ (dim + 3 * kGolden));
 }
 
-extern "C" int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed,
-                                double *out_u, double *out_v) {
-  if (out_u == nullptr || out_v == nullptr)
-    return FPO_INVALID_ARGUMENT;
+extern "C" int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed, double* out_u, double* out_v) {
+  if (out_u == nullptr || out_v == nullptr) return FPO_INVALID_ARGUMENT;
   const uint64_t h = fpo_hash(px, py, dim, seed);
   *out_u = unit(mix(h ^ (4 * kGolden)));
   *out_v = unit(mix(h ^ (4 * kGolden + 1)));

@@ -4,8 +4,6 @@
 #ifndef FPO_SRC_INTERNAL_H
 #define FPO_SRC_INTERNAL_H
 
-#include "fpo/fpo.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,11 +12,13 @@
 #include <new>
 #include <string>
 
+#include "fpo/fpo.h"
+
 namespace fpo::internal {
 
 // The thread-local message behind fpo_open_errmsg(). Never throws: when the
 // message itself cannot be allocated it degrades to a fixed text.
-void set_open_error(const std::string &message) noexcept;
+void set_open_error(const std::string& message) noexcept;
 void clear_open_error() noexcept;
 
 // Maps an SQLite result code to the FPO_* code a caller can act on.
@@ -27,12 +27,12 @@ int from_sqlite(int sqlite_rc) noexcept;
 // Runs `body` (returning an FPO_* code) so that no exception crosses the C
 // boundary; `fail(code, message)` records what was caught.
 template <class Body, class Fail>
-int guarded(Body &&body, Fail &&fail) noexcept {
+int guarded(Body&& body, Fail&& fail) noexcept {
   try {
     return body();
-  } catch (const std::bad_alloc &) {
+  } catch (const std::bad_alloc&) {
     return fail(FPO_OUT_OF_MEMORY, "out of memory");
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     return fail(FPO_INTERNAL, e.what());
   } catch (...) {
     return fail(FPO_INTERNAL, "unknown internal error");
@@ -43,7 +43,7 @@ int guarded(Body &&body, Fail &&fail) noexcept {
 // bit patterns, so an integer min clamps without a floating-point select
 // (which GCC would not if-convert, blocking vectorization).
 constexpr int32_t kBelowOneF32Bits = 0x3f7fffff;
-constexpr double kBelowOne = 0x1.fffffffffffffp-1; // 1 - 2^-53
+constexpr double kBelowOne = 0x1.fffffffffffffp-1;  // 1 - 2^-53
 
 // x in [0,1) to a float in [0,1): the conversion may round up to 1.0f.
 inline float to_f32_below_one(double x) noexcept {
@@ -73,6 +73,6 @@ inline double torus_dist2(double xa, double ya, double xb, double yb) noexcept {
   return dx * dx + dy * dy;
 }
 
-} // namespace fpo::internal
+}  // namespace fpo::internal
 
-#endif // FPO_SRC_INTERNAL_H
+#endif  // FPO_SRC_INTERNAL_H

@@ -6,12 +6,12 @@
 // to the nearest unsearched cell proves that no closer point exists. The
 // squared distances come from torus_dist2(), and only the minimum is rooted,
 // so every result equals that of a brute-force loop over the same formula.
-#include "internal.h"
-
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
+
+#include "internal.h"
 
 namespace {
 
@@ -32,11 +32,10 @@ size_t cell_coord(double c, size_t g) {
   return k < g ? k : g - 1;
 }
 
-Grid build_grid(const double *points, size_t n) {
+Grid build_grid(const double* points, size_t n) {
   Grid grid;
   grid.g = static_cast<size_t>(std::sqrt(static_cast<double>(n) / 2.0));
-  if (grid.g < 1)
-    grid.g = 1;
+  if (grid.g < 1) grid.g = 1;
   const size_t g = grid.g;
   const size_t cells = g * g;
 
@@ -46,8 +45,7 @@ Grid build_grid(const double *points, size_t n) {
     cell[i] = cell_coord(points[2 * i + 1], g) * g + cell_coord(points[2 * i], g);
     ++grid.start[cell[i] + 1];
   }
-  for (size_t c = 0; c < cells; ++c)
-    grid.start[c + 1] += grid.start[c];
+  for (size_t c = 0; c < cells; ++c) grid.start[c + 1] += grid.start[c];
 
   grid.xy.resize(2 * n);
   grid.index.resize(n);
@@ -65,15 +63,13 @@ Grid build_grid(const double *points, size_t n) {
 
 // Lowers `best` to the nearest squared distance from sorted point k to any
 // other point of cell (cx, cy).
-inline void scan_cell(const Grid &grid, size_t k, size_t cx, size_t cy, double &best) {
+inline void scan_cell(const Grid& grid, size_t k, size_t cx, size_t cy, double& best) {
   const double x = grid.xy[2 * k], y = grid.xy[2 * k + 1];
   const size_t c = cy * grid.g + cx;
   for (size_t j = grid.start[c], end = grid.start[c + 1]; j < end; ++j) {
-    if (j == k)
-      continue;
+    if (j == k) continue;
     const double d2 = torus_dist2(x, y, grid.xy[2 * j], grid.xy[2 * j + 1]);
-    if (d2 < best)
-      best = d2;
+    if (d2 < best) best = d2;
   }
 }
 
@@ -85,7 +81,7 @@ inline size_t wrap(size_t a, ptrdiff_t offset, size_t g) {
 }
 
 // The squared distance from sorted point k to its nearest other point.
-double nearest_dist2(const Grid &grid, size_t k) {
+double nearest_dist2(const Grid& grid, size_t k) {
   const size_t g = grid.g;
   const size_t cx = grid.cell_of[k] % g, cy = grid.cell_of[k] / g;
   const double h = 1.0 / static_cast<double>(g);
@@ -96,16 +92,15 @@ double nearest_dist2(const Grid &grid, size_t k) {
     if (2 * r + 1 >= g) {
       // Ring r would wrap onto cells already seen: everything is near.
       for (size_t y = 0; y < g; ++y)
-        for (size_t x = 0; x < g; ++x)
-          scan_cell(grid, k, x, y, best);
+        for (size_t x = 0; x < g; ++x) scan_cell(grid, k, x, y, best);
       return best;
     }
     const ptrdiff_t s = static_cast<ptrdiff_t>(r);
-    for (ptrdiff_t d = -s; d <= s; ++d) { // top and bottom rows
+    for (ptrdiff_t d = -s; d <= s; ++d) {  // top and bottom rows
       scan_cell(grid, k, wrap(cx, d, g), wrap(cy, -s, g), best);
       scan_cell(grid, k, wrap(cx, d, g), wrap(cy, s, g), best);
     }
-    for (ptrdiff_t d = -s + 1; d <= s - 1; ++d) { // left and right columns
+    for (ptrdiff_t d = -s + 1; d <= s - 1; ++d) {  // left and right columns
       scan_cell(grid, k, wrap(cx, -s, g), wrap(cy, d, g), best);
       scan_cell(grid, k, wrap(cx, s, g), wrap(cy, d, g), best);
     }
@@ -113,35 +108,31 @@ double nearest_dist2(const Grid &grid, size_t k) {
     // The margin covers rounding in cell assignment and in the distances, so
     // the stop is safe; it is far too small to cost a ring in practice.
     const double bound = static_cast<double>(r) * h * (1.0 - 1e-9);
-    if (best <= bound * bound)
-      return best;
+    if (best <= bound * bound) return best;
   }
 }
 
-bool in_unit_interval(double c) { return c >= 0.0 && c < 1.0; } // false for NaN
+bool in_unit_interval(double c) { return c >= 0.0 && c < 1.0; }  // false for NaN
 
-} // namespace
+}  // namespace
 
 extern "C" double fpo_d_max(size_t n) {
-  if (n == 0)
-    return 0.0;
+  if (n == 0) return 0.0;
   return std::sqrt(2.0 / (std::sqrt(3.0) * static_cast<double>(n)));
 }
 
-extern "C" int fpo_measure(const double *points, size_t n, fpo_quality *out_quality,
-                           double *local_mindist) {
+extern "C" int fpo_measure(const double* points, size_t n, fpo_quality* out_quality, double* local_mindist) {
   if (points == nullptr || out_quality == nullptr || n < 2 ||
       n > std::numeric_limits<size_t>::max() / (2 * sizeof(double)))
     return FPO_INVALID_ARGUMENT;
   // -0.0 compares equal to 0 and is accepted as the coordinate 0.
   for (size_t i = 0; i < 2 * n; ++i)
-    if (!in_unit_interval(points[i]))
-      return FPO_INVALID_ARGUMENT;
+    if (!in_unit_interval(points[i])) return FPO_INVALID_ARGUMENT;
 
   try {
     const Grid grid = build_grid(points, n);
     std::vector<double> own;
-    double *local = local_mindist;
+    double* local = local_mindist;
     if (local == nullptr) {
       own.resize(n);
       local = own.data();
@@ -151,12 +142,10 @@ extern "C" int fpo_measure(const double *points, size_t n, fpo_quality *out_qual
     for (size_t k = 0; k < n; ++k) {
       const double d2 = nearest_dist2(grid, k);
       local[grid.index[k]] = std::sqrt(d2);
-      if (d2 < min_d2)
-        min_d2 = d2;
+      if (d2 < min_d2) min_d2 = d2;
     }
-    double sum = 0.0; // in index order, as documented for d_avg
-    for (size_t i = 0; i < n; ++i)
-      sum += local[i];
+    double sum = 0.0;  // in index order, as documented for d_avg
+    for (size_t i = 0; i < n; ++i) sum += local[i];
 
     fpo_quality q;
     q.d_min = std::sqrt(min_d2);
@@ -166,7 +155,7 @@ extern "C" int fpo_measure(const double *points, size_t n, fpo_quality *out_qual
     q.delta_avg = q.d_avg / q.d_max;
     *out_quality = q;
     return FPO_OK;
-  } catch (const std::bad_alloc &) {
+  } catch (const std::bad_alloc&) {
     return FPO_OUT_OF_MEMORY;
   } catch (...) {
     return FPO_INTERNAL;

@@ -4,8 +4,6 @@
 // lookups, so the sets are exactly those fpo_store_lookup() returns.
 #include "sample_table.h"
 
-#include "store.h"
-
 #include <algorithm>
 #include <cstring>
 #include <map>
@@ -13,45 +11,40 @@
 #include <string>
 #include <utility>
 
+#include "store.h"
+
 namespace {
 
 using fpo::internal::ServedSets;
 using fpo::internal::store_fail;
 
-bool method_matches(const char *wanted, const char *method) {
-  return wanted != nullptr ? std::strcmp(wanted, method) == 0
-                           : std::strncmp(method, "fpo-", 4) == 0;
+bool method_matches(const char* wanted, const char* method) {
+  return wanted != nullptr ? std::strcmp(wanted, method) == 0 : std::strncmp(method, "fpo-", 4) == 0;
 }
 
-std::string sets_text(uint32_t spp, uint32_t k, const char *method) {
+std::string sets_text(uint32_t spp, uint32_t k, const char* method) {
   std::string s = k < 2 ? "sets of " + std::to_string(spp) + " points"
-                        : "sets of " + std::to_string(spp * k) + " points split into " +
-                              std::to_string(k);
-  if (method != nullptr)
-    s += std::string(" by method '") + method + "'";
+                        : "sets of " + std::to_string(spp * k) + " points split into " + std::to_string(k);
+  if (method != nullptr) s += std::string(" by method '") + method + "'";
   return s;
 }
 
 // The stored size that serves spp: n = spp * k if stored (with a partition
 // into k when k >= 2), else under FPO_MISSING_SPP_PREFIX the smallest
 // n = m * k, m > spp, that is.
-int choose_n(fpo_store *store, const fpo_sampler_options &o, uint32_t k, uint32_t spp,
-             uint32_t &out_n, uint32_t &out_flags) {
-  fpo_catalog *raw = nullptr;
-  if (const int rc = fpo_store_catalog(store, &raw))
-    return rc;
-  std::unique_ptr<fpo_catalog, void (*)(fpo_catalog *)> cat(raw, fpo_catalog_destroy);
+int choose_n(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint32_t spp, uint32_t& out_n,
+             uint32_t& out_flags) {
+  fpo_catalog* raw = nullptr;
+  if (const int rc = fpo_store_catalog(store, &raw)) return rc;
+  std::unique_ptr<fpo_catalog, void (*)(fpo_catalog*)> cat(raw, fpo_catalog_destroy);
   const uint64_t exact = uint64_t{spp} * k;
   uint32_t above = 0;
   bool exact_found = false, exact_unsplit = false;
   for (size_t i = 0; i < fpo_catalog_size(raw); ++i) {
-    const fpo_catalog_entry *e = fpo_catalog_entry_at(raw, i);
-    if (!method_matches(o.method, e->method) || e->seeds == 0)
-      continue;
-    if (k >= 2 && e->k == 1 && e->n == exact)
-      exact_unsplit = true;
-    if (e->k != k || e->n % k != 0)
-      continue;
+    const fpo_catalog_entry* e = fpo_catalog_entry_at(raw, i);
+    if (!method_matches(o.method, e->method) || e->seeds == 0) continue;
+    if (k >= 2 && e->k == 1 && e->n == exact) exact_unsplit = true;
+    if (e->k != k || e->n % k != 0) continue;
     if (e->n == exact)
       exact_found = true;
     else if (e->n > exact && (above == 0 || e->n < above))
@@ -68,27 +61,23 @@ int choose_n(fpo_store *store, const fpo_sampler_options &o, uint32_t k, uint32_
     return FPO_OK;
   }
   std::string msg = "the store has no " + sets_text(spp, k, o.method);
-  if (exact_unsplit)
-    msg += " (the sets exist, but none has a partition into " + std::to_string(k) + ")";
+  if (exact_unsplit) msg += " (the sets exist, but none has a partition into " + std::to_string(k) + ")";
   if (o.missing_spp == FPO_MISSING_SPP_PREFIX)
     msg += ", and none larger to serve a prefix of";
   else if (above != 0)
-    msg += "; the next larger is n = " + std::to_string(above) +
-           " (FPO_MISSING_SPP_PREFIX would serve a prefix of it)";
+    msg += "; the next larger is n = " + std::to_string(above) + " (FPO_MISSING_SPP_PREFIX would serve a prefix of it)";
   return store_fail(store,
-                    exact_unsplit && !(o.missing_spp == FPO_MISSING_SPP_PREFIX && above != 0)
-                        ? FPO_PARTITION_NOT_FOUND
-                        : FPO_NOT_FOUND,
+                    exact_unsplit && !(o.missing_spp == FPO_MISSING_SPP_PREFIX && above != 0) ? FPO_PARTITION_NOT_FOUND
+                                                                                              : FPO_NOT_FOUND,
                     msg);
 }
 
 // Appends every set (k = 1) or subset (k >= 2) of n points split k ways,
 // one stored seed after another, up to o.seeds seeds.
-int append_sets(fpo_store *store, const fpo_sampler_options &o, uint32_t k, uint32_t n,
-                std::vector<float> &table, uint32_t &out_sets) {
+int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint32_t n, std::vector<float>& table,
+                uint32_t& out_sets) {
   uint32_t count = 0;
-  if (const int rc = fpo_store_count(store, o.method, n, &count))
-    return rc;
+  if (const int rc = fpo_store_count(store, o.method, n, &count)) return rc;
   out_sets = 0;
   uint32_t used = 0;
   for (uint32_t si = 0; si < count && (o.seeds == 0 || used < o.seeds); ++si) {
@@ -97,13 +86,11 @@ int append_sets(fpo_store *store, const fpo_sampler_options &o, uint32_t k, uint
     q.k = k;
     q.seed_index = si;
     q.method = o.method;
-    fpo_set *set = nullptr;
+    fpo_set* set = nullptr;
     const int rc = fpo_store_lookup(store, &q, &set);
-    if (rc == FPO_PARTITION_NOT_FOUND)
-      continue; // this seed has no such partition; others may
-    if (rc != FPO_OK)
-      return rc;
-    const float *p = fpo_set_points_f32(set);
+    if (rc == FPO_PARTITION_NOT_FOUND) continue;  // this seed has no such partition; others may
+    if (rc != FPO_OK) return rc;
+    const float* p = fpo_set_points_f32(set);
     table.insert(table.end(), p, p + 2 * size_t{n});
     fpo_set_release(set);
     ++used;
@@ -111,54 +98,47 @@ int append_sets(fpo_store *store, const fpo_sampler_options &o, uint32_t k, uint
   }
   if (out_sets == 0)
     return store_fail(store, FPO_PARTITION_NOT_FOUND,
-                      "no stored seed of n = " + std::to_string(n) + " has a partition into " +
-                          std::to_string(k));
+                      "no stored seed of n = " + std::to_string(n) + " has a partition into " + std::to_string(k));
   return FPO_OK;
 }
 
-} // namespace
+}  // namespace
 
 namespace fpo::internal {
 
-int check_sampler_options(fpo_store *store, const fpo_sampler_options *options) {
-  if (options == nullptr)
-    return invalid_argument(store, "sampler options are NULL");
-  if (options->missing_spp != FPO_MISSING_SPP_PREFIX &&
-      options->missing_spp != FPO_MISSING_SPP_FAIL)
+int check_sampler_options(fpo_store* store, const fpo_sampler_options* options) {
+  if (options == nullptr) return invalid_argument(store, "sampler options are NULL");
+  if (options->missing_spp != FPO_MISSING_SPP_PREFIX && options->missing_spp != FPO_MISSING_SPP_FAIL)
     return invalid_argument(store, "unknown missing_spp policy");
   return FPO_OK;
 }
 
-int check_spp(fpo_store *store, uint32_t spp) {
+int check_spp(fpo_store* store, uint32_t spp) {
   if (spp == 0 || spp > FPO_SAMPLER_MAX_SPP)
     return store_fail(store, FPO_INVALID_ARGUMENT,
-                      "spp " + std::to_string(spp) + " is outside 1 .. " +
-                          std::to_string(FPO_SAMPLER_MAX_SPP));
+                      "spp " + std::to_string(spp) + " is outside 1 .. " + std::to_string(FPO_SAMPLER_MAX_SPP));
   return FPO_OK;
 }
 
-int build_sample_table(fpo_store *store, const fpo_sampler_options &options,
-                       const std::vector<uint32_t> &spp_list, std::vector<float> &table,
-                       std::vector<ServedSets> &served) {
+int build_sample_table(fpo_store* store, const fpo_sampler_options& options, const std::vector<uint32_t>& spp_list,
+                       std::vector<float>& table, std::vector<ServedSets>& served) {
   const uint32_t k = options.k < 2 ? 1 : options.k;
   if (uint64_t{FPO_SAMPLER_MAX_SPP} * k >= FPO_SAMPLE_MAX_WORDS)
     return store_fail(store, FPO_INVALID_ARGUMENT, "k " + std::to_string(k) + " is too large");
   const size_t dir = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * spp_list.size();
   table.assign(dir, 0.0f);
   served.assign(spp_list.size(), ServedSets{});
-  std::map<uint32_t, std::pair<uint32_t, uint32_t>> placed; // stored n -> (offset, sets)
+  std::map<uint32_t, std::pair<uint32_t, uint32_t>> placed;  // stored n -> (offset, sets)
   for (size_t e = 0; e < spp_list.size(); ++e) {
     const uint32_t spp = spp_list[e];
-    ServedSets &sv = served[e];
+    ServedSets& sv = served[e];
     uint32_t n = 0;
-    if (const int rc = choose_n(store, options, k, spp, n, sv.flags))
-      return rc;
+    if (const int rc = choose_n(store, options, k, spp, n, sv.flags)) return rc;
     auto it = placed.find(n);
     if (it == placed.end()) {
       const size_t offset = table.size();
       uint32_t sets = 0;
-      if (const int rc = append_sets(store, options, k, n, table, sets))
-        return rc;
+      if (const int rc = append_sets(store, options, k, n, table, sets)) return rc;
       if (table.size() >= FPO_SAMPLE_MAX_WORDS)
         return store_fail(store, FPO_INVALID_ARGUMENT,
                           "the table would exceed 2^24 words; use fewer seeds or spp values");
@@ -170,9 +150,8 @@ int build_sample_table(fpo_store *store, const fpo_sampler_options &options,
     sv.n = n / k;
     sv.k = k;
     sv.sets = it->second.second;
-    if (k >= 2)
-      sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
-    float *b = &table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
+    if (k >= 2) sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
+    float* b = &table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
     b[0] = static_cast<float>(spp);
     b[1] = static_cast<float>(sv.n);
     b[2] = static_cast<float>(sv.sets);
@@ -189,4 +168,4 @@ int build_sample_table(fpo_store *store, const fpo_sampler_options &options,
   return FPO_OK;
 }
 
-} // namespace fpo::internal
+}  // namespace fpo::internal

@@ -12,10 +12,10 @@
 // -ftrapping-math a conditional FP subtract or compare is not if-converted,
 // which would block vectorization. Truncation through int32 and an integer
 // min on the float's bits are unconditional and vectorize with plain SSE2.
-#include "internal.h"
-
 #include <cmath>
 #include <cstdint>
+
+#include "internal.h"
 
 namespace {
 
@@ -25,15 +25,14 @@ using fpo::internal::to_f32_below_one;
 // x in [0,2) to [0,1).
 inline double wrap(double x) { return x - static_cast<double>(static_cast<int32_t>(x)); }
 
-bool valid_args(const double *in, size_t n, double u, double v, const void *out) {
+bool valid_args(const double* in, size_t n, double u, double v, const void* out) {
   return std::isfinite(u) && std::isfinite(v) && (n == 0 || (in != nullptr && out != nullptr));
 }
 
-} // namespace
+}  // namespace
 
-extern "C" int fpo_shift(const double *in, size_t n, double u, double v, double *out) {
-  if (!valid_args(in, n, u, v, out))
-    return FPO_INVALID_ARGUMENT;
+extern "C" int fpo_shift(const double* in, size_t n, double u, double v, double* out) {
+  if (!valid_args(in, n, u, v, out)) return FPO_INVALID_ARGUMENT;
   const double su = reduce_unit(u), sv = reduce_unit(v);
   for (size_t i = 0; i < n; ++i) {
     // Both reads precede both writes, so out == in is safe.
@@ -45,9 +44,8 @@ extern "C" int fpo_shift(const double *in, size_t n, double u, double v, double 
   return FPO_OK;
 }
 
-extern "C" int fpo_shift_f32(const double *in, size_t n, double u, double v, float *out) {
-  if (!valid_args(in, n, u, v, out))
-    return FPO_INVALID_ARGUMENT;
+extern "C" int fpo_shift_f32(const double* in, size_t n, double u, double v, float* out) {
+  if (!valid_args(in, n, u, v, out)) return FPO_INVALID_ARGUMENT;
   const double su = reduce_unit(u), sv = reduce_unit(v);
   for (size_t i = 0; i < n; ++i) {
     out[2 * i] = to_f32_below_one(wrap(in[2 * i] + su));

@@ -20,15 +20,15 @@ inline constexpr char kFindSql[] =
     " SELECT set_id FROM ("
     "  SELECT set_id, seed, row_number() OVER ("
     "   PARTITION BY seed ORDER BY delta_avg DESC, set_id ASC) AS rank_in_seed"
-    "  FROM point_set WHERE n = ?1 AND " FPO_METHOD_FILTER ")"
+    "  FROM point_set WHERE n = ?1 AND " FPO_METHOD_FILTER
+    ")"
     " WHERE rank_in_seed = 1 ORDER BY seed LIMIT 1 OFFSET ?3)";
 
-inline constexpr char kCountSql[] =
-    "SELECT count(DISTINCT seed) FROM point_set WHERE n = ?1 AND " FPO_METHOD_FILTER;
+inline constexpr char kCountSql[] = "SELECT count(DISTINCT seed) FROM point_set WHERE n = ?1 AND " FPO_METHOD_FILTER;
 
-inline constexpr char kNearestSql[] =
-    "SELECT (SELECT max(n) FROM point_set WHERE n < ?1 AND " FPO_METHOD_FILTER "),"
-    "       (SELECT min(n) FROM point_set WHERE n > ?1 AND " FPO_METHOD_FILTER ")";
+inline constexpr char kNearestSql[] = "SELECT (SELECT max(n) FROM point_set WHERE n < ?1 AND " FPO_METHOD_FILTER
+                                      "),"
+                                      "       (SELECT min(n) FROM point_set WHERE n > ?1 AND " FPO_METHOD_FILTER ")";
 
 // The nested order at seed index ?3 of (n ?1, set method ?2, order method ?4
 // NULL: any): one best order per seed, by its worst prefix; the set's columns
@@ -65,8 +65,7 @@ inline constexpr char kPartitionsOfSetSql[] =
     " GROUP BY k, method ORDER BY k, method";
 
 // The catalogue: plain sets, then (schema version 2) partitions.
-inline constexpr char kCatalogSetsSql[] =
-    "SELECT method, n, count(DISTINCT seed) FROM point_set GROUP BY method, n";
+inline constexpr char kCatalogSetsSql[] = "SELECT method, n, count(DISTINCT seed) FROM point_set GROUP BY method, n";
 inline constexpr char kCatalogPartitionsSql[] =
     "SELECT s.method, s.n, p.k, count(DISTINCT s.seed), group_concat(DISTINCT p.method)"
     " FROM point_partition AS p JOIN point_set AS s USING (set_id)"
@@ -74,29 +73,29 @@ inline constexpr char kCatalogPartitionsSql[] =
 
 // Resets a shared statement on every exit path so the next use starts clean.
 class StatementUse {
-public:
-  explicit StatementUse(sqlite3_stmt *stmt) noexcept : stmt_(stmt) {}
+ public:
+  explicit StatementUse(sqlite3_stmt* stmt) noexcept : stmt_(stmt) {}
   ~StatementUse() {
     sqlite3_reset(stmt_);
     sqlite3_clear_bindings(stmt_);
   }
-  StatementUse(const StatementUse &) = delete;
-  StatementUse &operator=(const StatementUse &) = delete;
+  StatementUse(const StatementUse&) = delete;
+  StatementUse& operator=(const StatementUse&) = delete;
 
-  sqlite3_stmt *get() const noexcept { return stmt_; }
+  sqlite3_stmt* get() const noexcept { return stmt_; }
   void bind(int i, int64_t v) noexcept { sqlite3_bind_int64(stmt_, i, v); }
   // The text must outlive the use (it is not copied).
-  void bind(int i, const char *text) noexcept {
+  void bind(int i, const char* text) noexcept {
     if (text != nullptr)
       sqlite3_bind_text(stmt_, i, text, -1, SQLITE_STATIC);
     else
       sqlite3_bind_null(stmt_, i);
   }
 
-private:
-  sqlite3_stmt *stmt_;
+ private:
+  sqlite3_stmt* stmt_;
 };
 
-} // namespace fpo::internal
+}  // namespace fpo::internal
 
-#endif // FPO_SRC_SQL_H
+#endif  // FPO_SRC_SQL_H

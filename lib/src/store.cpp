@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 // Opening and checking a store, and closing it.
-#include "sql.h"
 #include "store.h"
 
 #include <sqlite3.h>
@@ -11,6 +10,8 @@
 #include <memory>
 #include <string>
 #include <system_error>
+
+#include "sql.h"
 
 namespace {
 
@@ -23,18 +24,17 @@ struct OpenError {
   std::string message;
 };
 
-std::string quoted(const std::string &path) { return "'" + path + "'"; }
+std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
 // A file: URI for `path`. Every byte outside the unreserved set and '/' is
 // percent-encoded, so '?', '#' and '%' in names cannot end the path early.
-std::string file_uri(const std::string &path, int flags) {
+std::string file_uri(const std::string& path, int flags) {
   static const char hex[] = "0123456789ABCDEF";
   // "file://" + an absolute path gives an empty authority even for "//x".
   std::string uri = path.front() == '/' ? "file://" : "file:";
   for (unsigned char c : path) {
-    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') ||
-                       (c >= '0' && c <= '9') || c == '-' || c == '.' || c == '_' ||
-                       c == '~' || c == '/';
+    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' ||
+                       c == '.' || c == '_' || c == '~' || c == '/';
     if (plain) {
       uri += static_cast<char>(c);
     } else {
@@ -44,61 +44,53 @@ std::string file_uri(const std::string &path, int flags) {
     }
   }
   uri += "?mode=ro";
-  if (flags & FPO_OPEN_IMMUTABLE)
-    uri += "&immutable=1";
+  if (flags & FPO_OPEN_IMMUTABLE) uri += "&immutable=1";
   return uri;
 }
 
 // Why `path` cannot be read, or "" if it can. SQLite alone would only say
 // "unable to open database file", and it happily opens a directory.
-std::string unreadable_reason(const std::string &path) {
+std::string unreadable_reason(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status))
-    return "no such file";
-  if (std::filesystem::is_directory(status))
-    return "is a directory";
-  std::FILE *f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr)
-    return errno == EACCES ? "permission denied" : "the file cannot be read";
+  if (!std::filesystem::exists(status)) return "no such file";
+  if (std::filesystem::is_directory(status)) return "is a directory";
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return errno == EACCES ? "permission denied" : "the file cannot be read";
   std::fclose(f);
   return "";
 }
 
-OpenError open_failure(sqlite3 *db, int rc, const std::string &path);
+OpenError open_failure(sqlite3* db, int rc, const std::string& path);
 
 // A single-value query at open time; its SQLite error becomes an OpenError.
-long long query_int(sqlite3 *db, const char *sql, const std::string &path) {
-  sqlite3_stmt *stmt = nullptr;
+long long query_int(sqlite3* db, const char* sql, const std::string& path) {
+  sqlite3_stmt* stmt = nullptr;
   int rc = sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr);
-  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt *)> guard(stmt, sqlite3_finalize);
+  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> guard(stmt, sqlite3_finalize);
   if (rc == SQLITE_OK) {
     rc = sqlite3_step(stmt);
-    if (rc == SQLITE_ROW)
-      return sqlite3_column_int64(stmt, 0);
-    if (rc == SQLITE_DONE)
-      return 0; // "no row" reads as 0 for the callers' checks
+    if (rc == SQLITE_ROW) return sqlite3_column_int64(stmt, 0);
+    if (rc == SQLITE_DONE) return 0;  // "no row" reads as 0 for the callers' checks
   }
   throw open_failure(db, rc, path);
 }
 
 // What a failed read at open time means for the caller.
-OpenError open_failure(sqlite3 *db, int rc, const std::string &path) {
+OpenError open_failure(sqlite3* db, int rc, const std::string& path) {
   const int code = from_sqlite(rc);
   if (code == FPO_NOT_A_STORE)
     return OpenError{code, quoted(path) + " is not an fpo-tiles store: not an SQLite database"};
   if (code == FPO_BUSY)
-    return OpenError{code, quoted(path) + " is being written: " + sqlite3_errmsg(db) +
-                               " for longer than the busy timeout; retry"};
-  if ((rc & 0xff) == SQLITE_READONLY) // a hot journal a read-only opener cannot roll back
-    return OpenError{FPO_BUSY, quoted(path) + " was left mid-write by a writer that stopped (" +
-                                   sqlite3_errmsg(db) +
+    return OpenError{
+        code, quoted(path) + " is being written: " + sqlite3_errmsg(db) + " for longer than the busy timeout; retry"};
+  if ((rc & 0xff) == SQLITE_READONLY)  // a hot journal a read-only opener cannot roll back
+    return OpenError{FPO_BUSY, quoted(path) + " was left mid-write by a writer that stopped (" + sqlite3_errmsg(db) +
                                    "); any fpo command that writes, e.g. fpo upgrade, recovers it"};
   // Only reads of the header and sqlite_master run here: an SQLite error is a
   // file SQLite cannot read as a database of ours ("unsupported file format").
   if (code == FPO_INTERNAL && (rc & 0xff) == SQLITE_ERROR)
-    return OpenError{FPO_CORRUPT, quoted(path) + " cannot be read as an fpo-tiles store: " +
-                                      sqlite3_errmsg(db)};
+    return OpenError{FPO_CORRUPT, quoted(path) + " cannot be read as an fpo-tiles store: " + sqlite3_errmsg(db)};
   return OpenError{code, quoted(path) + ": " + sqlite3_errmsg(db)};
 }
 
@@ -109,78 +101,67 @@ OpenError open_failure(sqlite3 *db, int rc, const std::string &path) {
 // between the page count and the size, so a store being written is never
 // mistaken for a cut one. (A WAL file may hold pages the main file lacks;
 // then the check is left to SQLite.)
-void check_length(sqlite3 *db, const std::string &path) {
+void check_length(sqlite3* db, const std::string& path) {
   const long long pages = query_int(db, "PRAGMA page_count", path);
   const long long page_size = query_int(db, "PRAGMA page_size", path);
   std::error_code ec;
-  if (std::filesystem::exists(path + "-wal", ec))
-    return;
+  if (std::filesystem::exists(path + "-wal", ec)) return;
   const auto size = std::filesystem::file_size(path, ec);
-  if (ec)
-    return;
-  const auto expected = static_cast<unsigned long long>(pages) *
-                        static_cast<unsigned long long>(page_size);
+  if (ec) return;
+  const auto expected = static_cast<unsigned long long>(pages) * static_cast<unsigned long long>(page_size);
   if (pages > 0 && expected > size)
-    throw OpenError{FPO_CORRUPT, quoted(path) + " is truncated: " + std::to_string(size) +
-                                     " bytes, its header says " + std::to_string(pages) +
-                                     " pages of " + std::to_string(page_size)};
+    throw OpenError{FPO_CORRUPT, quoted(path) + " is truncated: " + std::to_string(size) + " bytes, its header says " +
+                                     std::to_string(pages) + " pages of " + std::to_string(page_size)};
 }
 
 // Runs `sql` at open time; its SQLite error becomes an OpenError.
-void exec_open(sqlite3 *db, const char *sql, const std::string &path) {
+void exec_open(sqlite3* db, const char* sql, const std::string& path) {
   const int rc = sqlite3_exec(db, sql, nullptr, nullptr, nullptr);
-  if (rc != SQLITE_OK)
-    throw open_failure(db, rc, path);
+  if (rc != SQLITE_OK) throw open_failure(db, rc, path);
 }
 
-sqlite3_stmt *prepare(sqlite3 *db, const char *sql, const std::string &path) {
-  sqlite3_stmt *stmt = nullptr;
+sqlite3_stmt* prepare(sqlite3* db, const char* sql, const std::string& path) {
+  sqlite3_stmt* stmt = nullptr;
   const int rc = sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr);
   if (rc != SQLITE_OK) {
     // A store of a supported version whose tables lack what we query.
     const int code = from_sqlite(rc);
     throw OpenError{code == FPO_INTERNAL ? FPO_CORRUPT : code,
-                    quoted(path) + ": the store's tables do not match its schema version (" +
-                        sqlite3_errmsg(db) + ")"};
+                    quoted(path) + ": the store's tables do not match its schema version (" + sqlite3_errmsg(db) + ")"};
   }
   return stmt;
 }
 
-void close_store(fpo_store *store) noexcept {
-  for (sqlite3_stmt *stmt : {store->find_stmt, store->count_stmt, store->nearest_stmt,
-                             store->partition_stmt, store->partitions_stmt, store->nested_stmt,
-                             store->nested_above_stmt})
+void close_store(fpo_store* store) noexcept {
+  for (sqlite3_stmt* stmt : {store->find_stmt, store->count_stmt, store->nearest_stmt, store->partition_stmt,
+                             store->partitions_stmt, store->nested_stmt, store->nested_above_stmt})
     sqlite3_finalize(stmt);
   sqlite3_close_v2(store->db);
   delete store;
 }
 
 struct StoreCloser {
-  void operator()(fpo_store *store) const noexcept { close_store(store); }
+  void operator()(fpo_store* store) const noexcept { close_store(store); }
 };
 
 // Opens and checks; throws OpenError (or std::bad_alloc) on failure.
-std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string &path, int flags,
-                                                     size_t cache_bytes) {
-  if (path.empty())
-    throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
+std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, int flags, size_t cache_bytes) {
+  if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
   const std::string reason = unreadable_reason(path);
-  if (!reason.empty())
-    throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
+  if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
 
   std::unique_ptr<fpo_store, StoreCloser> store(new fpo_store(cache_bytes));
   store->path = path;
   // The store's mutex serializes every use of the connection.
   const int rc = sqlite3_open_v2(file_uri(path, flags).c_str(), &store->db,
-                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX,
-                                 nullptr);
+                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     const int code = from_sqlite(rc);
-    throw OpenError{code == FPO_INTERNAL ? FPO_CANNOT_OPEN : code,
-                    "cannot open " + quoted(path) + ": " +
-                        (store->db ? sqlite3_errmsg(store->db) : sqlite3_errstr(rc))};
+    throw OpenError{
+        code == FPO_INTERNAL ? FPO_CANNOT_OPEN : code,
+        "cannot open " + quoted(path) + ": " + (store->db ? sqlite3_errmsg(store->db) : sqlite3_errstr(rc))};
   }
-  sqlite3_busy_timeout(store->db, 5000); // a writer may briefly hold a lock
+  sqlite3_busy_timeout(store->db, 5000);  // a writer may briefly hold a lock
 
   const std::string not_a_store = quoted(path) + " is not an fpo-tiles store";
   // Every check reads one snapshot; a failure closes the connection, which
@@ -189,43 +170,35 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string &path, in
   check_length(store->db, path);
   const long long app_id = query_int(store->db, "PRAGMA application_id", path);
   if (app_id != FPO_STORE_APPLICATION_ID)
-    throw OpenError{FPO_NOT_A_STORE,
-                    not_a_store + " (application_id " + std::to_string(app_id) + ")"};
+    throw OpenError{FPO_NOT_A_STORE, not_a_store + " (application_id " + std::to_string(app_id) + ")"};
 
   // Before the table check: another version may have other tables.
   const long long version = query_int(store->db, "PRAGMA user_version", path);
   if (version > FPO_STORE_SCHEMA_VERSION)
-    throw OpenError{FPO_UNSUPPORTED_VERSION,
-                    quoted(path) + ": store schema version " + std::to_string(version) +
-                        " is newer than this library supports (" +
-                        std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
+    throw OpenError{FPO_UNSUPPORTED_VERSION, quoted(path) + ": store schema version " + std::to_string(version) +
+                                                 " is newer than this library supports (" +
+                                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
   if (version < 1)
-    throw OpenError{FPO_UNSUPPORTED_VERSION,
-                    quoted(path) + ": store schema version " + std::to_string(version) +
-                        " is not a valid version (this library supports 1 to " +
-                        std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
+    throw OpenError{FPO_UNSUPPORTED_VERSION, quoted(path) + ": store schema version " + std::to_string(version) +
+                                                 " is not a valid version (this library supports 1 to " +
+                                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
   store->schema_version = static_cast<int>(version);
 
-  if (query_int(store->db,
-                "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'",
-                path) != 1)
+  if (query_int(store->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'", path) != 1)
     throw OpenError{FPO_NOT_A_STORE, not_a_store + " (no point_set table)"};
   // Every table the version defines, even those lookups do not read: a store
   // missing one was damaged or hand-edited, and its other contents are suspect.
-  const char *const tables[] = {"store_info", "point_partition", "partition_subset",
-                                 "spectrum_summary", "zoneplate_result", "point_order",
-                                 "order_prefix"};
+  const char* const tables[] = {"store_info",       "point_partition", "partition_subset", "spectrum_summary",
+                                "zoneplate_result", "point_order",     "order_prefix"};
   const size_t version_tables = store->schema_version >= 4   ? 7u
                                 : store->schema_version >= 3 ? 5u
                                 : store->schema_version >= 2 ? 3u
                                                              : 1u;
   for (size_t i = 0; i < version_tables; ++i) {
     const std::string sql =
-        std::string("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = '") +
-        tables[i] + "'";
+        std::string("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = '") + tables[i] + "'";
     if (query_int(store->db, sql.c_str(), path) != 1)
-      throw OpenError{FPO_CORRUPT, quoted(path) + ": schema version " +
-                                       std::to_string(store->schema_version) +
+      throw OpenError{FPO_CORRUPT, quoted(path) + ": schema version " + std::to_string(store->schema_version) +
                                        " store without its " + tables[i] + " table"};
   }
 
@@ -247,30 +220,25 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string &path, in
   return store;
 }
 
-} // namespace
+}  // namespace
 
-extern "C" void fpo_open_options_init(fpo_open_options *out_options) {
-  if (out_options == nullptr)
-    return;
+extern "C" void fpo_open_options_init(fpo_open_options* out_options) {
+  if (out_options == nullptr) return;
   out_options->flags = FPO_OPEN_DEFAULT;
   out_options->cache_bytes = FPO_DEFAULT_CACHE_BYTES;
 }
 
-extern "C" int fpo_store_open(const char *path, const fpo_open_options *options,
-                              fpo_store **out_store) {
+extern "C" int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store) {
   using fpo::internal::set_open_error;
   fpo::internal::clear_open_error();
-  if (out_store != nullptr)
-    *out_store = nullptr;
+  if (out_store != nullptr) *out_store = nullptr;
   if (path == nullptr || out_store == nullptr) {
-    set_open_error(path == nullptr ? "fpo_store_open: path is NULL"
-                                   : "fpo_store_open: out_store is NULL");
+    set_open_error(path == nullptr ? "fpo_store_open: path is NULL" : "fpo_store_open: out_store is NULL");
     return FPO_INVALID_ARGUMENT;
   }
   fpo_open_options opts;
   fpo_open_options_init(&opts);
-  if (options != nullptr)
-    opts = *options;
+  if (options != nullptr) opts = *options;
   if ((opts.flags & ~FPO_OPEN_IMMUTABLE) != 0) {
     set_open_error("fpo_store_open: unknown flags " + std::to_string(opts.flags));
     return FPO_INVALID_ARGUMENT;
@@ -278,13 +246,13 @@ extern "C" int fpo_store_open(const char *path, const fpo_open_options *options,
   try {
     *out_store = open_checked(path, opts.flags, opts.cache_bytes).release();
     return FPO_OK;
-  } catch (const OpenError &e) {
+  } catch (const OpenError& e) {
     set_open_error(e.message);
     return e.code;
-  } catch (const std::bad_alloc &) {
+  } catch (const std::bad_alloc&) {
     set_open_error("out of memory");
     return FPO_OUT_OF_MEMORY;
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     set_open_error(e.what());
     return FPO_INTERNAL;
   } catch (...) {
@@ -294,39 +262,32 @@ extern "C" int fpo_store_open(const char *path, const fpo_open_options *options,
 }
 
 // The deprecated old name.
-extern "C" int fpo_store_open_v2(const char *path, const fpo_open_options *options,
-                                 fpo_store **out_store) {
+extern "C" int fpo_store_open_v2(const char* path, const fpo_open_options* options, fpo_store** out_store) {
   return fpo_store_open(path, options, out_store);
 }
 
-extern "C" void fpo_store_close(fpo_store *store) {
-  if (store != nullptr)
-    close_store(store);
+extern "C" void fpo_store_close(fpo_store* store) {
+  if (store != nullptr) close_store(store);
 }
 
-extern "C" int fpo_store_schema_version(const fpo_store *store, int *out_version) {
-  if (store == nullptr)
-    return FPO_INVALID_HANDLE;
+extern "C" int fpo_store_schema_version(const fpo_store* store, int* out_version) {
+  if (store == nullptr) return FPO_INVALID_HANDLE;
   if (out_version == nullptr)
     return fpo::internal::invalid_argument(store, "fpo_store_schema_version: out_version is NULL");
-  *out_version = store->schema_version; // fixed at open: no lock needed
+  *out_version = store->schema_version;  // fixed at open: no lock needed
   return FPO_OK;
 }
 
-extern "C" int fpo_store_cache_stats(const fpo_store *store, fpo_cache_stats *out_stats) {
-  if (out_stats != nullptr)
-    *out_stats = fpo_cache_stats{};
-  if (store == nullptr)
-    return FPO_INVALID_HANDLE;
-  if (out_stats == nullptr)
-    return fpo::internal::invalid_argument(store, "fpo_store_cache_stats: out_stats is NULL");
+extern "C" int fpo_store_cache_stats(const fpo_store* store, fpo_cache_stats* out_stats) {
+  if (out_stats != nullptr) *out_stats = fpo_cache_stats{};
+  if (store == nullptr) return FPO_INVALID_HANDLE;
+  if (out_stats == nullptr) return fpo::internal::invalid_argument(store, "fpo_store_cache_stats: out_stats is NULL");
   *out_stats = store->cache.stats();
   return FPO_OK;
 }
 
-extern "C" int fpo_store_set_cache_limit(fpo_store *store, size_t bytes) {
-  if (store == nullptr)
-    return FPO_INVALID_HANDLE;
+extern "C" int fpo_store_set_cache_limit(fpo_store* store, size_t bytes) {
+  if (store == nullptr) return FPO_INVALID_HANDLE;
   store->cache.set_limit(bytes);
   return FPO_OK;
 }

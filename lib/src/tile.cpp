@@ -7,19 +7,19 @@
 // fraction f < 1, a destination column takes the points of source column
 // (c - a) with lx + f < 1 and of column (c - a - 1) with lx + f >= 1. Every
 // point passes exactly one of those tests, so each lands in one pixel.
-#include "internal.h"
-#include "set.h"
-
 #include <limits>
 #include <memory>
 #include <vector>
 
+#include "internal.h"
+#include "set.h"
+
 struct fpo_tile {
-  uint32_t size = 0;            // T
-  std::vector<uint32_t> start;  // T*T + 1 offsets, pixel (cx, cy) at cy*T + cx
-  std::vector<double> local;    // 2n pixel-local coordinates, pixel order
-  std::vector<float> local_f32; // the same as floats below 1
-  std::vector<uint32_t> index;  // position in the set of each sorted point
+  uint32_t size = 0;             // T
+  std::vector<uint32_t> start;   // T*T + 1 offsets, pixel (cx, cy) at cy*T + cx
+  std::vector<double> local;     // 2n pixel-local coordinates, pixel order
+  std::vector<float> local_f32;  // the same as floats below 1
+  std::vector<uint32_t> index;   // position in the set of each sorted point
   size_t max_samples = 0;
 };
 
@@ -28,19 +28,18 @@ namespace {
 using fpo::internal::kBelowOne;
 
 // Pixel coordinate of c in [0,1) over T pixels, and the local position.
-inline uint32_t pixel_of(double c, uint32_t T, double &local) {
+inline uint32_t pixel_of(double c, uint32_t T, double& local) {
   const double t = c * static_cast<double>(T);
   uint32_t p = static_cast<uint32_t>(t);
-  if (p >= T) // c * T rounded up to T
+  if (p >= T)  // c * T rounded up to T
     p = T - 1;
-  local = t - static_cast<double>(p); // exact: t and p are within a factor 2
-  if (local >= 1.0)
-    local = kBelowOne;
+  local = t - static_cast<double>(p);  // exact: t and p are within a factor 2
+  if (local >= 1.0) local = kBelowOne;
   return p;
 }
 
 // The largest point count of any 2 x 2 block of distinct pixels (toroidal).
-size_t max_block(const fpo_tile &tile) {
+size_t max_block(const fpo_tile& tile) {
   const uint32_t T = tile.size;
   size_t best = 0;
   for (uint32_t cy = 0; cy < T; ++cy)
@@ -59,35 +58,32 @@ size_t max_block(const fpo_tile &tile) {
 }
 
 // A whole-pixel part a in [0, T) and a fraction f in [0,1) of shift u.
-inline void split_shift(double u, uint32_t T, uint32_t &a, double &f) {
+inline void split_shift(double u, uint32_t T, uint32_t& a, double& f) {
   const double t = fpo::internal::reduce_unit(u) * static_cast<double>(T);
   a = static_cast<uint32_t>(t);
-  if (a >= T) { // u just below 1 rounded to a full tile: the identity
+  if (a >= T) {  // u just below 1 rounded to a full tile: the identity
     a = 0;
     f = 0.0;
     return;
   }
-  f = t - static_cast<double>(a); // exact, < 1
+  f = t - static_cast<double>(a);  // exact, < 1
 }
 
-inline void store_point(double x, double y, double *out, size_t i) {
+inline void store_point(double x, double y, double* out, size_t i) {
   out[2 * i] = x;
   out[2 * i + 1] = y;
 }
-inline void store_point(double x, double y, float *out, size_t i) {
+inline void store_point(double x, double y, float* out, size_t i) {
   out[2 * i] = fpo::internal::to_f32_below_one(x);
   out[2 * i + 1] = fpo::internal::to_f32_below_one(y);
 }
 
 template <class Out>
-int pixel_shifted(const fpo_tile *tile, uint32_t px, uint32_t py, double u, double v, Out *out,
-                  uint32_t *out_indices, size_t capacity, size_t *out_count) {
-  if (out_count != nullptr)
-    *out_count = 0;
-  if (tile == nullptr)
-    return FPO_INVALID_HANDLE;
-  if (out_count == nullptr || !std::isfinite(u) || !std::isfinite(v) ||
-      (out == nullptr && capacity > 0))
+int pixel_shifted(const fpo_tile* tile, uint32_t px, uint32_t py, double u, double v, Out* out, uint32_t* out_indices,
+                  size_t capacity, size_t* out_count) {
+  if (out_count != nullptr) *out_count = 0;
+  if (tile == nullptr) return FPO_INVALID_HANDLE;
+  if (out_count == nullptr || !std::isfinite(u) || !std::isfinite(v) || (out == nullptr && capacity > 0))
     return FPO_INVALID_ARGUMENT;
   const uint32_t T = tile->size;
   uint32_t a, b;
@@ -111,15 +107,15 @@ int pixel_shifted(const fpo_tile *tile, uint32_t px, uint32_t py, double u, doub
   constexpr size_t kStack = 256;
   uint32_t stack_buf[kStack + 4];
   std::vector<uint32_t> heap_buf;
-  uint32_t *buf = stack_buf;
+  uint32_t* buf = stack_buf;
   if (total > kStack) {
     heap_buf.resize(total + 4);
     buf = heap_buf.data();
   }
-  const double *local = tile->local.data();
-  const uint32_t *index = tile->index.data();
+  const double* local = tile->local.data();
+  const uint32_t* index = tile->index.data();
   uint32_t *head[4], *tail[4];
-  uint32_t *w = buf;
+  uint32_t* w = buf;
   for (int r = 0; r < 4; ++r) {
     const bool wrap_x = r % 2 == 1, wrap_y = r / 2 == 1;
     head[r] = w;
@@ -140,16 +136,14 @@ int pixel_shifted(const fpo_tile *tile, uint32_t px, uint32_t py, double u, doub
         next = r;
         best = index[*head[r]];
       }
-    if (next < 0)
-      break;
+    if (next < 0) break;
     const size_t i = *head[next]++;
     if (count < capacity) {
       double x = local[2 * i] + f, y = local[2 * i + 1] + g;
-      x = x >= 1.0 ? x - 1.0 : x; // exact, and < 1 because x < 2
+      x = x >= 1.0 ? x - 1.0 : x;  // exact, and < 1 because x < 2
       y = y >= 1.0 ? y - 1.0 : y;
       store_point(x, y, out, count);
-      if (out_indices != nullptr)
-        out_indices[count] = best;
+      if (out_indices != nullptr) out_indices[count] = best;
     }
     ++count;
   }
@@ -158,42 +152,32 @@ int pixel_shifted(const fpo_tile *tile, uint32_t px, uint32_t py, double u, doub
 }
 
 template <class T>
-int pixel(const fpo_tile *tile, uint32_t px, uint32_t py, std::vector<T> fpo_tile::*coords,
-          const T **out_points, const uint32_t **out_indices, size_t *out_count) {
-  if (out_points != nullptr)
-    *out_points = nullptr;
-  if (out_indices != nullptr)
-    *out_indices = nullptr;
-  if (out_count != nullptr)
-    *out_count = 0;
-  if (tile == nullptr)
-    return FPO_INVALID_HANDLE;
-  if (out_points == nullptr || out_count == nullptr)
-    return FPO_INVALID_ARGUMENT;
+int pixel(const fpo_tile* tile, uint32_t px, uint32_t py, std::vector<T> fpo_tile::*coords, const T** out_points,
+          const uint32_t** out_indices, size_t* out_count) {
+  if (out_points != nullptr) *out_points = nullptr;
+  if (out_indices != nullptr) *out_indices = nullptr;
+  if (out_count != nullptr) *out_count = 0;
+  if (tile == nullptr) return FPO_INVALID_HANDLE;
+  if (out_points == nullptr || out_count == nullptr) return FPO_INVALID_ARGUMENT;
   const size_t c = size_t{py % tile->size} * tile->size + px % tile->size;
   const size_t first = tile->start[c];
   *out_points = (tile->*coords).data() + 2 * first;
-  if (out_indices != nullptr)
-    *out_indices = tile->index.data() + first;
+  if (out_indices != nullptr) *out_indices = tile->index.data() + first;
   *out_count = tile->start[c + 1] - first;
   return FPO_OK;
 }
 
-} // namespace
+}  // namespace
 
-extern "C" int fpo_tile_create(const fpo_set *set, uint32_t tile_size, fpo_tile **out_tile) {
-  if (out_tile != nullptr)
-    *out_tile = nullptr;
-  if (set == nullptr)
-    return FPO_INVALID_HANDLE;
-  if (out_tile == nullptr || tile_size < 1 || tile_size > FPO_TILE_MAX_SIZE)
-    return FPO_INVALID_ARGUMENT;
+extern "C" int fpo_tile_create(const fpo_set* set, uint32_t tile_size, fpo_tile** out_tile) {
+  if (out_tile != nullptr) *out_tile = nullptr;
+  if (set == nullptr) return FPO_INVALID_HANDLE;
+  if (out_tile == nullptr || tile_size < 1 || tile_size > FPO_TILE_MAX_SIZE) return FPO_INVALID_ARGUMENT;
   try {
     auto tile = std::make_unique<fpo_tile>();
     const uint32_t T = tile_size;
     const size_t n = set->points.size() / 2;
-    if (n > std::numeric_limits<uint32_t>::max())
-      return FPO_INVALID_ARGUMENT;
+    if (n > std::numeric_limits<uint32_t>::max()) return FPO_INVALID_ARGUMENT;
     tile->size = T;
     tile->start.assign(size_t{T} * T + 1, 0);
     std::vector<uint32_t> cell(n);
@@ -204,13 +188,12 @@ extern "C" int fpo_tile_create(const fpo_set *set, uint32_t tile_size, fpo_tile 
       cell[i] = cy * T + cx;
       ++tile->start[cell[i] + 1];
     }
-    for (size_t c = 0; c + 1 < tile->start.size(); ++c)
-      tile->start[c + 1] += tile->start[c];
+    for (size_t c = 0; c + 1 < tile->start.size(); ++c) tile->start[c + 1] += tile->start[c];
     tile->local.resize(2 * n);
     tile->local_f32.resize(2 * n);
     tile->index.resize(n);
     std::vector<uint32_t> fill(tile->start.begin(), tile->start.end() - 1);
-    for (size_t i = 0; i < n; ++i) { // in set order: a stable sort
+    for (size_t i = 0; i < n; ++i) {  // in set order: a stable sort
       const size_t k = fill[cell[i]]++;
       for (size_t d = 0; d < 2; ++d) {
         tile->local[2 * k + d] = local[2 * i + d];
@@ -221,43 +204,35 @@ extern "C" int fpo_tile_create(const fpo_set *set, uint32_t tile_size, fpo_tile 
     tile->max_samples = max_block(*tile);
     *out_tile = tile.release();
     return FPO_OK;
-  } catch (const std::bad_alloc &) {
+  } catch (const std::bad_alloc&) {
     return FPO_OUT_OF_MEMORY;
   } catch (...) {
     return FPO_INTERNAL;
   }
 }
 
-extern "C" void fpo_tile_destroy(fpo_tile *tile) { delete tile; }
+extern "C" void fpo_tile_destroy(fpo_tile* tile) { delete tile; }
 
-extern "C" uint32_t fpo_tile_size(const fpo_tile *tile) {
-  return tile != nullptr ? tile->size : 0;
-}
+extern "C" uint32_t fpo_tile_size(const fpo_tile* tile) { return tile != nullptr ? tile->size : 0; }
 
-extern "C" size_t fpo_tile_max_samples(const fpo_tile *tile) {
-  return tile != nullptr ? tile->max_samples : 0;
-}
+extern "C" size_t fpo_tile_max_samples(const fpo_tile* tile) { return tile != nullptr ? tile->max_samples : 0; }
 
-extern "C" int fpo_tile_pixel(const fpo_tile *tile, uint32_t px, uint32_t py,
-                              const double **out_points, const uint32_t **out_indices,
-                              size_t *out_count) {
+extern "C" int fpo_tile_pixel(const fpo_tile* tile, uint32_t px, uint32_t py, const double** out_points,
+                              const uint32_t** out_indices, size_t* out_count) {
   return pixel(tile, px, py, &fpo_tile::local, out_points, out_indices, out_count);
 }
 
-extern "C" int fpo_tile_pixel_f32(const fpo_tile *tile, uint32_t px, uint32_t py,
-                                  const float **out_points, const uint32_t **out_indices,
-                                  size_t *out_count) {
+extern "C" int fpo_tile_pixel_f32(const fpo_tile* tile, uint32_t px, uint32_t py, const float** out_points,
+                                  const uint32_t** out_indices, size_t* out_count) {
   return pixel(tile, px, py, &fpo_tile::local_f32, out_points, out_indices, out_count);
 }
 
-extern "C" int fpo_tile_pixel_shifted(const fpo_tile *tile, uint32_t px, uint32_t py, double u,
-                                      double v, double *out, uint32_t *out_indices,
-                                      size_t capacity, size_t *out_count) {
+extern "C" int fpo_tile_pixel_shifted(const fpo_tile* tile, uint32_t px, uint32_t py, double u, double v, double* out,
+                                      uint32_t* out_indices, size_t capacity, size_t* out_count) {
   return pixel_shifted(tile, px, py, u, v, out, out_indices, capacity, out_count);
 }
 
-extern "C" int fpo_tile_pixel_shifted_f32(const fpo_tile *tile, uint32_t px, uint32_t py,
-                                          double u, double v, float *out, uint32_t *out_indices,
-                                          size_t capacity, size_t *out_count) {
+extern "C" int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32_t py, double u, double v,
+                                          float* out, uint32_t* out_indices, size_t capacity, size_t* out_count) {
   return pixel_shifted(tile, px, py, u, v, out, out_indices, capacity, out_count);
 }

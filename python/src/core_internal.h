@@ -18,7 +18,7 @@ struct CallError {
   std::string message;
 };
 
-inline void check(int rc, const char *message) {
+inline void check(int rc, const char* message) {
   if (rc == FPO_OK) return;
   std::string text = (message != nullptr && *message != '\0') ? message : fpo_errstr(rc);
   throw CallError{rc, std::move(text)};
@@ -26,8 +26,8 @@ inline void check(int rc, const char *message) {
 
 // An open store (the Python Store holds one); live() raises once closed.
 class StoreHandle {
-public:
-  StoreHandle(const std::string &path, bool immutable, std::optional<size_t> cache_bytes) {
+ public:
+  StoreHandle(const std::string& path, bool immutable, std::optional<size_t> cache_bytes) {
     fpo_open_options options;
     fpo_open_options_init(&options);
     if (immutable) options.flags |= FPO_OPEN_IMMUTABLE;
@@ -39,8 +39,8 @@ public:
     }
     check(rc, fpo_open_errmsg());
   }
-  StoreHandle(const StoreHandle &) = delete;
-  StoreHandle &operator=(const StoreHandle &) = delete;
+  StoreHandle(const StoreHandle&) = delete;
+  StoreHandle& operator=(const StoreHandle&) = delete;
   ~StoreHandle() { fpo_store_close(store_); }
 
   void close() {
@@ -48,13 +48,13 @@ public:
     store_ = nullptr;
   }
   bool closed() const { return store_ == nullptr; }
-  fpo_store *live() const {
+  fpo_store* live() const {
     if (store_ == nullptr) throw CallError{FPO_INVALID_HANDLE, "the store is closed"};
     return store_;
   }
 
-private:
-  fpo_store *store_ = nullptr;
+ private:
+  fpo_store* store_ = nullptr;
 };
 
 }  // namespace fpotiles

@@ -5,5 +5,5 @@
 
 #include <nanobind/nanobind.h>
 
-void bind_sample(nanobind::module_ &m);
-void bind_sampler_api(nanobind::module_ &m);  // sampler_api.cpp
+void bind_sample(nanobind::module_& m);
+void bind_sampler_api(nanobind::module_& m);  // sampler_api.cpp

@@ -41,7 +41,7 @@ inline uint32_t permute_round(uint32_t i, uint32_t p, uint32_t m) {
 
 // Lane i of an input of length N or 1 (stride 0).
 struct Lanes {
-  const uint32_t *data;
+  const uint32_t* data;
   size_t stride;
   uint32_t operator[](size_t i) const { return data[i * stride]; }
 };
@@ -56,8 +56,8 @@ struct Lanes {
 // Returns the first lane whose index is >= spp (nothing written from that
 // block on), or N when every lane is a sample.
 template <int dims>
-FPOTILES_CLONES size_t sample_lanes(const float *__restrict table, fpo_sample_entry e, uint32_t seed, size_t n,
-                                    Lanes px, Lanes py, Lanes index, Lanes dim, float *__restrict out) {
+FPOTILES_CLONES size_t sample_lanes(const float* __restrict table, fpo_sample_entry e, uint32_t seed, size_t n,
+                                    Lanes px, Lanes py, Lanes index, Lanes dim, float* __restrict out) {
   constexpr size_t B = 512;
   uint32_t X[B], Y[B], J[B], D[B], H[B], I[B], A[B];
   float U[B], V[B];

@@ -26,7 +26,7 @@ using TableView = nb::ndarray<nb::numpy, const float, nb::ndim<1>, nb::c_contig>
 using TableOut = nb::ndarray<nb::numpy, float, nb::ndim<1>, nb::c_contig>;
 
 fpo_sampler_options make_options(uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
-                                 const std::optional<std::string> &method, bool fail_on_missing) {
+                                 const std::optional<std::string>& method, bool fail_on_missing) {
   fpo_sampler_options options;
   fpo_sampler_options_init(&options, spp);
   options.k = k;
@@ -38,9 +38,9 @@ fpo_sampler_options make_options(uint32_t spp, uint32_t k, uint32_t seeds, uint3
 }
 
 class CSampler {
-public:
-  CSampler(fpotiles::StoreHandle &store, uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
-           const std::optional<std::string> &method, bool fail_on_missing) {
+ public:
+  CSampler(fpotiles::StoreHandle& store, uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
+           const std::optional<std::string>& method, bool fail_on_missing) {
     const fpo_sampler_options options = make_options(spp, k, seeds, seed, method, fail_on_missing);
     int rc;
     {
@@ -49,8 +49,8 @@ public:
     }
     fpotiles::check(rc, fpo_store_errmsg(store.live()));
   }
-  CSampler(const CSampler &) = delete;
-  CSampler &operator=(const CSampler &) = delete;
+  CSampler(const CSampler&) = delete;
+  CSampler& operator=(const CSampler&) = delete;
   ~CSampler() { fpo_sampler_destroy(sampler_); }
 
   std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim) const {
@@ -77,20 +77,20 @@ public:
   }
   // A copy: the table outlives the sampler in Python.
   TableOut table() const {
-    const float *t = nullptr;
+    const float* t = nullptr;
     size_t words = 0;
     fpotiles::check(fpo_sampler_table(sampler_, &t, &words), nullptr);
-    auto *copy = new std::vector<float>(t, t + words);
-    nb::capsule owner(copy, [](void *p) noexcept { delete static_cast<std::vector<float> *>(p); });
+    auto* copy = new std::vector<float>(t, t + words);
+    nb::capsule owner(copy, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
     return TableOut(copy->data(), {words}, owner);
   }
 
-private:
-  fpo_sampler *sampler_ = nullptr;
+ private:
+  fpo_sampler* sampler_ = nullptr;
 };
 
-TableOut store_sample_table(fpotiles::StoreHandle &store, const std::vector<uint32_t> &spp_list, uint32_t k,
-                            uint32_t seeds, const std::optional<std::string> &method, bool fail_on_missing) {
+TableOut store_sample_table(fpotiles::StoreHandle& store, const std::vector<uint32_t>& spp_list, uint32_t k,
+                            uint32_t seeds, const std::optional<std::string>& method, bool fail_on_missing) {
   const fpo_sampler_options options = make_options(1, k, seeds, 0, method, fail_on_missing);
   size_t words = 0;
   int rc;
@@ -99,12 +99,11 @@ TableOut store_sample_table(fpotiles::StoreHandle &store, const std::vector<uint
     rc = fpo_store_sample_table(store.live(), &options, spp_list.data(), spp_list.size(), nullptr, 0, &words);
   }
   if (rc != FPO_BUFFER_TOO_SMALL) fpotiles::check(rc, fpo_store_errmsg(store.live()));
-  auto *table = new std::vector<float>(words);
-  nb::capsule owner(table, [](void *p) noexcept { delete static_cast<std::vector<float> *>(p); });
+  auto* table = new std::vector<float>(words);
+  nb::capsule owner(table, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
   {
     nb::gil_scoped_release unlocked;
-    rc = fpo_store_sample_table(store.live(), &options, spp_list.data(), spp_list.size(), table->data(), words,
-                                &words);
+    rc = fpo_store_sample_table(store.live(), &options, spp_list.data(), spp_list.size(), table->data(), words, &words);
   }
   fpotiles::check(rc, fpo_store_errmsg(store.live()));
   return TableOut(table->data(), {table->size()}, owner);
@@ -112,12 +111,12 @@ TableOut store_sample_table(fpotiles::StoreHandle &store, const std::vector<uint
 
 }  // namespace
 
-void bind_sampler_api(nb::module_ &m) {
+void bind_sampler_api(nb::module_& m) {
   nb::class_<CSampler>(m, "CSampler")
-      .def(nb::init<fpotiles::StoreHandle &, uint32_t, uint32_t, uint32_t, uint32_t,
-                    const std::optional<std::string> &, bool>(),
-           nb::arg("store"), nb::arg("spp"), nb::arg("k"), nb::arg("seeds"), nb::arg("seed"),
-           nb::arg("method").none(), nb::arg("fail_on_missing"))
+      .def(nb::init<fpotiles::StoreHandle&, uint32_t, uint32_t, uint32_t, uint32_t, const std::optional<std::string>&,
+                    bool>(),
+           nb::arg("store"), nb::arg("spp"), nb::arg("k"), nb::arg("seeds"), nb::arg("seed"), nb::arg("method").none(),
+           nb::arg("fail_on_missing"))
       .def("sample_2d", &CSampler::sample_2d)
       .def("sample_1d", &CSampler::sample_1d)
       .def("info", &CSampler::info)

@@ -9,13 +9,12 @@
 #include <utility>
 
 #include "analysis/baselines.h"
-#include "support/brute_force.h"
-#include "methods/set_method.h"
-#include "torus/random_points.h"
 #include "analysis/lloyd.h"
+#include "methods/set_method.h"
 #include "optimizer/optimize.h"
-#include "torus/random_points.h"
+#include "support/brute_force.h"
 #include "torus/point_grid.h"
+#include "torus/random_points.h"
 
 namespace {
 
@@ -107,7 +106,8 @@ TEST(Baselines, JitteredHasOnePointPerStratum) {
     expect_in_unit_square(points);
     std::set<std::pair<std::size_t, std::size_t>> strata;
     for (const fpo::gen::Point2& p : points)
-      strata.emplace(static_cast<std::size_t>(p.x * static_cast<double>(m)), static_cast<std::size_t>(p.y * static_cast<double>(m)));
+      strata.emplace(static_cast<std::size_t>(p.x * static_cast<double>(m)),
+                     static_cast<std::size_t>(p.y * static_cast<double>(m)));
     EXPECT_EQ(strata.size(), m * m) << "m = " << m;
   }
 }
@@ -154,7 +154,10 @@ TEST(Baselines, BestCandidatePicksTheFarthestCandidate) {
   const PointList points = best_candidate_points(n, seed, k);
   ASSERT_EQ(points.size(), n);
   std::uint64_t counter = 0;
-  const auto candidate = [&] { const std::uint64_t c = counter++; return fpo::gen::Point2{fpo::gen::hashed_unit(seed, c, 0), fpo::gen::hashed_unit(seed, c, 1)}; };
+  const auto candidate = [&] {
+    const std::uint64_t c = counter++;
+    return fpo::gen::Point2{fpo::gen::hashed_unit(seed, c, 0), fpo::gen::hashed_unit(seed, c, 1)};
+  };
   EXPECT_EQ(points[0], candidate());
   for (std::size_t i = 1; i < n; ++i) {
     fpo::gen::Point2 best{};
@@ -162,7 +165,8 @@ TEST(Baselines, BestCandidatePicksTheFarthestCandidate) {
     for (std::uint64_t c = 0; c < std::uint64_t{k} * i; ++c) {
       const fpo::gen::Point2 p = candidate();
       double d2 = INFINITY;
-      for (std::size_t j = 0; j < i; ++j) d2 = std::min(d2, fpo_test::torus_distance2(p.x, p.y, points[j].x, points[j].y));
+      for (std::size_t j = 0; j < i; ++j)
+        d2 = std::min(d2, fpo_test::torus_distance2(p.x, p.y, points[j].x, points[j].y));
       if (d2 > best2) best2 = d2, best = p;
     }
     ASSERT_EQ(points[i], best) << "point " << i;

@@ -9,9 +9,9 @@
 
 #include "analysis/baselines.h"
 #include "analysis/exr_image.h"
-#include "torus/random_points.h"
 #include "analysis/spectrum.h"
 #include "support/test_helpers.h"
+#include "torus/random_points.h"
 
 namespace {
 
@@ -20,7 +20,8 @@ using namespace fpo::gen::analysis;
 ExrChannel hashed_channel(const std::string& name, std::size_t size, std::uint64_t seed) {
   ExrChannel c{name, std::vector<float>(size)};
   for (std::size_t i = 0; i < size; ++i)
-    c.values[i] = static_cast<float>(std::ldexp(fpo::gen::hashed_unit(seed, i, 0) - 0.5, static_cast<int>(i % 60) - 30));
+    c.values[i] =
+        static_cast<float>(std::ldexp(fpo::gen::hashed_unit(seed, i, 0) - 0.5, static_cast<int>(i % 60) - 30));
   return c;
 }
 
@@ -48,7 +49,8 @@ TEST(Exr, ChannelsRoundTripExactly) {
 
 TEST(Exr, PeriodogramReadsBackWithTheSameValues) {
   fpo_test::TempDir dir;
-  const Periodogram p = periodogram({fpo::gen::uniform_random_points(128, 4), fpo::gen::uniform_random_points(128, 5)}, 32);
+  const Periodogram p =
+      periodogram({fpo::gen::uniform_random_points(128, 4), fpo::gen::uniform_random_points(128, 5)}, 32);
   const std::string path = dir.file("spectrum.exr");
   write_exr(path, periodogram_image(p));
   const ExrImage back = read_exr(path);

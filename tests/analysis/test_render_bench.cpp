@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "analysis/disc_square_area.h"
-#include "support/fpo_sets.h"
 #include "analysis/index_permutation.h"
 #include "analysis/render_bench.h"
+#include "support/fpo_sets.h"
 
 namespace {
 
@@ -95,8 +95,13 @@ std::shared_ptr<const SetsBySpp> n_rooks_sets() {
 
 std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& sets) {
   const SamplerSpec fpo = fpo_sets_sampler("fpo", sets);
-  return {random_sampler(), jittered_sampler(), owen_sobol_sampler(), pmj02_sampler(),
-          fpo, with_symmetries(fpo), with_baker(fpo),
+  return {random_sampler(),
+          jittered_sampler(),
+          owen_sobol_sampler(),
+          pmj02_sampler(),
+          fpo,
+          with_symmetries(fpo),
+          with_baker(fpo),
           fpo_sets_sampler("n-rooks+strata", n_rooks_sets(), SetRandomisation::Strata)};
 }
 

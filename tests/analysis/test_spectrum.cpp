@@ -8,8 +8,8 @@
 #include <string>
 
 #include "analysis/baselines.h"
-#include "support/fpo_sets.h"
 #include "analysis/spectrum.h"
+#include "support/fpo_sets.h"
 
 namespace {
 
@@ -35,14 +35,16 @@ double disk_mean(const Periodogram& p, long radius2) {
 }
 
 TEST(Spectrum, DcIsN) {
-  for (std::size_t n : {1u, 17u, 1000u}) EXPECT_EQ(periodogram({fpo::gen::uniform_random_points(n, 1)}, 16).at(0, 0), static_cast<double>(n));
+  for (std::size_t n : {1u, 17u, 1000u})
+    EXPECT_EQ(periodogram({fpo::gen::uniform_random_points(n, 1)}, 16).at(0, 0), static_cast<double>(n));
 }
 
 TEST(Spectrum, MatchesTheDirectSum) {
   const PointList points = fpo::gen::uniform_random_points(300, 2);
   const Periodogram p = periodogram({points}, 64);
   for (int kx : {-32, -5, 0, 1, 31})
-    for (int ky : {-32, -1, 0, 7, 31}) EXPECT_NEAR(p.at(kx, ky), periodogram_at(points, kx, ky), 1e-10) << kx << ' ' << ky;
+    for (int ky : {-32, -1, 0, 7, 31})
+      EXPECT_NEAR(p.at(kx, ky), periodogram_at(points, kx, ky), 1e-10) << kx << ' ' << ky;
 }
 
 TEST(Spectrum, IsSymmetric) {
@@ -175,7 +177,8 @@ TEST(Spectrum, CsvHasOneLinePerRing) {
 TEST(Spectrum, RejectsBadArguments) {
   EXPECT_THROW(periodogram({}, 16), std::invalid_argument);
   EXPECT_THROW(periodogram({fpo::gen::uniform_random_points(10, 0)}, 15), std::invalid_argument);
-  EXPECT_THROW(periodogram({fpo::gen::uniform_random_points(10, 0), fpo::gen::uniform_random_points(11, 0)}, 16), std::invalid_argument);
+  EXPECT_THROW(periodogram({fpo::gen::uniform_random_points(10, 0), fpo::gen::uniform_random_points(11, 0)}, 16),
+               std::invalid_argument);
   EXPECT_THROW(periodogram({fpo::gen::uniform_random_points(10, 0)}, 16).at(8, 0), std::out_of_range);
 }
 

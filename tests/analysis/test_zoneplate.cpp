@@ -6,9 +6,9 @@
 #include <stdexcept>
 
 #include "analysis/baselines.h"
-#include "support/fpo_sets.h"
 #include "analysis/quadrature.h"
 #include "analysis/zoneplate.h"
+#include "support/fpo_sets.h"
 
 namespace {
 
@@ -141,7 +141,8 @@ TEST(ZonePlate, FpoBeatsRandom) {
 }
 
 TEST(ZonePlate, ImagesHoldTheEstimatesAndErrors) {
-  const ZonePlateRender render = render_zoneplate(ZonePlate::with_edge_frequency(16), {fpo::gen::uniform_random_points(4, 0)});
+  const ZonePlateRender render =
+      render_zoneplate(ZonePlate::with_edge_frequency(16), {fpo::gen::uniform_random_points(4, 0)});
   const ExrImage image = zoneplate_image(render), error = zoneplate_error_image(render);
   EXPECT_EQ(image.width, 16);
   EXPECT_EQ(image.channels.size(), 4u);
@@ -149,13 +150,15 @@ TEST(ZonePlate, ImagesHoldTheEstimatesAndErrors) {
   for (std::size_t i = 0; i < render.box.size(); ++i) {
     EXPECT_EQ(image.channel("box.Y").values[i], static_cast<float>(render.box[i]));
     EXPECT_EQ(image.channel("reference_gaussian.Y").values[i], static_cast<float>(render.gaussian_reference[i]));
-    EXPECT_EQ(error.channel("gaussian.Y").values[i], static_cast<float>(render.gaussian[i] - render.gaussian_reference[i]));
+    EXPECT_EQ(error.channel("gaussian.Y").values[i],
+              static_cast<float>(render.gaussian[i] - render.gaussian_reference[i]));
   }
 }
 
 TEST(ZonePlate, RejectsBadArguments) {
   EXPECT_THROW(render_zoneplate(kPlate, {}), std::invalid_argument);
-  EXPECT_THROW(render_zoneplate(kPlate, {fpo::gen::uniform_random_points(4, 0), fpo::gen::uniform_random_points(5, 0)}), std::invalid_argument);
+  EXPECT_THROW(render_zoneplate(kPlate, {fpo::gen::uniform_random_points(4, 0), fpo::gen::uniform_random_points(5, 0)}),
+               std::invalid_argument);
   ZonePlateOptions narrow;
   narrow.gaussian.radius = 0.25;
   EXPECT_THROW(render_zoneplate(kPlate, {fpo::gen::uniform_random_points(4, 0)}, narrow), std::invalid_argument);

@@ -6,8 +6,8 @@
 
 #include <fstream>
 
-#include "support/cli_runner.h"
 #include "analysis/exr_image.h"
+#include "support/cli_runner.h"
 
 using fpo_test::run_fpo;
 using fpo_test::TempDir;
@@ -31,8 +31,8 @@ class AnalysisCli : public ::testing::Test {
     dir_ = new TempDir;
     store_ = dir_->file("a.sqlite");
     for (const char* method : {"fpo", "random"}) {
-      const auto run = run_fpo("generate --store " + store_ + " --n 16,256 --seeds 0-3 --quiet --method " + method,
-                               *dir_);
+      const auto run =
+          run_fpo("generate --store " + store_ + " --n 16,256 --seeds 0-3 --quiet --method " + method, *dir_);
       ASSERT_EQ(run.exit_code, 0) << run.err;
     }
   }
@@ -63,10 +63,10 @@ TEST_F(AnalysisCli, SpectrumWritesImageAndCsvAndStoresTheSummary) {
   const double nyquist = query_double(
       store_, "SELECT effective_nyquist FROM spectrum_summary WHERE method = 'fpo-global' AND n = 256 AND size = 32");
   EXPECT_GT(nyquist, 0.7);
-  ASSERT_EQ(run_fpo("spectrum --store " + store_ + " --method random --n 256 --size 32 --out " + dir_->file("r.exr"),
-                    *dir_)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_fpo("spectrum --store " + store_ + " --method random --n 256 --size 32 --out " + dir_->file("r.exr"), *dir_)
+          .exit_code,
+      0);
   EXPECT_LT(query_double(store_, "SELECT effective_nyquist FROM spectrum_summary WHERE method = 'random' AND n = 256"),
             nyquist);
   EXPECT_EQ(query_double(store_, "SELECT sets FROM spectrum_summary WHERE method = 'random' AND n = 256"), 4);
@@ -90,7 +90,8 @@ TEST_F(AnalysisCli, ZonePlateStoresMseAndFpoBeatsRandom) {
   const fpo::gen::analysis::ExrImage errors = fpo::gen::analysis::read_exr(dir_->file("fpo-global-error.exr"));
   EXPECT_EQ(errors.channels.size(), 2u);
   // The comparison view answers from SQL alone.
-  EXPECT_GT(query_double(store_, "SELECT zoneplate_mse_spp16 FROM method_comparison WHERE method = 'random' AND n = 256"), 0);
+  EXPECT_GT(
+      query_double(store_, "SELECT zoneplate_mse_spp16 FROM method_comparison WHERE method = 'random' AND n = 256"), 0);
 }
 
 TEST_F(AnalysisCli, BadInputFailsCleanly) {

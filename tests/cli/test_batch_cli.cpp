@@ -64,7 +64,8 @@ fpo_test::StoreSnapshot BatchCli::reference_snapshot_;
 
 TEST_F(BatchCli, JobsFileEqualsTheCommandLineAndResumes) {
   const std::string store = dir_.file("cli.sqlite");
-  auto run = run_fpo("generate --store " + store + " --n 256..1536:256 --seeds 0-1 --max-passes 25 --partitions 2,4", dir_);
+  auto run =
+      run_fpo("generate --store " + store + " --n 256..1536:256 --seeds 0-1 --max-passes 25 --partitions 2,4", dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   run = run_fpo("generate --store " + store + " --method jittered --n 36,64 --seeds 3", dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -98,8 +99,8 @@ TEST_F(BatchCli, ShardsTogetherMakeTheWholeBatch) {
   const std::string store = dir_.file("sharded.sqlite");
   std::size_t generated = 0;
   for (int i = 0; i < 3; ++i) {
-    const auto run = run_fpo("generate --store " + store + " --jobs-file " + jobs_ + " --shard " +
-                                 std::to_string(i) + "/3 --quiet", dir_);
+    const auto run = run_fpo(
+        "generate --store " + store + " --jobs-file " + jobs_ + " --shard " + std::to_string(i) + "/3 --quiet", dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     generated += summary_count(run.out, "sets");
     if (i < 2) {

@@ -17,9 +17,9 @@
 #include "support/cli_runner.h"
 #include "support/test_helpers.h"
 
+using fpo_test::CliRun;
 using fpo_test::read_file;
 using fpo_test::TempDir;
-using fpo_test::CliRun;
 using fpo_test::write_file;
 
 namespace {
@@ -63,9 +63,7 @@ std::vector<double> parse_txt(const std::string& text) {
   return xy;
 }
 
-std::string count_lines(const std::string& text) {
-  return std::to_string(std::count(text.begin(), text.end(), '\n'));
-}
+std::string count_lines(const std::string& text) { return std::to_string(std::count(text.begin(), text.end(), '\n')); }
 
 // One small store shared by the tests that only read it.
 class CliStore : public ::testing::Test {
@@ -89,9 +87,8 @@ TEST_F(CliStore, StoredStatisticsEqualBruteForceOnExportedPoints) {
   const auto sets = stored_sets(store_);
   ASSERT_EQ(sets.size(), 4u);
   for (const StoredSet& s : sets) {
-    const CliRun run = fpo_cli("export --store " + store_ + " --n " + std::to_string(s.n) + " --seed " +
-                                std::to_string(s.seed),
-                            *dir_);
+    const CliRun run = fpo_cli(
+        "export --store " + store_ + " --n " + std::to_string(s.n) + " --seed " + std::to_string(s.seed), *dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::vector<double> xy = parse_txt(run.out);
     ASSERT_EQ(xy.size(), static_cast<std::size_t>(2 * s.n));
@@ -170,12 +167,13 @@ TEST_F(CliStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) {
   const std::string before = read_file(store_);
   const std::string s = " --store " + store_;
   for (const std::string& args : std::vector<std::string>{
-           "generate" + s + " --n 1", "generate" + s + " --n 12x", "generate" + s + " --n 100..102:", "generate" + s + " --n 5-2",
-        "generate" + s + " --n 64 --seeds a", "generate" + s + " --n 64 --jobs 0", "generate" + s + " --n 64 --bogus",
-        "generate" + s + " --n 64 --variant nope", "generate" + s + " --n 64 --method fpo-anything",
-        "generate" + s + " --n 64 --method fpo-local --variant hybrid", "generate" + s + " --n 64 --stop-mindist -1",
-        "generate" + s, "generate --n 64", "export" + s + " --n 1 --seed 0", "export" + s + " --n 300 --seed 0",
-        "export" + s + " --n 256 --seed 0 --format xml", "stats", "stats" + s + " --points x", "frobnicate"}) {
+           "generate" + s + " --n 1", "generate" + s + " --n 12x",
+           "generate" + s + " --n 100..102:", "generate" + s + " --n 5-2", "generate" + s + " --n 64 --seeds a",
+           "generate" + s + " --n 64 --jobs 0", "generate" + s + " --n 64 --bogus",
+           "generate" + s + " --n 64 --variant nope", "generate" + s + " --n 64 --method fpo-anything",
+           "generate" + s + " --n 64 --method fpo-local --variant hybrid", "generate" + s + " --n 64 --stop-mindist -1",
+           "generate" + s, "generate --n 64", "export" + s + " --n 1 --seed 0", "export" + s + " --n 300 --seed 0",
+           "export" + s + " --n 256 --seed 0 --format xml", "stats", "stats" + s + " --points x", "frobnicate"}) {
     const CliRun run = fpo_cli(args, *dir_);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
     EXPECT_EQ(count_lines(run.err), "1") << args << "\n" << run.err;
@@ -188,8 +186,12 @@ TEST_F(CliStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) {
 TEST(Cli, AnFpoMethodNameMakesThatVariant) {
   TempDir dir;
   const std::string store = dir.file("local.sqlite");
-  ASSERT_EQ(fpo_cli("generate --store " + store + " --n 64 --max-passes 5 --method fpo-local --quiet", dir).exit_code, 0);
-  ASSERT_EQ(fpo_cli("generate --store " + store + " --n 64 --max-passes 5 --method fpo-hybrid --variant hybrid --quiet", dir).exit_code, 0);
+  ASSERT_EQ(fpo_cli("generate --store " + store + " --n 64 --max-passes 5 --method fpo-local --quiet", dir).exit_code,
+            0);
+  ASSERT_EQ(
+      fpo_cli("generate --store " + store + " --n 64 --max-passes 5 --method fpo-hybrid --variant hybrid --quiet", dir)
+          .exit_code,
+      0);
   const CliRun stats = fpo_cli("stats --store " + store + " --sets", dir);
   EXPECT_NE(stats.out.find("fpo-local"), std::string::npos) << stats.out;
   EXPECT_NE(stats.out.find("fpo-hybrid"), std::string::npos) << stats.out;
@@ -209,7 +211,8 @@ TEST(Cli, UnusableStoresAreRefusedUntouched) {
   const std::string text_before = read_file(text), future_before = read_file(future);
 
   for (const std::string& path : {text, future, dir.file("missing.sqlite")}) {
-    for (const std::string& args : std::vector<std::string>{"export --store " + path + " --n 16 --seed 0", "stats --store " + path}) {
+    for (const std::string& args :
+         std::vector<std::string>{"export --store " + path + " --n 16 --seed 0", "stats --store " + path}) {
       const CliRun run = fpo_cli(args, dir);
       EXPECT_EQ(run.exit_code, 2) << args;
       EXPECT_EQ(count_lines(run.err), "1") << run.err;

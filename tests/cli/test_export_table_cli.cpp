@@ -3,11 +3,6 @@
 // exported table gives the library sampler's samples bit for bit (every pixel
 // of a 64 x 64 block, 4 dimensions, every index, spp 1 to 64); the C array
 // holds the same words; bad arguments give one line and a non-zero exit.
-#include "fpo/fpo.h"
-#include "fpo/sample.h"
-#include "support/cli_runner.h"
-#include "support/test_helpers.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +11,11 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "fpo/fpo.h"
+#include "fpo/sample.h"
+#include "support/cli_runner.h"
+#include "support/test_helpers.h"
 
 namespace {
 
@@ -83,8 +83,11 @@ TEST_F(ExportTableCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
 
 TEST_F(ExportTableCli, CHeaderHoldsTheSameWords) {
   const std::string bin = dir_->file("u.bin"), hdr = dir_->file("u.h");
-  ASSERT_EQ(run_fpo("export --store " + store() + " --format table --spp 4,16,32 --seeds 1 --out " + bin, *dir_).exit_code, 0);
-  const auto run = run_fpo("export --store " + store() + " --format c-header --spp 4,16,32 --seeds 1 --name my_table --out " + hdr, *dir_);
+  ASSERT_EQ(
+      run_fpo("export --store " + store() + " --format table --spp 4,16,32 --seeds 1 --out " + bin, *dir_).exit_code,
+      0);
+  const auto run = run_fpo(
+      "export --store " + store() + " --format c-header --spp 4,16,32 --seeds 1 --name my_table --out " + hdr, *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<float> table = read_table(bin);
   const std::string text = fpo_test::read_file(hdr);

@@ -54,17 +54,17 @@ class MergeCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     made_ = new TempDir;
-    ASSERT_EQ(run_fpo("generate --store " + made_->file("whole.sqlite") + " " + kSets + " --jobs 2", *made_).exit_code, 0);
+    ASSERT_EQ(run_fpo("generate --store " + made_->file("whole.sqlite") + " " + kSets + " --jobs 2", *made_).exit_code,
+              0);
     for (int i = 0; i < 2; ++i) {
       const std::string shard = made_->file("shard" + std::to_string(i) + ".sqlite");
-      const auto run = run_fpo("generate --store " + shard + " " + kSets + " --shard " + std::to_string(i) + "/2", *made_);
+      const auto run =
+          run_fpo("generate --store " + shard + " " + kSets + " --shard " + std::to_string(i) + "/2", *made_);
       ASSERT_EQ(run.exit_code, 0) << run.err;
     }
   }
   static void TearDownTestSuite() { delete made_; }
-  void SetUp() override {
-    ASSERT_EQ(std::system(("cp " + made_->file("*.sqlite") + " " + dir_.file("")).c_str()), 0);
-  }
+  void SetUp() override { ASSERT_EQ(std::system(("cp " + made_->file("*.sqlite") + " " + dir_.file("")).c_str()), 0); }
   std::string shard(int i) const { return dir_.file("shard" + std::to_string(i) + ".sqlite"); }
 
   static TempDir* made_;

@@ -13,9 +13,9 @@
 #include <map>
 #include <sstream>
 
+#include "store/store.h"
 #include "support/brute_force.h"
 #include "support/cli_runner.h"
-#include "store/store.h"
 #include "support/test_helpers.h"
 
 using fpo_test::read_file;
@@ -101,12 +101,14 @@ class PartitionStore : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     store_ = dir_->file("store.sqlite");
-    const auto made = run_fpo("generate --store " + store_ + " --n 256,512 --seeds 0-1 --jobs 2 --quiet"
-                              " --partitions 1,2,4,8,16",
+    const auto made = run_fpo("generate --store " + store_ +
+                                  " --n 256,512 --seeds 0-1 --jobs 2 --quiet"
+                                  " --partitions 1,2,4,8,16",
                               *dir_);
     ASSERT_EQ(made.exit_code, 0) << made.err;
-    const auto split = run_fpo("partition --store " + store_ + " --n 256,512 --k 4,8,16 --partition-method greedy"
-                               " --jobs 2 --quiet",
+    const auto split = run_fpo("partition --store " + store_ +
+                                   " --n 256,512 --k 4,8,16 --partition-method greedy"
+                                   " --jobs 2 --quiet",
                                *dir_);
     ASSERT_EQ(split.exit_code, 0) << split.err;
     EXPECT_NE(split.out.find("12 partitions written"), std::string::npos) << split.out;
@@ -121,7 +123,8 @@ std::string PartitionStore::store_;
 }  // namespace
 
 TEST_F(PartitionStore, OnePartitionPerSetKAndMethodNoneForKOne) {
-  const Rows counts = query(store_, "SELECT method, k, count(*) FROM point_partition GROUP BY method, k ORDER BY method, k");
+  const Rows counts =
+      query(store_, "SELECT method, k, count(*) FROM point_partition GROUP BY method, k ORDER BY method, k");
   const Rows expected = {{"greedy", "4", "4"},  {"greedy", "8", "4"},  {"greedy", "16", "4"}, {"refined", "2", "4"},
                          {"refined", "4", "4"}, {"refined", "8", "4"}, {"refined", "16", "4"}};
   EXPECT_EQ(counts, expected);
@@ -135,8 +138,10 @@ TEST_F(PartitionStore, OnePartitionPerSetKAndMethodNoneForKOne) {
 TEST_F(PartitionStore, StoredSubsetStatisticsEqualBruteForce) {
   for (const StoredPartition& p : stored_partitions(store_)) {
     const std::size_t m = p.n / p.k;
-    const Rows subsets = query(store_, "SELECT subset, d_min, delta_min, d_avg, delta_avg FROM partition_subset "
-                                       "WHERE partition_id = " + std::to_string(p.partition_id) + " ORDER BY subset");
+    const Rows subsets = query(store_,
+                               "SELECT subset, d_min, delta_min, d_avg, delta_avg FROM partition_subset "
+                               "WHERE partition_id = " +
+                                   std::to_string(p.partition_id) + " ORDER BY subset");
     ASSERT_EQ(subsets.size(), p.k);
     double worst = 1e300, sum_min = 0, sum_avg = 0, worst_avg = 1e300;
     for (std::uint32_t j = 0; j < p.k; ++j) {
@@ -157,9 +162,10 @@ TEST_F(PartitionStore, StoredSubsetStatisticsEqualBruteForce) {
       sum_min += brute.d_min / d_max;
       sum_avg += brute.d_avg / d_max;
     }
-    const Rows summary = query(store_, "SELECT subset_delta_min_min, subset_delta_min_mean, subset_delta_avg_min, "
-                                       "subset_delta_avg_mean FROM point_partition WHERE partition_id = " +
-                                           std::to_string(p.partition_id));
+    const Rows summary = query(store_,
+                               "SELECT subset_delta_min_min, subset_delta_min_mean, subset_delta_avg_min, "
+                               "subset_delta_avg_mean FROM point_partition WHERE partition_id = " +
+                                   std::to_string(p.partition_id));
     EXPECT_NEAR(real(summary[0][0]), worst, 1e-14);
     EXPECT_NEAR(real(summary[0][1]), sum_min / p.k, 1e-14);
     EXPECT_NEAR(real(summary[0][2]), worst_avg, 1e-14);
@@ -181,12 +187,14 @@ TEST_F(PartitionStore, RefinedBeatsGreedysWorstSubsetOnEverySet) {
 }
 
 TEST_F(PartitionStore, TheWorstSubsetPerSizeKAndMethodIsOneQuery) {
-  const Rows worst = query(store_, "SELECT partitions, worst_subset_delta_min FROM partition_summary "
-                                   "WHERE n = 512 AND k = 16 AND method = 'refined'");
+  const Rows worst = query(store_,
+                           "SELECT partitions, worst_subset_delta_min FROM partition_summary "
+                           "WHERE n = 512 AND k = 16 AND method = 'refined'");
   ASSERT_EQ(worst.size(), 1u);
   EXPECT_EQ(worst[0][0], "2");
-  const Rows each = query(store_, "SELECT min(subset_delta_min_min) FROM partition_quality "
-                                  "WHERE n = 512 AND k = 16 AND method = 'refined'");
+  const Rows each = query(store_,
+                          "SELECT min(subset_delta_min_min) FROM partition_quality "
+                          "WHERE n = 512 AND k = 16 AND method = 'refined'");
   EXPECT_EQ(worst[0][1], each[0][0]);
   EXPECT_EQ(query(store_, "SELECT count(*) FROM partition_summary")[0][0], "14");
 }
@@ -255,16 +263,16 @@ TEST_F(PartitionStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) 
   const std::string before = read_file(store_);
   const std::string s = " --store " + store_;
   for (const std::string& args : std::vector<std::string>{
-           "partition" + s + " --n 256 --k 3",          "partition" + s + " --n 256 --k 0",
-           "partition" + s + " --n 256 --k 512",        "partition" + s + " --n 256 --k 256",
-           "partition" + s + " --n 256,512 --k 512",   "partition" + s + " --n 384 --k 4",
-           "partition" + s + " --n 256 --k 4 --seeds 9", "partition" + s + " --n 256 --k 4 --partition-method best",
-           "partition" + s + " --n 256",                "partition" + s + " --k 4",
-           "partition --store " + dir_->file("missing.sqlite") + " --n 256 --k 4",
+           "partition" + s + " --n 256 --k 3", "partition" + s + " --n 256 --k 0", "partition" + s + " --n 256 --k 512",
+           "partition" + s + " --n 256 --k 256", "partition" + s + " --n 256,512 --k 512",
+           "partition" + s + " --n 384 --k 4", "partition" + s + " --n 256 --k 4 --seeds 9",
+           "partition" + s + " --n 256 --k 4 --partition-method best", "partition" + s + " --n 256",
+           "partition" + s + " --k 4", "partition --store " + dir_->file("missing.sqlite") + " --n 256 --k 4",
            "generate" + s + " --n 256,96 --partitions 64", "generate" + s + " --n 256 --partitions x",
            "generate" + s + " --n 256 --partitions 4 --partition-method none",
-           "export" + s + " --n 256 --seed 0 --partitions 3", "export" + s + " --n 256 --seed 0 --partitions 4 --subset 4",
-           "export" + s + " --n 256 --seed 0 --subset 0",   "export" + s + " --n 256 --seed 0 --partitions 32",
+           "export" + s + " --n 256 --seed 0 --partitions 3",
+           "export" + s + " --n 256 --seed 0 --partitions 4 --subset 4", "export" + s + " --n 256 --seed 0 --subset 0",
+           "export" + s + " --n 256 --seed 0 --partitions 32",
            "export" + s + " --n 256 --seed 0 --partitions 4 --partition-method best"}) {
     const auto run = run_fpo(args, *dir_);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
@@ -284,8 +292,11 @@ TEST_F(PartitionStore, VersionOneStoresAreMigratedWithTheirSetsIntact) {
   const std::string v1 = dir.file("v1.sqlite");
   execute(v1, read_file(std::string(FPO_TEST_DATA_DIR) + "/schema-v1.sql") +
                   "INSERT INTO store_info VALUES ('created_by', 'fpo 0.1.0');"
-                  "ATTACH '" + store_ + "' AS current;"
-                  "INSERT INTO point_set SELECT " + kV1SetColumns + " FROM current.point_set;");
+                  "ATTACH '" +
+                  store_ +
+                  "' AS current;"
+                  "INSERT INTO point_set SELECT " +
+                  kV1SetColumns + " FROM current.point_set;");
   const std::string sets_sql = "SELECT " + kV1SetColumns + " FROM point_set ORDER BY set_id";
   const Rows sets = query(v1, sets_sql);
   ASSERT_EQ(sets.size(), 4u);
@@ -331,10 +342,14 @@ TEST(PartitionCli, HelpDescribesTheCommand) {
 TEST(PermutationBlob, IsLittleEndianUint32AndRejectsDamage) {
   const std::string blob = fpo::gen::encode_permutation({2, 0, 0x01020304u, 1});
   EXPECT_EQ(blob, std::string("\x02\0\0\0\0\0\0\0\x04\x03\x02\x01\x01\0\0\0", 16));
-  EXPECT_EQ(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 3, 1}), 4), (fpo::gen::Permutation{2, 0, 3, 1}));
-  EXPECT_THROW(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 3, 1}), 5), fpo::gen::StoreError);  // size
-  EXPECT_THROW(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 2, 1}), 4), fpo::gen::StoreError);  // repeat
-  EXPECT_THROW(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 4, 1}), 4), fpo::gen::StoreError);  // range
+  EXPECT_EQ(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 3, 1}), 4),
+            (fpo::gen::Permutation{2, 0, 3, 1}));
+  EXPECT_THROW(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 3, 1}), 5),
+               fpo::gen::StoreError);  // size
+  EXPECT_THROW(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 2, 1}), 4),
+               fpo::gen::StoreError);  // repeat
+  EXPECT_THROW(fpo::gen::decode_permutation(fpo::gen::encode_permutation({2, 0, 4, 1}), 4),
+               fpo::gen::StoreError);  // range
 }
 
 TEST(PartitionStoreApi, ASetAndItsPartitionsAreWrittenTogetherOrNotAtAll) {

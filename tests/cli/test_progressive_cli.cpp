@@ -4,6 +4,7 @@
 // prefixes, `fpo export --progressive` prints the nested order, the runtime
 // serves it (fpo_query.nested), and bad requests exit 2 leaving the store
 // byte for byte as it was.
+#include <fpo/fpo.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -11,12 +12,10 @@
 #include <cmath>
 #include <sstream>
 
-#include <fpo/fpo.h>
-
-#include "support/brute_force.h"
-#include "support/cli_runner.h"
 #include "order/nested_order.h"
 #include "store/store.h"
+#include "support/brute_force.h"
+#include "support/cli_runner.h"
 #include "support/test_helpers.h"
 
 using fpo_test::read_file;
@@ -89,8 +88,10 @@ TEST_F(OrderStore, OneOrderPerSetAndMethod) {
   const Rows counts = query(store_,
                             "SELECT s.method, s.n, o.method, count(*) FROM point_order AS o JOIN point_set AS s "
                             "USING (set_id) GROUP BY 1, 2, 3 ORDER BY 1, 2, 3");
-  const Rows expected = {{"fpo-global", "64", "greedy", "2"},  {"fpo-global", "64", "halving", "2"},
-                         {"fpo-global", "128", "greedy", "2"}, {"fpo-global", "128", "halving", "2"},
+  const Rows expected = {{"fpo-global", "64", "greedy", "2"},
+                         {"fpo-global", "64", "halving", "2"},
+                         {"fpo-global", "128", "greedy", "2"},
+                         {"fpo-global", "128", "halving", "2"},
                          {"fpo-progressive", "64", "progressive", "2"}};
   EXPECT_EQ(counts, expected);
   const auto again = run_fpo("order --store " + store_ + " --n 128", *dir_);
@@ -110,8 +111,10 @@ TEST_F(OrderStore, StoredPrefixStatisticsEqualBruteForceOnTheExportedOrder) {
     ASSERT_EQ(exported.exit_code, 0) << exported.err;
     const std::vector<double> xy = parse_txt(exported.out);
     ASSERT_EQ(xy.size(), 2 * n);
-    const Rows prefixes = query(store_, "SELECT m, d_min, delta_min, d_avg, delta_avg FROM order_prefix WHERE "
-                                        "order_id = " + o[0] + " ORDER BY m");
+    const Rows prefixes = query(store_,
+                                "SELECT m, d_min, delta_min, d_avg, delta_avg FROM order_prefix WHERE "
+                                "order_id = " +
+                                    o[0] + " ORDER BY m");
     ASSERT_EQ(prefixes.size(), static_cast<std::size_t>(std::log2(static_cast<double>(n))));  // 2, 4, ..., n
     double worst_min = 1e300, worst_avg = 1e300;
     for (const auto& p : prefixes) {
@@ -142,7 +145,8 @@ TEST_F(OrderStore, ExportPrintsThePointsInOrder) {
   ASSERT_EQ(row.size(), 1u);
   const fpo::gen::PointList points = fpo::gen::decode_points(row[0][1], 128);
   const fpo::gen::Permutation order = fpo::gen::decode_permutation(row[0][2], 128);
-  const auto run = run_fpo("export --store " + store_ + " --n 128 --seed 1 --progressive --order-method halving", *dir_);
+  const auto run =
+      run_fpo("export --store " + store_ + " --n 128 --seed 1 --progressive --order-method halving", *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<double> xy = parse_txt(run.out);
   ASSERT_EQ(xy.size(), 256u);
@@ -191,7 +195,8 @@ TEST_F(OrderStore, RuntimeServesTheNestedOrder) {
   q.seed_index = 1;
   ASSERT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK) << fpo_store_errmsg(store);
   EXPECT_STREQ(fpo_set_order_method(set), "greedy");
-  const auto greedy = run_fpo("export --store " + store_ + " --n 64 --seed 1 --progressive --order-method greedy", *dir_);
+  const auto greedy =
+      run_fpo("export --store " + store_ + " --n 64 --seed 1 --progressive --order-method greedy", *dir_);
   const std::vector<double> gxy = parse_txt(greedy.out);
   ASSERT_EQ(gxy.size(), 128u);
   for (std::size_t i = 0; i < 128; ++i) EXPECT_EQ(fpo_set_points(set)[i], gxy[i]);
@@ -233,11 +238,13 @@ TEST_F(OrderStore, BadRequestsExitTwoAndLeaveTheStoreAsItWas) {
       {"order --store " + store_ + " --n 64 --order-method spiral", "unknown order method 'spiral'"},
       {"order --store " + store_ + " --n 1", "n must be at least 2"},
       {"order --store " + store_, "--n"},
-      {"export --store " + store_ + " --n 64 --seed 0 --progressive --partitions 2", "either --progressive or --partitions"},
+      {"export --store " + store_ + " --n 64 --seed 0 --progressive --partitions 2",
+       "either --progressive or --partitions"},
       {"export --store " + store_ + " --n 64 --seed 0 --order-method greedy", "--order-method needs --progressive"},
       {"export --store " + store_ + " --n 64 --seed 0 --method fpo-global --progressive --order-method progressive",
        "no set with"},
-      {"generate --store " + store_ + " --n 64 --method random --progressive", "--progressive applies to --method fpo only"},
+      {"generate --store " + store_ + " --n 64 --method random --progressive",
+       "--progressive applies to --method fpo only"},
       {"generate --store " + store_ + " --n 64 --prefix-target 0.8", "--prefix-target applies to --progressive only"},
       {"generate --store " + store_ + " --n 64 --progressive --full-target 0", "--full-target must lie in"},
   };

@@ -63,8 +63,9 @@ TEST_F(RenderBenchCli, PrintsAndStoresTheTableAndTheViewsRankIt) {
 
   // 6 integrands x 2 spp x 4 samplers.
   EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result")[0][0], "48");
-  EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result WHERE sampler = 'random' AND ratio_to_random = 1")[0][0],
-            "12");
+  EXPECT_EQ(
+      query(store_, "SELECT count(*) FROM render_bench_result WHERE sampler = 'random' AND ratio_to_random = 1")[0][0],
+      "12");
   EXPECT_EQ(query(store_, "SELECT DISTINCT sets FROM render_bench_result WHERE sampler = 'fpo'")[0][0],
             "fpo-global seeds 0,1");
   EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result WHERE sampler = 'jittered' AND sets IS NULL")[0][0],
@@ -73,14 +74,15 @@ TEST_F(RenderBenchCli, PrintsAndStoresTheTableAndTheViewsRankIt) {
   const auto winners = query(store_, "SELECT integrand, spp, winner, mse FROM render_bench_ranking WHERE rank = 1");
   ASSERT_EQ(winners.size(), 12u);
   for (const auto& w : winners) {
-    const auto lowest = query(store_, "SELECT min(mse) FROM render_bench_result WHERE integrand = '" + w[0] +
-                                          "' AND spp = " + w[1]);
+    const auto lowest =
+        query(store_, "SELECT min(mse) FROM render_bench_result WHERE integrand = '" + w[0] + "' AND spp = " + w[1]);
     EXPECT_EQ(lowest[0][0], w[3]);
   }
   EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_ranking WHERE rank = 1 AND tied_with_winner = 1")[0][0],
             "12");
   // Random never wins at 16 spp: every other sampler stratifies.
-  EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_ranking WHERE rank = 1 AND spp = 16 AND winner = 'random'")[0][0],
+  EXPECT_EQ(query(store_,
+                  "SELECT count(*) FROM render_bench_ranking WHERE rank = 1 AND spp = 16 AND winner = 'random'")[0][0],
             "0");
   // FPO's ratios: owen-sobol was not run, jittered was.
   const auto fpo = query(store_, "SELECT fpo_over_owen_sobol, fpo_over_jittered > 0 FROM render_bench_fpo");
@@ -95,8 +97,11 @@ TEST_F(RenderBenchCli, PrintsAndStoresTheTableAndTheViewsRankIt) {
                 .exit_code,
             0);
   EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result")[0][0], "48");
-  EXPECT_EQ(query(store_, "SELECT seeds FROM render_bench_result WHERE integrand = 'smooth' AND spp = 4 AND sampler = 'random'")[0][0],
-            "2");
+  EXPECT_EQ(
+      query(
+          store_,
+          "SELECT seeds FROM render_bench_result WHERE integrand = 'smooth' AND spp = 4 AND sampler = 'random'")[0][0],
+      "2");
 }
 
 TEST_F(RenderBenchCli, StoredSetsOfAnyMethodServeAsASampler) {
@@ -108,16 +113,22 @@ TEST_F(RenderBenchCli, StoredSetsOfAnyMethodServeAsASampler) {
                            *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   // set:fpo-global is the fpo sampler under another name: the same estimates.
-  EXPECT_EQ(query(store, "SELECT count(DISTINCT mse) FROM render_bench_result WHERE sampler IN ('fpo', 'set:fpo-global')")[0][0],
-            "1");
+  EXPECT_EQ(
+      query(store,
+            "SELECT count(DISTINCT mse) FROM render_bench_result WHERE sampler IN ('fpo', 'set:fpo-global')")[0][0],
+      "1");
   EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'set:jittered+d4'")[0][0],
             "jittered seeds 0,1");
   // +strata needs n-rooks sets: jittered sets of n = 16 are (one per 1/4 cell, not per 1/16 column).
-  const auto strata = run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers set:jittered+strata", *dir_);
+  const auto strata =
+      run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers set:jittered+strata", *dir_);
   EXPECT_EQ(strata.exit_code, 2);
   EXPECT_NE(strata.err.find("not n-rooks"), std::string::npos) << strata.err;
-  EXPECT_EQ(run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers random+strata", *dir_).exit_code, 2);
-  const auto missing = run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers set:lloyd", *dir_);
+  EXPECT_EQ(run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers random+strata", *dir_)
+                .exit_code,
+            2);
+  const auto missing =
+      run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers set:lloyd", *dir_);
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("lloyd"), std::string::npos) << missing.err;
 }
@@ -125,9 +136,9 @@ TEST_F(RenderBenchCli, StoredSetsOfAnyMethodServeAsASampler) {
 TEST_F(RenderBenchCli, HelpNamesEveryIntegrandAndSampler) {
   const auto run = run_fpo("render-bench --help", *dir_);
   ASSERT_EQ(run.exit_code, 0);
-  for (const char* word : {"zoneplate-pixel", "disc-edge", "smooth", "pixel-x-light", "half-plane", "square-light",
-                           "random", "jittered", "owen-sobol", "pmj02", "fpo", "set:METHOD", "+d4", "+baker",
-                           "render_bench_ranking"})
+  for (const char* word :
+       {"zoneplate-pixel", "disc-edge", "smooth", "pixel-x-light", "half-plane", "square-light", "random", "jittered",
+        "owen-sobol", "pmj02", "fpo", "set:METHOD", "+d4", "+baker", "render_bench_ranking"})
     EXPECT_NE(run.out.find(word), std::string::npos) << word;
 }
 
@@ -136,10 +147,10 @@ TEST_F(RenderBenchCli, BadInputIsOneLineAndExitTwoAndLeavesTheStoreAlone) {
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0 --max-passes 5 --quiet", *dir_).exit_code, 0);
   const std::string before = query(store, "SELECT count(*) FROM sqlite_master")[0][0];
   const std::vector<std::string> bad = {
-      "--spp 16",                                      // no store
-      "--store " + store + " --samplers teapot",       // unknown sampler
-      "--store " + store + " --integrands teapot",     // unknown integrand
-      "--store " + store + " --seeds 1",               // no standard error
+      "--spp 16",                                   // no store
+      "--store " + store + " --samplers teapot",    // unknown sampler
+      "--store " + store + " --integrands teapot",  // unknown integrand
+      "--store " + store + " --seeds 1",            // no standard error
       "--store " + store + " --size 0",
       "--store " + store + " --spp 0",
       "--store " + store + " --spp 8 --samplers jittered",  // not a square

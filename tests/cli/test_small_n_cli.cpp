@@ -53,9 +53,9 @@ TEST(SmallNCli, StoreRecordsPassesRestartsAndStopReason) {
 TEST(SmallNCli, BadRestartParametersAreRefused) {
   fpo_test::TempDir dir;
   const std::string store = dir.file("s.sqlite");
-  for (const char* bad : {"--restarts -1", "--restarts x", "--restarts 100001", "--stall-passes 0",
-                          "--restart-shake 0", "--restart-shake 2.5", "--restart-shake nan",
-                          "--method random --restarts 3", "--stop-converged 1e-9 --stall-passes 5"}) {
+  for (const char* bad : {"--restarts -1", "--restarts x", "--restarts 100001", "--stall-passes 0", "--restart-shake 0",
+                          "--restart-shake 2.5", "--restart-shake nan", "--method random --restarts 3",
+                          "--stop-converged 1e-9 --stall-passes 5"}) {
     const auto run = fpo_test::run_fpo("generate --store " + store + " --n 16 " + bad, dir);
     EXPECT_EQ(run.exit_code, 2) << bad;
     EXPECT_NE(run.err.find("fpo"), std::string::npos) << bad << ": " << run.err;

@@ -61,8 +61,10 @@ TEST(StorePromisesCli, AReaderHoldingTheStoreStillLeavesOneSelfContainedFile) {
       fpo_query_init(&q, 64);
       fpo_set* set = nullptr;
       const int rc = fpo_store_lookup(reader, &q, &set);
-      if (rc == FPO_OK) ++reads;
-      else if (rc != FPO_BUSY) ++failures;
+      if (rc == FPO_OK)
+        ++reads;
+      else if (rc != FPO_BUSY)
+        ++failures;
       fpo_set_release(set);
     }
   });
@@ -167,7 +169,8 @@ TEST(StorePromisesCli, RefusedAnalysisRequestLeavesAnOlderStoreAsItWas) {
 TEST(StorePromisesCli, AStoreArgumentIsAlwaysAPathNeverAUri) {
   TempDir dir;
   const std::string in_dir = "cd " + dir.file("") + " && " + std::string(FPO_EXE_PATH) + " ";
-  ASSERT_EQ(std::system((in_dir + "generate --store file:u.sqlite --n 64 --max-passes 5 --quiet >/dev/null").c_str()), 0);
+  ASSERT_EQ(std::system((in_dir + "generate --store file:u.sqlite --n 64 --max-passes 5 --quiet >/dev/null").c_str()),
+            0);
   EXPECT_TRUE(exists(dir.file("file:u.sqlite"))) << "the store is the file named by the path";
   EXPECT_FALSE(exists(dir.file("u.sqlite"))) << "the path was read as an SQLite URI";
   EXPECT_EQ(std::system((in_dir + "export --store file:u.sqlite --n 64 --seed 0 >/dev/null").c_str()), 0);
@@ -175,7 +178,9 @@ TEST(StorePromisesCli, AStoreArgumentIsAlwaysAPathNeverAUri) {
   EXPECT_EQ(fpo_store_open(dir.file("file:u.sqlite").c_str(), FPO_OPEN_DEFAULT, &store), FPO_OK) << fpo_open_errmsg();
   fpo_store_close(store);
   // A URI's query is part of the name too: nothing of it reaches SQLite.
-  ASSERT_EQ(std::system((in_dir + "generate --store 'v.sqlite?mode=memory' --n 64 --method random --quiet >/dev/null").c_str()), 0);
+  ASSERT_EQ(std::system(
+                (in_dir + "generate --store 'v.sqlite?mode=memory' --n 64 --method random --quiet >/dev/null").c_str()),
+            0);
   EXPECT_TRUE(exists(dir.file("v.sqlite?mode=memory")));
 }
 

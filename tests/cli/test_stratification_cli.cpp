@@ -35,16 +35,20 @@ TEST(StratificationCli, FlagsMatchEachMethodsGuarantee) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("measured 14 sets"), std::string::npos) << run.out;
   auto flag = [&](const char* method, const char* column) {
-    return query_double(store, std::string("SELECT MIN(") + column + ") FROM set_stratification JOIN point_set "
-                        "USING (set_id) WHERE method = '" + method + "'");
+    return query_double(store, std::string("SELECT MIN(") + column +
+                                   ") FROM set_stratification JOIN point_set "
+                                   "USING (set_id) WHERE method = '" +
+                                   method + "'");
   };
   for (const char* method : {"fpo-nrooks", "fpo-net", "fpo-clamped", "lattice", "sobol-owen", "pmj02"}) {
     EXPECT_EQ(flag(method, "stratified_x"), 1) << method;
     EXPECT_EQ(flag(method, "stratified_y"), 1) << method;
   }
   for (const char* method : {"fpo-net", "sobol-owen", "pmj02"}) EXPECT_EQ(flag(method, "net"), 1) << method;
-  EXPECT_EQ(query_double(store, "SELECT MAX(stratified_x + stratified_y) FROM set_stratification JOIN point_set "
-                                "USING (set_id) WHERE method = 'fpo-global'"), 0);
+  EXPECT_EQ(query_double(store,
+                         "SELECT MAX(stratified_x + stratified_y) FROM set_stratification JOIN point_set "
+                         "USING (set_id) WHERE method = 'fpo-global'"),
+            0);
   EXPECT_EQ(query_double(store, "SELECT COUNT(*) FROM stratification_summary"), 14);
   // A second run measures nothing new.
   const auto again = run_fpo("stratification --store " + store, dir);

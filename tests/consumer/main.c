@@ -2,29 +2,27 @@
 /* The C API from C99: open a store, list it, look every kind of set up,
  * shift, hash and tile. Exits 0 only if everything works. */
 #include <fpo/fpo.h>
-
 #include <stdio.h>
 #include <stdlib.h>
 
-#define CHECK(cond, what)                                                    \
-  do {                                                                       \
-    if (!(cond)) {                                                           \
-      fprintf(stderr, "consumer_c: %s failed (line %d)\n", what, __LINE__);  \
-      return 1;                                                              \
-    }                                                                        \
+#define CHECK(cond, what)                                                   \
+  do {                                                                      \
+    if (!(cond)) {                                                          \
+      fprintf(stderr, "consumer_c: %s failed (line %d)\n", what, __LINE__); \
+      return 1;                                                             \
+    }                                                                       \
   } while (0)
 
-static int use_set(fpo_set *set) {
+static int use_set(fpo_set* set) {
   size_t n = fpo_set_size(set), i, count = 0;
-  float *shifted = malloc(2 * n * sizeof(float));
+  float* shifted = malloc(2 * n * sizeof(float));
   double u, v;
-  fpo_tile *tile = NULL;
-  const double *local = NULL;
+  fpo_tile* tile = NULL;
+  const double* local = NULL;
   CHECK(shifted != NULL, "malloc");
   CHECK(fpo_pixel_offset(3, 4, 0, 42, &u, &v) == FPO_OK, "fpo_pixel_offset");
   CHECK(fpo_shift_f32(fpo_set_points(set), n, u, v, shifted) == FPO_OK, "fpo_shift_f32");
-  for (i = 0; i < 2 * n; ++i)
-    CHECK(shifted[i] >= 0.0f && shifted[i] < 1.0f, "shifted point in [0,1)");
+  for (i = 0; i < 2 * n; ++i) CHECK(shifted[i] >= 0.0f && shifted[i] < 1.0f, "shifted point in [0,1)");
   free(shifted);
   CHECK(fpo_tile_create(set, 4, &tile) == FPO_OK, "fpo_tile_create");
   CHECK(fpo_tile_pixel(tile, 5, 6, &local, NULL, &count) == FPO_OK, "fpo_tile_pixel");
@@ -33,10 +31,10 @@ static int use_set(fpo_set *set) {
 }
 
 /* The sampler, and the header-only specification over its table. */
-static int use_sampler(fpo_store *store) {
+static int use_sampler(fpo_store* store) {
   fpo_sampler_options o;
-  fpo_sampler *sampler = NULL;
-  const float *table = NULL;
+  fpo_sampler* sampler = NULL;
+  const float* table = NULL;
   size_t words = 0;
   uint32_t i;
   fpo_sampler_options_init(&o, 7); /* not stored: a prefix of larger sets */
@@ -55,9 +53,9 @@ static int use_sampler(fpo_store *store) {
   return 0;
 }
 
-int main(int argc, char **argv) {
-  fpo_store *store = NULL;
-  fpo_catalog *cat = NULL;
+int main(int argc, char** argv) {
+  fpo_store* store = NULL;
+  fpo_catalog* cat = NULL;
   size_t i, plain = 0, split = 0;
   if (argc != 2) {
     fprintf(stderr, "usage: consumer_c STORE\n");
@@ -70,9 +68,9 @@ int main(int argc, char **argv) {
   }
   CHECK(fpo_store_catalog(store, &cat) == FPO_OK, "fpo_store_catalog");
   for (i = 0; i < fpo_catalog_size(cat); ++i) {
-    const fpo_catalog_entry *e = fpo_catalog_entry_at(cat, i);
+    const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
     fpo_query q;
-    fpo_set *set = NULL;
+    fpo_set* set = NULL;
     fpo_query_init(&q, e->n);
     q.k = e->k;
     q.method = e->method;
@@ -81,17 +79,17 @@ int main(int argc, char **argv) {
       return 1;
     }
     CHECK(fpo_set_size(set) == e->n && fpo_set_subset_count(set) == e->k, "lookup result");
-    if (use_set(set) != 0)
-      return 1;
+    if (use_set(set) != 0) return 1;
     fpo_set_release(set);
-    if (e->k == 1) ++plain; else ++split;
+    if (e->k == 1)
+      ++plain;
+    else
+      ++split;
   }
   fpo_catalog_destroy(cat);
   CHECK(plain > 0, "the store lists plain sets");
-  if (use_sampler(store) != 0)
-    return 1;
+  if (use_sampler(store) != 0) return 1;
   fpo_store_close(store);
-  printf("consumer_c: fpo %s, %zu plain and %zu partitioned entries OK\n", fpo_version(), plain,
-         split);
+  printf("consumer_c: fpo %s, %zu plain and %zu partitioned entries OK\n", fpo_version(), plain, split);
   return 0;
 }

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 /* The embedding test's renderer: links the vendored runtime and calls it. */
+#include <fpo/fpo.h>
 #include <stdio.h>
 #include <string.h>
-
-#include <fpo/fpo.h>
 
 int main(void) {
   if (strcmp(fpo_version(), FPO_VERSION_STRING) != 0) {

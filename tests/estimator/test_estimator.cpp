@@ -15,11 +15,6 @@
 //              noise, and so is their union
 // Checks: each estimator is unbiased (mean error within 3 standard errors of
 // zero over many independent shifts), and FPO beats random.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-#include "support/runtime_store_builder.h"
-#include "support/test_helpers.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,12 +26,17 @@
 #include <string>
 #include <vector>
 
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
+#include "support/runtime_store_builder.h"
+#include "support/test_helpers.h"
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr uint32_t kSplits = 4;
 constexpr uint32_t kEstimates = 1024;
-const uint32_t kSizes[] = {128, 256, 1024}; // n; m = n / 4 = 32, 64, 256
+const uint32_t kSizes[] = {128, 256, 1024};  // n; m = n / 4 = 32, 64, 256
 
 // ---- The scene and its closed form ----------------------------------------
 
@@ -53,7 +53,7 @@ struct Point2 {
 
 Point2 shading_point(uint32_t j) {
   const double a = 2 * kPi * j / kSplits + 0.3;
-  return {0.25 + 0.01 * std::cos(a), 0.05 + 0.01 * std::sin(a)}; // within one pixel's footprint
+  return {0.25 + 0.01 * std::cos(a), 0.05 + 0.01 * std::sin(a)};  // within one pixel's footprint
 }
 
 // Irradiance at the origin (normal +z) from the unit-radiance rectangle
@@ -65,20 +65,17 @@ double corner(double a, double b, double h) {
   return 0.5 * (a / ra * std::atan(b / ra) + b / rb * std::atan(a / rb));
 }
 
-double rect_irradiance(Point2 p, const Rect &r, double h) {
-  if (r.x1 <= r.x0 || r.y1 <= r.y0)
-    return 0.0;
-  return corner(r.x1 - p.x, r.y1 - p.y, h) - corner(r.x0 - p.x, r.y1 - p.y, h) -
-         corner(r.x1 - p.x, r.y0 - p.y, h) + corner(r.x0 - p.x, r.y0 - p.y, h);
+double rect_irradiance(Point2 p, const Rect& r, double h) {
+  if (r.x1 <= r.x0 || r.y1 <= r.y0) return 0.0;
+  return corner(r.x1 - p.x, r.y1 - p.y, h) - corner(r.x0 - p.x, r.y1 - p.y, h) - corner(r.x1 - p.x, r.y0 - p.y, h) +
+         corner(r.x0 - p.x, r.y0 - p.y, h);
 }
 
 // The occluder's shadow on the light's plane, seen from p, clipped to the light.
 Rect shadow(Point2 p) {
   const double s = kLightZ / kOccluderZ;
-  return {std::max(kLight.x0, p.x + s * (kOccluder.x0 - p.x)),
-          std::min(kLight.x1, p.x + s * (kOccluder.x1 - p.x)),
-          std::max(kLight.y0, p.y + s * (kOccluder.y0 - p.y)),
-          std::min(kLight.y1, p.y + s * (kOccluder.y1 - p.y))};
+  return {std::max(kLight.x0, p.x + s * (kOccluder.x0 - p.x)), std::min(kLight.x1, p.x + s * (kOccluder.x1 - p.x)),
+          std::max(kLight.y0, p.y + s * (kOccluder.y0 - p.y)), std::min(kLight.y1, p.y + s * (kOccluder.y1 - p.y))};
 }
 
 double exact_irradiance(Point2 p) {
@@ -87,8 +84,7 @@ double exact_irradiance(Point2 p) {
 
 double exact_pixel() {
   double sum = 0;
-  for (uint32_t j = 0; j < kSplits; ++j)
-    sum += exact_irradiance(shading_point(j));
+  for (uint32_t j = 0; j < kSplits; ++j) sum += exact_irradiance(shading_point(j));
   return sum / kSplits;
 }
 
@@ -97,22 +93,19 @@ double exact_pixel() {
 double integrand(Point2 p, double s, double t, bool occluder = true) {
   const double wx = kLight.x1 - kLight.x0, wy = kLight.y1 - kLight.y0;
   const double lx = kLight.x0 + s * wx, ly = kLight.y0 + t * wy;
-  const double f = kOccluderZ / kLightZ; // where the segment crosses the occluder's plane
+  const double f = kOccluderZ / kLightZ;  // where the segment crosses the occluder's plane
   const double ox = p.x + f * (lx - p.x), oy = p.y + f * (ly - p.y);
-  if (occluder && ox >= kOccluder.x0 && ox < kOccluder.x1 && oy >= kOccluder.y0 &&
-      oy < kOccluder.y1)
-    return 0.0;
+  if (occluder && ox >= kOccluder.x0 && ox < kOccluder.x1 && oy >= kOccluder.y0 && oy < kOccluder.y1) return 0.0;
   const double dx = lx - p.x, dy = ly - p.y;
   const double r2 = dx * dx + dy * dy + kLightZ * kLightZ;
   return wx * wy * kLightZ * kLightZ / (r2 * r2);
 }
 
 // Split j's estimate from m points (interleaved) in [0,1)^2.
-double split_estimate(uint32_t j, const double *pts, size_t m) {
+double split_estimate(uint32_t j, const double* pts, size_t m) {
   const Point2 p = shading_point(j);
   double sum = 0;
-  for (size_t i = 0; i < m; ++i)
-    sum += integrand(p, pts[2 * i], pts[2 * i + 1]);
+  for (size_t i = 0; i < m; ++i) sum += integrand(p, pts[2 * i], pts[2 * i + 1]);
   return sum / static_cast<double>(m);
 }
 
@@ -120,7 +113,7 @@ double split_estimate(uint32_t j, const double *pts, size_t m) {
 // All randomness comes from fpo_pixel_offset(a, b, dim, seed): estimate r
 // of size n uses words (r, ...) so every estimate is independent.
 
-double unit_pair(uint32_t a, uint32_t b, uint32_t dim, uint64_t seed, double *uv) {
+double unit_pair(uint32_t a, uint32_t b, uint32_t dim, uint64_t seed, double* uv) {
   fpo_pixel_offset(a, b, dim, seed, &uv[0], &uv[1]);
   return uv[0];
 }
@@ -130,8 +123,7 @@ double estimate_random(uint32_t n, uint32_t r) {
   std::vector<double> pts(2 * size_t{m});
   double sum = 0;
   for (uint32_t j = 0; j < kSplits; ++j) {
-    for (uint32_t i = 0; i < m; ++i)
-      unit_pair(j * m + i, r, 10, n, &pts[2 * size_t{i}]);
+    for (uint32_t i = 0; i < m; ++i) unit_pair(j * m + i, r, 10, n, &pts[2 * size_t{i}]);
     sum += split_estimate(j, pts.data(), m);
   }
   return sum / kSplits;
@@ -140,9 +132,8 @@ double estimate_random(uint32_t n, uint32_t r) {
 double estimate_jittered(uint32_t n, uint32_t r) {
   const uint32_t m = n / kSplits;
   uint32_t ax = 1;
-  while (ax * ax < m)
-    ax *= 2;
-  const uint32_t ay = m / ax; // m is a power of two: ax x ay strata
+  while (ax * ax < m) ax *= 2;
+  const uint32_t ay = m / ax;  // m is a power of two: ax x ay strata
   std::vector<double> pts(2 * size_t{m});
   double sum = 0;
   for (uint32_t j = 0; j < kSplits; ++j) {
@@ -158,12 +149,12 @@ double estimate_jittered(uint32_t n, uint32_t r) {
 }
 
 // Split j uses its own m-point set (seed index (r + j) mod count) and shift.
-double estimate_fpo_independent(const std::vector<fpo::PointSet> &small, uint32_t n, uint32_t r) {
+double estimate_fpo_independent(const std::vector<fpo::PointSet>& small, uint32_t n, uint32_t r) {
   const uint32_t m = n / kSplits;
   std::vector<double> pts;
   double sum = 0;
   for (uint32_t j = 0; j < kSplits; ++j) {
-    const fpo::PointSet &set = small[(r + j) % small.size()];
+    const fpo::PointSet& set = small[(r + j) % small.size()];
     double uv[2];
     unit_pair(r, j, 12, n, uv);
     fpo::shift(set, uv[0], uv[1], pts);
@@ -173,8 +164,8 @@ double estimate_fpo_independent(const std::vector<fpo::PointSet> &small, uint32_
 }
 
 // One n-point set in subset order, one shift; subset j drives split j.
-double estimate_fpo_partition(const std::vector<fpo::PointSet> &parts, uint32_t n, uint32_t r) {
-  const fpo::PointSet &set = parts[r % parts.size()];
+double estimate_fpo_partition(const std::vector<fpo::PointSet>& parts, uint32_t n, uint32_t r) {
+  const fpo::PointSet& set = parts[r % parts.size()];
   double uv[2];
   unit_pair(r, 0, 13, n, uv);
   std::vector<double> pts;
@@ -213,7 +204,7 @@ Stats error_stats(Estimate estimate) {
 // Greedy partition into k subsets: subsets take turns picking the unassigned
 // point farthest (toroidally) from their own points. Used when the generator
 // cannot partition yet.
-std::vector<uint32_t> greedy_partition(const double *pts, uint32_t n, uint32_t k) {
+std::vector<uint32_t> greedy_partition(const double* pts, uint32_t n, uint32_t k) {
   const auto d2 = [&](uint32_t a, uint32_t b) {
     double dx = std::fabs(pts[2 * a] - pts[2 * b]), dy = std::fabs(pts[2 * a + 1] - pts[2 * b + 1]);
     dx = std::min(dx, 1 - dx);
@@ -222,16 +213,15 @@ std::vector<uint32_t> greedy_partition(const double *pts, uint32_t n, uint32_t k
   };
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<std::vector<double>> dist(k, std::vector<double>(n, inf));
-  std::vector<double> any(n, inf); // to the nearest assigned point, for first picks
+  std::vector<double> any(n, inf);  // to the nearest assigned point, for first picks
   std::vector<bool> used(n, false);
   std::vector<std::vector<uint32_t>> subsets(k);
   for (uint32_t round = 0; round < n / k; ++round)
     for (uint32_t j = 0; j < k; ++j) {
-      const std::vector<double> &key = subsets[j].empty() ? any : dist[j];
+      const std::vector<double>& key = subsets[j].empty() ? any : dist[j];
       uint32_t best = n;
       for (uint32_t i = 0; i < n; ++i)
-        if (!used[i] && (best == n || key[i] > key[best]))
-          best = i;
+        if (!used[i] && (best == n || key[i] > key[best])) best = i;
       used[best] = true;
       subsets[j].push_back(best);
       for (uint32_t i = 0; i < n; ++i) {
@@ -241,64 +231,58 @@ std::vector<uint32_t> greedy_partition(const double *pts, uint32_t n, uint32_t k
       }
     }
   std::vector<uint32_t> perm;
-  for (const auto &s : subsets)
-    perm.insert(perm.end(), s.begin(), s.end());
+  for (const auto& s : subsets) perm.insert(perm.end(), s.begin(), s.end());
   return perm;
 }
 
-std::string capture(const std::string &command) {
+std::string capture(const std::string& command) {
   std::string out;
-  if (FILE *p = ::popen(command.c_str(), "r")) {
+  if (FILE* p = ::popen(command.c_str(), "r")) {
     char buf[512];
-    while (std::fgets(buf, sizeof buf, p))
-      out += buf;
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
     ::pclose(p);
   }
   return out;
 }
 
 class Estimator : public testing::Test {
-protected:
+ protected:
   static void SetUpTestSuite() {
     const std::string exe = FPO_EXE_PATH;
-    if (exe.empty())
-      return;
+    if (exe.empty()) return;
     dir_ = new fpo_test::TempDir;
     const std::string gen = dir_->file("generated.fpo");
     // The m-point sets of the FPO baseline, and the n-point sets to split.
     // Small n converge slowly, so they get fewer passes (delta_min >= 0.91).
-    const bool can_partition = capture(exe + " generate --help").find("--partitions") !=
-                               std::string::npos;
+    const bool can_partition = capture(exe + " generate --help").find("--partitions") != std::string::npos;
     const std::string base = exe + " generate --store " + gen + " --seeds 0-1 --jobs 2 --quiet";
     std::string big = base + " --n 128,256,1024 --max-passes 60";
-    if (can_partition)
-      big += " --partitions 1,4";
-    for (const std::string &cmd : {base + " --n 32,64 --max-passes 15", big})
+    if (can_partition) big += " --partitions 1,4";
+    for (const std::string& cmd : {base + " --n 32,64 --max-passes 15", big})
       if (std::system(cmd.c_str()) != 0) {
         setup_error_ = "failed: " + cmd;
         return;
       }
     try {
       open_stores(gen);
-    } catch (const std::exception &e) {
+    } catch (const std::exception& e) {
       setup_error_ = e.what();
       delete store_;
       store_ = nullptr;
     }
   }
 
-  static void open_stores(const std::string &gen) {
+  static void open_stores(const std::string& gen) {
     store_ = new fpo::Store(fpo::Store::open(gen));
     // Partitions: the generator's, else computed here and written to a store
     // of our own, so that either way they are read back through the library.
     bool have = true;
     try {
       store_->lookup(fpo::Query(128).subsets(kSplits));
-    } catch (const fpo::Error &) {
+    } catch (const fpo::Error&) {
       have = false;
     }
-    partition_source_ =
-        have ? "fpo generate --partitions" : "greedy partition computed in the test";
+    partition_source_ = have ? "fpo generate --partitions" : "greedy partition computed in the test";
     if (!have) {
       const std::string own = dir_->file("partitioned.fpo");
       {
@@ -322,28 +306,27 @@ protected:
     dir_ = nullptr;
   }
   void SetUp() override {
-    if (std::string(FPO_EXE_PATH).empty())
-      GTEST_SKIP() << "needs the fpo generator (FPO_BUILD_GENERATOR)";
+    if (std::string(FPO_EXE_PATH).empty()) GTEST_SKIP() << "needs the fpo generator (FPO_BUILD_GENERATOR)";
     ASSERT_NE(store_, nullptr) << setup_error_;
   }
 
   static std::vector<fpo::PointSet> sets(uint32_t n, uint32_t k) {
-    const fpo::Store &s = (k > 1 && part_store_ != nullptr) ? *part_store_ : *store_;
+    const fpo::Store& s = (k > 1 && part_store_ != nullptr) ? *part_store_ : *store_;
     return {s.lookup(fpo::Query(n).subsets(k).seed(0)), s.lookup(fpo::Query(n).subsets(k).seed(1))};
   }
 
-  static fpo_test::TempDir *dir_;
+  static fpo_test::TempDir* dir_;
   static fpo::Store *store_, *part_store_;
   static std::string partition_source_, setup_error_;
 };
 
-fpo_test::TempDir *Estimator::dir_ = nullptr;
-fpo::Store *Estimator::store_ = nullptr;
-fpo::Store *Estimator::part_store_ = nullptr;
+fpo_test::TempDir* Estimator::dir_ = nullptr;
+fpo::Store* Estimator::store_ = nullptr;
+fpo::Store* Estimator::part_store_ = nullptr;
 std::string Estimator::partition_source_;
 std::string Estimator::setup_error_;
 
-} // namespace
+}  // namespace
 
 // The closed form against brute-force quadrature.
 TEST(EstimatorScene, ClosedFormMatchesQuadrature) {
@@ -367,16 +350,16 @@ TEST(EstimatorScene, ClosedFormMatchesQuadrature) {
 }
 
 TEST_F(Estimator, UnbiasedAndFpoBeatsRandom) {
-  std::printf("\nTrajectory splitting, k = %u splits, %u estimates per cell; partitions: %s\n",
-              kSplits, kEstimates, partition_source_.c_str());
+  std::printf("\nTrajectory splitting, k = %u splits, %u estimates per cell; partitions: %s\n", kSplits, kEstimates,
+              partition_source_.c_str());
   std::printf("exact pixel irradiance %.6f\n", exact_pixel());
-  std::printf("%6s %6s | %12s %12s %12s %12s | %s\n", "n", "m", "random", "jittered", "FPO",
-              "FPO+part", "MSE vs random");
+  std::printf("%6s %6s | %12s %12s %12s %12s | %s\n", "n", "m", "random", "jittered", "FPO", "FPO+part",
+              "MSE vs random");
   for (uint32_t n : kSizes) {
     const uint32_t m = n / kSplits;
     const std::vector<fpo::PointSet> small = sets(m, 1);
     const std::vector<fpo::PointSet> parts = sets(n, kSplits);
-    for (const fpo::PointSet &s : parts) {
+    for (const fpo::PointSet& s : parts) {
       ASSERT_EQ(s.subsets(), kSplits);
       ASSERT_EQ(s.subset_size(), m);
     }
@@ -386,15 +369,14 @@ TEST_F(Estimator, UnbiasedAndFpoBeatsRandom) {
         error_stats([&](uint32_t r) { return estimate_fpo_independent(small, n, r); }),
         error_stats([&](uint32_t r) { return estimate_fpo_partition(parts, n, r); }),
     };
-    const char *names[4] = {"random", "jittered", "FPO", "FPO+part"};
+    const char* names[4] = {"random", "jittered", "FPO", "FPO+part"};
     for (int e = 0; e < 4; ++e)
       EXPECT_LE(std::fabs(st[e].mean), 3 * st[e].se)
           << names[e] << " n " << n << ": mean error " << st[e].mean << ", SE " << st[e].se;
     EXPECT_LT(st[2].mse, st[0].mse) << "FPO vs random, n " << n;
     EXPECT_LT(st[3].mse, st[0].mse) << "FPO+part vs random, n " << n;
-    std::printf("%6u %6u | %12.3e %12.3e %12.3e %12.3e | 1 : %.2f : %.2f : %.2f\n", n, m,
-                st[0].mse, st[1].mse, st[2].mse, st[3].mse, st[1].mse / st[0].mse,
-                st[2].mse / st[0].mse, st[3].mse / st[0].mse);
+    std::printf("%6u %6u | %12.3e %12.3e %12.3e %12.3e | 1 : %.2f : %.2f : %.2f\n", n, m, st[0].mse, st[1].mse,
+                st[2].mse, st[3].mse, st[1].mse / st[0].mse, st[2].mse / st[0].mse, st[3].mse / st[0].mse);
   }
 }
 
@@ -402,8 +384,7 @@ TEST_F(Estimator, UnbiasedAndFpoBeatsRandom) {
 // the blue-noise spacing keeps the counts close to it.
 TEST(EstimatorTiles, SamplesPerPixel) {
   const std::string exe = FPO_EXE_PATH;
-  if (exe.empty())
-    GTEST_SKIP() << "needs the fpo generator (FPO_BUILD_GENERATOR)";
+  if (exe.empty()) GTEST_SKIP() << "needs the fpo generator (FPO_BUILD_GENERATOR)";
   fpo_test::TempDir dir;
   const std::string cmd = exe + " generate --store " + dir.file("t.fpo") + " --n 1024 --quiet";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;

@@ -7,9 +7,9 @@
 #include <set>
 
 #include "batch/jobs.h"
+#include "batch/jobs_file.h"
 #include "cmd/cli.h"
 #include "util/json_reader.h"
-#include "batch/jobs_file.h"
 
 namespace {
 
@@ -31,8 +31,8 @@ TEST(JsonReader, ReadsTheSubsetStrictly) {
   EXPECT_EQ(v.members[0].second.items[1].text, "-2.5e3");
   EXPECT_EQ(v.members[0].second.items[2].text, "x\"\xc3\xa9");
   EXPECT_TRUE(v.members[1].second.boolean);
-  for (const char* bad : {"{\"a\": 1,}", "[1 2]", "{\"a\": 01}", "{\"a\": 1, \"a\": 2}", "\"tab\there\"", "{} x",
-                          "[", "{a: 1}", "1.", "nul"})
+  for (const char* bad : {"{\"a\": 1,}", "[1 2]", "{\"a\": 01}", "{\"a\": 1, \"a\": 2}", "\"tab\there\"", "{} x", "[",
+                          "{a: 1}", "1.", "nul"})
     EXPECT_THROW(fpo::gen::parse_json(bad), std::invalid_argument) << bad;
 }
 
@@ -50,7 +50,7 @@ TEST(JobsFile, GroupsBecomeWhatTheCommandLineWouldGive) {
       {"n": "16..64:pow2", "seeds": "0-1", "partitions": [2, 4]},
       {"n": [36, 49], "method": "jittered"},
       {"n": 100, "variant": "hybrid", "hybrid-switch": 0.9, "stop-converged": 1e-6, "max-passes": 50}]})",
-                                           "jobs.json");
+                                                "jobs.json");
   ASSERT_EQ(groups.size(), 3u);
   EXPECT_EQ(groups[0].ns, (std::vector<std::uint64_t>{16, 32, 64}));
   EXPECT_EQ(groups[0].seeds, (std::vector<std::uint64_t>{0, 1}));
@@ -62,9 +62,9 @@ TEST(JobsFile, GroupsBecomeWhatTheCommandLineWouldGive) {
   EXPECT_EQ(groups[2].method_options.rule.max_passes, 50u);
 
   // The command line's own parse of the same options gives the same params.
-  const fpo::gen::Options cli({"--n=100", "--variant=hybrid", "--hybrid-switch=0.9", "--stop-converged=1e-6",
-                          "--max-passes=50"},
-                         fpo::gen::job_group_option_specs());
+  const fpo::gen::Options cli(
+      {"--n=100", "--variant=hybrid", "--hybrid-switch=0.9", "--stop-converged=1e-6", "--max-passes=50"},
+      fpo::gen::job_group_option_specs());
   EXPECT_EQ(fpo::gen::parse_job_group(cli).params_for(16), groups[2].params_for(16));
   EXPECT_EQ(fpo::gen::parse_job_group(cli).params_for(4096), groups[2].params_for(4096));
 }
@@ -91,8 +91,8 @@ TEST(JobsFile, BadFilesFailWithOneLineNamingFileAndGroup) {
 }
 
 TEST(BatchJobs, LargestFirstWithoutDuplicates) {
-  const auto groups = fpo::gen::parse_jobs_text(
-      R"({"groups": [{"n": "16,64", "seeds": "0-1"}, {"n": "64,32", "seeds": "1-2"}]})", "j");
+  const auto groups =
+      fpo::gen::parse_jobs_text(R"({"groups": [{"n": "16,64", "seeds": "0-1"}, {"n": "64,32", "seeds": "1-2"}]})", "j");
   const auto jobs = fpo::gen::batch_jobs(groups);
   // 16,64 x 0,1 and 32,64 x 1,2, with (64, 1) only once.
   ASSERT_EQ(jobs.size(), 7u);
@@ -128,7 +128,8 @@ TEST(BatchJobs, ShardsPartitionTheBatch) {
   for (const std::uint64_t count : {1u, 2u, 3u, 7u}) {
     std::multiset<std::pair<std::uint32_t, std::uint64_t>> all;
     for (std::uint64_t i = 0; i < count; ++i) {
-      const auto mine = fpo::gen::shard_jobs(jobs, fpo::gen::parse_shard(std::to_string(i) + "/" + std::to_string(count)));
+      const auto mine =
+          fpo::gen::shard_jobs(jobs, fpo::gen::parse_shard(std::to_string(i) + "/" + std::to_string(count)));
       EXPECT_LE(mine.size(), jobs.size() / count + 1);
       for (const auto& job : mine) all.emplace(job.n, job.seed);
     }

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
+#include "optimizer/optimize.h"
 #include "optimizer/torus_predicates.h"
 #include "optimizer/torus_triangulation.h"
-#include "optimizer/farthest_point_optimizer.h"
-#include "optimizer/optimize.h"
 #include "torus/random_points.h"
 
 using namespace fpo::gen;

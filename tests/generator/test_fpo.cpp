@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <set>
 
-#include "support/brute_force.h"
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/optimize.h"
+#include "support/brute_force.h"
 #include "torus/random_points.h"
 
 using namespace fpo::gen;
@@ -256,10 +256,12 @@ TEST(Fpo, RejectsBadStarts) {
 TEST(StopRule, ParamsAreCanonicalJson) {
   StopRule rule;
   const OptimizeOptions global;
-  EXPECT_EQ(global.params_json(rule), R"({"max_passes":5000,"order":"index","stop_converged":null,"stop_mindist":0.925})");
+  EXPECT_EQ(global.params_json(rule),
+            R"({"max_passes":5000,"order":"index","stop_converged":null,"stop_mindist":0.925})");
   rule.converged_eps = 1e-9;
   rule.min_delta.reset();
-  EXPECT_EQ(global.params_json(rule), R"({"max_passes":5000,"order":"index","stop_converged":1e-09,"stop_mindist":null})");
+  EXPECT_EQ(global.params_json(rule),
+            R"({"max_passes":5000,"order":"index","stop_converged":1e-09,"stop_mindist":null})");
   EXPECT_EQ(global.method(), "fpo-global");
   OptimizeOptions hybrid;
   hybrid.variant = Variant::Hybrid;

@@ -32,8 +32,8 @@ TEST(IntList, MixedItemsKeepFirstAppearanceWithoutRepeats) {
 }
 
 TEST(IntList, MalformedTextIsRejected) {
-  for (const char* bad : {"", ",", "1,", ",1", "a", "1.5", "-3", "5-2", "1..", "..4", "1..4:0", "1..4:x", "100..102:", "16..64:,8", "1-2-3",
-                          "99999999999999999999999", "1..10000000", " 1"})
+  for (const char* bad : {"", ",", "1,", ",1", "a", "1.5", "-3", "5-2", "1..", "..4", "1..4:0", "1..4:x",
+                          "100..102:", "16..64:,8", "1-2-3", "99999999999999999999999", "1..10000000", " 1"})
     EXPECT_THROW(parse_int_list(bad), std::invalid_argument) << "'" << bad << "'";
 }
 

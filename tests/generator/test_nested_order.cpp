@@ -10,12 +10,12 @@
 #include <limits>
 #include <numeric>
 
-#include "support/brute_force.h"
 #include "optimizer/optimize.h"
 #include "order/nested_order.h"
 #include "order/order_records.h"
 #include "order/prefix_quality.h"
 #include "order/progressive_relax.h"
+#include "support/brute_force.h"
 #include "torus/random_points.h"
 
 namespace {
@@ -68,7 +68,8 @@ TEST(NestedOrder, PrefixSizesArePowersOfTwoAndN) {
 }
 
 TEST(NestedOrder, MethodNamesRoundTrip) {
-  for (const auto m : {fpo::gen::OrderMethod::Greedy, fpo::gen::OrderMethod::Halving, fpo::gen::OrderMethod::Progressive})
+  for (const auto m :
+       {fpo::gen::OrderMethod::Greedy, fpo::gen::OrderMethod::Halving, fpo::gen::OrderMethod::Progressive})
     EXPECT_EQ(fpo::gen::parse_order_method(fpo::gen::order_method_name(m)), m);
   EXPECT_THROW(fpo::gen::parse_order_method("random"), std::invalid_argument);
 }
@@ -83,8 +84,8 @@ TEST(NestedOrder, GreedyIsFarthestPointSampling) {
     auto gap = [&](std::uint32_t p) {
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t j = 0; j < i; ++j)
-        best = std::min(best, fpo_test::torus_distance2(points[p].x, points[p].y, points[order[j]].x,
-                                                        points[order[j]].y));
+        best =
+            std::min(best, fpo_test::torus_distance2(points[p].x, points[p].y, points[order[j]].x, points[order[j]].y));
       return best;
     };
     const double chosen = gap(order[i]);
@@ -118,7 +119,8 @@ TEST(NestedOrder, WithinLevelOrderKeepsEveryPowerOfTwoPrefix) {
   const Permutation before = order;
   fpo::gen::order_within_levels(points, order);
   ASSERT_TRUE(fpo::gen::is_permutation_of(order, points.size()));
-  for (const std::uint32_t m : fpo::gen::prefix_sizes(200)) EXPECT_EQ(sorted_range(order, 0, m), sorted_range(before, 0, m));
+  for (const std::uint32_t m : fpo::gen::prefix_sizes(200))
+    EXPECT_EQ(sorted_range(order, 0, m), sorted_range(before, 0, m));
 }
 
 TEST(NestedOrder, PrefixStatisticsEqualBruteForce) {

@@ -10,12 +10,12 @@
 #include <map>
 #include <numeric>
 
-#include "support/brute_force.h"
-#include "partition/conflict_repair.h"
 #include "optimizer/optimize.h"
+#include "partition/conflict_repair.h"
 #include "partition/partition.h"
-#include "torus/random_points.h"
 #include "partition/subset_labelling.h"
+#include "support/brute_force.h"
+#include "torus/random_points.h"
 
 using namespace fpo::gen;
 
@@ -63,7 +63,8 @@ TEST(PartitionProblem, NamesEveryImpossibleSplit) {
 
 TEST(Partition, SubsetsAreDisjointEqualSizedAndCoverTheSet) {
   for (const PartitionMethod method : kMethods) {
-    for (const std::uint32_t k : {2u, 4u, 8u, 16u}) expect_true_partition(partition_of(1024, 0, k, method).permutation, 1024);
+    for (const std::uint32_t k : {2u, 4u, 8u, 16u})
+      expect_true_partition(partition_of(1024, 0, k, method).permutation, 1024);
     expect_true_partition(partition_points(optimized_set(256, 1), 128, method), 256);  // pairs
     expect_true_partition(partition_points(uniform_random_points(6, 3), 3, method), 6);
     expect_true_partition(partition_points(uniform_random_points(64, 3), 1, method), 64);
@@ -168,7 +169,8 @@ TEST(ConflictRepair, SuccessMeansNoSubsetPairCloserThanTheThreshold) {
   const std::uint32_t k = 8;
   const Permutation greedy = partition_points(points, k, PartitionMethod::Greedy);
   std::vector<std::uint32_t> labels(points.size());
-  for (std::size_t position = 0; position < greedy.size(); ++position) labels[greedy[position]] = static_cast<std::uint32_t>(position / 128);
+  for (std::size_t position = 0; position < greedy.size(); ++position)
+    labels[greedy[position]] = static_cast<std::uint32_t>(position / 128);
   SubsetLabelling state(points, k, labels);
   TorusGrid all(points, points.size());
   for (std::uint32_t i = 0; i < points.size(); ++i) all.insert(i);

@@ -9,13 +9,13 @@
 #include <cmath>
 #include <set>
 
-#include "support/brute_force.h"
+#include "methods/set_method.h"
+#include "optimizer/optimize.h"
 #include "optimizer/restarts.h"
 #include "optimizer/tiled_optimizer.h"
-#include "optimizer/optimize.h"
-#include "torus/random_points.h"
-#include "methods/set_method.h"
+#include "support/brute_force.h"
 #include "support/test_helpers.h"
+#include "torus/random_points.h"
 
 using namespace fpo::gen;
 
@@ -95,7 +95,9 @@ TEST(TiledEngine, MovesFillTheLargestEmptyCircle) {
         ++moves;
         EXPECT_NEAR(report.mindist_after, largest, 1e-12) << "n=" << n << " point " << i;
         double nearest2 = 1e300;
-        for (const Point2& p : others) nearest2 = std::min(nearest2, fpo_test::torus_distance2(p.x, p.y, optimizer.points()[i].x, optimizer.points()[i].y));
+        for (const Point2& p : others)
+          nearest2 =
+              std::min(nearest2, fpo_test::torus_distance2(p.x, p.y, optimizer.points()[i].x, optimizer.points()[i].y));
         EXPECT_NEAR(std::sqrt(nearest2), largest, 1e-12);
       }
     EXPECT_GT(moves, 0) << "n=" << n;
@@ -214,4 +216,3 @@ TEST(SmallN, ParamsNameTheRestartPolicyOnlyWhenItApplies) {
   EXPECT_EQ(options.params_json(16),
             R"({"max_passes":5000,"order":"index","stop_converged":1e-09,"stop_mindist":null})");
 }
-

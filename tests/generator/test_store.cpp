@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
-#include "torus/random_points.h"
 #include "store/store.h"
 #include "support/test_helpers.h"
+#include "torus/random_points.h"
 
 using namespace fpo::gen;
 using fpo_test::read_file;
@@ -41,8 +41,8 @@ void run_sql(const std::string& path, const char* sql) {
 TEST(PointBlob, IsLittleEndianFloat64Interleaved) {
   const std::string blob = encode_points({{0.5, 0.25}});
   ASSERT_EQ(blob.size(), 16u);
-  EXPECT_EQ(blob.substr(0, 8), std::string("\0\0\0\0\0\0\xe0\x3f", 8));   // 0.5
-  EXPECT_EQ(blob.substr(8, 8), std::string("\0\0\0\0\0\0\xd0\x3f", 8));   // 0.25
+  EXPECT_EQ(blob.substr(0, 8), std::string("\0\0\0\0\0\0\xe0\x3f", 8));  // 0.5
+  EXPECT_EQ(blob.substr(8, 8), std::string("\0\0\0\0\0\0\xd0\x3f", 8));  // 0.25
 }
 
 TEST(PointBlob, RoundTripsBitExactly) {

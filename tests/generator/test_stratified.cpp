@@ -100,7 +100,8 @@ TEST(StratifiedBaselines, LatticeIsTheBestRank1Lattice) {
     double best = 0;
     for (std::uint32_t g = 1; g < n; ++g) {
       PointList p(n);
-      for (std::uint32_t i = 0; i < n; ++i) p[i] = {(i + 0.5) / n, (static_cast<double>((std::uint64_t{i} * g) % n) + 0.5) / n};
+      for (std::uint32_t i = 0; i < n; ++i)
+        p[i] = {(i + 0.5) / n, (static_cast<double>((std::uint64_t{i} * g) % n) + 0.5) / n};
       bool distinct = true;
       for (std::uint32_t i = 1; i < n && distinct; ++i) distinct = (std::uint64_t{i} * g) % n != 0;
       if (distinct) best = std::max(best, measure_quality(p).d_min);
@@ -114,7 +115,7 @@ TEST(Irregularity, LatticeIsOrderedRandomIsNot) {
   EXPECT_GT(lattice.global, 0.99);
   EXPECT_GT(lattice.local, 0.99);
   const analysis::HexaticOrder random = analysis::hexatic_order(uniform_random_points(4096, 2));
-  EXPECT_LT(random.global, 0.05);  // ~1/sqrt(n)
+  EXPECT_LT(random.global, 0.05);         // ~1/sqrt(n)
   EXPECT_NEAR(random.local, 0.36, 0.04);  // |mean of 6 random unit vectors|
   // The spectrum's peak: a lattice concentrates its power, random points do not.
   const int size = analysis::spectrum_peak_size(256);

@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <set>
 
-#include "support/brute_force.h"
 #include "partition/max_tree.h"
 #include "partition/owner_lists.h"
-#include "torus/random_points.h"
+#include "support/brute_force.h"
 #include "torus/point_grid.h"
+#include "torus/random_points.h"
 
 using namespace fpo::gen;
 

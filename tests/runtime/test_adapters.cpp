@@ -5,18 +5,18 @@
 // too heavy to build in the tests). Each stand-in renderer drives its sampler
 // the way that renderer does; the adapters must give fpo::PixelSampler's
 // samples and unbiased estimates. docs/sampler.md shows the same adapters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
 #include "fpo/fpo.h"
 #include "fpo/fpo.hpp"
 #include "fpo/sample.h"
 #include "support/runtime_store_builder.h"
 #include "support/sample_table_builder.h"
 #include "support/test_helpers.h"
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdint>
-#include <memory>
 
 namespace {
 
@@ -36,25 +36,24 @@ struct CameraSample {
 };
 // What pbrt's GetCameraSample() does with any sampler type.
 template <class SamplerT>
-CameraSample get_camera_sample(SamplerT &sampler, Point2i pPixel) {
+CameraSample get_camera_sample(SamplerT& sampler, Point2i pPixel) {
   CameraSample cs;
   const Point2f u = sampler.GetPixel2D();
-  cs.pFilm = {static_cast<Float>(pPixel.x) + 0.5f + (u.x - 0.5f),
-              static_cast<Float>(pPixel.y) + 0.5f + (u.y - 0.5f)};
+  cs.pFilm = {static_cast<Float>(pPixel.x) + 0.5f + (u.x - 0.5f), static_cast<Float>(pPixel.y) + 0.5f + (u.y - 0.5f)};
   cs.time = sampler.Get1D();
   cs.pLens = sampler.Get2D();
   return cs;
 }
-} // namespace pbrt_standin
+}  // namespace pbrt_standin
 
 // The adapter: pbrt's Sampler interface over fpo::PixelSampler.
 class FpoPbrtSampler {
-public:
-  explicit FpoPbrtSampler(const fpo::Sampler &s) : ps_(s) {}
+ public:
+  explicit FpoPbrtSampler(const fpo::Sampler& s) : ps_(s) {}
   int SamplesPerPixel() const { return static_cast<int>(ps_.samples_per_pixel()); }
   void StartPixelSample(pbrt_standin::Point2i p, int sampleIndex, int dimension = 0) {
-    ps_.start_pixel_sample(static_cast<uint32_t>(p.x), static_cast<uint32_t>(p.y),
-                           static_cast<uint32_t>(sampleIndex), static_cast<uint32_t>(dimension));
+    ps_.start_pixel_sample(static_cast<uint32_t>(p.x), static_cast<uint32_t>(p.y), static_cast<uint32_t>(sampleIndex),
+                           static_cast<uint32_t>(dimension));
   }
   pbrt_standin::Float Get1D() { return ps_.get_1d(); }
   pbrt_standin::Point2f Get2D() {
@@ -65,9 +64,9 @@ public:
     const auto xy = ps_.get_pixel_2d();
     return {xy.first, xy.second};
   }
-  FpoPbrtSampler Clone() const { return *this; } // per thread: a copy
+  FpoPbrtSampler Clone() const { return *this; }  // per thread: a copy
 
-private:
+ private:
   fpo::PixelSampler ps_;
 };
 
@@ -77,7 +76,7 @@ struct Point2f {
   float x, y;
 };
 class Sampler {
-public:
+ public:
   explicit Sampler(uint32_t sample_count) : m_sample_count(sample_count) {}
   virtual ~Sampler() = default;
   // Mitsuba seeds a sampler per pixel (block, wavefront); scalar: size 1.
@@ -96,21 +95,23 @@ public:
   }
   uint32_t sample_count() const { return m_sample_count; }
 
-protected:
+ protected:
   uint32_t m_sample_count;
   uint32_t m_base_seed = 0;
   uint32_t m_sample_index = 0;
   uint32_t m_dimension_index = 0;
 };
-} // namespace mitsuba_standin
+}  // namespace mitsuba_standin
 
 // The adapter: Mitsuba's seed() names the pixel (its seed value differs per
 // pixel), the sample index and dimension counters are Mitsuba's own. It uses
 // fpo/sample.h directly, as a vectorized (Dr.Jit) port would, lane by lane.
 class FpoMitsubaSampler final : public mitsuba_standin::Sampler {
-public:
-  FpoMitsubaSampler(const fpo::Sampler &s, uint32_t sampler_seed)
-      : Sampler(s.spp()), table_(s.table().first), entry_(fpo_sample_entry_at(table_, 0)),
+ public:
+  FpoMitsubaSampler(const fpo::Sampler& s, uint32_t sampler_seed)
+      : Sampler(s.spp()),
+        table_(s.table().first),
+        entry_(fpo_sample_entry_at(table_, 0)),
         seed_key_(fpo_sample_seed_key(sampler_seed)) {}
   void seed(uint32_t seed, uint32_t wavefront_size = 1) override {
     Sampler::seed(seed, wavefront_size);
@@ -127,19 +128,18 @@ public:
     return {xy[0], xy[1]};
   }
 
-private:
-  const float *table_;
+ private:
+  const float* table_;
   fpo_sample_entry entry_;
   uint32_t seed_key_, pixel_key_ = 0;
 };
 
 class AdapterTest : public testing::Test {
-protected:
+ protected:
   void SetUp() override {
     {
       fpo_rt::StoreBuilder b(dir_.file("a.fpo"));
-      for (int64_t seed = 0; seed < 4; ++seed)
-        b.add_set(fpo_rt::SetRow{"fpo-global", 16, seed});
+      for (int64_t seed = 0; seed < 4; ++seed) b.add_set(fpo_rt::SetRow{"fpo-global", 16, seed});
     }
     store_ = fpo::Store::open(dir_.file("a.fpo"));
   }
@@ -159,16 +159,15 @@ TEST_F(AdapterTest, PbrtFlowGivesThePixelSamplersSamplesUnbiased) {
       for (int i = 0; i < pbrt_sampler.SamplesPerPixel(); ++i) {
         pbrt_sampler.StartPixelSample({x, y}, i);
         const pbrt_standin::CameraSample cs = pbrt_standin::get_camera_sample(pbrt_sampler, {x, y});
-        reference.start_pixel_sample(static_cast<uint32_t>(x), static_cast<uint32_t>(y),
-                                     static_cast<uint32_t>(i));
+        reference.start_pixel_sample(static_cast<uint32_t>(x), static_cast<uint32_t>(y), static_cast<uint32_t>(i));
         const auto film_ref = reference.get_pixel_2d();
         EXPECT_EQ(cs.pFilm.x, static_cast<float>(x) + 0.5f + (film_ref.first - 0.5f));
         EXPECT_EQ(cs.time, reference.get_1d());
         EXPECT_EQ(cs.pLens.y, reference.get_2d().second);
         clone.StartPixelSample({x, y}, i);
         EXPECT_EQ(clone.GetPixel2D().x, film_ref.first);
-        a += cs.pFilm.x - static_cast<float>(x); // 1/2
-        b += cs.pLens.x * cs.time;       // 1/4: independent dimensions
+        a += cs.pFilm.x - static_cast<float>(x);  // 1/2
+        b += cs.pLens.x * cs.time;                // 1/4: independent dimensions
       }
       film.add(a / 16);
       lens_time.add(b / 16);
@@ -181,7 +180,7 @@ TEST_F(AdapterTest, MitsubaFlowCountsDimensionsAndSamples) {
   const fpo::Sampler sampler(store_, fpo::SamplerOptions(16));
   std::unique_ptr<mitsuba_standin::Sampler> s = std::make_unique<FpoMitsubaSampler>(sampler, 9);
   fpo_test::Stats product;
-  const float *table = sampler.table().first;
+  const float* table = sampler.table().first;
   for (uint32_t pixel = 0; pixel < 2000; ++pixel) {
     s->seed(pixel * 7919u);
     double acc = 0;
@@ -202,4 +201,4 @@ TEST_F(AdapterTest, MitsubaFlowCountsDimensionsAndSamples) {
   EXPECT_LT(std::fabs(product.mean()), 3 * product.standard_error());
 }
 
-} // namespace
+}  // namespace

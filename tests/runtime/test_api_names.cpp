@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The C API's naming conventions (fpo.h, "Conventions"): constants are
 // macros, and the old names kept for source compatibility still work.
+#include <gtest/gtest.h>
+
 #include "fpo/fpo.h"
 #include "support/runtime_store_builder.h"
 #include "support/test_helpers.h"
-
-#include <gtest/gtest.h>
 
 // Constants are macros: usable by the preprocessor.
 #if !defined(FPO_OK) || FPO_OK != 0 || FPO_BUFFER_TOO_SMALL != 11 || !defined(FPO_OPEN_DEFAULT) || \
@@ -21,13 +21,13 @@ TEST(ApiNames, DeprecatedAliasesStillWork) {
     fpo_rt::StoreBuilder b(dir.file("a.fpo"));
     b.add_set(fpo_rt::SetRow{"fpo-global", 16, 0});
   }
-  fpo_store *store = nullptr;
+  fpo_store* store = nullptr;
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wdeprecated-declarations"
 #endif
   ASSERT_EQ(fpo_store_open_v2(dir.file("a.fpo").c_str(), nullptr, &store), FPO_OK);
-  fpo_catalog *cat = nullptr;
+  fpo_catalog* cat = nullptr;
   ASSERT_EQ(fpo_store_catalog(store, &cat), FPO_OK);
   EXPECT_EQ(fpo_catalog_size(cat), 1u);
   fpo_catalog_release(cat);
@@ -40,4 +40,4 @@ TEST(ApiNames, DeprecatedAliasesStillWork) {
   fpo_store_close(store);
 }
 
-} // namespace
+}  // namespace

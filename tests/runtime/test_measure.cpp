@@ -1,8 +1,5 @@
 // SPDX-License-Identifier: MIT
 // fpo_measure: the grid search must agree exactly with a brute-force loop.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +8,9 @@
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
 
 namespace {
 
@@ -23,11 +23,11 @@ struct SplitMix64 {
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
   }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; } // [0,1)
+  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }  // [0,1)
 };
 
 // The documented formula, written independently of the library.
-double dist2(const double *a, const double *b) {
+double dist2(const double* a, const double* b) {
   double dx = std::fabs(a[0] - b[0]);
   double dy = std::fabs(a[1] - b[1]);
   dx = std::min(dx, 1.0 - dx);
@@ -40,7 +40,7 @@ struct Brute {
   double d_min = 0, d_avg = 0;
 };
 
-Brute brute_force(const std::vector<double> &pts) {
+Brute brute_force(const std::vector<double>& pts) {
   const size_t n = pts.size() / 2;
   Brute b;
   b.local.resize(n);
@@ -48,21 +48,19 @@ Brute brute_force(const std::vector<double> &pts) {
   for (size_t i = 0; i < n; ++i) {
     double best = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < n; ++j)
-      if (j != i)
-        best = std::min(best, dist2(&pts[2 * i], &pts[2 * j]));
+      if (j != i) best = std::min(best, dist2(&pts[2 * i], &pts[2 * j]));
     b.local[i] = std::sqrt(best);
     min_d2 = std::min(min_d2, best);
   }
   double sum = 0;
-  for (double d : b.local)
-    sum += d;
+  for (double d : b.local) sum += d;
   b.d_min = std::sqrt(min_d2);
   b.d_avg = sum / static_cast<double>(n);
   return b;
 }
 
 // Measures `pts` and checks every statistic against the brute force.
-void expect_matches_brute_force(const std::vector<double> &pts) {
+void expect_matches_brute_force(const std::vector<double>& pts) {
   const size_t n = pts.size() / 2;
   std::vector<double> local(n, -1.0);
   fpo_quality q;
@@ -70,8 +68,7 @@ void expect_matches_brute_force(const std::vector<double> &pts) {
   const Brute b = brute_force(pts);
   EXPECT_EQ(q.d_min, b.d_min);
   EXPECT_NEAR(q.d_avg, b.d_avg, 1e-15 * b.d_avg);
-  for (size_t i = 0; i < n; ++i)
-    ASSERT_EQ(local[i], b.local[i]) << "point " << i << " of " << n;
+  for (size_t i = 0; i < n; ++i) ASSERT_EQ(local[i], b.local[i]) << "point " << i << " of " << n;
   EXPECT_EQ(q.d_max, std::sqrt(2.0 / (std::sqrt(3.0) * static_cast<double>(n))));
   EXPECT_EQ(q.delta_min, q.d_min / q.d_max);
   EXPECT_EQ(q.delta_avg, q.d_avg / q.d_max);
@@ -80,8 +77,7 @@ void expect_matches_brute_force(const std::vector<double> &pts) {
 std::vector<double> random_set(size_t n, uint64_t seed) {
   SplitMix64 rng{seed};
   std::vector<double> pts(2 * n);
-  for (double &c : pts)
-    c = rng.unit();
+  for (double& c : pts) c = rng.unit();
   return pts;
 }
 
@@ -92,7 +88,7 @@ double around(double lo, double width, double t) {
   return c < 1.0 ? c : 0.0;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Measure, RandomSetsMatchBruteForce) {
   for (size_t n : {2, 3, 10, 100, 1000, 5000})
@@ -146,8 +142,7 @@ TEST(Measure, DuplicatedPointsHaveZeroMindist) {
   fpo_quality q;
   ASSERT_EQ(fpo_measure(pts.data(), 500, &q, local.data()), FPO_OK);
   EXPECT_EQ(q.d_min, 0.0);
-  for (size_t i : {0, 3, 4, 10, 400})
-    EXPECT_EQ(local[i], 0.0) << "point " << i;
+  for (size_t i : {0, 3, 4, 10, 400}) EXPECT_EQ(local[i], 0.0) << "point " << i;
 }
 
 TEST(Measure, AllPointsCoincident) {
@@ -157,24 +152,21 @@ TEST(Measure, AllPointsCoincident) {
   ASSERT_EQ(fpo_measure(pts.data(), 50, &q, local.data()), FPO_OK);
   EXPECT_EQ(q.d_min, 0.0);
   EXPECT_EQ(q.d_avg, 0.0);
-  for (double d : local)
-    EXPECT_EQ(d, 0.0);
+  for (double d : local) EXPECT_EQ(d, 0.0);
 }
 
 // Dense clusters leave most grid cells empty and force wide ring searches.
 TEST(Measure, CornerClusterMatchesBruteForce) {
   SplitMix64 rng{9};
   std::vector<double> pts(2 * 2000);
-  for (double &c : pts)
-    c = 0.01 * rng.unit();
+  for (double& c : pts) c = 0.01 * rng.unit();
   expect_matches_brute_force(pts);
 }
 
 TEST(Measure, ClusterAcrossTheWrapMatchesBruteForce) {
   SplitMix64 rng{11};
   std::vector<double> pts(2 * 2000);
-  for (double &c : pts)
-    c = around(0.995, 0.01, rng.unit()); // straddles 0 on both axes
+  for (double& c : pts) c = around(0.995, 0.01, rng.unit());  // straddles 0 on both axes
   expect_matches_brute_force(pts);
 }
 
@@ -186,16 +178,16 @@ TEST(Measure, TwoDistantClustersMatchBruteForce) {
     pts.push_back(around(cx, 0.02, rng.unit()));
     pts.push_back(around(cx, 0.02, rng.unit()));
   }
-  pts.push_back(0.5); // a lone point far from both
+  pts.push_back(0.5);  // a lone point far from both
   pts.push_back(0.0);
   expect_matches_brute_force(pts);
 }
 
 TEST(Measure, ExtremeCoordinatesMatchBruteForce) {
-  const double top = 0x1.fffffffffffffp-1; // 1 - 2^-53
+  const double top = 0x1.fffffffffffffp-1;  // 1 - 2^-53
   std::vector<double> pts = random_set(300, 5);
   const double extremes[][2] = {{0.0, 0.0}, {top, top}, {0.0, top}, {top, 0.0}, {0.5, top}};
-  for (const auto &p : extremes) {
+  for (const auto& p : extremes) {
     pts.push_back(p[0]);
     pts.push_back(p[1]);
   }
@@ -239,8 +231,7 @@ TEST(Measure, RejectsBadInput) {
     for (int slot = 0; slot < 4; ++slot) {
       double pts[] = {0.1, 0.2, 0.3, 0.4};
       pts[slot] = bad;
-      EXPECT_EQ(fpo_measure(pts, 2, &q, nullptr), FPO_INVALID_ARGUMENT)
-          << "coordinate " << slot << " = " << bad;
+      EXPECT_EQ(fpo_measure(pts, 2, &q, nullptr), FPO_INVALID_ARGUMENT) << "coordinate " << slot << " = " << bad;
     }
   }
 }
@@ -272,9 +263,8 @@ TEST(Measure, LargeSetIsFastAndExact) {
   fpo_quality q;
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(fpo_measure(pts.data(), n, &q, local.data()), FPO_OK);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(seconds, 5.0); // generous for sanitizer builds; ~0.05 s optimized
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 5.0);  // generous for sanitizer builds; ~0.05 s optimized
   RecordProperty("seconds", std::to_string(seconds));
 
   SplitMix64 rng{1};
@@ -282,8 +272,7 @@ TEST(Measure, LargeSetIsFastAndExact) {
     const size_t i = static_cast<size_t>(rng.next() % n);
     double best = std::numeric_limits<double>::infinity();
     for (size_t j = 0; j < n; ++j)
-      if (j != i)
-        best = std::min(best, dist2(&pts[2 * i], &pts[2 * j]));
+      if (j != i) best = std::min(best, dist2(&pts[2 * i], &pts[2 * j]));
     ASSERT_EQ(local[i], std::sqrt(best)) << "point " << i;
   }
   EXPECT_EQ(q.d_min, *std::min_element(local.begin(), local.end()));
@@ -300,7 +289,7 @@ TEST(Measure, CppWrapper) {
   try {
     fpo::measure(pts.data(), 1);
     FAIL() << "expected fpo::Error";
-  } catch (const fpo::Error &e) {
+  } catch (const fpo::Error& e) {
     EXPECT_EQ(e.code(), FPO_INVALID_ARGUMENT);
   }
 }

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The store API against small stores built here from data-schema/schema.sql.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <unistd.h>  // getpid, for unique temp directories
 
 #include <atomic>
 #include <cmath>
@@ -19,8 +17,8 @@
 #include <utility>
 #include <vector>
 
-#include <unistd.h> // getpid, for unique temp directories
-
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
 #include "support/runtime_store_builder.h"
 
 namespace fs = std::filesystem;
@@ -30,23 +28,21 @@ namespace {
 // The shared builders' layouts and deterministic points.
 using fpo_rt::encode;
 using fpo_rt::points_for;
-std::string read_file(const fs::path &path) { return fpo_rt::read_text(path.string()); }
+std::string read_file(const fs::path& path) { return fpo_rt::read_text(path.string()); }
 
 struct Row {
-  Row(std::string m, uint32_t count, int64_t s, double davg, std::string p = "{}",
-      std::string b = "")
-      : method(std::move(m)), n(count), seed(s), delta_avg(davg), params(std::move(p)),
-        blob(std::move(b)) {}
+  Row(std::string m, uint32_t count, int64_t s, double davg, std::string p = "{}", std::string b = "")
+      : method(std::move(m)), n(count), seed(s), delta_avg(davg), params(std::move(p)), blob(std::move(b)) {}
   std::string method;
   uint32_t n;
   int64_t seed;
   double delta_avg;
   std::string params;
-  std::string blob; // empty: encode(points_for(n, seed))
+  std::string blob;  // empty: encode(points_for(n, seed))
 };
 
-void exec(sqlite3 *db, const std::string &sql) {
-  char *err = nullptr;
+void exec(sqlite3* db, const std::string& sql) {
+  char* err = nullptr;
   const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
   const std::string msg = err ? err : "";
   sqlite3_free(err);
@@ -54,14 +50,13 @@ void exec(sqlite3 *db, const std::string &sql) {
 }
 
 // Creates a store with the real schema and the given rows.
-void make_store(const fs::path &path, const std::vector<Row> &rows,
-                const std::string &extra_sql = "") {
-  sqlite3 *db = nullptr;
+void make_store(const fs::path& path, const std::vector<Row>& rows, const std::string& extra_sql = "") {
+  sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  exec(db, "PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY"); // test files: speed
+  exec(db, "PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY");  // test files: speed
   exec(db, read_file(FPO_SCHEMA_SQL_PATH));
-  exec(db, "PRAGMA ignore_check_constraints = ON"); // lets corrupt rows in
-  sqlite3_stmt *st = nullptr;
+  exec(db, "PRAGMA ignore_check_constraints = ON");  // lets corrupt rows in
+  sqlite3_stmt* st = nullptr;
   ASSERT_EQ(sqlite3_prepare_v2(db,
                                "INSERT INTO point_set (method, n, seed, params, generator_version,"
                                " passes, stop_reason, seconds, created_at, points, d_min,"
@@ -69,9 +64,8 @@ void make_store(const fs::path &path, const std::vector<Row> &rows,
                                " 'converged', 0.5, '2024-01-01T00:00:00Z', ?, 0.01, 0.8, 0.02, ?)",
                                -1, &st, nullptr),
             SQLITE_OK);
-  for (const Row &r : rows) {
-    const std::string blob = r.blob.empty() ? encode(points_for(r.n, static_cast<uint64_t>(r.seed)))
-                                            : r.blob;
+  for (const Row& r : rows) {
+    const std::string blob = r.blob.empty() ? encode(points_for(r.n, static_cast<uint64_t>(r.seed))) : r.blob;
     sqlite3_bind_text(st, 1, r.method.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_int64(st, 2, r.n);
     sqlite3_bind_int64(st, 3, r.seed);
@@ -82,16 +76,14 @@ void make_store(const fs::path &path, const std::vector<Row> &rows,
     sqlite3_reset(st);
   }
   sqlite3_finalize(st);
-  if (!extra_sql.empty())
-    exec(db, extra_sql);
+  if (!extra_sql.empty()) exec(db, extra_sql);
   ASSERT_EQ(sqlite3_close(db), SQLITE_OK);
 }
 
 // Seeds inserted out of order; n = 512 has a second method and a non-FPO set.
 std::vector<Row> standard_rows() {
   std::vector<Row> rows;
-  for (int64_t seed : {3, 0, 2, 1})
-    rows.push_back({"fpo-global", 256, seed, 0.9});
+  for (int64_t seed : {3, 0, 2, 1}) rows.push_back({"fpo-global", 256, seed, 0.9});
   rows.push_back({"fpo-global", 512, 5, 0.9});
   rows.push_back({"fpo-local", 512, 7, 0.8});
   rows.push_back({"random", 512, 1, 0.3});
@@ -100,23 +92,22 @@ std::vector<Row> standard_rows() {
 }
 
 class StoreTest : public testing::Test {
-protected:
+ protected:
   void SetUp() override {
     static std::atomic<int> counter{0};
-    const auto *info = testing::UnitTest::GetInstance()->current_test_info();
+    const auto* info = testing::UnitTest::GetInstance()->current_test_info();
     dir_ = fs::temp_directory_path() /
-           ("fpo-runtime-test-" + std::to_string(::getpid()) + "-" + info->name() + "-" +
-            std::to_string(counter++));
+           ("fpo-runtime-test-" + std::to_string(::getpid()) + "-" + info->name() + "-" + std::to_string(counter++));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path path(const std::string &name) const { return dir_ / name; }
+  fs::path path(const std::string& name) const { return dir_ / name; }
 
   // Opens a store, expecting success.
-  fpo_store *open(const fs::path &p, int flags = FPO_OPEN_DEFAULT) {
-    fpo_store *s = nullptr;
+  fpo_store* open(const fs::path& p, int flags = FPO_OPEN_DEFAULT) {
+    fpo_store* s = nullptr;
     fpo_open_options o;
     fpo_open_options_init(&o);
     o.flags = flags;
@@ -125,32 +116,30 @@ protected:
   }
 
   // Opens a store, expecting `code`; returns the message.
-  std::string open_fails(const fs::path &p, int code) {
-    fpo_store *s = reinterpret_cast<fpo_store *>(this); // must be reset to NULL
+  std::string open_fails(const fs::path& p, int code) {
+    fpo_store* s = reinterpret_cast<fpo_store*>(this);  // must be reset to NULL
     EXPECT_EQ(fpo_store_open(p.c_str(), nullptr, &s), code) << fpo_open_errmsg();
     EXPECT_EQ(s, nullptr);
-    fpo_store_close(s == reinterpret_cast<fpo_store *>(this) ? nullptr : s);
+    fpo_store_close(s == reinterpret_cast<fpo_store*>(this) ? nullptr : s);
     return fpo_open_errmsg();
   }
 
   fs::path dir_;
 };
 
-bool contains(const std::string &s, const std::string &part) {
-  return s.find(part) != std::string::npos;
-}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-} // namespace
+}  // namespace
 
 TEST_F(StoreTest, FindReturnsTheStoredPointsBitwise) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
+  fpo_store* store = open(path("s.fpo"));
   ASSERT_NE(store, nullptr);
   int version = 0;
   EXPECT_EQ(fpo_store_schema_version(store, &version), FPO_OK);
   EXPECT_EQ(version, FPO_STORE_SCHEMA_VERSION);
 
-  fpo_set *set = nullptr;
+  fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 256, 2, &set), FPO_OK) << fpo_store_errmsg(store);
   ASSERT_EQ(fpo_set_size(set), 256u);
   EXPECT_EQ(fpo_set_seed(set), 2u);
@@ -163,14 +152,14 @@ TEST_F(StoreTest, FindReturnsTheStoredPointsBitwise) {
 
 TEST_F(StoreTest, SeedIndexOrdersBySeed) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
+  fpo_store* store = open(path("s.fpo"));
   uint32_t count = 0;
   ASSERT_EQ(fpo_store_count(store, nullptr, 256, &count), FPO_OK);
   EXPECT_EQ(count, 4u);
   for (uint32_t i = 0; i < 4; ++i) {
-    fpo_set *set = nullptr;
+    fpo_set* set = nullptr;
     ASSERT_EQ(fpo_store_find(store, nullptr, 256, i, &set), FPO_OK);
-    EXPECT_EQ(fpo_set_seed(set), i); // stored seeds are 0..3, inserted shuffled
+    EXPECT_EQ(fpo_set_seed(set), i);  // stored seeds are 0..3, inserted shuffled
     fpo_set_release(set);
   }
   fpo_store_close(store);
@@ -178,12 +167,12 @@ TEST_F(StoreTest, SeedIndexOrdersBySeed) {
 
 TEST_F(StoreTest, MethodFilter) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
+  fpo_store* store = open(path("s.fpo"));
   uint32_t count = 0;
   // Any FPO method: fpo-global seed 5 and fpo-local seed 7, not "random".
   ASSERT_EQ(fpo_store_count(store, nullptr, 512, &count), FPO_OK);
   EXPECT_EQ(count, 2u);
-  fpo_set *set = nullptr;
+  fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 512, 0, &set), FPO_OK);
   EXPECT_EQ(fpo_set_seed(set), 5u);
   fpo_set_release(set);
@@ -210,18 +199,18 @@ TEST_F(StoreTest, MethodFilter) {
 TEST_F(StoreTest, OneSetPerSeedPrefersBestAverageMindist) {
   std::vector<Row> rows = {
       {"fpo-global", 128, 4, 0.85, "{\"a\":1}"},
-      {"fpo-local", 128, 4, 0.95, "{}", encode(points_for(128, 1004))}, // best for seed 4
+      {"fpo-local", 128, 4, 0.95, "{}", encode(points_for(128, 1004))},  // best for seed 4
       {"fpo-global", 128, 4, 0.90, "{\"a\":2}"},
-      {"fpo-global", 128, 9, 0.90, "{\"a\":1}", encode(points_for(128, 1009))}, // tie, first
+      {"fpo-global", 128, 9, 0.90, "{\"a\":1}", encode(points_for(128, 1009))},  // tie, first
       {"fpo-global", 128, 9, 0.90, "{\"a\":2}"},
   };
   make_store(path("s.fpo"), rows);
-  fpo_store *store = open(path("s.fpo"));
+  fpo_store* store = open(path("s.fpo"));
   uint32_t count = 0;
   ASSERT_EQ(fpo_store_count(store, nullptr, 128, &count), FPO_OK);
   EXPECT_EQ(count, 2u);
 
-  fpo_set *set = nullptr;
+  fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 128, 0, &set), FPO_OK);
   EXPECT_EQ(fpo_set_seed(set), 4u);
   EXPECT_STREQ(fpo_set_method(set), "fpo-local");
@@ -235,15 +224,15 @@ TEST_F(StoreTest, OneSetPerSeedPrefersBestAverageMindist) {
   // Within one method the same rule picks among parameter variants.
   ASSERT_EQ(fpo_store_find(store, "fpo-global", 128, 0, &set), FPO_OK);
   EXPECT_EQ(fpo_set_seed(set), 4u);
-  EXPECT_EQ(fpo_set_points(set)[0], points_for(128, 4)[0]); // the 0.90 row
+  EXPECT_EQ(fpo_set_points(set)[0], points_for(128, 4)[0]);  // the 0.90 row
   fpo_set_release(set);
   fpo_store_close(store);
 }
 
 TEST_F(StoreTest, NotFoundSaysWhichKind) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
-  fpo_set *set = reinterpret_cast<fpo_set *>(store);
+  fpo_store* store = open(path("s.fpo"));
+  fpo_set* set = reinterpret_cast<fpo_set*>(store);
 
   EXPECT_EQ(fpo_store_find(store, nullptr, 300, 0, &set), FPO_NOT_FOUND);
   EXPECT_EQ(set, nullptr);
@@ -258,11 +247,9 @@ TEST_F(StoreTest, NotFoundSaysWhichKind) {
   EXPECT_STREQ(fpo_store_errmsg(store), "no set with n = 100000 (nearest stored: 512 below)");
 
   EXPECT_EQ(fpo_store_find(store, "fpo-local", 256, 0, &set), FPO_NOT_FOUND);
-  EXPECT_STREQ(fpo_store_errmsg(store),
-               "no set with n = 256 and method 'fpo-local' (nearest stored: 512 above)");
+  EXPECT_STREQ(fpo_store_errmsg(store), "no set with n = 256 and method 'fpo-local' (nearest stored: 512 above)");
   EXPECT_EQ(fpo_store_find(store, "random", 512, 1, &set), FPO_NOT_FOUND);
-  EXPECT_STREQ(fpo_store_errmsg(store),
-               "only 1 set with n = 512 and method 'random'; seed index 1 requested");
+  EXPECT_STREQ(fpo_store_errmsg(store), "only 1 set with n = 512 and method 'random'; seed index 1 requested");
   EXPECT_EQ(fpo_store_find(store, "nope", 512, 0, &set), FPO_NOT_FOUND);
   EXPECT_TRUE(contains(fpo_store_errmsg(store), "no sets of that method"));
 
@@ -275,8 +262,8 @@ TEST_F(StoreTest, NotFoundSaysWhichKind) {
 
 TEST_F(StoreTest, EmptyStoreNotFound) {
   make_store(path("s.fpo"), {});
-  fpo_store *store = open(path("s.fpo"));
-  fpo_set *set = nullptr;
+  fpo_store* store = open(path("s.fpo"));
+  fpo_set* set = nullptr;
   EXPECT_EQ(fpo_store_find(store, nullptr, 256, 0, &set), FPO_NOT_FOUND);
   EXPECT_STREQ(fpo_store_errmsg(store), "no set with n = 256 (the store holds no FPO sets)");
   uint32_t count = 7;
@@ -286,14 +273,14 @@ TEST_F(StoreTest, EmptyStoreNotFound) {
 }
 
 TEST_F(StoreTest, NullHandlesAndArguments) {
-  fpo_set *set = nullptr;
+  fpo_set* set = nullptr;
   uint32_t count = 0;
   int version = 0;
   EXPECT_EQ(fpo_store_find(nullptr, nullptr, 256, 0, &set), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_store_count(nullptr, nullptr, 256, &count), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_store_schema_version(nullptr, &version), FPO_INVALID_HANDLE);
   EXPECT_STREQ(fpo_store_errmsg(nullptr), "");
-  fpo_store_close(nullptr); // no-ops
+  fpo_store_close(nullptr);  // no-ops
   fpo_set_release(nullptr);
   EXPECT_EQ(fpo_set_size(nullptr), 0u);
   EXPECT_EQ(fpo_set_points(nullptr), nullptr);
@@ -301,7 +288,7 @@ TEST_F(StoreTest, NullHandlesAndArguments) {
   EXPECT_STREQ(fpo_set_method(nullptr), "");
 
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = nullptr;
+  fpo_store* store = nullptr;
   EXPECT_EQ(fpo_store_open(path("s.fpo").c_str(), nullptr, nullptr), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(fpo_store_open(nullptr, nullptr, &store), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(store, nullptr);
@@ -323,8 +310,8 @@ TEST_F(StoreTest, OpenErrmsgIsPerOpen) {
   make_store(path("s.fpo"), standard_rows());
   open_fails(path("missing.fpo"), FPO_CANNOT_OPEN);
   EXPECT_STRNE(fpo_open_errmsg(), "");
-  fpo_store *store = open(path("s.fpo"));
-  EXPECT_STREQ(fpo_open_errmsg(), ""); // the last open succeeded
+  fpo_store* store = open(path("s.fpo"));
+  EXPECT_STREQ(fpo_open_errmsg(), "");  // the last open succeeded
   fpo_store_close(store);
   // The message is per thread: another thread sees its own (none).
   open_fails(path("missing.fpo"), FPO_CANNOT_OPEN);
@@ -336,7 +323,7 @@ TEST_F(StoreTest, OpenErrmsgIsPerOpen) {
 TEST_F(StoreTest, MissingPathCannotOpen) {
   const std::string msg = open_fails(path("missing.fpo"), FPO_CANNOT_OPEN);
   EXPECT_TRUE(contains(msg, path("missing.fpo").string())) << msg;
-  EXPECT_FALSE(fs::exists(path("missing.fpo"))); // read-only: nothing created
+  EXPECT_FALSE(fs::exists(path("missing.fpo")));  // read-only: nothing created
   EXPECT_TRUE(contains(open_fails(dir_, FPO_CANNOT_OPEN), "directory"));
   EXPECT_EQ(open_fails("", FPO_CANNOT_OPEN), "cannot open '': the path is empty");
 }
@@ -344,28 +331,29 @@ TEST_F(StoreTest, MissingPathCannotOpen) {
 TEST_F(StoreTest, NonSqliteFileIsNotAStore) {
   std::ofstream(path("text.fpo")) << "this is not an SQLite database, just some text\n";
   const std::string msg = open_fails(path("text.fpo"), FPO_NOT_A_STORE);
-  EXPECT_TRUE(contains(msg, "'" + path("text.fpo").string() + "' is not an fpo-tiles store"))
-      << msg;
-  std::ofstream(path("empty.fpo")).close(); // SQLite reads an empty file as an empty db
+  EXPECT_TRUE(contains(msg, "'" + path("text.fpo").string() + "' is not an fpo-tiles store")) << msg;
+  std::ofstream(path("empty.fpo")).close();  // SQLite reads an empty file as an empty db
   open_fails(path("empty.fpo"), FPO_NOT_A_STORE);
 }
 
 TEST_F(StoreTest, ForeignSqliteDatabaseIsNotAStore) {
   {
-    sqlite3 *db = nullptr;
+    sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path("other.db").c_str(), &db), SQLITE_OK);
-    exec(db, "PRAGMA application_id = 42; PRAGMA user_version = 1;"
-             "CREATE TABLE point_set (x INTEGER);");
+    exec(db,
+         "PRAGMA application_id = 42; PRAGMA user_version = 1;"
+         "CREATE TABLE point_set (x INTEGER);");
     sqlite3_close(db);
   }
   std::string msg = open_fails(path("other.db"), FPO_NOT_A_STORE);
   EXPECT_TRUE(contains(msg, "is not an fpo-tiles store")) << msg;
 
   {
-    sqlite3 *db = nullptr;
+    sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path("tableless.db").c_str(), &db), SQLITE_OK);
-    exec(db, "PRAGMA application_id = 1179668308; PRAGMA user_version = 1;"
-             "CREATE TABLE something_else (x INTEGER);");
+    exec(db,
+         "PRAGMA application_id = 1179668308; PRAGMA user_version = 1;"
+         "CREATE TABLE something_else (x INTEGER);");
     sqlite3_close(db);
   }
   msg = open_fails(path("tableless.db"), FPO_NOT_A_STORE);
@@ -390,23 +378,19 @@ TEST_F(StoreTest, CorruptBlobs) {
   std::vector<double> one_pts = points_for(64, 3);
   one_pts[0] = 1.0;
   std::vector<Row> rows = {
-      {"fpo-global", 64, 0, 0.9, "{}", encode(points_for(63, 0))}, // 16 bytes short
-      {"fpo-global", 64, 1, 0.9, "{}", encode(nan_pts)},
-      {"fpo-global", 64, 2, 0.9, "{}", encode(big_pts)},
-      {"fpo-global", 64, 3, 0.9, "{}", encode(one_pts)},
-      {"fpo-global", 64, 4, 0.9},
+      {"fpo-global", 64, 0, 0.9, "{}", encode(points_for(63, 0))},  // 16 bytes short
+      {"fpo-global", 64, 1, 0.9, "{}", encode(nan_pts)},           {"fpo-global", 64, 2, 0.9, "{}", encode(big_pts)},
+      {"fpo-global", 64, 3, 0.9, "{}", encode(one_pts)},           {"fpo-global", 64, 4, 0.9},
   };
   make_store(path("s.fpo"), rows);
-  fpo_store *store = open(path("s.fpo"));
-  fpo_set *set = nullptr;
+  fpo_store* store = open(path("s.fpo"));
+  fpo_set* set = nullptr;
   EXPECT_EQ(fpo_store_find(store, nullptr, 64, 0, &set), FPO_CORRUPT);
-  EXPECT_TRUE(contains(fpo_store_errmsg(store), "1008 bytes, expected 1024"))
-      << fpo_store_errmsg(store);
+  EXPECT_TRUE(contains(fpo_store_errmsg(store), "1008 bytes, expected 1024")) << fpo_store_errmsg(store);
   EXPECT_EQ(fpo_store_find(store, nullptr, 64, 1, &set), FPO_CORRUPT);
   EXPECT_TRUE(contains(fpo_store_errmsg(store), "coordinate 17")) << fpo_store_errmsg(store);
   EXPECT_EQ(fpo_store_find(store, nullptr, 64, 2, &set), FPO_CORRUPT);
-  EXPECT_TRUE(contains(fpo_store_errmsg(store), "is 1.5, outside [0,1)"))
-      << fpo_store_errmsg(store);
+  EXPECT_TRUE(contains(fpo_store_errmsg(store), "is 1.5, outside [0,1)")) << fpo_store_errmsg(store);
   EXPECT_EQ(fpo_store_find(store, nullptr, 64, 3, &set), FPO_CORRUPT);
   EXPECT_EQ(set, nullptr);
   // A bad set does not spoil the others.
@@ -419,8 +403,8 @@ TEST_F(StoreTest, ReadingLeavesTheFileUntouched) {
   make_store(path("s.fpo"), standard_rows());
   const std::string before = read_file(path("s.fpo"));
   for (int flags : {FPO_OPEN_DEFAULT, FPO_OPEN_IMMUTABLE}) {
-    fpo_store *store = open(path("s.fpo"), flags);
-    fpo_set *set = nullptr;
+    fpo_store* store = open(path("s.fpo"), flags);
+    fpo_set* set = nullptr;
     ASSERT_EQ(fpo_store_find(store, nullptr, 256, 1, &set), FPO_OK);
     fpo_set_release(set);
     EXPECT_EQ(fpo_store_find(store, nullptr, 300, 0, &set), FPO_NOT_FOUND);
@@ -428,18 +412,18 @@ TEST_F(StoreTest, ReadingLeavesTheFileUntouched) {
   }
   EXPECT_EQ(read_file(path("s.fpo")), before);
   size_t files = 0;
-  for (const auto &entry : fs::directory_iterator(dir_)) {
+  for (const auto& entry : fs::directory_iterator(dir_)) {
     (void)entry;
     ++files;
   }
-  EXPECT_EQ(files, 1u); // no journal, WAL or shm file left behind
+  EXPECT_EQ(files, 1u);  // no journal, WAL or shm file left behind
 }
 
 TEST_F(StoreTest, ImmutableOpenWorks) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"), FPO_OPEN_IMMUTABLE);
+  fpo_store* store = open(path("s.fpo"), FPO_OPEN_IMMUTABLE);
   ASSERT_NE(store, nullptr);
-  fpo_set *set = nullptr;
+  fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, "fpo-global", 512, 0, &set), FPO_OK);
   EXPECT_EQ(fpo_set_seed(set), 5u);
   fpo_set_release(set);
@@ -452,7 +436,7 @@ TEST_F(StoreTest, PathsWithUriCharacters) {
   const fs::path p = path("odd dir?#%20") / "st%ore #1?.fpo";
   make_store(p, standard_rows());
   for (int flags : {FPO_OPEN_DEFAULT, FPO_OPEN_IMMUTABLE}) {
-    fpo_store *store = open(p, flags);
+    fpo_store* store = open(p, flags);
     ASSERT_NE(store, nullptr);
     uint32_t count = 0;
     EXPECT_EQ(fpo_store_count(store, nullptr, 256, &count), FPO_OK);
@@ -462,7 +446,7 @@ TEST_F(StoreTest, PathsWithUriCharacters) {
   // A relative path works too.
   const fs::path cwd = fs::current_path();
   fs::current_path(path("odd dir?#%20"));
-  fpo_store *store = open("st%ore #1?.fpo");
+  fpo_store* store = open("st%ore #1?.fpo");
   EXPECT_NE(store, nullptr);
   fpo_store_close(store);
   fs::current_path(cwd);
@@ -470,8 +454,8 @@ TEST_F(StoreTest, PathsWithUriCharacters) {
 
 TEST_F(StoreTest, SetsOutliveTheirStore) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
-  fpo_set *set = nullptr;
+  fpo_store* store = open(path("s.fpo"));
+  fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 256, 0, &set), FPO_OK);
   fpo_store_close(store);
   EXPECT_EQ(fpo_set_size(set), 256u);
@@ -482,25 +466,22 @@ TEST_F(StoreTest, SetsOutliveTheirStore) {
 
 TEST_F(StoreTest, ConcurrentLookupsOnOneStore) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
+  fpo_store* store = open(path("s.fpo"));
   std::atomic<int> failures{0};
   std::vector<std::thread> threads;
   for (int t = 0; t < 8; ++t)
     threads.emplace_back([&, t] {
       for (int i = 0; i < 200; ++i) {
         const uint32_t index = static_cast<uint32_t>((t + i) % 4);
-        fpo_set *set = nullptr;
-        if (fpo_store_find(store, nullptr, 256, index, &set) != FPO_OK ||
-            fpo_set_seed(set) != index ||
+        fpo_set* set = nullptr;
+        if (fpo_store_find(store, nullptr, 256, index, &set) != FPO_OK || fpo_set_seed(set) != index ||
             fpo_set_points(set)[7] != points_for(256, index)[7])
           ++failures;
         fpo_set_release(set);
-        if (fpo_store_find(store, nullptr, 300, 0, &set) != FPO_NOT_FOUND)
-          ++failures;
+        if (fpo_store_find(store, nullptr, 300, 0, &set) != FPO_NOT_FOUND) ++failures;
       }
     });
-  for (auto &th : threads)
-    th.join();
+  for (auto& th : threads) th.join();
   EXPECT_EQ(failures.load(), 0);
   fpo_store_close(store);
 }
@@ -528,61 +509,59 @@ TEST_F(StoreTest, CppWrapper) {
   EXPECT_GT(q.d_min, 0.0);
 
   fpo::PointSet moved = std::move(set);
-  EXPECT_EQ(set.size(), 0u); // NOLINT: a moved-from set is empty
+  EXPECT_EQ(set.size(), 0u);  // NOLINT: a moved-from set is empty
   EXPECT_EQ(set.method(), "");
   EXPECT_EQ(moved.size(), 256u);
 
   try {
     store.find(300);
     FAIL() << "expected fpo::Error";
-  } catch (const fpo::Error &e) {
+  } catch (const fpo::Error& e) {
     EXPECT_EQ(e.code(), FPO_NOT_FOUND);
     EXPECT_TRUE(contains(e.what(), "nearest stored: 256 below, 512 above")) << e.what();
   }
   try {
     fpo::Store::open(path("missing.fpo").string());
     FAIL() << "expected fpo::Error";
-  } catch (const fpo::Error &e) {
+  } catch (const fpo::Error& e) {
     EXPECT_EQ(e.code(), FPO_CANNOT_OPEN);
     EXPECT_TRUE(contains(e.what(), "missing.fpo")) << e.what();
   }
 
   fpo::Store other = std::move(store);
   EXPECT_EQ(other.count(256), 4u);
-  for (fpo::Store *s : {&store, &other}) {
+  for (fpo::Store* s : {&store, &other}) {
     s->close();
-    s->close(); // closing twice is harmless
+    s->close();  // closing twice is harmless
     try {
       s->find(256);
       FAIL() << "expected fpo::Error";
-    } catch (const fpo::Error &e) {
+    } catch (const fpo::Error& e) {
       EXPECT_EQ(e.code(), FPO_INVALID_HANDLE);
     }
     EXPECT_THROW(s->count(256), fpo::Error);
     EXPECT_THROW(s->schema_version(), fpo::Error);
   }
-  EXPECT_EQ(moved.size(), 256u); // still valid after the store closed
+  EXPECT_EQ(moved.size(), 256u);  // still valid after the store closed
 }
 
 TEST_F(StoreTest, VersionsAgree) {
   EXPECT_STREQ(fpo_version(), FPO_VERSION_STRING);
   EXPECT_EQ(fpo_version_number(), FPO_VERSION_NUMBER);
-  EXPECT_EQ(FPO_VERSION_NUMBER,
-            FPO_VERSION_MAJOR * 10000 + FPO_VERSION_MINOR * 100 + FPO_VERSION_PATCH);
-  EXPECT_EQ(std::string(fpo::version()),
-            std::to_string(FPO_VERSION_MAJOR) + "." + std::to_string(FPO_VERSION_MINOR) + "." +
-                std::to_string(FPO_VERSION_PATCH));
+  EXPECT_EQ(FPO_VERSION_NUMBER, FPO_VERSION_MAJOR * 10000 + FPO_VERSION_MINOR * 100 + FPO_VERSION_PATCH);
+  EXPECT_EQ(std::string(fpo::version()), std::to_string(FPO_VERSION_MAJOR) + "." + std::to_string(FPO_VERSION_MINOR) +
+                                             "." + std::to_string(FPO_VERSION_PATCH));
 }
 
 TEST_F(StoreTest, NearestAboveIsOptInAndSaysSo) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
+  fpo_store* store = open(path("s.fpo"));
   uint32_t below = 1, above = 1;
   ASSERT_EQ(fpo_store_nearest(store, nullptr, 300, &below, &above), FPO_OK);
   EXPECT_EQ(below, 256u);
   EXPECT_EQ(above, 512u);
   ASSERT_EQ(fpo_store_nearest(store, nullptr, 256, &below, &above), FPO_OK);
-  EXPECT_EQ(below, 64u); // strictly below and above, stored or not
+  EXPECT_EQ(below, 64u);  // strictly below and above, stored or not
   EXPECT_EQ(above, 512u);
   ASSERT_EQ(fpo_store_nearest(store, nullptr, 10, &below, &above), FPO_OK);
   EXPECT_EQ(below, 0u);
@@ -591,26 +570,25 @@ TEST_F(StoreTest, NearestAboveIsOptInAndSaysSo) {
 
   fpo_query q;
   fpo_query_init(&q, 300);
-  fpo_set *set = nullptr;
-  EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_NOT_FOUND); // the default never substitutes
+  fpo_set* set = nullptr;
+  EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_NOT_FOUND);  // the default never substitutes
   q.missing_n = FPO_MISSING_N_NEAREST_ABOVE;
   ASSERT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK);
   EXPECT_EQ(fpo_set_size(set), 512u);
   EXPECT_EQ(fpo_set_seed(set), 5u);
   fpo_set_release(set);
-  q.n = 256; // a stored n is used as is
+  q.n = 256;  // a stored n is used as is
   ASSERT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK);
   EXPECT_EQ(fpo_set_size(set), 256u);
   fpo_set_release(set);
   q.n = 300;
-  q.seed_index = 5; // 512 has two FPO seeds
+  q.seed_index = 5;  // 512 has two FPO seeds
   EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_NOT_FOUND);
   EXPECT_STREQ(fpo_store_errmsg(store), "only 2 sets with n = 512; seed index 5 requested");
   q.n = 1000;
   q.seed_index = 0;
   EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_NOT_FOUND);
-  EXPECT_STREQ(fpo_store_errmsg(store),
-               "no set with n = 1000 (nearest stored: 512 below; none above to use)");
+  EXPECT_STREQ(fpo_store_errmsg(store), "no set with n = 1000 (nearest stored: 512 below; none above to use)");
   q.missing_n = 7;
   EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(fpo_store_lookup(store, nullptr, &set), FPO_INVALID_ARGUMENT);
@@ -624,26 +602,24 @@ TEST_F(StoreTest, NearestAboveIsOptInAndSaysSo) {
 
 TEST_F(StoreTest, Float32PointsAreTheRoundedPoints) {
   std::vector<double> pts = points_for(64, 0);
-  pts[0] = 0x1.fffffffffffffp-1; // rounds to 1.0f: must be clamped
+  pts[0] = 0x1.fffffffffffffp-1;  // rounds to 1.0f: must be clamped
   make_store(path("s.fpo"), {{"fpo-global", 64, 0, 0.9, "{}", encode(pts)}});
   fpo::Store store = fpo::Store::open(path("s.fpo").string());
   const fpo::PointSet set = store.find(64);
   EXPECT_EQ(set.data_f32()[0], 0x1.fffffep-1f);
-  for (size_t i = 1; i < 128; ++i)
-    ASSERT_EQ(set.data_f32()[i], static_cast<float>(pts[i]));
+  for (size_t i = 1; i < 128; ++i) ASSERT_EQ(set.data_f32()[i], static_cast<float>(pts[i]));
 }
 
 TEST_F(StoreTest, CatalogueListsEveryMethodAndSize) {
   make_store(path("s.fpo"), standard_rows());
-  fpo_store *store = open(path("s.fpo"));
-  fpo_catalog *cat = nullptr;
+  fpo_store* store = open(path("s.fpo"));
+  fpo_catalog* cat = nullptr;
   ASSERT_EQ(fpo_store_catalog(store, &cat), FPO_OK);
   std::vector<std::string> rows;
   for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
-    const fpo_catalog_entry *e = fpo_catalog_entry_at(cat, i);
-    rows.push_back(std::string(e->method) + " " + std::to_string(e->n) + " k" +
-                   std::to_string(e->k) + " x" + std::to_string(e->seeds) + " '" +
-                   e->partition_methods + "'");
+    const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
+    rows.push_back(std::string(e->method) + " " + std::to_string(e->n) + " k" + std::to_string(e->k) + " x" +
+                   std::to_string(e->seeds) + " '" + e->partition_methods + "'");
   }
   fpo_catalog_destroy(cat);
   const std::vector<std::string> expected = {"fpo-global 64 k1 x1 ''", "fpo-global 256 k1 x4 ''",
@@ -667,13 +643,13 @@ TEST_F(StoreTest, OpenOptions) {
   EXPECT_EQ(o.cache_bytes, FPO_DEFAULT_CACHE_BYTES);
   o.flags = FPO_OPEN_IMMUTABLE;
   o.cache_bytes = 12345;
-  fpo_store *store = nullptr;
+  fpo_store* store = nullptr;
   ASSERT_EQ(fpo_store_open(path("s.fpo").c_str(), &o, &store), FPO_OK);
   fpo_cache_stats st{};
   ASSERT_EQ(fpo_store_cache_stats(store, &st), FPO_OK);
   EXPECT_EQ(st.limit, 12345u);
   fpo_store_close(store);
-  ASSERT_EQ(fpo_store_open(path("s.fpo").c_str(), nullptr, &store), FPO_OK); // defaults
+  ASSERT_EQ(fpo_store_open(path("s.fpo").c_str(), nullptr, &store), FPO_OK);  // defaults
   ASSERT_EQ(fpo_store_cache_stats(store, &st), FPO_OK);
   EXPECT_EQ(st.limit, FPO_DEFAULT_CACHE_BYTES);
   fpo_store_close(store);

@@ -2,10 +2,6 @@
 // A corpus of damaged stores. Every one must give an error code with a
 // message, never a crash or a wrong answer passed off as right; run it under
 // AddressSanitizer and UBSan with -DFPO_SANITIZE=address.
-#include "fpo/fpo.h"
-#include "support/runtime_store_builder.h"
-#include "support/test_helpers.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,21 +16,24 @@
 #include <string>
 #include <vector>
 
+#include "fpo/fpo.h"
+#include "support/runtime_store_builder.h"
+#include "support/test_helpers.h"
+
 namespace {
 
 using fpo_rt::points_for;
 using fpo_rt::SetRow;
 using fpo_rt::StoreBuilder;
 
-constexpr size_t kPage = 4096; // SQLite's default page size
+constexpr size_t kPage = 4096;  // SQLite's default page size
 
 // Sets of n = 64 (inline in a leaf page), 256 (one overflow page) and 1024
 // (an overflow chain), with partitions.
-void build_base(StoreBuilder &b) {
+void build_base(StoreBuilder& b) {
   for (int64_t seed = 0; seed < 3; ++seed) {
     const int64_t id = b.add_set(SetRow{"fpo-global", 64, seed});
-    b.add_partition(id, 2, "greedy", 0.5,
-                    fpo_rt::permutation_for(64, 1 + static_cast<uint64_t>(seed)));
+    b.add_partition(id, 2, "greedy", 0.5, fpo_rt::permutation_for(64, 1 + static_cast<uint64_t>(seed)));
   }
   for (int64_t seed = 0; seed < 2; ++seed) {
     const int64_t id = b.add_set(SetRow{"fpo-global", 256, seed});
@@ -43,8 +42,8 @@ void build_base(StoreBuilder &b) {
   b.add_set(SetRow{"fpo-global", 1024, 0});
 }
 
-std::string slurp(const std::string &path) { return fpo_rt::read_text(path); }
-void spit(const std::string &path, const std::string &bytes) {
+std::string slurp(const std::string& path) { return fpo_rt::read_text(path); }
+void spit(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
 }
 
@@ -53,28 +52,25 @@ void spit(const std::string &path, const std::string &bytes) {
 struct Outcome {
   std::set<int> codes;
   bool messages_ok = true;
-  bool points_ok = true; // every served coordinate in [0,1)
+  bool points_ok = true;  // every served coordinate in [0,1)
   std::string first_message;
 
-  void note(int rc, const char *message) {
+  void note(int rc, const char* message) {
     codes.insert(rc);
-    if (rc != FPO_OK && (message == nullptr || *message == '\0'))
-      messages_ok = false;
-    if (rc != FPO_OK && first_message.empty() && message != nullptr)
-      first_message = message;
+    if (rc != FPO_OK && (message == nullptr || *message == '\0')) messages_ok = false;
+    if (rc != FPO_OK && first_message.empty() && message != nullptr) first_message = message;
   }
   bool failed() const { return codes.size() > 1 || codes.count(FPO_OK) == 0; }
 };
 
-void check_set(fpo_set *set, Outcome &out) {
+void check_set(fpo_set* set, Outcome& out) {
   const size_t n = fpo_set_size(set);
-  const double *p = fpo_set_points(set);
+  const double* p = fpo_set_points(set);
   for (size_t i = 0; i < 2 * n; ++i)
-    if (!(p[i] >= 0.0 && p[i] < 1.0))
-      out.points_ok = false;
-  fpo_tile *tile = nullptr;
+    if (!(p[i] >= 0.0 && p[i] < 1.0)) out.points_ok = false;
+  fpo_tile* tile = nullptr;
   if (fpo_tile_create(set, 4, &tile) == FPO_OK) {
-    const double *pts = nullptr;
+    const double* pts = nullptr;
     size_t count = 0;
     fpo_tile_pixel(tile, 1, 2, &pts, nullptr, &count);
   }
@@ -82,44 +78,40 @@ void check_set(fpo_set *set, Outcome &out) {
 }
 
 // Opens the store (both ways) and runs every kind of call on it.
-Outcome exercise(const std::string &path) {
+Outcome exercise(const std::string& path) {
   Outcome out;
   for (int flags : {FPO_OPEN_DEFAULT, FPO_OPEN_IMMUTABLE}) {
-    fpo_store *s = nullptr;
+    fpo_store* s = nullptr;
     fpo_open_options o;
     fpo_open_options_init(&o);
     o.flags = flags;
     const int rc = fpo_store_open(path.c_str(), &o, &s);
     out.note(rc, fpo_open_errmsg());
     if (rc != FPO_OK) {
-      if (s != nullptr)
-        out.messages_ok = false; // a failed open must not hand out a handle
+      if (s != nullptr) out.messages_ok = false;  // a failed open must not hand out a handle
       continue;
     }
-    fpo_catalog *cat = nullptr;
+    fpo_catalog* cat = nullptr;
     int crc = fpo_store_catalog(s, &cat);
     out.note(crc, fpo_store_errmsg(s));
     // (n, k, seeds): what the base store has, and what the catalogue says.
-    std::vector<std::array<uint32_t, 3>> wanted = {
-        {64, 1, 3}, {64, 2, 3}, {256, 1, 2}, {256, 4, 2}, {1024, 1, 1}};
+    std::vector<std::array<uint32_t, 3>> wanted = {{64, 1, 3}, {64, 2, 3}, {256, 1, 2}, {256, 4, 2}, {1024, 1, 1}};
     for (size_t i = 0; i < fpo_catalog_size(cat) && i < 16; ++i) {
-      const fpo_catalog_entry *e = fpo_catalog_entry_at(cat, i);
+      const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
       wanted.push_back({e->n, e->k, std::min(e->seeds, 8u)});
     }
     fpo_catalog_destroy(cat);
-    for (const auto &[n, k, seeds] : wanted)
+    for (const auto& [n, k, seeds] : wanted)
       for (uint32_t index = 0; index < seeds; ++index) {
         fpo_query q;
         fpo_query_init(&q, n);
         q.k = k;
         q.seed_index = index;
-        fpo_set *set = nullptr;
+        fpo_set* set = nullptr;
         const int lrc = fpo_store_lookup(s, &q, &set);
         out.note(lrc, fpo_store_errmsg(s));
-        if ((lrc == FPO_OK) != (set != nullptr))
-          out.messages_ok = false;
-        if (set != nullptr)
-          check_set(set, out);
+        if ((lrc == FPO_OK) != (set != nullptr)) out.messages_ok = false;
+        if (set != nullptr) check_set(set, out);
         fpo_set_release(set);
       }
     uint32_t count = 0, below = 0, above = 0;
@@ -131,20 +123,19 @@ Outcome exercise(const std::string &path) {
 }
 
 // The first page whose bytes contain `needle`, 1-based.
-size_t page_holding(const std::string &file, const std::string &needle) {
+size_t page_holding(const std::string& file, const std::string& needle) {
   const size_t at = file.find(needle);
   return at == std::string::npos ? 0 : at / kPage + 1;
 }
 
 std::string zero_page(std::string file, size_t page) {
   const size_t from = (page - 1) * kPage;
-  for (size_t i = from; i < from + kPage && i < file.size(); ++i)
-    file[i] = '\0';
+  for (size_t i = from; i < from + kPage && i < file.size(); ++i) file[i] = '\0';
   return file;
 }
 
 class DamagedStore : public testing::Test {
-protected:
+ protected:
   void SetUp() override {
     {
       StoreBuilder b(base());
@@ -152,14 +143,14 @@ protected:
     }
     pristine_ = slurp(base());
     const Outcome ok = exercise(base());
-    ASSERT_FALSE(ok.failed()) << ok.first_message; // the base store is sound
+    ASSERT_FALSE(ok.failed()) << ok.first_message;  // the base store is sound
   }
 
   std::string base() const { return dir_.file("base.fpo"); }
-  std::string file(const std::string &name) const { return dir_.file(name); }
+  std::string file(const std::string& name) const { return dir_.file(name); }
 
   // Builds a store with the base content, then runs `damage` on it (SQL).
-  std::string built(const std::string &name, const std::function<void(StoreBuilder &)> &damage) {
+  std::string built(const std::string& name, const std::function<void(StoreBuilder&)>& damage) {
     const std::string p = file(name);
     StoreBuilder b(p);
     build_base(b);
@@ -169,20 +160,20 @@ protected:
 
   // Exercises `path`, expecting `code` among the results and a message for
   // every failure.
-  void expect_damage(const std::string &path, int code, const std::string &what) {
+  void expect_damage(const std::string& path, int code, const std::string& what) {
     const Outcome out = exercise(path);
     EXPECT_TRUE(out.failed()) << what << ": no error reported";
     EXPECT_TRUE(out.messages_ok) << what << ": a failure without a message";
     EXPECT_TRUE(out.points_ok) << what << ": served a coordinate outside [0,1)";
-    EXPECT_EQ(out.codes.count(code), 1u)
-        << what << ": expected " << fpo_errstr(code) << ", first message: " << out.first_message;
+    EXPECT_EQ(out.codes.count(code), 1u) << what << ": expected " << fpo_errstr(code)
+                                         << ", first message: " << out.first_message;
   }
 
   fpo_test::TempDir dir_;
   std::string pristine_;
 };
 
-} // namespace
+}  // namespace
 
 TEST_F(DamagedStore, TruncatedFiles) {
   ASSERT_GT(pristine_.size(), 6 * kPage);
@@ -204,11 +195,10 @@ TEST_F(DamagedStore, ZeroedPages) {
   expect_damage(file("z1.fpo"), FPO_NOT_A_STORE, "zeroed header page");
 
   // The point_set table's root page.
-  sqlite3 *db = nullptr;
+  sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(base().c_str(), &db), SQLITE_OK);
-  sqlite3_stmt *st = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT rootpage FROM sqlite_master WHERE name = 'point_set'",
-                               -1, &st, nullptr),
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, "SELECT rootpage FROM sqlite_master WHERE name = 'point_set'", -1, &st, nullptr),
             SQLITE_OK);
   ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
   const auto root = static_cast<size_t>(sqlite3_column_int64(st, 0));
@@ -267,36 +257,32 @@ TEST_F(DamagedStore, BadBlobsAndRows) {
       {"empty BLOB", "UPDATE point_set SET points = x'' WHERE n = 1024"},
       {"points as text", "UPDATE point_set SET points = 'abc' WHERE n = 256 AND seed = 1"},
       {"negative seed", "UPDATE point_set SET seed = -3 WHERE n = 1024"},
-      {"short permutation",
-       "UPDATE point_partition SET permutation = substr(permutation, 5) WHERE k = 4"},
+      {"short permutation", "UPDATE point_partition SET permutation = substr(permutation, 5) WHERE k = 4"},
       {"zeroed permutation", "UPDATE point_partition SET permutation = zeroblob(256) WHERE k = 2"},
   };
   int i = 0;
-  for (const Case &c : cases) {
+  for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const std::string p = built("bad" + std::to_string(i++) + ".fpo",
-                                [&](StoreBuilder &b) { b.exec(c.sql); });
+    const std::string p = built("bad" + std::to_string(i++) + ".fpo", [&](StoreBuilder& b) { b.exec(c.sql); });
     expect_damage(p, FPO_CORRUPT, c.name);
   }
   // Coordinates that are not in [0,1): NaN, -inf, 1.0.
-  const double bad[] = {std::numeric_limits<double>::quiet_NaN(),
-                        -std::numeric_limits<double>::infinity(), 1.0};
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity(), 1.0};
   for (double value : bad) {
     std::vector<double> pts = points_for(64, 5);
     pts[7] = value;
-    const std::string p = built("coord" + std::to_string(i++) + ".fpo",
-                                [&](StoreBuilder &b) { b.add_points(pts, 5); });
+    const std::string p = built("coord" + std::to_string(i++) + ".fpo", [&](StoreBuilder& b) { b.add_points(pts, 5); });
     expect_damage(p, FPO_CORRUPT, "coordinate " + std::to_string(value));
   }
 }
 
 TEST_F(DamagedStore, WrongVersionsForeignFilesMissingTables) {
-  const std::string no_views = "DROP VIEW method_comparison; DROP VIEW set_quality; DROP VIEW quality_summary;"
-                               " DROP VIEW partition_summary; DROP VIEW partition_quality; DROP VIEW stratification_summary;";
-  const std::string no_partitions =
-      no_views + " DROP TABLE partition_subset; DROP TABLE point_partition;";
+  const std::string no_views =
+      "DROP VIEW method_comparison; DROP VIEW set_quality; DROP VIEW quality_summary;"
+      " DROP VIEW partition_summary; DROP VIEW partition_quality; DROP VIEW stratification_summary;";
+  const std::string no_partitions = no_views + " DROP TABLE partition_subset; DROP TABLE point_partition;";
   struct Case {
-    const char *name;
+    const char* name;
     int code;
     std::string sql;
   } cases[] = {
@@ -312,28 +298,25 @@ TEST_F(DamagedStore, WrongVersionsForeignFilesMissingTables) {
       {"no store_info", FPO_CORRUPT, "DROP TABLE store_info"},
       {"point_set without delta_avg", FPO_CORRUPT,
        no_views + " DROP INDEX point_set_by_n; ALTER TABLE point_set DROP COLUMN delta_avg"},
-      {"version 1 without store_info", FPO_CORRUPT,
-       "PRAGMA user_version = 1; DROP TABLE store_info"},
+      {"version 1 without store_info", FPO_CORRUPT, "PRAGMA user_version = 1; DROP TABLE store_info"},
   };
   int i = 0;
-  for (const Case &c : cases) {
+  for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const std::string p =
-        built("v" + std::to_string(i++) + ".fpo", [&](StoreBuilder &b) { b.exec(c.sql); });
+    const std::string p = built("v" + std::to_string(i++) + ".fpo", [&](StoreBuilder& b) { b.exec(c.sql); });
     expect_damage(p, c.code, c.name);
   }
 
   // A foreign SQLite file, and bytes that only start like SQLite.
   {
-    sqlite3 *db = nullptr;
+    sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(file("foreign.db").c_str(), &db), SQLITE_OK);
     sqlite3_exec(db, "CREATE TABLE t (x); INSERT INTO t VALUES (1)", nullptr, nullptr, nullptr);
     sqlite3_close(db);
   }
   expect_damage(file("foreign.db"), FPO_NOT_A_STORE, "foreign SQLite file");
   std::string garbage = pristine_.substr(0, 100);
-  for (size_t j = 100; j < 3 * kPage; ++j)
-    garbage += static_cast<char>((j * 2654435761u) >> 13);
+  for (size_t j = 100; j < 3 * kPage; ++j) garbage += static_cast<char>((j * 2654435761u) >> 13);
   spit(file("garbage.fpo"), garbage);
   const Outcome out = exercise(file("garbage.fpo"));
   EXPECT_TRUE(out.failed());
@@ -347,35 +330,31 @@ namespace {
 // A size the API's uint32_t cannot hold is damage, never truncated into
 // another size (4294967301 would read as 5).
 TEST_F(DamagedStore, SizesBeyond32BitsAreCorruptNotTruncated) {
-  const std::string big_n = built("big-n.fpo", [](StoreBuilder &b) {
-    b.exec("UPDATE point_set SET n = 4294967301 WHERE n = 1024");
-  });
+  const std::string big_n =
+      built("big-n.fpo", [](StoreBuilder& b) { b.exec("UPDATE point_set SET n = 4294967301 WHERE n = 1024"); });
   expect_damage(big_n, FPO_CORRUPT, "n = 2^32 + 5");
-  fpo_store *s = nullptr;
+  fpo_store* s = nullptr;
   ASSERT_EQ(fpo_store_open(big_n.c_str(), FPO_OPEN_DEFAULT, &s), FPO_OK) << fpo_open_errmsg();
   uint32_t below = 7, above = 7;
   EXPECT_EQ(fpo_store_nearest(s, nullptr, 300, &below, &above), FPO_CORRUPT);
-  EXPECT_NE(std::string(fpo_store_errmsg(s)).find("4294967301"), std::string::npos)
-      << fpo_store_errmsg(s);
-  fpo_catalog *cat = nullptr;
+  EXPECT_NE(std::string(fpo_store_errmsg(s)).find("4294967301"), std::string::npos) << fpo_store_errmsg(s);
+  fpo_catalog* cat = nullptr;
   EXPECT_EQ(fpo_store_catalog(s, &cat), FPO_CORRUPT);
   EXPECT_EQ(cat, nullptr);
   // The missing-n path reads the nearest n too: no set of 5 points is served.
   fpo_query q;
   fpo_query_init(&q, 300);
   q.missing_n = FPO_MISSING_N_NEAREST_ABOVE;
-  fpo_set *set = nullptr;
+  fpo_set* set = nullptr;
   EXPECT_EQ(fpo_store_lookup(s, &q, &set), FPO_CORRUPT) << fpo_store_errmsg(s);
   EXPECT_EQ(set, nullptr);
   fpo_store_close(s);
 
-  const std::string big_k = built("big-k.fpo", [](StoreBuilder &b) {
-    b.exec("UPDATE point_partition SET k = 4294967298 WHERE k = 2");
-  });
+  const std::string big_k =
+      built("big-k.fpo", [](StoreBuilder& b) { b.exec("UPDATE point_partition SET k = 4294967298 WHERE k = 2"); });
   expect_damage(big_k, FPO_CORRUPT, "k = 2^32 + 2");
-  const std::string negative_n = built("negative-n.fpo", [](StoreBuilder &b) {
-    b.exec("UPDATE point_set SET n = -64 WHERE n = 64");
-  });
+  const std::string negative_n =
+      built("negative-n.fpo", [](StoreBuilder& b) { b.exec("UPDATE point_set SET n = -64 WHERE n = 64"); });
   expect_damage(negative_n, FPO_CORRUPT, "n = -64");
 }
 
@@ -385,15 +364,14 @@ TEST_F(DamagedStore, SizesBeyond32BitsAreCorruptNotTruncated) {
 TEST_F(DamagedStore, HeaderBytesGiveCorruptOrNotAStoreNeverInternal) {
   {
     std::string bytes = pristine_;
-    bytes[47] = 5; // the schema format number: SQLite knows 1 to 4
+    bytes[47] = 5;  // the schema format number: SQLite knows 1 to 4
     spit(file("format5.fpo"), bytes);
     expect_damage(file("format5.fpo"), FPO_CORRUPT, "schema format number 5");
   }
   for (size_t at = 16; at < 100; ++at)
     for (const unsigned char value : {static_cast<unsigned char>(0x05), static_cast<unsigned char>(0xff)}) {
       std::string bytes = pristine_;
-      if (static_cast<unsigned char>(bytes[at]) == value)
-        continue;
+      if (static_cast<unsigned char>(bytes[at]) == value) continue;
       bytes[at] = static_cast<char>(value);
       const std::string p = file("header.fpo");
       spit(p, bytes);
@@ -405,4 +383,4 @@ TEST_F(DamagedStore, HeaderBytesGiveCorruptOrNotAStoreNeverInternal) {
     }
 }
 
-} // namespace
+}  // namespace

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 // fpo_hash and fpo_pixel_offset: exactly the formula in fpo.h, pinned values
 // (the same on every platform), and uniform, decorrelated offsets.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <set>
 #include <utility>
+
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
 
 namespace {
 
@@ -29,14 +29,13 @@ uint64_t documented_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed) 
   return mix(h ^ (dim + 3 * G));
 }
 
-std::pair<double, double> documented_offset(uint32_t px, uint32_t py, uint32_t dim,
-                                            uint64_t seed) {
+std::pair<double, double> documented_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed) {
   const uint64_t h = documented_hash(px, py, dim, seed);
   return {static_cast<double>(mix(h ^ (4 * G)) >> 11) * 0x1p-53,
           static_cast<double>(mix(h ^ (4 * G + 1)) >> 11) * 0x1p-53};
 }
 
-} // namespace
+}  // namespace
 
 TEST(Hash, MatchesTheDocumentedFormula) {
   const uint32_t coords[] = {0, 1, 2, 255, 1920, 65535, 0x80000000u, 0xffffffffu};
@@ -81,18 +80,18 @@ TEST(Hash, OffsetsAreUniformAndDistinct) {
       hashes.insert(fpo_hash(x, y, 3, 99));
     }
   const double n = kSide * kSide;
-  EXPECT_EQ(hashes.size(), static_cast<size_t>(n)); // no collisions among 2^16
+  EXPECT_EQ(hashes.size(), static_cast<size_t>(n));  // no collisions among 2^16
   // Means within 5 standard errors (sd of U(0,1) is 0.2887).
   EXPECT_NEAR(sum_u / n, 0.5, 5 * 0.2887 / std::sqrt(n));
   EXPECT_NEAR(sum_v / n, 0.5, 5 * 0.2887 / std::sqrt(n));
-  EXPECT_NEAR(sum_uv / n, 0.25, 0.005); // u and v uncorrelated
+  EXPECT_NEAR(sum_uv / n, 0.25, 0.005);  // u and v uncorrelated
   double chi_u = 0, chi_v = 0;
   const double expected = n / kBins;
   for (int b = 0; b < kBins; ++b) {
     chi_u += (hist_u[b] - expected) * (hist_u[b] - expected) / expected;
     chi_v += (hist_v[b] - expected) * (hist_v[b] - expected) / expected;
   }
-  EXPECT_LT(chi_u, 40.0); // chi-square, 15 degrees of freedom: p < 0.001 above 37.7
+  EXPECT_LT(chi_u, 40.0);  // chi-square, 15 degrees of freedom: p < 0.001 above 37.7
   EXPECT_LT(chi_v, 40.0);
 }
 
@@ -102,7 +101,7 @@ TEST(Hash, EveryInputChangesTheOffset) {
   EXPECT_NE(fpo::pixel_offset(10, 21, 1, 5), base);
   EXPECT_NE(fpo::pixel_offset(10, 20, 2, 5), base);
   EXPECT_NE(fpo::pixel_offset(10, 20, 1, 6), base);
-  EXPECT_NE(fpo::pixel_offset(20, 10, 1, 5), base); // x and y are not symmetric
+  EXPECT_NE(fpo::pixel_offset(20, 10, 1, 5), base);  // x and y are not symmetric
   EXPECT_NE(fpo_hash(1, 0, 0, 0), fpo_hash(0, 1, 0, 0));
 }
 

@@ -1,11 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Image-plane tiles: every point in exactly one pixel, at the documented
 // pixel-local position, shifted queries equal the torus shift pixel by pixel.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-#include "support/runtime_store_builder.h"
-#include "support/test_helpers.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,10 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
+#include "support/runtime_store_builder.h"
+#include "support/test_helpers.h"
+
 namespace {
 
 class TileTest : public testing::Test {
-protected:
+ protected:
   void SetUp() override {
     {
       fpo_rt::StoreBuilder b(dir_.file("t.fpo"));
@@ -37,7 +37,7 @@ double torus_diff(double a, double b) {
   return std::min(d, 1.0 - d);
 }
 
-} // namespace
+}  // namespace
 
 TEST_F(TileTest, EveryPointInExactlyOnePixelAtItsLocalPosition) {
   for (uint32_t T : {1u, 3u, 8u, 16u, 33u}) {
@@ -57,7 +57,7 @@ TEST_F(TileTest, EveryPointInExactlyOnePixelAtItsLocalPosition) {
           ASSERT_LT(idx, set_.size());
           ++seen[idx];
           if (i > 0) {
-            ASSERT_LT(s.indices[i - 1], idx); // set order within a pixel
+            ASSERT_LT(s.indices[i - 1], idx);  // set order within a pixel
           }
           const double gx = set_.x(idx) * T, gy = set_.y(idx) * T;
           ASSERT_EQ(std::floor(gx), px) << "T " << T << " point " << idx;
@@ -83,11 +83,11 @@ TEST_F(TileTest, EveryPointInExactlyOnePixelAtItsLocalPosition) {
 
 TEST_F(TileTest, ShiftedQueriesAreTheTorusShift) {
   const double top = 0x1.fffffffffffffp-1;
-  const double shifts[][2] = {{0.0, 0.0},  {0.3, 0.7},     {0.125, 0.5}, {top, 1e-300},
+  const double shifts[][2] = {{0.0, 0.0},  {0.3, 0.7},       {0.125, 0.5},  {top, 1e-300},
                               {-0.2, 2.6}, {1e-17, top / 2}, {0.999, 0.001}};
   for (uint32_t T : {1u, 2u, 8u, 13u}) {
     fpo::Tile tile(set_, T);
-    for (const auto &uv : shifts) {
+    for (const auto& uv : shifts) {
       std::vector<double> expected;
       fpo::shift(set_, uv[0], uv[1], expected);
       std::vector<int> seen(set_.size(), 0);
@@ -125,7 +125,7 @@ TEST_F(TileTest, ZeroShiftEqualsThePlainQuery) {
   std::vector<double> out;
   std::vector<uint32_t> idx;
   for (uint32_t p = 0; p < 8; ++p) {
-    tile.pixel_shifted(p, 7 - p, 0.0, 3.0, out, &idx); // an integer shift is none
+    tile.pixel_shifted(p, 7 - p, 0.0, 3.0, out, &idx);  // an integer shift is none
     const auto s = tile.pixel(p, 7 - p);
     ASSERT_EQ(idx.size(), s.count);
     for (size_t i = 0; i < s.count; ++i) {
@@ -141,14 +141,13 @@ TEST_F(TileTest, MeanSamplesPerPixelIsNOverTSquared) {
   for (uint32_t T : {4u, 8u, 16u}) {
     fpo::Tile tile(set_, T);
     double sum = 0;
-    for (uint32_t p = 0; p < T * T; ++p)
-      sum += static_cast<double>(tile.pixel(p % T, p / T).count);
+    for (uint32_t p = 0; p < T * T; ++p) sum += static_cast<double>(tile.pixel(p % T, p / T).count);
     EXPECT_DOUBLE_EQ(sum / (T * T), 1024.0 / (T * T));
   }
 }
 
 TEST_F(TileTest, SmallBuffersAndBadArguments) {
-  fpo_tile *tile = nullptr;
+  fpo_tile* tile = nullptr;
   EXPECT_EQ(fpo_tile_create(set_.handle(), 0, &tile), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(fpo_tile_create(set_.handle(), FPO_TILE_MAX_SIZE + 1, &tile), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(fpo_tile_create(nullptr, 8, &tile), FPO_INVALID_HANDLE);
@@ -158,17 +157,13 @@ TEST_F(TileTest, SmallBuffersAndBadArguments) {
   size_t count = 0;
   double buf[8];
   // Pixel (0,0) of a 4 x 4 tile holds about 64 points: 4 do not fit.
-  EXPECT_EQ(fpo_tile_pixel_shifted(tile, 0, 0, 0.1, 0.2, buf, nullptr, 4, &count),
-            FPO_BUFFER_TOO_SMALL);
+  EXPECT_EQ(fpo_tile_pixel_shifted(tile, 0, 0, 0.1, 0.2, buf, nullptr, 4, &count), FPO_BUFFER_TOO_SMALL);
   EXPECT_GT(count, 4u);
   std::vector<double> big(2 * count);
-  EXPECT_EQ(fpo_tile_pixel_shifted(tile, 0, 0, 0.1, 0.2, big.data(), nullptr, count, &count),
-            FPO_OK);
-  EXPECT_EQ(fpo_tile_pixel_shifted(tile, 0, 0, std::nan(""), 0.2, buf, nullptr, 4, &count),
-            FPO_INVALID_ARGUMENT);
-  EXPECT_EQ(fpo_tile_pixel_shifted(nullptr, 0, 0, 0, 0, buf, nullptr, 4, &count),
-            FPO_INVALID_HANDLE);
-  const double *pts = buf;
+  EXPECT_EQ(fpo_tile_pixel_shifted(tile, 0, 0, 0.1, 0.2, big.data(), nullptr, count, &count), FPO_OK);
+  EXPECT_EQ(fpo_tile_pixel_shifted(tile, 0, 0, std::nan(""), 0.2, buf, nullptr, 4, &count), FPO_INVALID_ARGUMENT);
+  EXPECT_EQ(fpo_tile_pixel_shifted(nullptr, 0, 0, 0, 0, buf, nullptr, 4, &count), FPO_INVALID_HANDLE);
+  const double* pts = buf;
   EXPECT_EQ(fpo_tile_pixel(tile, 0, 0, &pts, nullptr, nullptr), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(pts, nullptr);
   EXPECT_EQ(fpo_tile_pixel(nullptr, 0, 0, &pts, nullptr, &count), FPO_INVALID_HANDLE);

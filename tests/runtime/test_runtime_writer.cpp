@@ -5,12 +5,7 @@
 // like fpo generate before 0.1's store hardening, switches the journal mode
 // between WAL and DELETE, so the length check at open races both. Run under
 // ThreadSanitizer with -DFPO_SANITIZE=thread.
-#include "fpo/fpo.h"
-#include "support/runtime_store_builder.h"
-#include "support/test_helpers.h"
-
 #include <gtest/gtest.h>
-
 #include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,13 +18,16 @@
 #include <string>
 #include <thread>
 
+#include "fpo/fpo.h"
+#include "support/runtime_store_builder.h"
+#include "support/test_helpers.h"
+
 namespace {
 
 // Commits growing filler rows until `stop`, switching journal modes now and
 // then. Its own connection, as another process would have.
-void write_until(const std::string &path, const std::atomic<bool> &stop,
-                 std::atomic<long> &commits) {
-  sqlite3 *db = nullptr;
+void write_until(const std::string& path, const std::atomic<bool>& stop, std::atomic<long>& commits) {
+  sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   sqlite3_busy_timeout(db, 5000);
   // No fsync: more commits per second, more chances for the race.
@@ -37,8 +35,8 @@ void write_until(const std::string &path, const std::atomic<bool> &stop,
   for (long i = 0; !stop.load(); ++i) {
     // Mode switches fail while a reader holds the file; that is fine.
     if (i % 8 == 0)
-      sqlite3_exec(db, i % 16 == 0 ? "PRAGMA journal_mode = WAL" : "PRAGMA journal_mode = DELETE",
-                   nullptr, nullptr, nullptr);
+      sqlite3_exec(db, i % 16 == 0 ? "PRAGMA journal_mode = WAL" : "PRAGMA journal_mode = DELETE", nullptr, nullptr,
+                   nullptr);
     const std::string sql = "BEGIN IMMEDIATE; INSERT INTO store_info (key, value) VALUES ('filler " +
                             std::to_string(i) + "', randomblob(12000)); COMMIT";
     if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK)
@@ -55,8 +53,7 @@ TEST(StoreBeingWritten, OpensReadConsistentlyAndNeverReportCorrupt) {
   const std::string path = dir.file("written.sqlite");
   {
     fpo_rt::StoreBuilder b(path);
-    for (int64_t seed = 0; seed < 4; ++seed)
-      b.add_set(fpo_rt::SetRow{"fpo-global", 64, seed});
+    for (int64_t seed = 0; seed < 4; ++seed) b.add_set(fpo_rt::SetRow{"fpo-global", 64, seed});
   }
   std::atomic<bool> stop{false};
   std::atomic<long> commits{0};
@@ -69,18 +66,16 @@ TEST(StoreBeingWritten, OpensReadConsistentlyAndNeverReportCorrupt) {
   // At least 1.5 s and 400 commits (or 20 s on a very slow machine): the
   // race the old length check lost showed about once per thousand opens.
   while (true) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if ((elapsed > 1.5 && commits.load() >= 400) || elapsed > 20)
-      break;
-    fpo_store *store = nullptr;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if ((elapsed > 1.5 && commits.load() >= 400) || elapsed > 20) break;
+    fpo_store* store = nullptr;
     int rc = fpo_store_open(path.c_str(), FPO_OPEN_DEFAULT, &store);
     std::string message = rc != FPO_OK ? fpo_open_errmsg() : "";
     if (rc == FPO_OK) {
       fpo_query q;
       fpo_query_init(&q, 64);
       q.seed_index = static_cast<uint32_t>(opens % 4);
-      fpo_set *set = nullptr;
+      fpo_set* set = nullptr;
       rc = fpo_store_lookup(store, &q, &set);
       if (rc != FPO_OK)
         message = fpo_store_errmsg(store);
@@ -91,12 +86,9 @@ TEST(StoreBeingWritten, OpensReadConsistentlyAndNeverReportCorrupt) {
     }
     ++opens;
     ++codes[rc];
-    if (rc == FPO_CORRUPT && corrupt_message.empty())
-      corrupt_message = message;
-    if (rc != FPO_OK && rc != FPO_BUSY)
-      ADD_FAILURE() << "open " << opens << ": " << fpo_errstr(rc) << ": " << message;
-    if (::testing::Test::HasFailure())
-      break;
+    if (rc == FPO_CORRUPT && corrupt_message.empty()) corrupt_message = message;
+    if (rc != FPO_OK && rc != FPO_BUSY) ADD_FAILURE() << "open " << opens << ": " << fpo_errstr(rc) << ": " << message;
+    if (::testing::Test::HasFailure()) break;
   }
   stop = true;
   writer.join();
@@ -120,26 +112,26 @@ TEST(StoreBeingWritten, LeftMidWriteIsBusyWithAMessage) {
   ASSERT_NE(child, -1);
   if (child == 0) {
     // A small page cache spills the transaction into the file before commit.
-    sqlite3 *db = nullptr;
+    sqlite3* db = nullptr;
     sqlite3_open(path.c_str(), &db);
     sqlite3_exec(db,
                  "PRAGMA journal_mode = DELETE; PRAGMA cache_size = 2; BEGIN IMMEDIATE;"
                  " WITH RECURSIVE i(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM i WHERE x < 200)"
                  " INSERT INTO store_info (key, value) SELECT 'filler ' || x, randomblob(5000) FROM i",
                  nullptr, nullptr, nullptr);
-    _exit(0); // killed: no rollback, no close
+    _exit(0);  // killed: no rollback, no close
   }
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   ASSERT_TRUE(std::ifstream(path + "-journal").good()) << "the child left no hot journal";
-  fpo_store *store = nullptr;
+  fpo_store* store = nullptr;
   EXPECT_EQ(fpo_store_open(path.c_str(), FPO_OPEN_DEFAULT, &store), FPO_BUSY);
   EXPECT_EQ(store, nullptr);
   EXPECT_NE(std::string(fpo_open_errmsg()).find("mid-write"), std::string::npos) << fpo_open_errmsg();
   EXPECT_STREQ(fpo_errstr(FPO_BUSY), "store busy");
   // A writer rolls the journal back; then the store opens as it was.
   {
-    sqlite3 *db = nullptr;
+    sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
     EXPECT_EQ(sqlite3_exec(db, "SELECT count(*) FROM point_set", nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_close(db);
@@ -148,4 +140,4 @@ TEST(StoreBeingWritten, LeftMidWriteIsBusyWithAMessage) {
   fpo_store_close(store);
 }
 
-} // namespace
+}  // namespace

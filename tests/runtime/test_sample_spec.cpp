@@ -5,9 +5,6 @@
 // samples are the whole shifted set (1D: one per stratum), and estimates are
 // unbiased in every dimension and across dimensions. The C99 build of the
 // header (sample_c99.c) gives the same bits as the C++ one.
-#include "fpo/sample.h"
-#include "support/sample_table_builder.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,10 +12,13 @@
 #include <cstdint>
 #include <vector>
 
-extern "C" void fpo_test_sample_2d_c99(const float *table, uint32_t e, uint32_t px, uint32_t py,
-                                       uint32_t index, uint32_t dim, uint32_t seed, float *out);
-extern "C" float fpo_test_sample_1d_c99(const float *table, uint32_t e, uint32_t px,
-                                        uint32_t py, uint32_t index, uint32_t dim, uint32_t seed);
+#include "fpo/sample.h"
+#include "support/sample_table_builder.h"
+
+extern "C" void fpo_test_sample_2d_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index,
+                                       uint32_t dim, uint32_t seed, float* out);
+extern "C" float fpo_test_sample_1d_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index,
+                                        uint32_t dim, uint32_t seed);
 
 namespace {
 
@@ -28,8 +28,7 @@ using fpo_test::Stats;
 TEST(SampleSpec, MixIsABijectionOnASubrangeAndAvalanches) {
   // Injective on 2^20 consecutive inputs (a bijection cannot collide).
   std::vector<uint32_t> out(1u << 20);
-  for (uint32_t i = 0; i < out.size(); ++i)
-    out[i] = fpo_sample_mix(i);
+  for (uint32_t i = 0; i < out.size(); ++i) out[i] = fpo_sample_mix(i);
   std::sort(out.begin(), out.end());
   EXPECT_EQ(std::adjacent_find(out.begin(), out.end()), out.end());
 
@@ -41,13 +40,11 @@ TEST(SampleSpec, MixIsABijectionOnASubrangeAndAvalanches) {
     for (int t = 0; t < trials; ++t) {
       const uint32_t x = fpo_sample_mix(static_cast<uint32_t>(t) * 0x9e3779b9u + 12345u);
       const uint32_t d = fpo_sample_mix(x) ^ fpo_sample_mix(x ^ (1u << in_bit));
-      for (int b = 0; b < 32; ++b)
-        flips[b] += (d >> b) & 1u;
+      for (int b = 0; b < 32; ++b) flips[b] += (d >> b) & 1u;
     }
-    for (int b = 0; b < 32; ++b)
-      worst = std::max(worst, std::fabs(flips[b] / double(trials) - 0.5));
+    for (int b = 0; b < 32; ++b) worst = std::max(worst, std::fabs(flips[b] / double(trials) - 0.5));
   }
-  EXPECT_LT(worst, 0.04); // 4096 trials: 3 sigma is 0.023; over 1024 pairs allow more
+  EXPECT_LT(worst, 0.04);  // 4096 trials: 3 sigma is 0.023; over 1024 pairs allow more
 }
 
 // 15.md: a weak hash correlated consecutive inputs. Keys of consecutive
@@ -60,8 +57,7 @@ TEST(SampleSpec, ConsecutiveKeysAreUncorrelated) {
     const double b = unit(fpo_sample_pixel_key(px + 1, 7, 3));
     row.add((a - 0.5) * (b - 0.5) * 12.0);
     const uint32_t p = fpo_sample_pixel_key(px, px / 300, 1);
-    dims.add((unit(fpo_sample_dim_key(p, 0)) - 0.5) * (unit(fpo_sample_dim_key(p, 1)) - 0.5) *
-             12.0);
+    dims.add((unit(fpo_sample_dim_key(p, 0)) - 0.5) * (unit(fpo_sample_dim_key(p, 1)) - 0.5) * 12.0);
   }
   // Correlation coefficients, each with standard error ~ 1/sqrt(1e5).
   EXPECT_LT(std::fabs(row.mean()), 3 * row.standard_error());
@@ -102,8 +98,7 @@ TEST(SampleSpec, PermuteIsUniformOverKeys) {
     std::vector<int> hits(l, 0);
     const int keys = 200 * static_cast<int>(l);
     Stats pair;
-    for (int k = 0; k < keys; ++k)
-      ++hits[fpo_sample_permute(1, l, fpo_sample_mix(static_cast<uint32_t>(k)))];
+    for (int k = 0; k < keys; ++k) ++hits[fpo_sample_permute(1, l, fpo_sample_mix(static_cast<uint32_t>(k)))];
     for (int k = 0; k < 50000; ++k) {
       const uint32_t key = fpo_sample_mix(static_cast<uint32_t>(k));
       const double a = fpo_sample_permute(2, l, key) + 0.5;
@@ -111,8 +106,7 @@ TEST(SampleSpec, PermuteIsUniformOverKeys) {
       pair.add((a / l - 0.5) * (b / l - 0.5));
     }
     double chi2 = 0;
-    for (int h : hits)
-      chi2 += (h - 200.0) * (h - 200.0) / 200.0;
+    for (int h : hits) chi2 += (h - 200.0) * (h - 200.0) / 200.0;
     // chi-square with l - 1 degrees of freedom: mean l - 1, sd sqrt(2(l-1)).
     EXPECT_LT(chi2, (l - 1) + 5 * std::sqrt(2.0 * (l - 1)) + 10) << "l " << l;
     EXPECT_LT(std::fabs(pair.mean()), 3 * pair.standard_error() + 1e-12) << "l " << l;
@@ -136,15 +130,15 @@ TEST(SampleSpec, TableCheckNamesEachBrokenRule) {
   EXPECT_EQ(broken(2, 0.0f), 4);
   EXPECT_EQ(broken(2, 1e6f), 4);
   EXPECT_EQ(broken(3, 5.0f), 4);
-  EXPECT_EQ(broken(4, 2.5f), 5);      // spp not an integer
-  EXPECT_EQ(broken(4, 0.0f), 5);      // spp 0
-  EXPECT_EQ(broken(4 + 6, 4.0f), 6);  // spp not ascending
-  EXPECT_EQ(broken(4 + 1, 3.0f), 6);  // n < spp
-  EXPECT_EQ(broken(4 + 4, 0.3f), 7);  // not 1/spp
-  EXPECT_EQ(broken(4 + 3, 2.0f), 8);  // points over the directory
-  EXPECT_EQ(broken(4 + 6 + 3, static_cast<float>(t.size() - 10)), 8); // past the end
-  EXPECT_EQ(broken(4 + 6 + 2, 60000.0f), 8); // n * S beyond the table
-  EXPECT_EQ(broken(4 + 6 + 2, 70000.0f), 5); // S above 65536
+  EXPECT_EQ(broken(4, 2.5f), 5);                                       // spp not an integer
+  EXPECT_EQ(broken(4, 0.0f), 5);                                       // spp 0
+  EXPECT_EQ(broken(4 + 6, 4.0f), 6);                                   // spp not ascending
+  EXPECT_EQ(broken(4 + 1, 3.0f), 6);                                   // n < spp
+  EXPECT_EQ(broken(4 + 4, 0.3f), 7);                                   // not 1/spp
+  EXPECT_EQ(broken(4 + 3, 2.0f), 8);                                   // points over the directory
+  EXPECT_EQ(broken(4 + 6 + 3, static_cast<float>(t.size() - 10)), 8);  // past the end
+  EXPECT_EQ(broken(4 + 6 + 2, 60000.0f), 8);                           // n * S beyond the table
+  EXPECT_EQ(broken(4 + 6 + 2, 70000.0f), 5);                           // S above 65536
   EXPECT_EQ(broken(t.size() - 1, 1.0f), 9);
   EXPECT_EQ(broken(t.size() - 2, std::nanf("")), 9);
   EXPECT_EQ(broken(t.size() - 3, -0.25f), 9);
@@ -175,20 +169,19 @@ TEST(SampleSpec, APixelGetsOneShiftedSet) {
   for (uint32_t px = 0; px < 6; ++px)
     for (uint32_t dim = 0; dim < 4; ++dim) {
       std::vector<float> xy(2 * spp);
-      for (uint32_t i = 0; i < spp; ++i)
-        fpo_sample_2d(t.data(), 0, px, 3, i, dim, 9, &xy[2 * i]);
+      for (uint32_t i = 0; i < spp; ++i) fpo_sample_2d(t.data(), 0, px, 3, i, dim, 9, &xy[2 * i]);
       // Which set and which shift: the one whose first spp points, shifted
       // by sample 0's offset, reproduce every sample.
       int matches = 0;
       for (uint32_t s = 0; s < 4; ++s)
         for (uint32_t j0 = 0; j0 < spp; ++j0) {
-          const float *p = t.point(0, s, j0);
+          const float* p = t.point(0, s, j0);
           const double du = xy[0] - p[0], dv = xy[1] - p[1];
           bool all = true;
           for (uint32_t i = 0; i < spp && all; ++i) {
             bool found = false;
             for (uint32_t j = 0; j < spp && !found; ++j) {
-              const float *q = t.point(0, s, j);
+              const float* q = t.point(0, s, j);
               double ex = xy[2 * i] - q[0] - du, ey = xy[2 * i + 1] - q[1] - dv;
               ex -= std::round(ex);
               ey -= std::round(ey);
@@ -218,8 +211,7 @@ TEST(SampleSpec, OneDimensionalSamplesTakeOneStratumEach) {
         ASSERT_LT(x, 1.0f);
         ++strata[std::min<uint32_t>(spp - 1, static_cast<uint32_t>(x * static_cast<float>(spp)))];
       }
-      for (int c : strata)
-        off_stratum += c != 1;
+      for (int c : strata) off_stratum += c != 1;
     }
     // Rounding may move a sample within 2^-24 of an edge across it; never more.
     EXPECT_LE(off_stratum, 2) << "spp " << spp;
@@ -234,8 +226,8 @@ TEST(SampleSpec, EstimatesAreUnbiasedAndDimensionsIndependent) {
   const double pi = 3.14159265358979323846;
   // Integrands of one 2D dimension with their exact integrals.
   auto f0 = [](double x, double) { return x; };
-  auto f1 = [](double x, double y) { return x * x * y; };            // 1/6
-  auto f2 = [pi](double x, double y) { return std::sin(pi * x) * (y < 0.3); }; // 0.6/pi
+  auto f1 = [](double x, double y) { return x * x * y; };                       // 1/6
+  auto f2 = [pi](double x, double y) { return std::sin(pi * x) * (y < 0.3); };  // 0.6/pi
   Stats single[dims][3], cross[dims][dims], mixed[dims];
   for (uint32_t py = 0; py < side; ++py)
     for (uint32_t px = 0; px < side; ++px) {
@@ -256,11 +248,9 @@ TEST(SampleSpec, EstimatesAreUnbiasedAndDimensionsIndependent) {
             prod[a][b] += (s[a][0] - 0.5) * (s[b][0] - 0.5) + (s[a][1] - 0.5) * (s[b][0] - 0.5);
       }
       for (uint32_t d = 0; d < dims; ++d) {
-        for (int f = 0; f < 3; ++f)
-          single[d][f].add(est[d][f] / spp);
+        for (int f = 0; f < 3; ++f) single[d][f].add(est[d][f] / spp);
         mixed[d].add(m1d[d] / spp);
-        for (uint32_t b = d + 1; b < dims; ++b)
-          cross[d][b].add(prod[d][b] / spp);
+        for (uint32_t b = d + 1; b < dims; ++b) cross[d][b].add(prod[d][b] / spp);
       }
     }
   const double exact[3] = {0.5, 1.0 / 6.0, 0.6 / pi};
@@ -302,4 +292,4 @@ TEST(SampleSpec, PinnedValues) {
   EXPECT_EQ(fpo_sample_permute(5, 24, 0x12345678u), 4u);
 }
 
-} // namespace
+}  // namespace

@@ -3,13 +3,6 @@
 // same bits as fpo/sample.h over its table, the missing spp rule, every spp,
 // determinism, thread safety, bad arguments, and unbiased estimates through
 // the pbrt-style flow.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-#include "fpo/sample.h"
-#include "support/runtime_store_builder.h"
-#include "support/sample_table_builder.h"
-#include "support/test_helpers.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +11,13 @@
 #include <thread>
 #include <vector>
 
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
+#include "fpo/sample.h"
+#include "support/runtime_store_builder.h"
+#include "support/sample_table_builder.h"
+#include "support/test_helpers.h"
+
 namespace {
 
 using fpo_test::Stats;
@@ -25,7 +25,7 @@ using fpo_test::Stats;
 // Sets of n = 4, 8, 16, 24, 32, 64, 100 (3 seeds); n = 32 split into 2 and
 // n = 64 into 2 and 4 for every seed; n = 48 stored but never split.
 class SamplerTest : public testing::Test {
-protected:
+ protected:
   static void SetUpTestSuite() {
     dir_ = new fpo_test::TempDir;
     fpo_rt::StoreBuilder b(dir_->file("s.fpo"));
@@ -33,28 +33,24 @@ protected:
     for (uint32_t n : {4u, 8u, 16u, 24u, 32u, 48u, 64u, 100u})
       for (int64_t seed = 0; seed < 3; ++seed) {
         const int64_t id = b.add_set(fpo_rt::SetRow{"fpo-global", n, 10 + seed});
-        if (n == 32 || n == 64)
-          b.add_partition(id, 2, "refined", 0.6, fpo_rt::permutation_for(n, 1 + seed));
-        if (n == 64)
-          b.add_partition(id, 4, "greedy", 0.5, fpo_rt::permutation_for(n, 5 + seed));
+        if (n == 32 || n == 64) b.add_partition(id, 2, "refined", 0.6, fpo_rt::permutation_for(n, 1 + seed));
+        if (n == 64) b.add_partition(id, 4, "greedy", 0.5, fpo_rt::permutation_for(n, 5 + seed));
       }
-    b.add_set(fpo_rt::SetRow{"lloyd", 12, 0}); // not an FPO method: never served by default
+    b.add_set(fpo_rt::SetRow{"lloyd", 12, 0});  // not an FPO method: never served by default
     b.exec("COMMIT");
   }
   static void TearDownTestSuite() { delete dir_; }
   void SetUp() override { store_ = fpo::Store::open(dir_->file("s.fpo")); }
 
-  fpo_sampler *make(uint32_t spp, uint32_t k = 1, int missing = FPO_MISSING_SPP_PREFIX,
-                    uint32_t seed = 3) {
+  fpo_sampler* make(uint32_t spp, uint32_t k = 1, int missing = FPO_MISSING_SPP_PREFIX, uint32_t seed = 3) {
     fpo_sampler_options o;
     fpo_sampler_options_init(&o, spp);
     o.k = k;
     o.missing_spp = missing;
     o.seed = seed;
-    fpo_sampler *s = nullptr;
+    fpo_sampler* s = nullptr;
     const int rc = fpo_sampler_create(store_.handle(), &o, &s);
-    EXPECT_EQ(rc, FPO_OK) << "spp " << spp << " k " << k << ": "
-                          << fpo_store_errmsg(store_.handle());
+    EXPECT_EQ(rc, FPO_OK) << "spp " << spp << " k " << k << ": " << fpo_store_errmsg(store_.handle());
     return s;
   }
   int create_rc(uint32_t spp, uint32_t k, int missing) {
@@ -62,46 +58,44 @@ protected:
     fpo_sampler_options_init(&o, spp);
     o.k = k;
     o.missing_spp = missing;
-    fpo_sampler *s = nullptr;
+    fpo_sampler* s = nullptr;
     const int rc = fpo_sampler_create(store_.handle(), &o, &s);
     EXPECT_EQ(rc == FPO_OK, s != nullptr);
     fpo_sampler_destroy(s);
     return rc;
   }
-  static fpo_sampler_info info(const fpo_sampler *s) {
+  static fpo_sampler_info info(const fpo_sampler* s) {
     fpo_sampler_info i{};
     EXPECT_EQ(fpo_sampler_get_info(s, &i), FPO_OK);
     return i;
   }
 
-  static fpo_test::TempDir *dir_;
+  static fpo_test::TempDir* dir_;
   fpo::Store store_;
 };
-fpo_test::TempDir *SamplerTest::dir_ = nullptr;
+fpo_test::TempDir* SamplerTest::dir_ = nullptr;
 
 // The header over the sampler's own table, and over one table exported for
 // spp 1 .. 64 at once, gives the library's bits: every pixel of a 64 x 64
 // block, 4 dimensions, every sample index, every spp from 1 to 64.
 TEST_F(SamplerTest, HeaderAndLibraryAgreeBitForBit) {
   std::vector<uint32_t> all;
-  for (uint32_t spp = 1; spp <= 64; ++spp)
-    all.push_back(spp);
+  for (uint32_t spp = 1; spp <= 64; ++spp) all.push_back(spp);
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 1);
   size_t words = 0;
-  ASSERT_EQ(fpo_store_sample_table(store_.handle(), &o, all.data(), all.size(), nullptr, 0,
-                                   &words),
+  ASSERT_EQ(fpo_store_sample_table(store_.handle(), &o, all.data(), all.size(), nullptr, 0, &words),
             FPO_BUFFER_TOO_SMALL);
   std::vector<float> exported(words);
-  ASSERT_EQ(fpo_store_sample_table(store_.handle(), &o, all.data(), all.size(), exported.data(),
-                                   exported.size(), &words),
-            FPO_OK);
+  ASSERT_EQ(
+      fpo_store_sample_table(store_.handle(), &o, all.data(), all.size(), exported.data(), exported.size(), &words),
+      FPO_OK);
   ASSERT_EQ(fpo_sample_table_check(exported.data(), exported.size()), 0);
   const uint32_t seed = 3;
   for (uint32_t spp = 1; spp <= 64; ++spp) {
-    fpo_sampler *s = make(spp, 1, FPO_MISSING_SPP_PREFIX, seed);
+    fpo_sampler* s = make(spp, 1, FPO_MISSING_SPP_PREFIX, seed);
     ASSERT_NE(s, nullptr);
-    const float *own = nullptr;
+    const float* own = nullptr;
     size_t own_words = 0;
     ASSERT_EQ(fpo_sampler_table(s, &own, &own_words), FPO_OK);
     ASSERT_EQ(fpo_sample_table_check(own, own_words), 0);
@@ -118,8 +112,7 @@ TEST_F(SamplerTest, HeaderAndLibraryAgreeBitForBit) {
             ASSERT_EQ(std::memcmp(lib, mine, sizeof lib), 0) << "spp " << spp;
             ASSERT_EQ(std::memcmp(lib, ext, sizeof lib), 0) << "spp " << spp;
             ASSERT_EQ(fpo_sampler_sample_1d(s, px, py, i, dim, &lib1), FPO_OK);
-            ASSERT_EQ(lib1, fpo_sample_1d(exported.data(), static_cast<uint32_t>(e), px, py, i,
-                                          dim, seed));
+            ASSERT_EQ(lib1, fpo_sample_1d(exported.data(), static_cast<uint32_t>(e), px, py, i, dim, seed));
           }
     fpo_sampler_destroy(s);
   }
@@ -141,8 +134,8 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
       {9, 2, 16, 6, FPO_SAMPLE_FLAG_SUBSETS | FPO_SAMPLE_FLAG_PREFIX},
       {1, 4, 16, 12, FPO_SAMPLE_FLAG_SUBSETS | FPO_SAMPLE_FLAG_PREFIX},
   };
-  for (const Case &c : cases) {
-    fpo_sampler *s = make(c.spp, c.k);
+  for (const Case& c : cases) {
+    fpo_sampler* s = make(c.spp, c.k);
     ASSERT_NE(s, nullptr);
     const fpo_sampler_info i = info(s);
     EXPECT_EQ(i.spp, c.spp);
@@ -152,14 +145,13 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
     EXPECT_EQ(i.flags, c.flags) << "spp " << c.spp << " k " << c.k;
     // The table holds exactly the stored points (float32), set after set,
     // subset order for k >= 2.
-    const float *t = nullptr;
+    const float* t = nullptr;
     size_t w = 0;
     ASSERT_EQ(fpo_sampler_table(s, &t, &w), FPO_OK);
     const fpo_sample_entry e = fpo_sample_entry_at(t, 0);
     for (uint32_t seed_index = 0; seed_index < 3; ++seed_index) {
-      const fpo::PointSet set =
-          store_.lookup(fpo::Query(c.n * c.k).subsets(c.k).seed(seed_index));
-      const float *first = t + e.offset + 2 * size_t{seed_index} * c.k * c.n;
+      const fpo::PointSet set = store_.lookup(fpo::Query(c.n * c.k).subsets(c.k).seed(seed_index));
+      const float* first = t + e.offset + 2 * size_t{seed_index} * c.k * c.n;
       EXPECT_EQ(std::memcmp(first, set.data_f32(), 2 * set.size() * sizeof(float)), 0);
     }
     fpo_sampler_destroy(s);
@@ -168,20 +160,19 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
 
 TEST_F(SamplerTest, MissingSppFailsWhenAskedOrWhenNothingIsLarger) {
   EXPECT_EQ(create_rc(101, 1, FPO_MISSING_SPP_PREFIX), FPO_NOT_FOUND);
-  EXPECT_NE(std::string(fpo_store_errmsg(store_.handle())).find("none larger"),
-            std::string::npos);
+  EXPECT_NE(std::string(fpo_store_errmsg(store_.handle())).find("none larger"), std::string::npos);
   EXPECT_EQ(create_rc(5, 1, FPO_MISSING_SPP_FAIL), FPO_NOT_FOUND);
   EXPECT_NE(std::string(fpo_store_errmsg(store_.handle())).find("n = 8"), std::string::npos)
       << fpo_store_errmsg(store_.handle());
-  EXPECT_EQ(create_rc(24, 2, FPO_MISSING_SPP_FAIL), FPO_PARTITION_NOT_FOUND); // n = 48 unsplit
-  EXPECT_EQ(create_rc(24, 2, FPO_MISSING_SPP_PREFIX), FPO_OK);              // 32 of 64 / 2
+  EXPECT_EQ(create_rc(24, 2, FPO_MISSING_SPP_FAIL), FPO_PARTITION_NOT_FOUND);  // n = 48 unsplit
+  EXPECT_EQ(create_rc(24, 2, FPO_MISSING_SPP_PREFIX), FPO_OK);                 // 32 of 64 / 2
   EXPECT_EQ(create_rc(17, 4, FPO_MISSING_SPP_PREFIX), FPO_NOT_FOUND);
   EXPECT_EQ(create_rc(4, 3, FPO_MISSING_SPP_PREFIX), FPO_NOT_FOUND);
   // A method without the sizes: "lloyd" has only n = 12.
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 12);
   o.method = "lloyd";
-  fpo_sampler *s = nullptr;
+  fpo_sampler* s = nullptr;
   ASSERT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_OK);
   EXPECT_EQ(info(s).flags, 0u);
   fpo_sampler_destroy(s);
@@ -195,7 +186,7 @@ TEST_F(SamplerTest, SeedsOptionCapsTheSets) {
   fpo_sampler_options_init(&o, 16);
   o.seeds = 2;
   o.k = 4;
-  fpo_sampler *s = nullptr;
+  fpo_sampler* s = nullptr;
   ASSERT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_OK);
   EXPECT_EQ(info(s).sets, 8u);
   fpo_sampler_destroy(s);
@@ -227,7 +218,7 @@ TEST_F(SamplerTest, DeterministicAndSeeded) {
 TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 16);
-  fpo_sampler *s = reinterpret_cast<fpo_sampler *>(&o); // must be reset to NULL
+  fpo_sampler* s = reinterpret_cast<fpo_sampler*>(&o);  // must be reset to NULL
   EXPECT_EQ(fpo_sampler_create(nullptr, &o, &s), FPO_INVALID_HANDLE);
   EXPECT_EQ(s, nullptr);
   EXPECT_EQ(fpo_sampler_create(store_.handle(), nullptr, &s), FPO_INVALID_ARGUMENT);
@@ -258,7 +249,7 @@ TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   fpo_sampler_info i;
   EXPECT_EQ(fpo_sampler_get_info(nullptr, &i), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_sampler_get_info(s, nullptr), FPO_INVALID_ARGUMENT);
-  const float *t = nullptr;
+  const float* t = nullptr;
   size_t w = 0;
   EXPECT_EQ(fpo_sampler_table(nullptr, &t, &w), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_sampler_table(s, nullptr, &w), FPO_INVALID_ARGUMENT);
@@ -270,23 +261,19 @@ TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   fpo_sampler_options_init(&o, 1);
   EXPECT_EQ(fpo_store_sample_table(nullptr, &o, list, 1, nullptr, 0, &words), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 2, nullptr, 0, &words),
-            FPO_INVALID_ARGUMENT); // spp 0
-  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, nullptr, 1, nullptr, 0, &words),
-            FPO_INVALID_ARGUMENT);
-  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 1, nullptr, 5, &words),
-            FPO_INVALID_ARGUMENT);
-  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 1, nullptr, 0, nullptr),
-            FPO_INVALID_ARGUMENT);
+            FPO_INVALID_ARGUMENT);  // spp 0
+  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, nullptr, 1, nullptr, 0, &words), FPO_INVALID_ARGUMENT);
+  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 1, nullptr, 5, &words), FPO_INVALID_ARGUMENT);
+  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 1, nullptr, 0, nullptr), FPO_INVALID_ARGUMENT);
   std::vector<float> small(10, 0.5f);
-  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 1, small.data(), small.size(),
-                                   &words),
+  EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 1, small.data(), small.size(), &words),
             FPO_BUFFER_TOO_SMALL);
   EXPECT_GT(words, small.size());
-  EXPECT_EQ(small[0], 0.5f); // nothing written
+  EXPECT_EQ(small[0], 0.5f);  // nothing written
 }
 
 TEST_F(SamplerTest, SamplerOutlivesItsStore) {
-  fpo_sampler *s = make(16);
+  fpo_sampler* s = make(16);
   float before[2], after[2];
   ASSERT_EQ(fpo_sampler_sample_2d(s, 1, 2, 3, 4, before), FPO_OK);
   store_.close();
@@ -320,7 +307,7 @@ TEST_F(SamplerTest, PixelSamplerFollowsTheDimensionCounter) {
   try {
     fpo::Sampler(store_, fpo::SamplerOptions(6).fail_on_missing_spp());
     FAIL() << "no exception";
-  } catch (const fpo::Error &e) {
+  } catch (const fpo::Error& e) {
     EXPECT_EQ(e.code(), FPO_NOT_FOUND);
     EXPECT_NE(std::string(e.what()).find("n = 8"), std::string::npos) << e.what();
   }
@@ -344,11 +331,11 @@ TEST_F(SamplerTest, PixelSamplerEstimatesAreUnbiased) {
           const float l = ps.get_1d();
           const float l2 = ps.get_1d();
           a += p.first;
-          b += lens.first * lens.second;                             // 1/4
-          c += l * l;                                                // 1/3
-          ab += (p.first - 0.5) * (lens.second - 0.5);               // 0
-          bc += (lens.first - 0.5) * (l - 0.5);                      // 0
-          cc += (l - 0.5) * (l2 - 0.5);                              // 0
+          b += lens.first * lens.second;                // 1/4
+          c += l * l;                                   // 1/3
+          ab += (p.first - 0.5) * (lens.second - 0.5);  // 0
+          bc += (lens.first - 0.5) * (l - 0.5);         // 0
+          cc += (l - 0.5) * (l2 - 0.5);                 // 0
         }
         pixel_x.add(a / spp);
         lens_xy.add(b / spp);
@@ -357,9 +344,7 @@ TEST_F(SamplerTest, PixelSamplerEstimatesAreUnbiased) {
         lens_times_1d.add(bc / spp);
         dims_1d.add(cc / spp);
       }
-    auto near = [](const Stats &s, double exact) {
-      return std::fabs(s.mean() - exact) < 3 * s.standard_error();
-    };
+    auto near = [](const Stats& s, double exact) { return std::fabs(s.mean() - exact) < 3 * s.standard_error(); };
     EXPECT_TRUE(near(pixel_x, 0.5)) << spp << ": " << pixel_x.mean();
     EXPECT_TRUE(near(lens_xy, 0.25)) << spp << ": " << lens_xy.mean();
     EXPECT_TRUE(near(light_1d, 1.0 / 3.0)) << spp << ": " << light_1d.mean();
@@ -371,8 +356,8 @@ TEST_F(SamplerTest, PixelSamplerEstimatesAreUnbiased) {
 
 // Immutable: two threads sampling one sampler see what one thread sees.
 TEST_F(SamplerTest, ThreadsShareOneSampler) {
-  fpo_sampler *s = make(32);
-  auto run = [s](std::vector<float> &out) {
+  fpo_sampler* s = make(32);
+  auto run = [s](std::vector<float>& out) {
     for (uint32_t px = 0; px < 64; ++px)
       for (uint32_t i = 0; i < 32; ++i) {
         float xy[2];
@@ -391,4 +376,4 @@ TEST_F(SamplerTest, ThreadsShareOneSampler) {
   fpo_sampler_destroy(s);
 }
 
-} // namespace
+}  // namespace

@@ -1,8 +1,5 @@
 // SPDX-License-Identifier: MIT
 // fpo_shift / fpo_shift_f32: outputs stay in [0,1) and the torus geometry is kept.
-#include "fpo/fpo.h"
-#include "fpo/fpo.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,9 +9,12 @@
 #include <limits>
 #include <vector>
 
+#include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
+
 namespace {
 
-constexpr double kTop = 0x1.fffffffffffffp-1; // 1 - 2^-53, the largest double < 1
+constexpr double kTop = 0x1.fffffffffffffp-1;  // 1 - 2^-53, the largest double < 1
 
 struct SplitMix64 {
   uint64_t state;
@@ -29,18 +29,17 @@ struct SplitMix64 {
 
 // Random points plus the coordinates where rounding is worst.
 std::vector<double> test_points() {
-  std::vector<double> pts = {0.0,  0.0, kTop, kTop, 0.5, kTop, kTop, 0.0,
-                             1.0 - 0x1p-25, 1.0 - 0x1p-24, 0x1p-60, 0.75};
+  std::vector<double> pts = {0.0, 0.0, kTop, kTop, 0.5, kTop, kTop, 0.0, 1.0 - 0x1p-25, 1.0 - 0x1p-24, 0x1p-60, 0.75};
   SplitMix64 rng{99};
-  for (int i = 0; i < 200; ++i)
-    pts.push_back(rng.unit());
+  for (int i = 0; i < 200; ++i) pts.push_back(rng.unit());
   return pts;
 }
 
 // Shifts where u - floor(u) or x + u' rounds badly.
-const double kShifts[] = {0.0,   0.5,    kTop,      -1e-300,       1e-300, 0x1p-60,
-                          -0.25, 1e300,  -1e300,    123456.789,    -7.0,   1.0,
-                          1.0 - 0x1p-25, 0x1p-25, 4503599627370497.5, -kTop};
+const double kShifts[] = {0.0,     0.5,   kTop,          -1e-300, 1e-300,
+                          0x1p-60, -0.25, 1e300,         -1e300,  123456.789,
+                          -7.0,    1.0,   1.0 - 0x1p-25, 0x1p-25, 4503599627370497.5,
+                          -kTop};
 
 double torus_dist(double xa, double ya, double xb, double yb) {
   double dx = std::fabs(xa - xb), dy = std::fabs(ya - yb);
@@ -51,7 +50,7 @@ double torus_dist(double xa, double ya, double xb, double yb) {
 
 bool in_unit(double c) { return c >= 0.0 && c < 1.0; }
 
-} // namespace
+}  // namespace
 
 TEST(Shift, Float64StaysInUnitSquare) {
   const std::vector<double> pts = test_points();
@@ -61,8 +60,7 @@ TEST(Shift, Float64StaysInUnitSquare) {
     for (double v : kShifts) {
       ASSERT_EQ(fpo_shift(pts.data(), n, u, v, out.data()), FPO_OK);
       for (size_t i = 0; i < out.size(); ++i)
-        ASSERT_TRUE(in_unit(out[i])) << "u " << u << " v " << v << " coordinate " << i
-                                     << " = " << out[i];
+        ASSERT_TRUE(in_unit(out[i])) << "u " << u << " v " << v << " coordinate " << i << " = " << out[i];
     }
 }
 
@@ -100,12 +98,10 @@ TEST(Shift, PreservesToroidalDistances) {
       for (size_t i = 0; i < n; ++i)
         for (size_t j = i + 1; j < n; ++j) {
           const double d = torus_dist(pts[2 * i], pts[2 * i + 1], pts[2 * j], pts[2 * j + 1]);
-          ASSERT_NEAR(torus_dist(out[2 * i], out[2 * i + 1], out[2 * j], out[2 * j + 1]), d,
-                      1e-15)
+          ASSERT_NEAR(torus_dist(out[2 * i], out[2 * i + 1], out[2 * j], out[2 * j + 1]), d, 1e-15)
               << "u " << u << " v " << v << " pair " << i << ", " << j;
           // float32 rounding is 2^-25 per coordinate, plus the clamp.
-          ASSERT_NEAR(torus_dist(out32[2 * i], out32[2 * i + 1], out32[2 * j], out32[2 * j + 1]),
-                      d, 3e-7);
+          ASSERT_NEAR(torus_dist(out32[2 * i], out32[2 * i + 1], out32[2 * j], out32[2 * j + 1]), d, 3e-7);
         }
     }
 }
@@ -120,8 +116,7 @@ TEST(Shift, IntegerShiftIsIdentity) {
   }
   std::vector<float> out32(pts.size());
   ASSERT_EQ(fpo_shift_f32(pts.data(), n, 0.0, 0.0, out32.data()), FPO_OK);
-  for (size_t i = 0; i < pts.size(); ++i)
-    EXPECT_EQ(out32[i], std::min(static_cast<float>(pts[i]), 0x1.fffffep-1f));
+  for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(out32[i], std::min(static_cast<float>(pts[i]), 0x1.fffffep-1f));
 }
 
 TEST(Shift, WrapsAsDocumented) {
@@ -183,7 +178,7 @@ TEST(Shift, CppWrapper) {
   try {
     fpo::shift(pts.data(), n, std::nan(""), 0.0, a.data());
     FAIL() << "expected fpo::Error";
-  } catch (const fpo::Error &e) {
+  } catch (const fpo::Error& e) {
     EXPECT_EQ(e.code(), FPO_INVALID_ARGUMENT);
   }
 }

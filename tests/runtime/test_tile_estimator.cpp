@@ -5,16 +5,16 @@
 // particular places. Shown on a structured set (rows of a hexagonal-like
 // lattice, 64 points over 3 x 3 pixels: 5 to 9 samples per pixel) with one
 // hashed shift per tile over 100 000 tiles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
 #include "fpo/fpo.h"
 #include "fpo/fpo.hpp"
 #include "support/runtime_store_builder.h"
 #include "support/sample_table_builder.h"
 #include "support/test_helpers.h"
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <vector>
 
 namespace {
 
@@ -35,7 +35,7 @@ TEST(TileEstimator, DivideByTheExpectedCountNotTheActualOne) {
   const uint32_t T = 3;
   const fpo::Tile tile(store.find(64), T);
   const double expected_count = 64.0 / (T * T);
-  auto f = [](double lx, double) { return lx * lx; }; // over the pixel: 1/3
+  auto f = [](double lx, double) { return lx * lx; };  // over the pixel: 1/3
   fpo_test::Stats by_expected, by_actual;
   std::vector<double> local;
   size_t fewest = 1000, most = 0;
@@ -46,21 +46,18 @@ TEST(TileEstimator, DivideByTheExpectedCountNotTheActualOne) {
       tile.pixel_shifted(T * tx + 1, T * ty + 2, u, v, local);
       const size_t count = local.size() / 2;
       double sum = 0;
-      for (size_t i = 0; i < count; ++i)
-        sum += f(local[2 * i], local[2 * i + 1]);
+      for (size_t i = 0; i < count; ++i) sum += f(local[2 * i], local[2 * i + 1]);
       by_expected.add(sum / expected_count);
-      if (count > 0)
-        by_actual.add(sum / static_cast<double>(count));
+      if (count > 0) by_actual.add(sum / static_cast<double>(count));
       fewest = std::min(fewest, count);
       most = std::max(most, count);
     }
   EXPECT_LT(most - fewest, 6u);
-  EXPECT_GE(fewest, 1u); // so the actual-count estimator is always defined
+  EXPECT_GE(fewest, 1u);  // so the actual-count estimator is always defined
   const double exact = 1.0 / 3.0;
-  EXPECT_LT(std::fabs(by_expected.mean() - exact), 3 * by_expected.standard_error())
-      << by_expected.mean();
+  EXPECT_LT(std::fabs(by_expected.mean() - exact), 3 * by_expected.standard_error()) << by_expected.mean();
   EXPECT_GT(std::fabs(by_actual.mean() - exact), 6 * by_actual.standard_error())
       << by_actual.mean() << " +- " << by_actual.standard_error();
 }
 
-} // namespace
+}  // namespace

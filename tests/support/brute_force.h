@@ -31,7 +31,8 @@ inline BruteQuality brute_force_quality(const double* xy, std::size_t n) {
   q.local.assign(n, std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
-      if (i != j) q.local[i] = std::min(q.local[i], torus_distance2(xy[2 * i], xy[2 * i + 1], xy[2 * j], xy[2 * j + 1]));
+      if (i != j)
+        q.local[i] = std::min(q.local[i], torus_distance2(xy[2 * i], xy[2 * i + 1], xy[2 * j], xy[2 * j + 1]));
   double sum = 0;
   q.d_min = std::numeric_limits<double>::infinity();
   for (double& d : q.local) {

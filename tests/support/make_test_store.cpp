@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Writes a small store with SQLite alone, for tests that run outside GoogleTest
 // (the package consumer test): n = 64 and 256, two seeds, partitions k = 2, 4.
-#include "support/runtime_store_builder.h"
-
 #include <cstdio>
 #include <exception>
 
-int main(int argc, char **argv) {
+#include "support/runtime_store_builder.h"
+
+int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: fpo_make_test_store PATH\n");
     return 2;
@@ -21,7 +21,7 @@ int main(int argc, char **argv) {
         b.add_partition(id, 4, "refined", 0.6, fpo_rt::permutation_for(n, 4));
       }
     return 0;
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     std::fprintf(stderr, "fpo_make_test_store: %s\n", e.what());
     return 1;
   }

@@ -17,29 +17,26 @@
 
 namespace fpo_rt {
 
-inline std::string read_text(const std::string &path) {
+inline std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error("cannot read " + path);
+  if (!in) throw std::runtime_error("cannot read " + path);
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 // The on-disk layouts: little-endian, written byte by byte.
-inline std::string encode(const std::vector<double> &pts) {
+inline std::string encode(const std::vector<double>& pts) {
   std::string blob;
   for (double c : pts) {
     uint64_t bits;
     std::memcpy(&bits, &c, sizeof bits);
-    for (int b = 0; b < 8; ++b)
-      blob += static_cast<char>((bits >> (8 * b)) & 0xff);
+    for (int b = 0; b < 8; ++b) blob += static_cast<char>((bits >> (8 * b)) & 0xff);
   }
   return blob;
 }
-inline std::string encode(const std::vector<uint32_t> &perm) {
+inline std::string encode(const std::vector<uint32_t>& perm) {
   std::string blob;
   for (uint32_t v : perm)
-    for (int b = 0; b < 4; ++b)
-      blob += static_cast<char>((v >> (8 * b)) & 0xff);
+    for (int b = 0; b < 4; ++b) blob += static_cast<char>((v >> (8 * b)) & 0xff);
   return blob;
 }
 
@@ -47,7 +44,7 @@ inline std::string encode(const std::vector<uint32_t> &perm) {
 inline std::vector<double> points_for(uint32_t n, uint64_t seed) {
   std::vector<double> pts(2 * size_t{n});
   uint64_t s = seed * 1000003 + n;
-  for (double &c : pts) {
+  for (double& c : pts) {
     s = s * 6364136223846793005ULL + 1442695040888963407ULL;
     c = static_cast<double>(s >> 11) * 0x1p-53;
   }
@@ -76,35 +73,32 @@ struct SetRow {
   int64_t seed = 0;
   double delta_avg = 0.9;
   std::string params = "{}";
-  std::string blob; // empty: encode(points_for(n, seed))
+  std::string blob;  // empty: encode(points_for(n, seed))
 };
 
 class StoreBuilder {
-public:
-  explicit StoreBuilder(const std::string &path) {
-    if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK)
-      throw std::runtime_error("cannot create " + path);
-    exec("PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY"); // test files: speed
+ public:
+  explicit StoreBuilder(const std::string& path) {
+    if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) throw std::runtime_error("cannot create " + path);
+    exec("PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY");  // test files: speed
     exec(read_text(FPO_SCHEMA_SQL_PATH));
-    exec("PRAGMA ignore_check_constraints = ON"); // lets corrupt rows in
+    exec("PRAGMA ignore_check_constraints = ON");  // lets corrupt rows in
   }
   ~StoreBuilder() { sqlite3_close(db_); }
-  StoreBuilder(const StoreBuilder &) = delete;
-  StoreBuilder &operator=(const StoreBuilder &) = delete;
+  StoreBuilder(const StoreBuilder&) = delete;
+  StoreBuilder& operator=(const StoreBuilder&) = delete;
 
-  void exec(const std::string &sql) {
-    char *err = nullptr;
+  void exec(const std::string& sql) {
+    char* err = nullptr;
     const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err);
     const std::string msg = err ? err : "";
     sqlite3_free(err);
-    if (rc != SQLITE_OK)
-      throw std::runtime_error("SQLite: " + msg + " in: " + sql.substr(0, 200));
+    if (rc != SQLITE_OK) throw std::runtime_error("SQLite: " + msg + " in: " + sql.substr(0, 200));
   }
 
-  int64_t add_set(const SetRow &r) {
-    const std::string blob =
-        r.blob.empty() ? encode(points_for(r.n, static_cast<uint64_t>(r.seed))) : r.blob;
-    sqlite3_stmt *st = prepare(
+  int64_t add_set(const SetRow& r) {
+    const std::string blob = r.blob.empty() ? encode(points_for(r.n, static_cast<uint64_t>(r.seed))) : r.blob;
+    sqlite3_stmt* st = prepare(
         "INSERT INTO point_set (method, n, seed, params, generator_version, passes,"
         " stop_reason, seconds, created_at, points, d_min, delta_min, d_avg, delta_avg)"
         " VALUES (?, ?, ?, ?, 'test', 1, 'converged', 0.5, '2024-01-01T00:00:00Z', ?, 0.01,"
@@ -119,8 +113,7 @@ public:
   }
 
   // A set of explicit points (e.g. an FPO set read from another store).
-  int64_t add_points(const std::vector<double> &pts, int64_t seed,
-                     const std::string &method = "fpo-global") {
+  int64_t add_points(const std::vector<double>& pts, int64_t seed, const std::string& method = "fpo-global") {
     SetRow r;
     r.method = method;
     r.n = static_cast<uint32_t>(pts.size() / 2);
@@ -130,11 +123,11 @@ public:
   }
 
   // A partition row; `blob` empty means encode(perm).
-  int64_t add_partition(int64_t set_id, uint32_t k, const std::string &method, double worst,
-                        const std::vector<uint32_t> &perm, const std::string &blob = "",
-                        const std::string &params = "{}") {
+  int64_t add_partition(int64_t set_id, uint32_t k, const std::string& method, double worst,
+                        const std::vector<uint32_t>& perm, const std::string& blob = "",
+                        const std::string& params = "{}") {
     const std::string b = blob.empty() ? encode(perm) : blob;
-    sqlite3_stmt *st = prepare(
+    sqlite3_stmt* st = prepare(
         "INSERT INTO point_partition (set_id, k, method, params, generator_version, seconds,"
         " created_at, subset_delta_min_min, subset_delta_min_mean, subset_delta_avg_min,"
         " subset_delta_avg_mean, permutation) VALUES (?, ?, ?, ?, 'test', 0.1,"
@@ -151,28 +144,28 @@ public:
 
   // Turns the store into a schema version 1 store (no partition objects).
   void make_version_1() {
-    exec("DROP VIEW partition_summary; DROP VIEW partition_quality;"
-         " DROP TABLE partition_subset; DROP TABLE point_partition; PRAGMA user_version = 1");
+    exec(
+        "DROP VIEW partition_summary; DROP VIEW partition_quality;"
+        " DROP TABLE partition_subset; DROP TABLE point_partition; PRAGMA user_version = 1");
   }
 
-  sqlite3 *db() const { return db_; }
+  sqlite3* db() const { return db_; }
 
-private:
-  sqlite3_stmt *prepare(const char *sql) {
-    sqlite3_stmt *st = nullptr;
+ private:
+  sqlite3_stmt* prepare(const char* sql) {
+    sqlite3_stmt* st = nullptr;
     if (sqlite3_prepare_v2(db_, sql, -1, &st, nullptr) != SQLITE_OK)
       throw std::runtime_error(std::string("SQLite: ") + sqlite3_errmsg(db_));
     return st;
   }
-  int64_t run_insert(sqlite3_stmt *st) {
+  int64_t run_insert(sqlite3_stmt* st) {
     const int rc = sqlite3_step(st);
     sqlite3_finalize(st);
-    if (rc != SQLITE_DONE)
-      throw std::runtime_error(std::string("SQLite insert: ") + sqlite3_errmsg(db_));
+    if (rc != SQLITE_DONE) throw std::runtime_error(std::string("SQLite insert: ") + sqlite3_errmsg(db_));
     return sqlite3_last_insert_rowid(db_);
   }
 
-  sqlite3 *db_ = nullptr;
+  sqlite3* db_ = nullptr;
 };
 
-} // namespace fpo_rt
+}  // namespace fpo_rt

@@ -4,11 +4,11 @@
 // standard error.
 #pragma once
 
-#include "fpo/sample.h"
-
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#include "fpo/sample.h"
 
 namespace fpo_test {
 
@@ -16,12 +16,12 @@ struct TableEntry {
   uint32_t spp;
   uint32_t n;
   uint32_t sets;
-  bool prefix; // FPO_SAMPLE_FLAG_PREFIX
+  bool prefix;  // FPO_SAMPLE_FLAG_PREFIX
 };
 
 // A valid table whose points come from an LCG seeded by `seed`.
 struct SampleTable {
-  SampleTable(const std::vector<TableEntry> &entries, uint64_t seed) {
+  SampleTable(const std::vector<TableEntry>& entries, uint64_t seed) {
     const size_t dir = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * entries.size();
     words.assign(dir, 0.0f);
     words[0] = FPO_SAMPLE_TABLE_VERSION;
@@ -29,8 +29,8 @@ struct SampleTable {
     words[3] = FPO_SAMPLE_ENTRY_WORDS;
     uint64_t s = seed * 0x9e3779b97f4a7c15ULL + 1;
     for (size_t e = 0; e < entries.size(); ++e) {
-      const TableEntry &en = entries[e];
-      float *b = &words[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
+      const TableEntry& en = entries[e];
+      float* b = &words[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
       b[0] = static_cast<float>(en.spp);
       b[1] = static_cast<float>(en.n);
       b[2] = static_cast<float>(en.sets);
@@ -44,8 +44,8 @@ struct SampleTable {
     }
     words[1] = static_cast<float>(words.size());
   }
-  const float *data() const { return words.data(); }
-  const float *point(uint32_t e, uint32_t set, uint32_t i) const {
+  const float* data() const { return words.data(); }
+  const float* point(uint32_t e, uint32_t set, uint32_t i) const {
     const fpo_sample_entry en = fpo_sample_entry_at(words.data(), e);
     return words.data() + en.offset + 2 * (size_t{set} * en.n + i);
   }
@@ -54,7 +54,7 @@ struct SampleTable {
 
 // Mean and standard error of the mean (Welford).
 class Stats {
-public:
+ public:
   void add(double x) {
     ++n_;
     const double d = x - mean_;
@@ -66,9 +66,9 @@ public:
   double standard_error() const { return std::sqrt(variance() / static_cast<double>(n_)); }
   size_t count() const { return n_; }
 
-private:
+ private:
   size_t n_ = 0;
   double mean_ = 0, m2_ = 0;
 };
 
-} // namespace fpo_test
+}  // namespace fpo_test

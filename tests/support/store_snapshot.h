@@ -40,16 +40,19 @@ inline StoreSnapshot snapshot_store(const std::string& path, bool recover = fals
   };
   auto text = [](sqlite3_stmt* stmt, int column) {
     const void* bytes = sqlite3_column_blob(stmt, column);
-    return bytes ? std::string(static_cast<const char*>(bytes), static_cast<std::size_t>(sqlite3_column_bytes(stmt, column)))
+    return bytes ? std::string(static_cast<const char*>(bytes),
+                               static_cast<std::size_t>(sqlite3_column_bytes(stmt, column)))
                  : std::string();
   };
-  each_row("SELECT method || '|' || n || '|' || seed || '|' || params, points, "
-           "d_min || '|' || delta_min || '|' || d_avg || '|' || delta_avg || '|' || passes || '|' || stop_reason "
-           "FROM point_set",
-           [&](sqlite3_stmt* s) { snapshot.sets[text(s, 0)] = text(s, 1) + "#" + text(s, 2); });
-  each_row("SELECT s.method || '|' || s.n || '|' || s.seed || '|' || s.params || '|' || p.k || '|' || p.method, "
-           "p.permutation FROM point_partition p JOIN point_set s USING (set_id)",
-           [&](sqlite3_stmt* s) { snapshot.partitions[text(s, 0)] = text(s, 1); });
+  each_row(
+      "SELECT method || '|' || n || '|' || seed || '|' || params, points, "
+      "d_min || '|' || delta_min || '|' || d_avg || '|' || delta_avg || '|' || passes || '|' || stop_reason "
+      "FROM point_set",
+      [&](sqlite3_stmt* s) { snapshot.sets[text(s, 0)] = text(s, 1) + "#" + text(s, 2); });
+  each_row(
+      "SELECT s.method || '|' || s.n || '|' || s.seed || '|' || s.params || '|' || p.k || '|' || p.method, "
+      "p.permutation FROM point_partition p JOIN point_set s USING (set_id)",
+      [&](sqlite3_stmt* s) { snapshot.partitions[text(s, 0)] = text(s, 1); });
   each_row("PRAGMA integrity_check", [&](sqlite3_stmt* s) { snapshot.integrity += text(s, 0); });
   sqlite3_close(db);
   return snapshot;

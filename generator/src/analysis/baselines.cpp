@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "analysis/baselines.h"
 
+#include <fpo/fpo.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <fpo/fpo.h>
 
 #include "torus/point_grid.h"
 #include "torus/random_points.h"
@@ -33,9 +33,7 @@ double in_stratum(std::size_t stratum, double u, std::size_t m) {
 }
 
 // A grid resolution that keeps about two points per cell.
-int cells_for(std::size_t points) {
-  return std::max(1, static_cast<int>(std::sqrt(static_cast<double>(points) / 2)));
-}
+int cells_for(std::size_t points) { return std::max(1, static_cast<int>(std::sqrt(static_cast<double>(points) / 2))); }
 
 }  // namespace
 

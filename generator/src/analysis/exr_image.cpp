@@ -56,10 +56,10 @@ ExrImage read_exr(const std::string& path) {
     image.height = window.max.y - window.min.y + 1;
     const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
     const Imf::ChannelList& list = file.header().channels();
-    for (auto it = list.begin(); it != list.end(); ++it) image.channels.push_back({it.name(), std::vector<float>(pixels)});
+    for (auto it = list.begin(); it != list.end(); ++it)
+      image.channels.push_back({it.name(), std::vector<float>(pixels)});
     Imf::FrameBuffer frame;
-    for (ExrChannel& c : image.channels)
-      frame.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.values.data(), window));
+    for (ExrChannel& c : image.channels) frame.insert(c.name, Imf::Slice::Make(Imf::FLOAT, c.values.data(), window));
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
     return image;

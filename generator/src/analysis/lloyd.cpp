@@ -2,9 +2,9 @@
 // Lloyd relaxation on CGAL's periodic Delaunay triangulation (torus/cgal_periodic.h).
 #include "analysis/lloyd.h"
 
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
-#include <CGAL/Spatial_sort_traits_adapter_2.h>
 
 #include <numeric>
 #include <stdexcept>
@@ -18,14 +18,14 @@
 namespace fpo::gen::analysis {
 namespace {
 
-using Kernel        = cgal::Kernel;
+using Kernel = cgal::Kernel;
 using Triangulation = cgal::PeriodicDelaunay<>;
 using Vertex_handle = Triangulation::Vertex_handle;
-using Face_handle   = Triangulation::Face_handle;
-using CgalPoint     = Triangulation::Point;
-using Offset        = Triangulation::Offset;
-using PointMap      = CGAL::Pointer_property_map<CgalPoint>::const_type;
-using SortTraits    = CGAL::Spatial_sort_traits_adapter_2<Kernel, PointMap>;
+using Face_handle = Triangulation::Face_handle;
+using CgalPoint = Triangulation::Point;
+using Offset = Triangulation::Offset;
+using PointMap = CGAL::Pointer_property_map<CgalPoint>::const_type;
+using SortTraits = CGAL::Spatial_sort_traits_adapter_2<Kernel, PointMap>;
 
 using cgal::circumcentre_from;
 using cgal::face_point;

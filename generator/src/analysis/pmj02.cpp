@@ -78,8 +78,8 @@ class Pmj02Builder {
 
   bool try_double(unsigned l, std::uint64_t attempt) {
     const std::size_t c = std::size_t{1} << l;
-    const unsigned level = l + 1;        // the new set's net level
-    const unsigned sub_bits = l / 2 + 1;  // subquadrants: a 2^sub_bits grid
+    const unsigned level = l + 1;                                        // the new set's net level
+    const unsigned sub_bits = l / 2 + 1;                                 // subquadrants: a 2^sub_bits grid
     const std::uint64_t width = std::uint64_t{1} << (level - sub_bits);  // fine cells per subquadrant side
     NetOccupancy occupancy(level);
     for (std::size_t i = 0; i < c; ++i) occupancy.occupy(xs_[i] >> (kBits - level), ys_[i] >> (kBits - level));
@@ -109,8 +109,8 @@ class Pmj02Builder {
         if (!collect(occupancy, 0, 0, std::uint64_t{1} << level, candidates)) return false;
       }
       // A uniform pick: 32 hash bits scaled to the candidate count (< 2^32).
-      const Cell cell = candidates[static_cast<std::size_t>(
-          ((hash(index, attempt, kDimPick) >> 32) * candidates.size()) >> 32)];
+      const Cell cell =
+          candidates[static_cast<std::size_t>(((hash(index, attempt, kDimPick) >> 32) * candidates.size()) >> 32)];
       occupancy.occupy(cell.a, cell.b);
       const unsigned low = kBits - level;
       new_x[i] = (cell.a << low) | (hash(index, attempt, kDimLowX) >> (64 - low));

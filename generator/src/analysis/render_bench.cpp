@@ -30,8 +30,7 @@ struct Moments {
   }
 };
 
-RenderBenchCell run_cell(const RenderIntegrand& f, const SamplerSpec& spec, std::uint32_t spp,
-                         std::uint32_t seeds) {
+RenderBenchCell run_cell(const RenderIntegrand& f, const SamplerSpec& spec, std::uint32_t spp, std::uint32_t seeds) {
   const auto width = static_cast<std::uint32_t>(f.width());
   const std::uint32_t dims = f.dimensions();
   Moments per_seed_mse, errors;

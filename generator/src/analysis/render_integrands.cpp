@@ -17,11 +17,11 @@ const double kPi = std::acos(-1.0);
 
 // Parameter streams of hashed_unit(scene_seed, pixel, stream).
 enum : std::uint32_t {
-  kDiscStream = 10,     // 4 numbers: q.x, q.y, r, t
+  kDiscStream = 10,       // 4 numbers: q.x, q.y, r, t
   kLightDiscStream = 20,  // the 4D integrand's own disc
-  kSmoothStream = 30,   // 5 numbers: c.x, c.y, a, b, angle
+  kSmoothStream = 30,     // 5 numbers: c.x, c.y, a, b, angle
   kHalfPlaneStream = 40,  // 2: axis, t
-  kSquareStream = 50,   // 3: w, a, b
+  kSquareStream = 50,     // 3: w, a, b
 };
 
 double scene_unit(std::uint64_t scene_seed, std::size_t pixel, std::uint32_t stream) {

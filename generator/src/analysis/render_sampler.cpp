@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "analysis/render_sampler.h"
 
+#include <fpo/fpo.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <fpo/fpo.h>
 
 #include "analysis/index_permutation.h"
 #include "analysis/owen_sobol.h"
@@ -47,7 +47,8 @@ class JitteredSampler final : public RenderSampler {
     const std::uint64_t h = pixel_hash(px, py, dim, seed_);
     const std::uint32_t j = permute_index(index, spp_, sampler_key(h, kIndexStream));
     const double inv = 1.0 / side_;
-    return {wrap01(((j % side_) + hashed_unit(h, index, 0)) * inv), wrap01(((j / side_) + hashed_unit(h, index, 1)) * inv)};
+    return {wrap01(((j % side_) + hashed_unit(h, index, 0)) * inv),
+            wrap01(((j / side_) + hashed_unit(h, index, 1)) * inv)};
   }
 
  private:
@@ -232,7 +233,8 @@ SamplerSpec fpo_sets_sampler(const std::string& name, std::shared_ptr<const Sets
             if (it == sets->end() || it->second.empty())
               throw std::invalid_argument(name + ": no point sets of n = " + std::to_string(spp));
             for (const PointList& set : it->second) {
-              if (set.size() != spp) throw std::invalid_argument(name + ": a set of n = " + std::to_string(spp) + " has another size");
+              if (set.size() != spp)
+                throw std::invalid_argument(name + ": a set of n = " + std::to_string(spp) + " has another size");
               if (randomisation == SetRandomisation::Strata && !is_n_rooks(set))
                 throw std::invalid_argument(name + ": a set of n = " + std::to_string(spp) +
                                             " is not n-rooks (one point per 1/n column and row)");

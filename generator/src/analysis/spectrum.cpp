@@ -84,8 +84,7 @@ Periodogram periodogram(const std::vector<PointList>& sets, int size) {
   if (sets.empty()) throw std::invalid_argument("periodogram: no point sets");
   const std::size_t n = sets.front().size();
   for (const PointList& set : sets)
-    if (set.size() != n || n == 0)
-      throw std::invalid_argument("periodogram: every set needs the same n >= 1");
+    if (set.size() != n || n == 0) throw std::invalid_argument("periodogram: every set needs the same n >= 1");
   Periodogram p;
   p.size = size;
   p.points = n;
@@ -119,7 +118,8 @@ std::vector<SpectrumRing> radial_spectrum(const Periodogram& p) {
     sum[r] += v;
   });
   for (std::size_t r = 0; r < rings.size(); ++r) rings[r].mean_power = sum[r] / static_cast<double>(rings[r].count);
-  for_each_frequency([&](std::size_t r, double v) { squares[r] += (v - rings[r].mean_power) * (v - rings[r].mean_power); });
+  for_each_frequency(
+      [&](std::size_t r, double v) { squares[r] += (v - rings[r].mean_power) * (v - rings[r].mean_power); });
 
   const double root_n = std::sqrt(static_cast<double>(p.points));
   for (std::size_t r = 0; r < rings.size(); ++r) {
@@ -152,8 +152,7 @@ EffectiveNyquist effective_nyquist(const Periodogram& p, double threshold) {
   for (const auto& [r2, entry] : by_radius2) {
     sum += entry.first;
     count += entry.second;
-    if (sum >= threshold * static_cast<double>(count))
-      return {std::sqrt(static_cast<double>(r2)) / root_n, true};
+    if (sum >= threshold * static_cast<double>(count)) return {std::sqrt(static_cast<double>(r2)) / root_n, true};
   }
   return {half / root_n, false};
 }

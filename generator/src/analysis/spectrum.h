@@ -47,10 +47,10 @@ Periodogram periodogram(const std::vector<PointList>& sets, int size);
 double periodogram_at(const PointList& points, int kx, int ky);
 
 struct SpectrumRing {
-  int radius = 0;             // r: round(|k|) = r
-  double frequency = 0;       // r / sqrt(n)
-  std::size_t count = 0;      // frequencies in the ring
-  double mean_power = 0;      // RAPS(r): the mean of P over the ring
+  int radius = 0;         // r: round(|k|) = r
+  double frequency = 0;   // r / sqrt(n)
+  std::size_t count = 0;  // frequencies in the ring
+  double mean_power = 0;  // RAPS(r): the mean of P over the ring
   // Ulichney's anisotropy, 10 log10(s^2 / RAPS(r)^2), s^2 the unbiased sample
   // variance of P over the ring: 0 dB for one unaveraged white-noise
   // periodogram, about -10 log10(K) dB when K are averaged. NaN when the ring

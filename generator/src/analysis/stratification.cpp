@@ -33,8 +33,10 @@ std::size_t exact_stratum(double x, std::size_t n) {
   const double nd = static_cast<double>(n);
   double j = std::floor(x * nd);
   // x*n - j with one rounding: its sign is exact.
-  if (std::fma(x, nd, -j) < 0) j -= 1;
-  else if (std::fma(x, nd, -(j + 1)) >= 0) j += 1;
+  if (std::fma(x, nd, -j) < 0)
+    j -= 1;
+  else if (std::fma(x, nd, -(j + 1)) >= 0)
+    j += 1;
   return static_cast<std::size_t>(j);
 }
 

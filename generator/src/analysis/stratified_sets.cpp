@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "torus/random_points.h"
 #include "analysis/owen_sobol.h"
 #include "analysis/stratification.h"
+#include "torus/random_points.h"
 
 namespace fpo::gen::analysis {
 

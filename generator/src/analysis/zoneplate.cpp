@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "analysis/zoneplate.h"
 
+#include <fpo/fpo.h>
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
 #include <string>
-
-#include <fpo/fpo.h>
 
 #include "analysis/quadrature.h"
 
@@ -96,14 +96,13 @@ double ZonePlate::value(double x, double y) const {
   return 0.5 * (1 + std::cos(alpha * (u * u + v * v)));
 }
 
-const char* reconstruction_name(Reconstruction filter) {
-  return filter == Reconstruction::Box ? "box" : "gaussian";
-}
+const char* reconstruction_name(Reconstruction filter) { return filter == Reconstruction::Box ? "box" : "gaussian"; }
 
 std::vector<double> box_reference(const ZonePlate& plate) {
   check_plate(plate);
   std::vector<Integral1D> axis(static_cast<std::size_t>(plate.width));
-  for (int p = 0; p < plate.width; ++p) axis[static_cast<std::size_t>(p)] = integrate_1d(plate, p, p + 1, [](double) { return 1.0; });
+  for (int p = 0; p < plate.width; ++p)
+    axis[static_cast<std::size_t>(p)] = integrate_1d(plate, p, p + 1, [](double) { return 1.0; });
   return separable_image(axis);
 }
 
@@ -168,7 +167,8 @@ ZonePlateRender render_zoneplate(const ZonePlate& plate, const std::vector<Point
           const double gy = gaussian_weight(sy - ty - 0.5, g);
           for (int tx = x0; tx <= x1; ++tx) {
             const double weight = gy * wx[static_cast<std::size_t>(tx - x0)];
-            const std::size_t i = static_cast<std::size_t>(ty) * static_cast<std::size_t>(w) + static_cast<std::size_t>(tx);
+            const std::size_t i =
+                static_cast<std::size_t>(ty) * static_cast<std::size_t>(w) + static_cast<std::size_t>(tx);
             weighted[i] += weight * f;
             weights[i] += weight;
           }

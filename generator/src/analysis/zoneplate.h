@@ -26,7 +26,7 @@
 namespace fpo::gen::analysis {
 
 struct ZonePlate {
-  int width = 512;           // W: the image is W x W pixels
+  int width = 512;                         // W: the image is W x W pixels
   double alpha = 3.141592653589793 / 512;  // radians per pixel^2: with_edge_frequency(512)
 
   // alpha = 2 pi c / W: the local frequency reaches c cycles per pixel at

@@ -3,8 +3,8 @@
 
 #include <cstdint>
 
-#include "util/int_list.h"
 #include "partition/options.h"
+#include "util/int_list.h"
 
 namespace fpo::gen {
 
@@ -15,14 +15,29 @@ constexpr std::uint64_t kMaxN = 1u << 22;
 }  // namespace
 
 const std::vector<OptionSpec>& job_group_option_specs() {
-  static const std::vector<OptionSpec> specs = {
-      {"n", true},           {"seeds", true},        {"method", true},           {"variant", true},
-      {"hybrid-switch", true}, {"order", true},      {"candidates", true},       {"dart-radius", true},
-      {"lloyd-iterations", true}, {"stop-mindist", true}, {"stop-converged", true}, {"max-passes", true},
-      {"restarts", true},    {"stall-passes", true}, {"restart-shake", true},
-      {"partitions", true},  {"partition-method", true},
-      {"triangulation", true}, {"progressive", false}, {"prefix-target", true}, {"full-target", true},
-      {"relax-passes", true}, {"spread-passes", true}};
+  static const std::vector<OptionSpec> specs = {{"n", true},
+                                                {"seeds", true},
+                                                {"method", true},
+                                                {"variant", true},
+                                                {"hybrid-switch", true},
+                                                {"order", true},
+                                                {"candidates", true},
+                                                {"dart-radius", true},
+                                                {"lloyd-iterations", true},
+                                                {"stop-mindist", true},
+                                                {"stop-converged", true},
+                                                {"max-passes", true},
+                                                {"restarts", true},
+                                                {"stall-passes", true},
+                                                {"restart-shake", true},
+                                                {"partitions", true},
+                                                {"partition-method", true},
+                                                {"triangulation", true},
+                                                {"progressive", false},
+                                                {"prefix-target", true},
+                                                {"full-target", true},
+                                                {"relax-passes", true},
+                                                {"spread-passes", true}};
   return specs;
 }
 
@@ -63,13 +78,14 @@ JobGroup parse_job_group(const Options& options) {
     throw UsageError(e.what());
   }
   const bool is_fpo = method_options.has_fpo_stage();
-  for (const char* fpo_only : {"variant", "order", "triangulation", "hybrid-switch", "stop-mindist", "stop-converged", "max-passes",
-                               "restarts", "stall-passes", "restart-shake"})
+  for (const char* fpo_only : {"variant", "order", "triangulation", "hybrid-switch", "stop-mindist", "stop-converged",
+                               "max-passes", "restarts", "stall-passes", "restart-shake"})
     if (!is_fpo && options.has(fpo_only))
       throw UsageError(std::string("--") + fpo_only +
                        " applies to --method fpo only (and its stratified forms fpo-nrooks, fpo-clamped)");
   if (const auto hybrid_switch = options.get_double("hybrid-switch")) {
-    if (method_options.fpo.variant != Variant::Hybrid) throw UsageError("--hybrid-switch applies to --variant hybrid only");
+    if (method_options.fpo.variant != Variant::Hybrid)
+      throw UsageError("--hybrid-switch applies to --variant hybrid only");
     if (!(*hybrid_switch > 0 && *hybrid_switch < 1.5)) throw UsageError("--hybrid-switch must lie in (0, 1.5)");
     method_options.fpo.hybrid_switch = *hybrid_switch;
   }

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "cmd/cli.h"
-#include "partition/partition.h"
 #include "methods/set_method.h"
 #include "order/progressive_relax.h"
+#include "partition/partition.h"
 
 namespace fpo::gen {
 

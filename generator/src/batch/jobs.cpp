@@ -44,7 +44,8 @@ std::vector<Job> batch_jobs(const std::vector<JobGroup>& groups) {
   for (std::size_t g = 0; g < groups.size(); ++g)
     for (const std::uint64_t n : groups[g].ns)
       for (const std::uint64_t seed : groups[g].seeds) {
-        const auto [at, added] = first_group.emplace(std::make_tuple(groups[g].method, groups[g].params_for(n), n, seed), g);
+        const auto [at, added] =
+            first_group.emplace(std::make_tuple(groups[g].method, groups[g].params_for(n), n, seed), g);
         if (added) {
           jobs.push_back({g, static_cast<std::uint32_t>(n), seed});
           continue;
@@ -52,10 +53,10 @@ std::vector<Job> batch_jobs(const std::vector<JobGroup>& groups) {
         const JobGroup& first = groups[at->second];
         if (first.partition_counts != groups[g].partition_counts ||
             (!first.partition_counts.empty() && first.partition_method != groups[g].partition_method))
-          throw UsageError("groups " + std::to_string(at->second + 1) + " and " + std::to_string(g + 1) + " both name the " +
-                           groups[g].method + " set n=" + std::to_string(n) + " seed=" + std::to_string(seed) +
-                           " with other partitions (" + partitions_text(first) + " and " + partitions_text(groups[g]) +
-                           "); ask for them in one group");
+          throw UsageError("groups " + std::to_string(at->second + 1) + " and " + std::to_string(g + 1) +
+                           " both name the " + groups[g].method + " set n=" + std::to_string(n) +
+                           " seed=" + std::to_string(seed) + " with other partitions (" + partitions_text(first) +
+                           " and " + partitions_text(groups[g]) + "); ask for them in one group");
       }
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.n > b.n; });
   return jobs;

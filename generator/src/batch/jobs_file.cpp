@@ -32,7 +32,8 @@ std::string option_text(const std::string& key, const JsonValue& value) {
 }
 
 JobGroup parse_group(const JsonValue& object) {
-  if (object.type != JsonValue::Type::Object) throw UsageError(std::string("is ") + json_type_name(object.type) + ", not an object");
+  if (object.type != JsonValue::Type::Object)
+    throw UsageError(std::string("is ") + json_type_name(object.type) + ", not an object");
   // The same option map the command line produces, so the same checks apply.
   std::vector<std::string> args;
   for (const auto& [key, value] : object.members) {
@@ -57,8 +58,10 @@ std::vector<JobGroup> parse_jobs_text(const std::string& text, const std::string
   if (root.type != JsonValue::Type::Object) throw UsageError(where + "the top level must be an object with \"groups\"");
   const JsonValue* groups = nullptr;
   for (const auto& [key, value] : root.members) {
-    if (key == "groups") groups = &value;
-    else throw UsageError(where + "unknown top-level key \"" + key + "\"");
+    if (key == "groups")
+      groups = &value;
+    else
+      throw UsageError(where + "unknown top-level key \"" + key + "\"");
   }
   if (!groups || groups->type != JsonValue::Type::Array || groups->items.empty())
     throw UsageError(where + "\"groups\" must be a non-empty array");

@@ -21,8 +21,7 @@ std::string clock_text(double seconds) {
 }  // namespace
 
 BatchProgress::BatchProgress(bool quiet, bool terminal, std::size_t total_sets, double total_work, std::FILE* out)
-    : out_(out),
-      quiet_(quiet), terminal_(terminal), total_sets_(total_sets), total_work_(total_work) {}
+    : out_(out), quiet_(quiet), terminal_(terminal), total_sets_(total_sets), total_work_(total_work) {}
 
 double BatchProgress::work_of(std::uint32_t n) { return std::pow(static_cast<double>(n), 1.5); }
 

@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "store/store.h"
-
 #include "util/int_list.h"
 
 namespace fpo::gen {

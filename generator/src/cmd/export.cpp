@@ -6,11 +6,11 @@
 #include <stdexcept>
 
 #include "cmd/cli.h"
-#include "util/json_writer.h"
-#include "util/npy_writer.h"
+#include "order/nested_order.h"
 #include "partition/options.h"
 #include "store/store.h"
-#include "order/nested_order.h"
+#include "util/json_writer.h"
+#include "util/npy_writer.h"
 
 namespace fpo::gen {
 
@@ -82,8 +82,8 @@ void print_points(const SetRecord& set, const Selection& selection, const std::s
     std::string head;
     append_json_string(head, set.method);
     std::printf("{\"set_id\":%lld,\"method\":%s,\"n\":%u,\"seed\":%llu%s,\"points\":[",
-                static_cast<long long>(set.set_id), head.c_str(), set.n,
-                static_cast<unsigned long long>(set.seed), selection.json_extra.c_str());
+                static_cast<long long>(set.set_id), head.c_str(), set.n, static_cast<unsigned long long>(set.seed),
+                selection.json_extra.c_str());
     for (std::size_t i = 0; i < points.size(); ++i)
       std::printf("%s[%.17g,%.17g]", i ? "," : "", points[i].x, points[i].y);
     std::puts("]}");
@@ -94,10 +94,18 @@ void print_points(const SetRecord& set, const Selection& selection, const std::s
 
 int run_export(const std::vector<std::string>& args) {
   if (export_wants_sample_table(args)) return run_export_table(args);
-  const Options options(args, {{"store", true}, {"n", true}, {"seed", true}, {"method", true},
-                               {"set-id", true}, {"format", true}, {"partitions", true},
-                               {"subset", true}, {"partition-method", true}, {"out", true},
-                               {"progressive", false}, {"order-method", true}});
+  const Options options(args, {{"store", true},
+                               {"n", true},
+                               {"seed", true},
+                               {"method", true},
+                               {"set-id", true},
+                               {"format", true},
+                               {"partitions", true},
+                               {"subset", true},
+                               {"partition-method", true},
+                               {"out", true},
+                               {"progressive", false},
+                               {"order-method", true}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;
@@ -111,7 +119,8 @@ int run_export(const std::vector<std::string>& args) {
     throw UsageError("--subset and --partition-method need --partitions");
   if (options.has("progressive") && options.has("partitions"))
     throw UsageError("give either --progressive or --partitions");
-  if (options.has("order-method") && !options.has("progressive")) throw UsageError("--order-method needs --progressive");
+  if (options.has("order-method") && !options.has("progressive"))
+    throw UsageError("--order-method needs --progressive");
   std::string order_method;
   if (options.has("order-method")) {
     try {
@@ -185,9 +194,11 @@ int run_export(const std::vector<std::string>& args) {
     if (k > 1) {
       const auto partition = store->find_partition(set->set_id, static_cast<std::uint32_t>(k), partition_method);
       if (!partition) {
-        std::fprintf(stderr, "fpo export: set %lld (%s) has no %s%spartition into %llu subsets in '%s'; make one with fpo partition\n",
-                     static_cast<long long>(set->set_id), wanted.c_str(), partition_method.c_str(),
-                     partition_method.empty() ? "" : " ", static_cast<unsigned long long>(k), path.c_str());
+        std::fprintf(
+            stderr,
+            "fpo export: set %lld (%s) has no %s%spartition into %llu subsets in '%s'; make one with fpo partition\n",
+            static_cast<long long>(set->set_id), wanted.c_str(), partition_method.c_str(),
+            partition_method.empty() ? "" : " ", static_cast<unsigned long long>(k), path.c_str());
         return kExitUsage;
       }
       permutation = partition->permutation;
@@ -213,7 +224,8 @@ int run_export(const std::vector<std::string>& args) {
       throw std::runtime_error("cannot write '" + *out + "': " + std::strerror(errno));
   }
   print_points(*set, selection, format);
-  if (std::fflush(stdout) != 0) throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
+  if (std::fflush(stdout) != 0)
+    throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
   return kExitOk;
 }
 

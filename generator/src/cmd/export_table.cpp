@@ -62,17 +62,15 @@ std::string little_endian(const std::vector<float>& table) {
   return bytes;
 }
 
-std::string c_header(const std::vector<float>& table, const std::string& name,
-                     const std::string& spp_text) {
-  std::string s = "/* fpo-tiles sampler table (lib/include/fpo/sample.h layout) serving spp " +
-                  spp_text + ".\n * Written by `fpo export --format c-header`. */\n";
+std::string c_header(const std::vector<float>& table, const std::string& name, const std::string& spp_text) {
+  std::string s = "/* fpo-tiles sampler table (lib/include/fpo/sample.h layout) serving spp " + spp_text +
+                  ".\n * Written by `fpo export --format c-header`. */\n";
   s += "#define " + name + "_WORDS " + std::to_string(table.size()) + "u\n";
   s += "static const float " + name + "[" + std::to_string(table.size()) + "] = {\n";
   char buffer[48];
   for (std::size_t i = 0; i < table.size(); ++i) {
     // %a is exact: the C compiler reads back the same float.
-    std::snprintf(buffer, sizeof buffer, "%s%af,", i % 6 == 0 ? "  " : " ",
-                  static_cast<double>(table[i]));
+    std::snprintf(buffer, sizeof buffer, "%s%af,", i % 6 == 0 ? "  " : " ", static_cast<double>(table[i]));
     s += buffer;
     if (i % 6 == 5 || i + 1 == table.size()) s += "\n";
   }
@@ -83,8 +81,7 @@ std::string c_header(const std::vector<float>& table, const std::string& name,
 bool valid_c_name(const std::string& name) {
   if (name.empty() || (name[0] >= '0' && name[0] <= '9')) return false;
   for (const char c : name)
-    if (!(c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')))
-      return false;
+    if (!(c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9'))) return false;
   return true;
 }
 
@@ -94,17 +91,23 @@ bool export_wants_sample_table(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     const std::string value = a == "--format" && i + 1 < args.size() ? args[i + 1]
-                              : a.rfind("--format=", 0) == 0        ? a.substr(9)
-                                                                    : std::string();
+                              : a.rfind("--format=", 0) == 0         ? a.substr(9)
+                                                                     : std::string();
     if (value == "table" || value == "c-header") return true;
   }
   return false;
 }
 
 int run_export_table(const std::vector<std::string>& args) {
-  const Options options(args, {{"store", true}, {"format", true}, {"spp", true}, {"seeds", true},
-                               {"partitions", true}, {"method", true}, {"fail-missing", false},
-                               {"name", true}, {"out", true}});
+  const Options options(args, {{"store", true},
+                               {"format", true},
+                               {"spp", true},
+                               {"seeds", true},
+                               {"partitions", true},
+                               {"method", true},
+                               {"fail-missing", false},
+                               {"name", true},
+                               {"out", true}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;
@@ -116,8 +119,7 @@ int run_export_table(const std::vector<std::string>& args) {
   std::vector<std::uint32_t> spp;
   for (const std::uint64_t s : spp_list) {
     if (s < 1 || s > FPO_SAMPLER_MAX_SPP)
-      throw UsageError("--spp: " + std::to_string(s) + " is outside 1 .. " +
-                       std::to_string(FPO_SAMPLER_MAX_SPP));
+      throw UsageError("--spp: " + std::to_string(s) + " is outside 1 .. " + std::to_string(FPO_SAMPLER_MAX_SPP));
     spp.push_back(static_cast<std::uint32_t>(s));
   }
   if (spp.empty()) throw UsageError("--spp: no values");
@@ -157,8 +159,8 @@ int run_export_table(const std::vector<std::string>& args) {
   for (std::uint32_t e = 0; e < entries; ++e) {
     const fpo_sample_entry en = fpo_sample_entry_at(table.data(), e);
     if ((en.flags & FPO_SAMPLE_FLAG_PREFIX) != 0)
-      std::fprintf(stderr, "fpo export: spp %u is not stored: served by the first %u points of sets of %u\n",
-                   en.spp, en.spp, en.n);
+      std::fprintf(stderr, "fpo export: spp %u is not stored: served by the first %u points of sets of %u\n", en.spp,
+                   en.spp, en.n);
   }
   const std::string bytes = format == "table" ? little_endian(table) : c_header(table, name, spp_text);
   if (!options.has("out")) {

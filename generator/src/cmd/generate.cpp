@@ -10,18 +10,18 @@
 #include <deque>
 #include <mutex>
 
-#include "batch/jobs.h"
-#include "batch/progress.h"
-#include "cmd/cli.h"
 #include "batch/job_group.h"
+#include "batch/jobs.h"
 #include "batch/jobs_file.h"
-#include "optimizer/optimize.h"
-#include "partition/records.h"
+#include "batch/progress.h"
+#include "batch/worker_pool.h"
+#include "cmd/cli.h"
 #include "methods/set_method.h"
+#include "optimizer/optimize.h"
+#include "order/order_records.h"
+#include "partition/records.h"
 #include "store/store.h"
 #include "store/version.h"
-#include "batch/worker_pool.h"
-#include "order/order_records.h"
 
 namespace fpo::gen {
 
@@ -149,7 +149,8 @@ int run_generate(const std::vector<std::string>& args) {
   std::vector<JobGroup> groups;
   if (const auto jobs_file = options.get("jobs-file")) {
     for (const OptionSpec& spec : job_group_option_specs())
-      if (options.has(spec.name)) throw UsageError("--" + spec.name + " goes into the jobs file, not beside --jobs-file");
+      if (options.has(spec.name))
+        throw UsageError("--" + spec.name + " goes into the jobs file, not beside --jobs-file");
     groups = read_jobs_file(*jobs_file);
   } else {
     groups.push_back(parse_job_group(options));
@@ -192,8 +193,7 @@ int run_generate(const std::vector<std::string>& args) {
         outcome.result->seconds += made.order.seconds;
         outcome.orders.push_back(std::move(made.order));
       }
-      outcome.partitions =
-          partition_records(outcome.result->points, group.partition_counts, group.partition_method);
+      outcome.partitions = partition_records(outcome.result->points, group.partition_counts, group.partition_method);
     } catch (const std::exception& e) {
       outcome.result.reset();  // a set is stored with all its partitions or not at all
       outcome.error = e.what();
@@ -217,8 +217,10 @@ int run_generate(const std::vector<std::string>& args) {
     const std::string count = "[" + std::to_string(finished + 1) + "/" + std::to_string(todo.size()) + "] ";
     if (!outcome.result) {
       ++failed;
-      progress.finished(job.n, count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed) +
-                                   " FAILED: " + outcome.error, true);
+      progress.finished(
+          job.n,
+          count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed) + " FAILED: " + outcome.error,
+          true);
       continue;
     }
     const JobGroup& group = groups[job.group];
@@ -241,13 +243,16 @@ int run_generate(const std::vector<std::string>& args) {
       set_id = store.insert(record, outcome.partitions, outcome.orders);
     } catch (const std::exception& e) {
       progress.close();
-      throw std::runtime_error("cannot write to store '" + path + "': " + e.what() + " (nothing of this set was written; " +
-                               std::to_string(generated) + " sets of this run are stored, rerun to resume)");
+      throw std::runtime_error("cannot write to store '" + path + "': " + e.what() +
+                               " (nothing of this set was written; " + std::to_string(generated) +
+                               " sets of this run are stored, rerun to resume)");
     }
     if (set_id == 0) {
       ++skipped;  // another writer stored the same set meanwhile
-      progress.finished(job.n, count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed) +
-                                   " stored meanwhile by another writer", false);
+      progress.finished(job.n,
+                        count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed) +
+                            " stored meanwhile by another writer",
+                        false);
       continue;
     }
     ++generated;

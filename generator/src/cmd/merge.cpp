@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo merge: gathers the stores of shard runs into one store.
+#include "store/merge.h"
+
 #include <sys/stat.h>
 
 #include <cstdio>
 
 #include "cmd/cli.h"
 #include "store/store.h"
-#include "store/merge.h"
 
 namespace fpo::gen {
 
@@ -30,7 +31,8 @@ options:
 )";
 
 bool same_file(const std::string& a, const std::string& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 

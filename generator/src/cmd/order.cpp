@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "cmd/cli.h"
-#include "util/int_list.h"
 #include "order/order_records.h"
 #include "store/store.h"
+#include "util/int_list.h"
 
 namespace fpo::gen {
 
@@ -37,7 +37,8 @@ options:
 }  // namespace
 
 int run_order(const std::vector<std::string>& args) {
-  const Options options(args, {{"store", true}, {"n", true}, {"order-method", true}, {"seeds", true}, {"quiet", false}});
+  const Options options(args,
+                        {{"store", true}, {"n", true}, {"order-method", true}, {"seeds", true}, {"quiet", false}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;
@@ -69,10 +70,9 @@ int run_order(const std::vector<std::string>& args) {
     sets = inspect.sets_of_size(ns);
   }
   if (!seeds.empty())
-    sets.erase(std::remove_if(sets.begin(), sets.end(),
-                              [&](const SetRecord& s) {
-                                return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end();
-                              }),
+    sets.erase(std::remove_if(
+                   sets.begin(), sets.end(),
+                   [&](const SetRecord& s) { return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end(); }),
                sets.end());
   for (const std::uint64_t n : ns)
     if (std::none_of(sets.begin(), sets.end(), [&](const SetRecord& s) { return s.n == n; })) {

@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <mutex>
 
+#include "batch/worker_pool.h"
 #include "cmd/cli.h"
-#include "util/int_list.h"
 #include "partition/options.h"
 #include "partition/records.h"
 #include "store/store.h"
-#include "batch/worker_pool.h"
+#include "util/int_list.h"
 
 namespace fpo::gen {
 
@@ -77,10 +77,9 @@ int run_partition(const std::vector<std::string>& args) {
     sets = inspect.sets_of_size(ns);
   }
   if (!seeds.empty())
-    sets.erase(std::remove_if(sets.begin(), sets.end(),
-                              [&](const SetRecord& s) {
-                                return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end();
-                              }),
+    sets.erase(std::remove_if(
+                   sets.begin(), sets.end(),
+                   [&](const SetRecord& s) { return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end(); }),
                sets.end());
   for (const std::uint64_t n : ns)
     if (std::none_of(sets.begin(), sets.end(), [&](const SetRecord& s) { return s.n == n; })) {

@@ -3,6 +3,8 @@
 // sampler at several spp, prints MSE, standard errors and ratios to random,
 // and stores the table (render_bench_result, views render_bench_ranking and
 // render_bench_fpo).
+#include "analysis/render_bench.h"
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -10,7 +12,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/render_bench.h"
 #include "cmd/cli.h"
 #include "store/analysis_records.h"
 #include "store/render_bench_records.h"
@@ -128,9 +129,9 @@ StoredSets load_stored_sets(const Store& store, const std::string& method, const
     try {
       (*result.sets)[spp] = load_sets(store, method, spp, set_seeds, &used);
     } catch (const StoreError& e) {
-      throw StoreError(std::string(e.what()) + " for the samplers at spp " + std::to_string(spp) + " (fpo generate --store " +
-                       store.path() + " --n " + std::to_string(spp) + (method == "fpo-global" ? "" : " --method " + method) +
-                       ")");
+      throw StoreError(std::string(e.what()) + " for the samplers at spp " + std::to_string(spp) +
+                       " (fpo generate --store " + store.path() + " --n " + std::to_string(spp) +
+                       (method == "fpo-global" ? "" : " --method " + method) + ")");
     }
     const std::string text = seed_text(used);
     seeds_used = seeds_used.empty() || seeds_used == text ? text : "per spp";
@@ -178,9 +179,16 @@ analysis::SamplerSpec make_sampler(const std::string& name, const std::string& f
 }  // namespace
 
 int run_render_bench(const std::vector<std::string>& args) {
-  const Options options(args, {{"store", true}, {"spp", true}, {"seeds", true}, {"size", true},
-                               {"integrands", true}, {"samplers", true}, {"method", true}, {"set-seeds", true},
-                               {"scene-seed", true}, {"quiet", false}});
+  const Options options(args, {{"store", true},
+                               {"spp", true},
+                               {"seeds", true},
+                               {"size", true},
+                               {"integrands", true},
+                               {"samplers", true},
+                               {"method", true},
+                               {"set-seeds", true},
+                               {"scene-seed", true},
+                               {"quiet", false}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;
@@ -230,7 +238,8 @@ int run_render_bench(const std::vector<std::string>& args) {
   for (const std::string& name : sampler_names) {
     const std::string method = stored_method_of(base_sampler(name), fpo_method);
     if (method.empty()) continue;
-    if (!stored.count(method)) stored[method] = load_stored_sets(store, method, options.get_list("set-seeds"), bench.spp);
+    if (!stored.count(method))
+      stored[method] = load_stored_sets(store, method, options.get_list("set-seeds"), bench.spp);
     sets_of_sampler[name] = stored[method].description;
   }
   std::vector<analysis::SamplerSpec> samplers;

@@ -1,20 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo spectrum: the averaged periodogram of stored sets as an EXR image, the
 // radial spectrum as CSV, and the summary numbers into the store.
+#include "analysis/spectrum.h"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
-#include "store/analysis_records.h"
-#include "cmd/cli.h"
 #include "analysis/exr_image.h"
-#include "analysis/spectrum.h"
+#include "cmd/cli.h"
+#include "store/analysis_records.h"
 
 namespace fpo::gen {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: fpo spectrum --store PATH --method M --n N [--seeds LIST] [--size S] --out FILE.exr
+constexpr const char* kHelp =
+    R"(usage: fpo spectrum --store PATH --method M --n N [--seeds LIST] [--size S] --out FILE.exr
 
 Averages the periodogram P(k) = |sum_j exp(-2 pi i k.x_j)|^2 / n of the stored
 sets of (M, N) over integer frequencies k in [-S/2, S/2)^2 (exact double sums;
@@ -35,7 +37,6 @@ options:
   --help         this text
 )";
 
-
 std::string join(const std::vector<std::uint64_t>& values) {
   std::string text;
   for (const std::uint64_t v : values) text += (text.empty() ? "" : ",") + std::to_string(v);
@@ -45,8 +46,8 @@ std::string join(const std::vector<std::uint64_t>& values) {
 }  // namespace
 
 int run_spectrum(const std::vector<std::string>& args) {
-  const Options options(args, {{"store", true}, {"method", true}, {"n", true}, {"seeds", true},
-                               {"size", true}, {"out", true}});
+  const Options options(
+      args, {{"store", true}, {"method", true}, {"n", true}, {"seeds", true}, {"size", true}, {"out", true}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;
@@ -92,9 +93,8 @@ int run_spectrum(const std::vector<std::string>& args) {
   save_spectrum_summary(store, summary);
 
   std::printf("%s n=%llu, %zu sets, S=%llu: effective Nyquist %s%.4f, oscillation %.3f at %.3f (units of sqrt(n))\n",
-              method.c_str(), static_cast<unsigned long long>(n), sets.size(),
-              static_cast<unsigned long long>(size), nyquist.within_range ? "" : ">= ", nyquist.frequency,
-              oscillation.peak, oscillation.frequency);
+              method.c_str(), static_cast<unsigned long long>(n), sets.size(), static_cast<unsigned long long>(size),
+              nyquist.within_range ? "" : ">= ", nyquist.frequency, oscillation.peak, oscillation.frequency);
   std::printf("wrote %s and %s\n", out.c_str(), csv.c_str());
   return finish_writing(store, "spectrum", kExitOk);
 }

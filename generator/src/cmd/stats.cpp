@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "cmd/cli.h"
-#include "util/int_list.h"
 #include "optimizer/optimize.h"
 #include "store/store.h"
+#include "util/int_list.h"
 
 namespace fpo::gen {
 
@@ -53,8 +53,8 @@ void print_store_table(const Store& store, bool per_set) {
     row.sum_passes += s.passes;
     row.sum_seconds += s.seconds;
   }
-  std::printf("%-12s %8s %5s  %9s %9s %9s  %9s  %7s %8s\n", "method", "n", "sets", "dmin_min", "dmin_mean",
-              "dmin_max", "davg_mean", "passes", "seconds");
+  std::printf("%-12s %8s %5s  %9s %9s %9s  %9s  %7s %8s\n", "method", "n", "sets", "dmin_min", "dmin_mean", "dmin_max",
+              "davg_mean", "passes", "seconds");
   for (const auto& [key, row] : rows) {
     const double c = static_cast<double>(row.count);
     std::printf("%-12s %8u %5zu  %9.5f %9.5f %9.5f  %9.5f  %7.1f %8.3f\n", key.first.c_str(), key.second, row.count,
@@ -77,7 +77,8 @@ PointList read_points_file(const std::string& path) {
     std::istringstream fields(line);
     std::string xs, ys, extra;
     fields >> xs >> ys;
-    if (ys.empty() || (fields >> extra)) throw UsageError(path + ":" + std::to_string(number) + ": expected two numbers");
+    if (ys.empty() || (fields >> extra))
+      throw UsageError(path + ":" + std::to_string(number) + ": expected two numbers");
     Point2 p;
     try {
       p = {parse_double(xs), parse_double(ys)};
@@ -104,8 +105,9 @@ int run_stats(const std::vector<std::string>& args) {
   if (const auto file = options.get("points")) {
     const PointList points = read_points_file(*file);
     const fpo_quality q = measure_quality(points);
-    std::printf("n          %zu\nd_min      %.17g\ndelta_min  %.6f\nd_avg      %.17g\ndelta_avg  %.6f\nd_max      %.17g\n",
-                points.size(), q.d_min, q.delta_min, q.d_avg, q.delta_avg, q.d_max);
+    std::printf(
+        "n          %zu\nd_min      %.17g\ndelta_min  %.6f\nd_avg      %.17g\ndelta_avg  %.6f\nd_max      %.17g\n",
+        points.size(), q.d_min, q.delta_min, q.d_avg, q.delta_avg, q.d_max);
     return kExitOk;
   }
   const Store store = Store::open(*options.get("store"), Store::Mode::ReadOnly);

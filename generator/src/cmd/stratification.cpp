@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo stratification: exact n-rooks / net flags and irregularity measures of
 // the stored sets, into table set_stratification (schema v4).
+#include "analysis/stratification.h"
+
 #include <cstdio>
 #include <fstream>
 
 #include "analysis/irregularity.h"
-#include "analysis/stratification.h"
 #include "cmd/cli.h"
 #include "store/sqlite_statement.h"
 #include "store/stratification_records.h"
@@ -59,15 +60,15 @@ int run_stratification(const std::vector<std::string>& args) {
     ++measured;
   }
   std::printf("measured %zu sets\n", measured);
-  std::printf("%-14s %6s %4s %9s %9s %9s %7s %7s %8s %3s %3s %3s %9s\n", "method", "n", "sets", "delta_X",
-              "worst", "delta_avg", "psi6", "psi6_l", "peak", "sx", "sy", "net", "seconds");
+  std::printf("%-14s %6s %4s %9s %9s %9s %7s %7s %8s %3s %3s %3s %9s\n", "method", "n", "sets", "delta_X", "worst",
+              "delta_avg", "psi6", "psi6_l", "peak", "sx", "sy", "net", "seconds");
   Statement view(store.db(),
                  "SELECT method, n, sets, delta_min, delta_min_worst, delta_avg, psi6, psi6_local, spectrum_peak, "
                  "stratified_x, stratified_y, net, seconds FROM stratification_summary");
   while (view.step())
-    std::printf("%-14s %6lld %4lld %9.4f %9.4f %9.4f %7.3f %7.3f %8.2f %3lld %3lld %3lld %9.3f\n",
-                view.text(0).c_str(), static_cast<long long>(view.int64(1)), static_cast<long long>(view.int64(2)),
-                view.real(3), view.real(4), view.real(5), view.real(6), view.real(7), view.real(8),
+    std::printf("%-14s %6lld %4lld %9.4f %9.4f %9.4f %7.3f %7.3f %8.2f %3lld %3lld %3lld %9.3f\n", view.text(0).c_str(),
+                static_cast<long long>(view.int64(1)), static_cast<long long>(view.int64(2)), view.real(3),
+                view.real(4), view.real(5), view.real(6), view.real(7), view.real(8),
                 static_cast<long long>(view.int64(9)), static_cast<long long>(view.int64(10)),
                 static_cast<long long>(view.int64(11)), view.real(12));
   return kExitOk;

@@ -11,8 +11,9 @@ namespace fpo::gen {
 int run_upgrade(const std::vector<std::string>& args) {
   const Options options(args, {{"store", true}});
   if (options.help()) {
-    std::puts("usage: fpo upgrade --store PATH\n\nUpgrades an existing store to the current schema version in one\n"
-              "transaction. A store already current is left as it is.");
+    std::puts(
+        "usage: fpo upgrade --store PATH\n\nUpgrades an existing store to the current schema version in one\n"
+        "transaction. A store already current is left as it is.");
     return kExitOk;
   }
   const std::string path = options.required("store");

@@ -1,19 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo zoneplate: renders the zone plate with stored sets, writes the image and
 // its error as EXR, and stores the MSE of each reconstruction.
+#include "analysis/zoneplate.h"
+
 #include <cstdio>
 #include <fstream>
 
-#include "store/analysis_records.h"
-#include "cmd/cli.h"
 #include "analysis/exr_image.h"
-#include "analysis/zoneplate.h"
+#include "cmd/cli.h"
+#include "store/analysis_records.h"
 
 namespace fpo::gen {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: fpo zoneplate --store PATH --method M --spp S [--seeds LIST] [--size W] --out FILE.exr
+constexpr const char* kHelp =
+    R"(usage: fpo zoneplate --store PATH --method M --spp S [--seeds LIST] [--size W] --out FILE.exr
 
 Renders f(x,y) = (1 + cos(alpha r^2)) / 2 on a W x W image, r in pixels from
 the centre, alpha = pi / W (0.5 cycles per pixel at the middle of each edge).
@@ -37,12 +39,12 @@ options:
   --help         this text
 )";
 
-
 }  // namespace
 
 int run_zoneplate(const std::vector<std::string>& args) {
-  const Options options(args, {{"store", true}, {"method", true}, {"n", true}, {"spp", true},
-                               {"seeds", true}, {"size", true}, {"out", true}});
+  const Options options(
+      args,
+      {{"store", true}, {"method", true}, {"n", true}, {"spp", true}, {"seeds", true}, {"size", true}, {"out", true}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;

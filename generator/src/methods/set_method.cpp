@@ -6,28 +6,40 @@
 #include <stdexcept>
 
 #include "analysis/baselines.h"
-#include "util/json_writer.h"
 #include "analysis/lloyd.h"
 #include "analysis/pmj02.h"
 #include "analysis/stratified_sets.h"
 #include "torus/random_points.h"
+#include "util/json_writer.h"
 
 namespace fpo::gen {
 
 std::string MethodOptions::name() const {
   switch (method) {
-    case SetMethod::Fpo: return fpo.method();
-    case SetMethod::Random: return "random";
-    case SetMethod::Jittered: return "jittered";
-    case SetMethod::BestCandidate: return "best-candidate";
-    case SetMethod::Dart: return "dart";
-    case SetMethod::Lloyd: return "lloyd";
-    case SetMethod::FpoNrooks: return "fpo-nrooks";
-    case SetMethod::FpoNet: return "fpo-net";
-    case SetMethod::FpoClamped: return "fpo-clamped";
-    case SetMethod::Lattice: return "lattice";
-    case SetMethod::SobolOwen: return "sobol-owen";
-    case SetMethod::Pmj02: return "pmj02";
+    case SetMethod::Fpo:
+      return fpo.method();
+    case SetMethod::Random:
+      return "random";
+    case SetMethod::Jittered:
+      return "jittered";
+    case SetMethod::BestCandidate:
+      return "best-candidate";
+    case SetMethod::Dart:
+      return "dart";
+    case SetMethod::Lloyd:
+      return "lloyd";
+    case SetMethod::FpoNrooks:
+      return "fpo-nrooks";
+    case SetMethod::FpoNet:
+      return "fpo-net";
+    case SetMethod::FpoClamped:
+      return "fpo-clamped";
+    case SetMethod::Lattice:
+      return "lattice";
+    case SetMethod::SobolOwen:
+      return "sobol-owen";
+    case SetMethod::Pmj02:
+      return "pmj02";
   }
   return "unknown";
 }
@@ -54,9 +66,15 @@ std::string MethodOptions::params_json(std::uint32_t n) const {
       if (restarts_apply(n, rule, restarts)) return fpo.params_json(rule, restarts);
       return fpo.params_json(rule);
     }
-    case SetMethod::BestCandidate: json.add("candidates", std::uint64_t{candidates}); break;
-    case SetMethod::Dart: json.add("radius", dart_radius); break;
-    case SetMethod::Lloyd: json.add("iterations", std::uint64_t{lloyd_iterations}); break;
+    case SetMethod::BestCandidate:
+      json.add("candidates", std::uint64_t{candidates});
+      break;
+    case SetMethod::Dart:
+      json.add("radius", dart_radius);
+      break;
+    case SetMethod::Lloyd:
+      json.add("iterations", std::uint64_t{lloyd_iterations});
+      break;
     case SetMethod::FpoNrooks:
       json.add("converged", stratified.converged_eps);
       json.add("fpo", fpo_stage_params(*this, n));
@@ -77,7 +95,8 @@ std::string MethodOptions::params_json(std::uint32_t n) const {
     case SetMethod::Jittered:
     case SetMethod::Lattice:
     case SetMethod::SobolOwen:
-    case SetMethod::Pmj02: break;
+    case SetMethod::Pmj02:
+      break;
   }
   return json.str();
 }
@@ -149,9 +168,15 @@ GeneratedSet generate_set(const MethodOptions& options, std::uint32_t n, std::ui
   }
   set.stop_reason = "complete";
   switch (options.method) {
-    case SetMethod::Random: set.points = uniform_random_points(n, seed); break;
-    case SetMethod::Jittered: set.points = analysis::jittered_points(n, seed); break;
-    case SetMethod::BestCandidate: set.points = analysis::best_candidate_points(n, seed, options.candidates); break;
+    case SetMethod::Random:
+      set.points = uniform_random_points(n, seed);
+      break;
+    case SetMethod::Jittered:
+      set.points = analysis::jittered_points(n, seed);
+      break;
+    case SetMethod::BestCandidate:
+      set.points = analysis::best_candidate_points(n, seed, options.candidates);
+      break;
     case SetMethod::Dart: {
       analysis::DartThrowingOptions dart;
       dart.relative_radius = options.dart_radius;
@@ -169,12 +194,19 @@ GeneratedSet generate_set(const MethodOptions& options, std::uint32_t n, std::ui
       set.stop_reason = report.stop_reason;
       break;
     }
-    case SetMethod::Lattice: set.points = analysis::rank1_lattice_points(n, seed); break;
-    case SetMethod::SobolOwen: set.points = analysis::owen_sobol_points(n, seed); break;
-    case SetMethod::Pmj02: set.points = analysis::pmj02_points(n, seed); break;
+    case SetMethod::Lattice:
+      set.points = analysis::rank1_lattice_points(n, seed);
+      break;
+    case SetMethod::SobolOwen:
+      set.points = analysis::owen_sobol_points(n, seed);
+      break;
+    case SetMethod::Pmj02:
+      set.points = analysis::pmj02_points(n, seed);
+      break;
     case SetMethod::Fpo:
     case SetMethod::FpoNrooks:
-    case SetMethod::FpoClamped: break;
+    case SetMethod::FpoClamped:
+      break;
   }
   set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   set.quality = measure_quality(set.points);

@@ -14,21 +14,31 @@
 namespace fpo::gen {
 
 enum class SetMethod {
-  Fpo, Random, Jittered, BestCandidate, Dart, Lloyd,
+  Fpo,
+  Random,
+  Jittered,
+  BestCandidate,
+  Dart,
+  Lloyd,
   // Stratified (docs/stratified.md): FPO under n-rooks or net
   // constraints, the rank-clamped FPO baseline, and the stratified baselines.
-  FpoNrooks, FpoNet, FpoClamped, Lattice, SobolOwen, Pmj02
+  FpoNrooks,
+  FpoNet,
+  FpoClamped,
+  Lattice,
+  SobolOwen,
+  Pmj02
 };
 
 struct MethodOptions {
   SetMethod method = SetMethod::Fpo;
-  OptimizeOptions fpo;          // variant, visit order, hybrid switch
-  StopRule rule;                // FPO stopping rules
-  RestartPolicy restarts;       // FPO restarts below the delta_X target
-  std::uint32_t candidates = 10;            // best-candidate: k (k * i candidates for point i)
-  double dart_radius = 0.75;                // dart: radius relative to d_max
-  std::uint32_t lloyd_iterations = 1000;    // lloyd
-  StratifiedOptions stratified;             // fpo-nrooks, fpo-net
+  OptimizeOptions fpo;                    // variant, visit order, hybrid switch
+  StopRule rule;                          // FPO stopping rules
+  RestartPolicy restarts;                 // FPO restarts below the delta_X target
+  std::uint32_t candidates = 10;          // best-candidate: k (k * i candidates for point i)
+  double dart_radius = 0.75;              // dart: radius relative to d_max
+  std::uint32_t lloyd_iterations = 1000;  // lloyd
+  StratifiedOptions stratified;           // fpo-nrooks, fpo-net
 
   // Methods with an FPO stage take the FPO options (variant, order, stop rule).
   bool has_fpo_stage() const {
@@ -52,11 +62,11 @@ SetMethod parse_set_method(const std::string& name);
 
 struct GeneratedSet {
   PointList points;
-  std::uint32_t passes = 0;  // FPO passes or Lloyd iterations; 0 for the others
-  std::string stop_reason;   // FPO's stop reason; "complete" for the others
+  std::uint32_t passes = 0;        // FPO passes or Lloyd iterations; 0 for the others
+  std::string stop_reason;         // FPO's stop reason; "complete" for the others
   std::uint32_t restarts = 0;      // FPO restarts after the first attempt
   std::uint32_t best_attempt = 0;  // the attempt kept
-  fpo_quality quality{};     // the exact measure
+  fpo_quality quality{};           // the exact measure
   double seconds = 0;
 };
 

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "torus/random_points.h"
 #include "analysis/stratification.h"
+#include "torus/random_points.h"
 
 namespace fpo::gen {
 namespace {
@@ -115,8 +115,12 @@ class StratifiedSet {
  public:
   StratifiedSet(std::vector<std::uint32_t> a, std::vector<std::uint32_t> b, std::vector<double> u,
                 std::vector<double> v)
-      : n_(static_cast<std::uint32_t>(a.size())), a_(std::move(a)), b_(std::move(b)), u_(std::move(u)),
-        v_(std::move(v)), grid_(positions()) {
+      : n_(static_cast<std::uint32_t>(a.size())),
+        a_(std::move(a)),
+        b_(std::move(b)),
+        u_(std::move(u)),
+        v_(std::move(v)),
+        grid_(positions()) {
     col_owner_.resize(n_);
     row_owner_.resize(n_);
     for (std::uint32_t i = 0; i < n_; ++i) col_owner_[a_[i]] = row_owner_[b_[i]] = i;
@@ -372,7 +376,10 @@ PointList optimize_net(const PointList& start, const StratifiedOptions& options,
         auto apply = [&] {
           for (const std::uint32_t i : group) {
             const std::uint32_t s = (y ? set.b(i) : set.a(i)) ^ half;
-            if (y) set.set_y_stratum(i, s); else set.set_x_stratum(i, s);
+            if (y)
+              set.set_y_stratum(i, s);
+            else
+              set.set_x_stratum(i, s);
           }
         };
         apply();
@@ -402,8 +409,8 @@ PointList optimize_net(const PointList& start, const StratifiedOptions& options,
         const std::uint32_t first = (by_column ? set.a(i) : set.b(i)) & ~(block - 1);
         for (std::uint32_t s = first; s < first + block; ++s) {
           const std::uint32_t j = by_column ? set.col_owner(s) : set.row_owner(s);
-          const bool same = by_column ? common_prefix(set.b(i), set.b(j), m) >= m - 1 - k
-                                      : common_prefix(set.a(i), set.a(j), m) >= k;
+          const bool same =
+              by_column ? common_prefix(set.b(i), set.b(j), m) >= m - 1 - k : common_prefix(set.a(i), set.a(j), m) >= k;
           if (j != i && same) {
             candidates.push_back(j);
             break;

@@ -34,11 +34,11 @@ class StampedFaceBase : public Fb {
   std::uint64_t stamp = 0;  // 0: never stamped (a face CGAL just created)
 };
 
-using FaceBase      = StampedFaceBase<cgal::Traits, cgal::PlainFaceBase>;
+using FaceBase = StampedFaceBase<cgal::Traits, cgal::PlainFaceBase>;
 using Triangulation = cgal::PeriodicDelaunay<FaceBase>;
 using Vertex_handle = Triangulation::Vertex_handle;
-using Face_handle   = Triangulation::Face_handle;
-using CgalPoint     = Triangulation::Point;
+using Face_handle = Triangulation::Face_handle;
+using CgalPoint = Triangulation::Point;
 
 // Moves that would raise a point's mindist by less than this relative amount
 // are skipped: at a fixed point, rounding noise must not keep points jittering.
@@ -91,7 +91,7 @@ struct FarthestPointOptimizer::Impl {
   PointList points;
   std::vector<Vertex_handle> vertex_of;  // point index -> its vertex
   SearchScope scope;
-  std::vector<Candidate> heap;           // Global scope only
+  std::vector<Candidate> heap;  // Global scope only
   std::uint64_t next_stamp = 1;
   OptimizerCounters counters;
 
@@ -122,7 +122,9 @@ struct FarthestPointOptimizer::Impl {
   TorusCircle face_circle(Face_handle f) const {
     return torus_circumcircle(face_corner(f, 0), face_corner(f, 1), face_corner(f, 2));
   }
-  double edge_length2(Face_handle f, int i, int j) const { return torus_distance2(face_corner(f, i), face_corner(f, j)); }
+  double edge_length2(Face_handle f, int i, int j) const {
+    return torus_distance2(face_corner(f, i), face_corner(f, j));
+  }
 
   // ---- Circle priority queue (Global scope) ----
   bool is_live(const Candidate& c) const;
@@ -145,11 +147,9 @@ struct FarthestPointOptimizer::Impl {
 FarthestPointOptimizer::Impl::Impl(const PointList& start, SearchScope search_scope)
     : points(start), vertex_of(start.size()), scope(search_scope) {
   if (start.size() < 2) throw std::invalid_argument("FPO needs at least 2 points");
-  if (start.size() > std::numeric_limits<std::uint32_t>::max() / 2)
-    throw std::invalid_argument("too many points");
+  if (start.size() > std::numeric_limits<std::uint32_t>::max() / 2) throw std::invalid_argument("too many points");
   for (const Point2& p : start)
-    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1))
-      throw std::invalid_argument("start points must lie in [0,1)^2");
+    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1)) throw std::invalid_argument("start points must lie in [0,1)^2");
 
   // Insertion order: a first batch in index order spreads over the domain
   // (a random start is uniform), so CGAL leaves its slow 9-sheeted covering
@@ -157,9 +157,8 @@ FarthestPointOptimizer::Impl::Impl(const PointList& start, SearchScope search_sc
   std::vector<std::uint32_t> order(start.size());
   std::iota(order.begin(), order.end(), 0u);
   const auto spread = static_cast<std::ptrdiff_t>(std::min<std::size_t>(start.size(), kSpreadBatch));
-  std::stable_sort(order.begin() + spread, order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return morton_key(start[a]) < morton_key(start[b]);
-  });
+  std::stable_sort(order.begin() + spread, order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return morton_key(start[a]) < morton_key(start[b]); });
 
   std::vector<std::uint32_t> repeats;
   Face_handle hint;
@@ -212,9 +211,7 @@ void FarthestPointOptimizer::Impl::rebuild_queue() {
 const Candidate& FarthestPointOptimizer::Impl::largest_queued_circle() {
   // Dead entries pile up; compact when they outnumber the live ones 3:1.
   if (heap.size() > 4 * triangulation.tds().number_of_faces() + 1024) {
-    heap.erase(std::remove_if(heap.begin(), heap.end(),
-                              [&](const Candidate& c) { return !is_live(c); }),
-               heap.end());
+    heap.erase(std::remove_if(heap.begin(), heap.end(), [&](const Candidate& c) { return !is_live(c); }), heap.end());
     std::make_heap(heap.begin(), heap.end(), CandidateLess());
   }
   while (!is_live(heap.front())) {
@@ -302,13 +299,11 @@ Face_handle FarthestPointOptimizer::Impl::largest_face_anywhere(double& radius2)
   return best;
 }
 
-Vertex_handle FarthestPointOptimizer::Impl::insert_point(std::uint32_t index, const Point2& p,
-                                                         Face_handle hint) {
+Vertex_handle FarthestPointOptimizer::Impl::insert_point(std::uint32_t index, const Point2& p, Face_handle hint) {
   const auto before = triangulation.number_of_vertices();
   Vertex_handle v = triangulation.insert(CgalPoint(p.x, p.y), hint);
   // An empty circle's centre never holds a point; a duplicate here is a bug.
-  if (triangulation.number_of_vertices() == before)
-    throw std::logic_error("FPO re-insertion hit an existing point");
+  if (triangulation.number_of_vertices() == before) throw std::logic_error("FPO re-insertion hit an existing point");
   v->info() = index;
   vertex_of[index] = v;
   points[index] = p;
@@ -325,7 +320,8 @@ void FarthestPointOptimizer::Impl::after_insert(Vertex_handle v, bool was_1_cove
   }
   // Every face the insertion created or flipped is incident to the new vertex.
   auto face = triangulation.incident_faces(v), done = face;
-  do stamp_and_push(face); while (++face != done);
+  do stamp_and_push(face);
+  while (++face != done);
 }
 
 MoveReport FarthestPointOptimizer::Impl::move(std::uint32_t index) {
@@ -472,8 +468,8 @@ std::string FarthestPointOptimizer::check_invariants() const {
   std::ostringstream failure;
   if (!m.triangulation.is_valid()) return "the triangulation is not valid";
   if (m.triangulation.number_of_vertices() != m.points.size()) {
-    failure << "the triangulation has " << m.triangulation.number_of_vertices()
-            << " vertices for " << m.points.size() << " points";
+    failure << "the triangulation has " << m.triangulation.number_of_vertices() << " vertices for " << m.points.size()
+            << " points";
     return failure.str();
   }
   for (std::size_t i = 0; i < m.points.size(); ++i) {

@@ -36,8 +36,8 @@ struct EdgeMindists {
 struct OptimizerCounters {
   std::uint64_t moves_tried = 0;
   std::uint64_t moves_made = 0;
-  std::uint64_t full_rebuilds = 0;   // bookkeeping rebuilt from scratch (9-sheeted covering)
-  std::uint64_t stale_pops = 0;      // dead circle candidates discarded from the priority queue
+  std::uint64_t full_rebuilds = 0;     // bookkeeping rebuilt from scratch (9-sheeted covering)
+  std::uint64_t stale_pops = 0;        // dead circle candidates discarded from the priority queue
   std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
 };
 

@@ -165,7 +165,8 @@ std::string FlatOptimizer::check_invariants() const {
   for (std::size_t i = 0; i < size(); ++i) {
     const Point2& p = points()[i];
     if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1)) return "point " + std::to_string(i) + " lies outside [0,1)^2";
-    if (!triangulation_.vertex_alive(static_cast<std::uint32_t>(i))) return "point " + std::to_string(i) + " is no vertex";
+    if (!triangulation_.vertex_alive(static_cast<std::uint32_t>(i)))
+      return "point " + std::to_string(i) + " is no vertex";
   }
   if (scope_ != SearchScope::Global) return "";
   double largest = 0;

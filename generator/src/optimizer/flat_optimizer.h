@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/torus_triangulation.h"
 #include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/torus_triangulation.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
@@ -52,9 +52,7 @@ class FlatOptimizer {
     std::uint64_t stamp;
     std::uint32_t face;
   };
-  bool is_live(const Candidate& c) const {
-    return triangulation_.face_alive(c.face) && stamps_[c.face] == c.stamp;
-  }
+  bool is_live(const Candidate& c) const { return triangulation_.face_alive(c.face) && stamps_[c.face] == c.stamp; }
   void stamp_and_push(std::uint32_t f);
   void rebuild_queue();
   const Candidate& largest_queued_circle();

@@ -33,8 +33,10 @@ FpoEngine::~FpoEngine() = default;
 
 void FpoEngine::set_scope(SearchScope scope) {
   scope_ = scope;
-  if (flat_) flat_->set_scope(scope);
-  else cgal_->set_scope(scope);
+  if (flat_)
+    flat_->set_scope(scope);
+  else
+    cgal_->set_scope(scope);
 }
 
 MoveReport FpoEngine::move_point(std::uint32_t index) {

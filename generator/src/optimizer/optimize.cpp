@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "optimizer/optimize.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -18,9 +18,12 @@ namespace fpo::gen {
 
 std::string OptimizeOptions::method() const {
   switch (variant) {
-    case Variant::Global: return "fpo-global";
-    case Variant::Local: return "fpo-local";
-    case Variant::Hybrid: return "fpo-hybrid";
+    case Variant::Global:
+      return "fpo-global";
+    case Variant::Local:
+      return "fpo-local";
+    case Variant::Hybrid:
+      return "fpo-hybrid";
   }
   return "fpo-unknown";
 }
@@ -63,11 +66,16 @@ VisitOrder parse_visit_order(const std::string& name) {
 
 const char* stop_reason_name(StopReason reason) {
   switch (reason) {
-    case StopReason::MindistReached: return "mindist";
-    case StopReason::Converged: return "converged";
-    case StopReason::FixedPoint: return "fixed-point";
-    case StopReason::MaxPasses: return "max-passes";
-    case StopReason::Stalled: return "stalled";
+    case StopReason::MindistReached:
+      return "mindist";
+    case StopReason::Converged:
+      return "converged";
+    case StopReason::FixedPoint:
+      return "fixed-point";
+    case StopReason::MaxPasses:
+      return "max-passes";
+    case StopReason::Stalled:
+      return "stalled";
   }
   return "unknown";
 }

@@ -2,12 +2,12 @@
 // Runs FPO passes until a stopping rule fires, measuring each pass exactly.
 #pragma once
 
+#include <fpo/fpo.h>
+
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
-
-#include <fpo/fpo.h>
 
 #include "optimizer/fpo_engine.h"
 #include "torus/point.h"

@@ -43,12 +43,12 @@ struct RestartPolicy {
 };
 
 struct RestartedResult {
-  OptimizeResult best;          // the best attempt (points, quality, its own stop reason)
-  std::uint32_t passes = 0;     // over every attempt
-  std::uint32_t restarts = 0;   // attempts after the first
+  OptimizeResult best;             // the best attempt (points, quality, its own stop reason)
+  std::uint32_t passes = 0;        // over every attempt
+  std::uint32_t restarts = 0;      // attempts after the first
   std::uint32_t best_attempt = 0;  // 0: the first attempt
-  std::string stop_reason;      // "mindist", the first attempt's reason, or "restart-budget"
-  double seconds = 0;           // wall time of all attempts
+  std::string stop_reason;         // "mindist", the first attempt's reason, or "restart-budget"
+  double seconds = 0;              // wall time of all attempts
 };
 
 // True if `policy` changes the run of an n-point set under `rule`: a

@@ -49,14 +49,14 @@ class StampedFaceBase : public Fb {
   std::uint64_t stamp = 0;  // 0: never stamped (a face CGAL just created)
 };
 
-using Kernel        = CGAL::Exact_predicates_inexact_constructions_kernel;
-using VertexBase    = CGAL::Triangulation_vertex_base_with_info_2<CopyInfo, Kernel>;
-using FaceBase      = StampedFaceBase<Kernel, CGAL::Triangulation_face_base_2<Kernel>>;
-using Tds           = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<CopyInfo, Kernel>;
+using FaceBase = StampedFaceBase<Kernel, CGAL::Triangulation_face_base_2<Kernel>>;
+using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Triangulation = CGAL::Delaunay_triangulation_2<Kernel, Tds>;
 using Vertex_handle = Triangulation::Vertex_handle;
-using Face_handle   = Triangulation::Face_handle;
-using CgalPoint     = Kernel::Point_2;
+using Face_handle = Triangulation::Face_handle;
+using CgalPoint = Kernel::Point_2;
 
 // As in the periodic engine: a move must raise the mindist by more than this
 // relative amount, so rounding noise cannot keep a converged point moving.
@@ -173,8 +173,7 @@ struct TiledFarthestPointOptimizer::Impl {
   // inside the margin.
   bool is_candidate(const Circle& c) const {
     const double lo = -kCentreTolerance, hi = 1 + kCentreTolerance;
-    return c.radius2 <= margin * margin && c.center.x >= lo && c.center.x < hi && c.center.y >= lo &&
-           c.center.y < hi;
+    return c.radius2 <= margin * margin && c.center.x >= lo && c.center.x < hi && c.center.y >= lo && c.center.y < hi;
   }
 
   // ---- Candidate queue ----
@@ -204,8 +203,7 @@ TiledFarthestPointOptimizer::Impl::Impl(const PointList& start) : points(start),
   if (start.size() < 2) throw std::invalid_argument("FPO needs at least 2 points");
   if (start.size() > (1u << 20)) throw std::invalid_argument("too many points for the tiled engine");
   for (const Point2& p : start)
-    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1))
-      throw std::invalid_argument("start points must lie in [0,1)^2");
+    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1)) throw std::invalid_argument("start points must lie in [0,1)^2");
 
   // Repeated positions: every point after the first at a position waits
   // and is then placed at the farthest point, so no point is lost.
@@ -257,8 +255,7 @@ void TiledFarthestPointOptimizer::Impl::rebuild_queue() {
 const Candidate* TiledFarthestPointOptimizer::Impl::largest_circle() {
   // Dead entries pile up; compact when they outnumber the faces 4:1.
   if (heap.size() > 4 * triangulation.tds().number_of_faces() + 256) {
-    heap.erase(std::remove_if(heap.begin(), heap.end(), [&](const Candidate& c) { return !is_live(c); }),
-               heap.end());
+    heap.erase(std::remove_if(heap.begin(), heap.end(), [&](const Candidate& c) { return !is_live(c); }), heap.end());
     std::make_heap(heap.begin(), heap.end(), CandidateLess());
   }
   while (!heap.empty() && !is_live(heap.front())) {
@@ -312,7 +309,8 @@ void TiledFarthestPointOptimizer::Impl::insert_copies(std::uint32_t index, const
     copies[index][static_cast<std::size_t>(code)] = v;
     // Every face the insertion created or changed is incident to v.
     auto face = triangulation.incident_faces(v), done = face;
-    do stamp_and_queue(face); while (++face != done);
+    do stamp_and_queue(face);
+    while (++face != done);
     hint = v->face();
   }
 }
@@ -358,8 +356,7 @@ double TiledFarthestPointOptimizer::Impl::squared_mindist(std::uint32_t index) c
   double best = std::numeric_limits<double>::infinity();
   auto neighbour = triangulation.incident_vertices(v), done = neighbour;
   do {
-    if (!triangulation.is_infinite(neighbour))
-      best = std::min(best, squared_distance(p, to_point(neighbour->point())));
+    if (!triangulation.is_infinite(neighbour)) best = std::min(best, squared_distance(p, to_point(neighbour->point())));
   } while (++neighbour != done);
   return best;
 }

@@ -23,7 +23,7 @@ struct TorusCorner {
 };
 
 struct TorusCircle {
-  Point2 center;   // near the smallest-id corner's point, not wrapped
+  Point2 center;    // near the smallest-id corner's point, not wrapped
   int frame_x = 0;  // that corner's offset: the centre in the triangle's frame
   int frame_y = 0;  // is center + frame
   double radius2 = 0;

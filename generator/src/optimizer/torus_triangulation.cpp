@@ -226,7 +226,8 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
       const std::uint32_t half = adj_[3 * c.f + e];
       const std::uint32_t h = half / 3;
       if (mark_[h] == in) continue;
-      const std::uint32_t ca = 3 * c.f + static_cast<std::uint32_t>(ccw(e)), cb = 3 * c.f + static_cast<std::uint32_t>(cw(e));
+      const std::uint32_t ca = 3 * c.f + static_cast<std::uint32_t>(ccw(e)),
+                          cb = 3 * c.f + static_cast<std::uint32_t>(cw(e));
       if (mark_[h] != out) {
         // The shared vertex a sits at corner cw(j) of h: move the point's offset into h's frame.
         const std::uint32_t ha = 3 * h + static_cast<std::uint32_t>(cw(static_cast<int>(half % 3)));
@@ -247,7 +248,8 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
   // Commit: one face (a, b, v) per boundary edge a->b.
   points_[v] = p;
   star.clear();
-  for (std::size_t k = 0; k < boundary_.size(); ++k) star.push_back(k < conflicts_.size() ? conflicts_[k].f : new_face());
+  for (std::size_t k = 0; k < boundary_.size(); ++k)
+    star.push_back(k < conflicts_.size() ? conflicts_[k].f : new_face());
   for (std::size_t k = 0; k < boundary_.size(); ++k) {
     const BoundaryEdge& b = boundary_[k];
     const std::uint32_t t = star[k];
@@ -261,7 +263,8 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
     const BoundaryEdge& b = boundary_[k];
     const TorusOffset rel = b.ob - b.op;
     std::size_t succ = 0;
-    while (succ < boundary_.size() && !(boundary_[succ].a == b.b && boundary_[succ].oa - boundary_[succ].op == rel)) ++succ;
+    while (succ < boundary_.size() && !(boundary_[succ].a == b.b && boundary_[succ].oa - boundary_[succ].op == rel))
+      ++succ;
     if (succ == boundary_.size()) throw std::logic_error("the conflict region is not a disc");
     link(3 * star[k] + 0, 3 * star[succ] + 1);
   }
@@ -275,7 +278,8 @@ void TorusTriangulation::locate(const Point2& p, std::uint32_t& f, TorusOffset& 
   for (std::size_t steps = 0; steps <= face_capacity(); ++steps) {
     int exit = -1;
     for (int e = 0; e < 3 && exit < 0; ++e) {
-      const std::uint32_t ca = 3 * f + static_cast<std::uint32_t>(ccw(e)), cb = 3 * f + static_cast<std::uint32_t>(cw(e));
+      const std::uint32_t ca = 3 * f + static_cast<std::uint32_t>(ccw(e)),
+                          cb = 3 * f + static_cast<std::uint32_t>(cw(e));
       if (torus_orientation(points_[vertex_[ca]], points_[vertex_[cb]], p, offset_[ca], offset_[cb], po) < 0) exit = e;
     }
     if (exit < 0) {
@@ -357,7 +361,8 @@ std::vector<TorusTriangulation::Edge> TorusTriangulation::edges_of(const std::ve
   for (const TorusFace& face : faces)
     for (int i = 0; i < 3; ++i) {
       const int a = ccw(i), b = cw(i);
-      if (face.vertex[a] < face.vertex[b]) out.push_back({face.vertex[a], face.vertex[b], face.offset[b] - face.offset[a]});
+      if (face.vertex[a] < face.vertex[b])
+        out.push_back({face.vertex[a], face.vertex[b], face.offset[b] - face.offset[a]});
     }
   std::sort(out.begin(), out.end());
   return out;

@@ -15,8 +15,8 @@ PointList build_levels(std::uint32_t n, std::uint64_t seed, const LevelBuildOpti
   StopRule rule;
   rule.min_delta.reset();
   rule.converged_eps = 1e-9;
-  PointList points = first >= 2 ? optimize(uniform_random_points(first, seed), rule).points
-                                : uniform_random_points(first, seed);
+  PointList points =
+      first >= 2 ? optimize(uniform_random_points(first, seed), rule).points : uniform_random_points(first, seed);
   points.reserve(n);
   std::uint64_t draw = 0;
   while (points.size() < n) {

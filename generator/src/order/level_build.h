@@ -11,7 +11,7 @@
 namespace fpo::gen {
 
 struct LevelBuildOptions {
-  std::uint32_t first = 16;      // FPO on the first `first` points (a power of two)
+  std::uint32_t first = 16;       // FPO on the first `first` points (a power of two)
   std::uint32_t candidates = 64;  // per new point: the farthest of this many hashed candidates
   std::uint32_t passes = 30;      // local FPO passes of each new half, earlier points fixed
 };

@@ -13,9 +13,12 @@ namespace fpo::gen {
 
 const char* order_method_name(OrderMethod method) {
   switch (method) {
-    case OrderMethod::Greedy: return "greedy";
-    case OrderMethod::Halving: return "halving";
-    case OrderMethod::Progressive: return "progressive";
+    case OrderMethod::Greedy:
+      return "greedy";
+    case OrderMethod::Halving:
+      return "halving";
+    case OrderMethod::Progressive:
+      return "progressive";
   }
   return "unknown";
 }

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "torus/point.h"
 #include "partition/partition.h"
+#include "torus/point.h"
 
 namespace fpo::gen {
 

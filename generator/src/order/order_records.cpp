@@ -26,8 +26,12 @@ OrderRecord make_order_record(const PointList& points, OrderMethod method) {
   OrderRecord record;
   const auto t0 = std::chrono::steady_clock::now();
   switch (method) {
-    case OrderMethod::Greedy: record.permutation = order_greedy(points); break;
-    case OrderMethod::Halving: record.permutation = order_halving(points); break;
+    case OrderMethod::Greedy:
+      record.permutation = order_greedy(points);
+      break;
+    case OrderMethod::Halving:
+      record.permutation = order_halving(points);
+      break;
     case OrderMethod::Progressive:
       throw std::invalid_argument("the progressive order moves the points: make it with fpo generate --progressive");
   }

@@ -25,8 +25,7 @@ std::vector<PrefixQuality> measure_prefixes(const PointList& points, const Permu
   return out;
 }
 
-std::vector<PrefixQuality> measure_all_prefixes(const PointList& points, const Permutation& order,
-                                                std::uint32_t from) {
+std::vector<PrefixQuality> measure_all_prefixes(const PointList& points, const Permutation& order, std::uint32_t from) {
   const PointList ordered = in_order(points, order);
   std::vector<PrefixQuality> out;
   for (std::uint32_t m = std::max<std::uint32_t>(from, 2); m <= ordered.size(); ++m)

@@ -2,18 +2,18 @@
 // The exact quality of a nested order's prefixes.
 #pragma once
 
+#include <fpo/fpo.h>
+
 #include <cstdint>
 #include <vector>
 
-#include <fpo/fpo.h>
-
-#include "torus/point.h"
 #include "partition/partition.h"
+#include "torus/point.h"
 
 namespace fpo::gen {
 
 struct PrefixQuality {
-  std::uint32_t m = 0;  // the first m points of the order
+  std::uint32_t m = 0;    // the first m points of the order
   fpo_quality quality{};  // by fpo_measure, normalized by d_max of m points
 };
 
@@ -22,8 +22,7 @@ std::vector<PrefixQuality> measure_prefixes(const PointList& points, const Permu
 
 // The same for every m in [from, n] (m >= 2): for the graceful-degradation
 // figures, O(n^2) in total.
-std::vector<PrefixQuality> measure_all_prefixes(const PointList& points, const Permutation& order,
-                                                std::uint32_t from);
+std::vector<PrefixQuality> measure_all_prefixes(const PointList& points, const Permutation& order, std::uint32_t from);
 
 // The worst delta_X and delta-bar over the prefixes with m >= min(16, n) (the
 // whole set included): what the store keeps per order and ranks orders by.

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "order/progressive_relax.h"
 
+#include <fpo/fpo.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <vector>
-
-#include <fpo/fpo.h>
 
 #include "order/nested_order.h"
 #include "torus/point_grid.h"
@@ -17,8 +17,7 @@ namespace fpo::gen {
 
 std::string RelaxOptions::params_json() const {
   char text[200];
-  std::snprintf(text, sizeof text,
-                "{\"prefix-target\":%.17g,\"full-target\":%.17g,\"passes\":%u,\"spread-passes\":%u}",
+  std::snprintf(text, sizeof text, "{\"prefix-target\":%.17g,\"full-target\":%.17g,\"passes\":%u,\"spread-passes\":%u}",
                 prefix_target, full_target, passes, spread_passes);
   return text;
 }
@@ -175,7 +174,11 @@ class Relaxer {
         }
     // Compass search around the best start.
     double step = 0.25 * std::sqrt(closest[0].first) * std::sqrt(1.0 / neighbours_[closest[0].second].inv_w2);
-    static const double kDirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071067811865476, 0.7071067811865476},
+    static const double kDirs[8][2] = {{1, 0},
+                                       {-1, 0},
+                                       {0, 1},
+                                       {0, -1},
+                                       {0.7071067811865476, 0.7071067811865476},
                                        {-0.7071067811865476, 0.7071067811865476},
                                        {0.7071067811865476, -0.7071067811865476},
                                        {-0.7071067811865476, -0.7071067811865476}};
@@ -202,8 +205,8 @@ class Relaxer {
       const NearestMember nm = grid_.nearest(np, i);
       const double w = pair_weight(i, nm.index);
       if (std::sqrt(nm.distance2) / w < std::sqrt(best) * 0.999)
-        std::fprintf(stderr, "bad move i=%u level=%u s=%g best=%g nearest %u d=%g w=%g list=%zu reach=%g\n", i, level_[i], s,
-                     std::sqrt(best), nm.index, std::sqrt(nm.distance2), w, neighbours_.size(), reach);
+        std::fprintf(stderr, "bad move i=%u level=%u s=%g best=%g nearest %u d=%g w=%g list=%zu reach=%g\n", i,
+                     level_[i], s, std::sqrt(best), nm.index, std::sqrt(nm.distance2), w, neighbours_.size(), reach);
     }
     grid_.erase(i);
     points_[i] = {wrap01(x0.x + at.x), wrap01(x0.y + at.y)};
@@ -259,7 +262,11 @@ class Relaxer {
     Point2 at{0, 0};
     const NearestMember nearest = grid_.nearest(x0, i);
     double step = 0.2 * std::sqrt(nearest.distance2);
-    static const double kDirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071067811865476, 0.7071067811865476},
+    static const double kDirs[8][2] = {{1, 0},
+                                       {-1, 0},
+                                       {0, 1},
+                                       {0, -1},
+                                       {0.7071067811865476, 0.7071067811865476},
                                        {-0.7071067811865476, 0.7071067811865476},
                                        {0.7071067811865476, -0.7071067811865476},
                                        {-0.7071067811865476, -0.7071067811865476}};

@@ -15,8 +15,13 @@ namespace {
 class ConflictRepair {
  public:
   ConflictRepair(SubsetLabelling& state, const TorusGrid& all, double threshold2)
-      : state_(state), all_(all), threshold2_(threshold2), conflicts_of_(state.labels().size()),
-        left_(state.labels().size(), kNoPoint), tabu_until_(state.labels().size(), 0), p_in_(state.subsets()),
+      : state_(state),
+        all_(all),
+        threshold2_(threshold2),
+        conflicts_of_(state.labels().size()),
+        left_(state.labels().size(), kNoPoint),
+        tabu_until_(state.labels().size(), 0),
+        p_in_(state.subsets()),
         counted_at_(state.subsets(), 0) {
     for (std::uint32_t x = 0; x < conflicts_of_.size(); ++x) {
       conflicts_of_[x] = state_.count_closer(state_.label(x), x, threshold2_);

@@ -33,7 +33,10 @@ constexpr int kMaxPasses = 1000;
 class GreedyPartitioner {
  public:
   GreedyPartitioner(const PointList& points, std::uint32_t k)
-      : points_(points), m_(points.size() / k), pool_(points, points.size()), gap_(points.size()),
+      : points_(points),
+        m_(points.size() / k),
+        pool_(points, points.size()),
+        gap_(points.size()),
         owners_(points.size()) {
     for (std::uint32_t i = 0; i < points.size(); ++i) pool_.insert(i);
   }
@@ -84,9 +87,8 @@ class GreedyPartitioner {
     const double own_gap = subset_->nearest(points_[s], s).distance2;
     if (own_gap < gap_.top_value()) return false;
     bool returns = true;
-    owners_.for_each_owned(s, [&](std::uint32_t x) {
-      returns = returns && subset_->any_within(points_[x], own_gap, s);
-    });
+    owners_.for_each_owned(s,
+                           [&](std::uint32_t x) { returns = returns && subset_->any_within(points_[x], own_gap, s); });
     return returns;
   }
 
@@ -138,8 +140,8 @@ class GreedyPartitioner {
   std::size_t m_;
   TorusGrid pool_;  // the candidates: pool points outside the current subset
   TorusGrid* subset_ = nullptr;
-  MaxTree gap_;         // each candidate's squared distance to its owner
-  OwnerLists owners_;   // each candidate's nearest subset point
+  MaxTree gap_;                                // each candidate's squared distance to its owner
+  OwnerLists owners_;                          // each candidate's nearest subset point
   std::vector<std::uint32_t> near_, orphans_;  // scratch
 };
 

@@ -17,7 +17,8 @@ class MaxTree {
     while (leaves_ < n) leaves_ *= 2;
     nodes_.resize(2 * leaves_);
     for (std::size_t i = 0; i < leaves_; ++i) nodes_[leaves_ + i] = {kAbsent, static_cast<std::uint32_t>(i)};
-    for (std::size_t node = leaves_ - 1; node >= 1; --node) nodes_[node] = better(nodes_[2 * node], nodes_[2 * node + 1]);
+    for (std::size_t node = leaves_ - 1; node >= 1; --node)
+      nodes_[node] = better(nodes_[2 * node], nodes_[2 * node + 1]);
   }
 
   void set(std::uint32_t index, double value) {

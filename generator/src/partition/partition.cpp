@@ -13,8 +13,10 @@ namespace fpo::gen {
 
 const char* partition_method_name(PartitionMethod method) {
   switch (method) {
-    case PartitionMethod::Greedy: return "greedy";
-    case PartitionMethod::Refined: return "refined";
+    case PartitionMethod::Greedy:
+      return "greedy";
+    case PartitionMethod::Refined:
+      return "refined";
   }
   return "unknown";
 }
@@ -67,7 +69,8 @@ PointList subset_points(const PointList& points, const Permutation& permutation,
 
 PartitionQuality measure_partition(const PointList& points, const Permutation& permutation, std::uint32_t k) {
   PartitionQuality quality;
-  for (std::uint32_t j = 0; j < k; ++j) quality.subsets.push_back(measure_quality(subset_points(points, permutation, k, j)));
+  for (std::uint32_t j = 0; j < k; ++j)
+    quality.subsets.push_back(measure_quality(subset_points(points, permutation, k, j)));
   auto min_of = [&](double fpo_quality::*field) {
     double low = quality.subsets.front().*field;
     for (const fpo_quality& q : quality.subsets) low = std::min(low, q.*field);

@@ -3,11 +3,11 @@
 // (for trajectory splitting), and the exact statistics of such a split.
 #pragma once
 
+#include <fpo/fpo.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <fpo/fpo.h>
 
 #include "torus/point.h"
 
@@ -41,7 +41,7 @@ PointList subset_points(const PointList& points, const Permutation& permutation,
 struct PartitionQuality {
   // Per subset, by fpo_measure, normalized by d_max of m = n / k points.
   std::vector<fpo_quality> subsets;
-  double delta_min_min = 0;   // the worst subset's delta_X
+  double delta_min_min = 0;  // the worst subset's delta_X
   double delta_min_mean = 0;
   double delta_avg_min = 0;
   double delta_avg_mean = 0;

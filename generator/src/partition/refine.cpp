@@ -26,10 +26,10 @@ namespace fpo::gen {
 
 namespace {
 
-constexpr double kStep = 0.01;          // raise of the worst mindist asked per stage
-constexpr double kTolerance = 0.01;     // how far below the bar the walk may go
-constexpr double kSwapRadius = 1.5;     // repair swaps, in subset point spacings
-constexpr double kWakeRadius = 1.0;     // polish re-queueing, in subset point spacings
+constexpr double kStep = 0.01;       // raise of the worst mindist asked per stage
+constexpr double kTolerance = 0.01;  // how far below the bar the walk may go
+constexpr double kSwapRadius = 1.5;  // repair swaps, in subset point spacings
+constexpr double kWakeRadius = 1.0;  // polish re-queueing, in subset point spacings
 constexpr std::uint64_t kRepairSwapsPerPoint = 5;
 
 std::vector<std::uint32_t> labels_of(const Permutation& permutation, std::uint32_t k) {

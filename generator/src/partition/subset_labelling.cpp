@@ -6,8 +6,12 @@
 namespace fpo::gen {
 
 SubsetLabelling::SubsetLabelling(const PointList& points, std::uint32_t k, std::vector<std::uint32_t> labels)
-    : points_(points), label_(std::move(labels)), nearest2_(points.size()), partners_(points.size()),
-      closest_(points.size()), widest_(points.size()) {
+    : points_(points),
+      label_(std::move(labels)),
+      nearest2_(points.size()),
+      partners_(points.size()),
+      closest_(points.size()),
+      widest_(points.size()) {
   for (std::uint32_t j = 0; j < k; ++j) members_.emplace_back(points, points.size() / k);
   for (std::uint32_t i = 0; i < points.size(); ++i) members_[label_[i]].insert(i);
   for (std::uint32_t i = 0; i < points.size(); ++i) find_nearest(i);
@@ -23,7 +27,8 @@ std::uint32_t SubsetLabelling::nearest_member(std::uint32_t j, std::uint32_t e) 
   return members_[j].nearest(points_[e], e).index;
 }
 
-std::uint32_t SubsetLabelling::count_closer(std::uint32_t j, std::uint32_t e, double radius2, std::uint32_t skip) const {
+std::uint32_t SubsetLabelling::count_closer(std::uint32_t j, std::uint32_t e, double radius2,
+                                            std::uint32_t skip) const {
   return members_[j].count_closer(points_[e], radius2, e, skip);
 }
 

@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "torus/point.h"
 #include "partition/max_tree.h"
 #include "partition/owner_lists.h"
+#include "torus/point.h"
 #include "torus/point_grid.h"
 
 namespace fpo::gen {
@@ -62,9 +62,9 @@ class SubsetLabelling {
   std::vector<TorusGrid> members_;  // per subset
   std::vector<std::uint32_t> label_;
   std::vector<double> nearest2_;
-  OwnerLists partners_;  // each point is owned by its nearest same-subset point
-  MaxTree closest_;      // -nearest2, for the worst point
-  MaxTree widest_;       // nearest2, bounding every search for affected points
+  OwnerLists partners_;              // each point is owned by its nearest same-subset point
+  MaxTree closest_;                  // -nearest2, for the worst point
+  MaxTree widest_;                   // nearest2, bounding every search for affected points
   std::vector<std::uint32_t> lost_;  // scratch: points whose nearest point left
 };
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <map>
 
-#include "store/utc_time.h"
 #include "store/sqlite_statement.h"
+#include "store/utc_time.h"
 #include "store/version.h"
 
 namespace fpo::gen {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "torus/point.h"
 #include "store/store.h"
+#include "torus/point.h"
 
 namespace fpo::gen {
 

@@ -47,8 +47,8 @@ constexpr const char* kSameSet =
 void check_shard_contents(sqlite3* db, std::vector<std::string>& problems) {
   Statement sets(db, "SELECT method, n, seed, points FROM shard.point_set ORDER BY set_id");
   while (sets.step()) {
-    const std::string what = "set " + sets.text(0) + " n=" + std::to_string(sets.int64(1)) +
-                             " seed=" + std::to_string(sets.int64(2));
+    const std::string what =
+        "set " + sets.text(0) + " n=" + std::to_string(sets.int64(1)) + " seed=" + std::to_string(sets.int64(2));
     if (sets.int64(1) < 2 || sets.int64(1) > static_cast<std::int64_t>(UINT32_MAX)) {
       problems.push_back(what + ": n outside 2..4294967295");
       continue;
@@ -93,19 +93,18 @@ MergeResult merge_store(Store& target, const std::string& shard) {
                                   " WHERE s.points IS NOT t.points ORDER BY s.method, s.n, s.seed");
   while (set_conflicts.step())
     result.conflicts.push_back("set " + set_conflicts.text(0) + " n=" + std::to_string(set_conflicts.int64(1)) +
-                               " seed=" + std::to_string(set_conflicts.int64(2)) + " params " +
-                               set_conflicts.text(3) + ": other points than in the target");
+                               " seed=" + std::to_string(set_conflicts.int64(2)) + " params " + set_conflicts.text(3) +
+                               ": other points than in the target");
   Statement partition_conflicts(
       db, std::string("SELECT s.method, s.n, s.seed, sp.k, sp.method FROM ") + kSameSet +
               " JOIN shard.point_partition AS sp ON sp.set_id = s.set_id "
               "JOIN main.point_partition AS tp ON tp.set_id = t.set_id AND tp.k = sp.k AND tp.method = sp.method "
               "AND tp.params = sp.params WHERE sp.permutation IS NOT tp.permutation");
   while (partition_conflicts.step())
-    result.conflicts.push_back("partition of set " + partition_conflicts.text(0) +
-                               " n=" + std::to_string(partition_conflicts.int64(1)) +
-                               " seed=" + std::to_string(partition_conflicts.int64(2)) +
-                               " k=" + std::to_string(partition_conflicts.int64(3)) + " " +
-                               partition_conflicts.text(4) + ": another permutation than in the target");
+    result.conflicts.push_back(
+        "partition of set " + partition_conflicts.text(0) + " n=" + std::to_string(partition_conflicts.int64(1)) +
+        " seed=" + std::to_string(partition_conflicts.int64(2)) + " k=" + std::to_string(partition_conflicts.int64(3)) +
+        " " + partition_conflicts.text(4) + ": another permutation than in the target");
   if (!result.conflicts.empty()) return result;  // rolled back: nothing of this shard
 
   result.sets_identical = count(db, (std::string("SELECT count(*) FROM ") + kSameSet).c_str());

@@ -1,23 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "store/store.h"
 
-#include <sqlite3.h>
 #include <fcntl.h>
+#include <sqlite3.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
-#include <thread>
-
 #include <cmath>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
+#include <thread>
 
-#include "store/utc_time.h"
 #include "store/schema_sql.h"
 #include "store/sqlite_statement.h"
+#include "store/utc_time.h"
 #include "store/version.h"
 
 namespace fpo::gen {
@@ -80,8 +79,7 @@ std::string encode_points(const PointList& points) {
 
 PointList decode_points(std::string_view blob, std::uint32_t n) {
   if (blob.size() != 16 * static_cast<std::size_t>(n))
-    throw StoreError("damaged set: " + std::to_string(blob.size()) + " bytes of points for n = " +
-                     std::to_string(n));
+    throw StoreError("damaged set: " + std::to_string(blob.size()) + " bytes of points for n = " + std::to_string(n));
   auto get = [&](std::size_t offset) {
     std::uint64_t bits = 0;
     for (int byte = 0; byte < 8; ++byte)
@@ -107,8 +105,8 @@ std::string encode_permutation(const Permutation& permutation) {
 
 Permutation decode_permutation(std::string_view blob, std::uint32_t n) {
   if (blob.size() != 4 * static_cast<std::size_t>(n))
-    throw StoreError("damaged partition: " + std::to_string(blob.size()) + " bytes of permutation for n = " +
-                     std::to_string(n));
+    throw StoreError("damaged partition: " + std::to_string(blob.size()) +
+                     " bytes of permutation for n = " + std::to_string(n));
   Permutation permutation(n);
   std::vector<bool> seen(n, false);
   for (std::size_t i = 0; i < n; ++i) {
@@ -207,7 +205,8 @@ Store Store::open(const std::string& path, Mode mode) {
       // SQLite quietly opens a write-protected file read-only; say so now,
       // not at the first commit.
       if (sqlite3_db_readonly(db, "main") == 1)
-        throw StoreError("store " + quoted(path) + " is read-only (write-protected file or file system); fpo needs to write to it");
+        throw StoreError("store " + quoted(path) +
+                         " is read-only (write-protected file or file system); fpo needs to write to it");
       store->leave_wal(2000);
       store->initialize_or_upgrade();
     }
@@ -216,11 +215,14 @@ Store Store::open(const std::string& path, Mode mode) {
     if ((e.code() & 0xff) == SQLITE_NOTADB)
       throw StoreError(quoted(path) + " is not an fpo-tiles store (not an SQLite database)");
     if (e.code() == SQLITE_READONLY_ROLLBACK)
-      throw StoreError("store " + quoted(path) + " was left mid-write by a writer that stopped; any fpo command that "
-                       "writes (e.g. fpo upgrade --store " + path + ") recovers it");
+      throw StoreError("store " + quoted(path) +
+                       " was left mid-write by a writer that stopped; any fpo command that "
+                       "writes (e.g. fpo upgrade --store " +
+                       path + ") recovers it");
     if (is_write_failure(e.code()))
       throw std::runtime_error("cannot " + std::string(exists ? "write to" : "create") + " store " + quoted(path) +
-                               ": " + e.what() + (exists ? " (the store is as it was)" : " (no store was left behind)"));
+                               ": " + e.what() +
+                               (exists ? " (the store is as it was)" : " (no store was left behind)"));
     throw StoreError("cannot use store " + quoted(path) + ": " + e.what());
   } catch (...) {
     drop_created();
@@ -233,7 +235,8 @@ void Store::check_readable(bool any_version) const {
   const auto app_id = query_int(db_, "PRAGMA application_id");
   const auto version = query_int(db_, "PRAGMA user_version");
   if (app_id != FPO_STORE_APPLICATION_ID)
-    throw StoreError(quoted(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) + ")");
+    throw StoreError(quoted(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
+                     ")");
   if (version > FPO_STORE_SCHEMA_VERSION)
     throw StoreError(quoted(path_) + " has store schema version " + std::to_string(version) +
                      ", newer than this fpo supports (" + std::to_string(FPO_STORE_SCHEMA_VERSION) + ")");
@@ -308,9 +311,10 @@ void Store::prepare_to_write() {
 
 std::string Store::finish() {
   if (!wal_ || leave_wal(2000)) return "";
-  return "store " + quoted(path_) + " is still in WAL mode: another process has it open (a renderer, fpo export, ...), " +
-         "so its newest writes are only in " + quoted(path_ + "-wal") + "; once nothing has it open, run: fpo upgrade --store " +
-         path_;
+  return "store " + quoted(path_) +
+         " is still in WAL mode: another process has it open (a renderer, fpo export, ...), " +
+         "so its newest writes are only in " + quoted(path_ + "-wal") +
+         "; once nothing has it open, run: fpo upgrade --store " + path_;
 }
 
 Store::~Store() {
@@ -326,8 +330,7 @@ const char* Store::set_columns() const { return schema_version() >= 4 ? kSetColu
 
 int Store::schema_version() const { return static_cast<int>(query_int(db_, "PRAGMA user_version")); }
 
-bool Store::contains(const std::string& method, std::uint32_t n, std::uint64_t seed,
-                     const std::string& params) const {
+bool Store::contains(const std::string& method, std::uint32_t n, std::uint64_t seed, const std::string& params) const {
   Statement query(db_, "SELECT 1 FROM point_set WHERE method = ?1 AND n = ?2 AND seed = ?3 AND params = ?4");
   query.bind(1, method).bind(2, std::int64_t{n}).bind(3, static_cast<std::int64_t>(seed)).bind(4, params);
   return query.step();
@@ -572,7 +575,8 @@ std::vector<SetRecord> Store::list() const {
 }
 
 std::vector<SetRecord> Store::sets_of_size(const std::vector<std::uint64_t>& ns) const {
-  Statement query(db_, std::string("SELECT ") + set_columns() + " FROM point_set WHERE n = ?1 ORDER BY method, seed, set_id");
+  Statement query(
+      db_, std::string("SELECT ") + set_columns() + " FROM point_set WHERE n = ?1 ORDER BY method, seed, set_id");
   std::vector<SetRecord> records;
   for (const std::uint64_t n : ns) {
     query.reset();

@@ -3,6 +3,8 @@
 // Format and versioning rule: data-schema/README.md.
 #pragma once
 
+#include <fpo/fpo.h>
+
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -10,11 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include <fpo/fpo.h>
-
-#include "torus/point.h"
-#include "partition/partition.h"
 #include "order/prefix_quality.h"
+#include "partition/partition.h"
+#include "torus/point.h"
 
 struct sqlite3;
 
@@ -110,8 +110,7 @@ class Store {
   // holds open). Writing commands call it before they exit.
   std::string finish();
 
-  bool contains(const std::string& method, std::uint32_t n, std::uint64_t seed,
-                const std::string& params) const;
+  bool contains(const std::string& method, std::uint32_t n, std::uint64_t seed, const std::string& params) const;
   // Writes one set with its statistics and its partitions in one
   // transaction; returns its id, or 0 if the set was already stored (then
   // nothing is written).
@@ -125,8 +124,7 @@ class Store {
   std::size_t insert_partitions(std::int64_t set_id, const std::vector<PartitionRecord>& partitions);
   // A set's partition into k subsets with its permutation: of that method,
   // or for an empty method the one with the best worst subset.
-  std::optional<PartitionRecord> find_partition(std::int64_t set_id, std::uint32_t k,
-                                                const std::string& method) const;
+  std::optional<PartitionRecord> find_partition(std::int64_t set_id, std::uint32_t k, const std::string& method) const;
 
   bool contains_order(std::int64_t set_id, const std::string& method, const std::string& params) const;
   // Writes nested orders of a stored set in one transaction, skipping those

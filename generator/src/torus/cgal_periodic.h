@@ -19,10 +19,10 @@
 
 namespace fpo::gen::cgal {
 
-using Kernel     = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Traits     = CGAL::Periodic_2_Delaunay_triangulation_traits_2<Kernel>;
-using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<
-                     std::uint32_t, Traits, CGAL::Periodic_2_triangulation_vertex_base_2<Traits>>;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Traits = CGAL::Periodic_2_Delaunay_triangulation_traits_2<Kernel>;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, Traits,
+                                                               CGAL::Periodic_2_triangulation_vertex_base_2<Traits>>;
 using PlainFaceBase = CGAL::Periodic_2_triangulation_face_base_2<Traits>;
 
 // The triangulation over a face base: PlainFaceBase, or one of ours that

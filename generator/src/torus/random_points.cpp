@@ -7,9 +7,7 @@ std::uint64_t hash_mix(std::uint64_t seed, std::uint64_t index, std::uint32_t di
   return fpo_hash(static_cast<std::uint32_t>(index), static_cast<std::uint32_t>(index >> 32), dimension, seed);
 }
 
-double to_unit_double(std::uint64_t bits) {
-  return static_cast<double>(bits >> 11) * 0x1.0p-53;
-}
+double to_unit_double(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 double hashed_unit(std::uint64_t seed, std::uint64_t index, std::uint32_t dimension) {
   return to_unit_double(hash_mix(seed, index, dimension));

@@ -2,9 +2,9 @@
 // Reproducible uniform starting points.
 #pragma once
 
-#include <cstdint>
-
 #include <fpo/fpo.h>
+
+#include <cstdint>
 
 #include "torus/point.h"
 

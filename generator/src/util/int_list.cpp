@@ -23,8 +23,7 @@ std::uint64_t parse_uint(std::string_view text) {
   std::uint64_t value = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec == std::errc::invalid_argument || ptr != end)
-    fail(text, "not a non-negative integer");
+  if (text.empty() || ec == std::errc::invalid_argument || ptr != end) fail(text, "not a non-negative integer");
   if (ec == std::errc::result_out_of_range) fail(text, "too large");
   return value;
 }
@@ -33,8 +32,7 @@ double parse_double(std::string_view text) {
   double value = 0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
-    fail(text, "not a finite number");
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) fail(text, "not a finite number");
   return value;
 }
 

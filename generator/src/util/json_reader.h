@@ -15,8 +15,8 @@ struct JsonValue {
   enum class Type { Null, Bool, Number, String, Array, Object };
   Type type = Type::Null;
   bool boolean = false;
-  std::string text;  // a string's value, or a number's literal as written
-  std::vector<JsonValue> items;                              // arrays
+  std::string text;                                        // a string's value, or a number's literal as written
+  std::vector<JsonValue> items;                            // arrays
   std::vector<std::pair<std::string, JsonValue>> members;  // objects, in file order
 };
 

@@ -98,8 +98,7 @@ extern "C" {
 #define FPO_VERSION_PATCH 0
 #define FPO_VERSION_STRING "0.1.0"
 /* MAJOR * 10000 + MINOR * 100 + PATCH, as fpo_version_number() returns. */
-#define FPO_VERSION_NUMBER \
-  (FPO_VERSION_MAJOR * 10000 + FPO_VERSION_MINOR * 100 + FPO_VERSION_PATCH)
+#define FPO_VERSION_NUMBER (FPO_VERSION_MAJOR * 10000 + FPO_VERSION_MINOR * 100 + FPO_VERSION_PATCH)
 
 /* The SQLite `PRAGMA application_id` of every fpo-tiles store ("FPOT"). */
 #define FPO_STORE_APPLICATION_ID 1179668308
@@ -111,37 +110,42 @@ extern "C" {
 /* The library's version, e.g. "0.1.0" and 100. Comparing them with the
  * macros catches a header that does not match the linked library. The string
  * has static storage; never NULL. */
-FPO_API const char *fpo_version(void);
+FPO_API const char* fpo_version(void);
 FPO_API int fpo_version_number(void);
 
 /* ---- Result codes ------------------------------------------------------- */
 
 #define FPO_OK 0
-#define FPO_NOT_FOUND 1            /* no set with that n (and method), or no such
-                                      seed index */
-#define FPO_INVALID_ARGUMENT 2     /* a NULL pointer, n < 2, a non-finite shift */
-#define FPO_INVALID_HANDLE 3       /* a NULL store, set, tile or sampler handle */
-#define FPO_CANNOT_OPEN 4          /* the file is missing or unreadable */
-#define FPO_NOT_A_STORE 5          /* not SQLite, or SQLite from another application */
-#define FPO_UNSUPPORTED_VERSION 6  /* a store schema this library cannot read */
-#define FPO_CORRUPT 7              /* a store whose contents break the format */
+#define FPO_NOT_FOUND                                                            \
+  1                               /* no set with that n (and method), or no such \
+                                     seed index */
+#define FPO_INVALID_ARGUMENT 2    /* a NULL pointer, n < 2, a non-finite shift */
+#define FPO_INVALID_HANDLE 3      /* a NULL store, set, tile or sampler handle */
+#define FPO_CANNOT_OPEN 4         /* the file is missing or unreadable */
+#define FPO_NOT_A_STORE 5         /* not SQLite, or SQLite from another application */
+#define FPO_UNSUPPORTED_VERSION 6 /* a store schema this library cannot read */
+#define FPO_CORRUPT 7             /* a store whose contents break the format */
 #define FPO_OUT_OF_MEMORY 8
-#define FPO_INTERNAL 9             /* an unexpected failure: an SQLite error no
-                                      code above covers (I/O, a busy or locked
-                                      file), or a broken invariant inside the
-                                      library; the message says which */
-#define FPO_PARTITION_NOT_FOUND 10 /* the set exists, but not split into k subsets
-                                      (or not by that partition method) */
-#define FPO_BUFFER_TOO_SMALL 11    /* a caller buffer cannot hold the result */
-#define FPO_ORDER_NOT_FOUND 12     /* no set of that n has a nested order (or none
-                                      by that order method) */
-#define FPO_BUSY 13                /* a writer held the store locked past the busy
-                                      timeout (5 s), or a killed writer left it
-                                      mid-write: retry, or let fpo recover it */
+#define FPO_INTERNAL                             \
+  9 /* an unexpected failure: an SQLite error no \
+       code above covers (I/O, a busy or locked  \
+       file), or a broken invariant inside the   \
+       library; the message says which */
+#define FPO_PARTITION_NOT_FOUND                                                 \
+  10                            /* the set exists, but not split into k subsets \
+                                   (or not by that partition method) */
+#define FPO_BUFFER_TOO_SMALL 11 /* a caller buffer cannot hold the result */
+#define FPO_ORDER_NOT_FOUND                          \
+  12 /* no set of that n has a nested order (or none \
+        by that order method) */
+#define FPO_BUSY                                     \
+  13 /* a writer held the store locked past the busy \
+        timeout (5 s), or a killed writer left it    \
+        mid-write: retry, or let fpo recover it */
 
 /* A short, static description of a result code ("not found", ...). Unknown
  * codes give "unknown result code". Never NULL. */
-FPO_API const char *fpo_errstr(int code);
+FPO_API const char* fpo_errstr(int code);
 
 /* ---- Stores ------------------------------------------------------------- */
 
@@ -164,7 +168,7 @@ typedef struct fpo_open_options {
 
 /* Fills in the defaults: FPO_OPEN_DEFAULT, FPO_DEFAULT_CACHE_BYTES. Call it
  * before setting fields, so that fields added later get their defaults. */
-FPO_API void fpo_open_options_init(fpo_open_options *out_options);
+FPO_API void fpo_open_options_init(fpo_open_options* out_options);
 
 /* Opens the store at `path` read-only (SQLite `mode=ro`; nothing is ever
  * written, no journal is created) and checks its application id, its schema
@@ -179,32 +183,30 @@ FPO_API void fpo_open_options_init(fpo_open_options *out_options);
  *                            than its header says (truncated), or a table the
  *                            version requires is missing or wrong
  * Flags other than the FPO_OPEN_* bits give FPO_INVALID_ARGUMENT. */
-FPO_API int fpo_store_open(const char *path, const fpo_open_options *options,
-                           fpo_store **out_store);
+FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store);
 
 /* The old name of fpo_store_open(), the same function. (The old
  * fpo_store_open(path, flags, out) is fpo_store_open() with options whose
  * flags are set; its FPO_OPEN_DEFAULT form still compiles and means the
  * defaults.) */
 FPO_DEPRECATED("use fpo_store_open")
-FPO_API int fpo_store_open_v2(const char *path, const fpo_open_options *options,
-                              fpo_store **out_store);
+FPO_API int fpo_store_open_v2(const char* path, const fpo_open_options* options, fpo_store** out_store);
 
 /* The message of the last open on the calling thread if it failed, else "".
  * Valid until the next open on this thread. Never NULL. */
-FPO_API const char *fpo_open_errmsg(void);
+FPO_API const char* fpo_open_errmsg(void);
 
 /* Closes the store and drops its cache's references. NULL is a no-op. */
-FPO_API void fpo_store_close(fpo_store *store);
+FPO_API void fpo_store_close(fpo_store* store);
 
 /* The detailed message of the last failure on this store, or "" if none
  * (also "" for NULL). A success does not clear it. The text is a copy owned
  * by the calling thread: valid until its next fpo_store_errmsg() call.
  * Never NULL. */
-FPO_API const char *fpo_store_errmsg(const fpo_store *store);
+FPO_API const char* fpo_store_errmsg(const fpo_store* store);
 
 /* The store's schema version (PRAGMA user_version), 1 .. FPO_STORE_SCHEMA_VERSION. */
-FPO_API int fpo_store_schema_version(const fpo_store *store, int *out_version);
+FPO_API int fpo_store_schema_version(const fpo_store* store, int* out_version);
 
 /* ---- The decoded-set cache ---------------------------------------------- */
 
@@ -226,11 +228,11 @@ typedef struct fpo_cache_stats {
   size_t limit;       /* the bound */
 } fpo_cache_stats;
 
-FPO_API int fpo_store_cache_stats(const fpo_store *store, fpo_cache_stats *out_stats);
+FPO_API int fpo_store_cache_stats(const fpo_store* store, fpo_cache_stats* out_stats);
 
 /* Sets the bound, evicting down to it at once; 0 empties and disables the
  * cache. Safe to call while other threads look up. */
-FPO_API int fpo_store_set_cache_limit(fpo_store *store, size_t bytes);
+FPO_API int fpo_store_set_cache_limit(fpo_store* store, size_t bytes);
 
 /* ---- Looking sets up ---------------------------------------------------- */
 
@@ -241,21 +243,21 @@ typedef struct fpo_set fpo_set;
 #define FPO_MISSING_N_NEAREST_ABOVE 1 /* use the smallest stored n' > n */
 
 typedef struct fpo_query {
-  uint32_t n;          /* points */
-  uint32_t k;          /* subsets; 0 or 1 both mean the plain set */
-  uint32_t seed_index; /* i-th stored seed of that n, ascending, from 0 */
-  const char *method;  /* set method, e.g. "fpo-global"; NULL: any FPO method */
-  const char *partition_method; /* "greedy", "refined"; NULL: the best present */
+  uint32_t n;                   /* points */
+  uint32_t k;                   /* subsets; 0 or 1 both mean the plain set */
+  uint32_t seed_index;          /* i-th stored seed of that n, ascending, from 0 */
+  const char* method;           /* set method, e.g. "fpo-global"; NULL: any FPO method */
+  const char* partition_method; /* "greedy", "refined"; NULL: the best present */
   int missing_n;                /* FPO_MISSING_N_* */
   int nested;                   /* nonzero: the points in nested order (k = 1) */
-  const char *order_method;     /* with nested: "greedy", "halving",
+  const char* order_method;     /* with nested: "greedy", "halving",
                                    "progressive"; NULL: the best present */
 } fpo_query;
 
 /* Fills in n and the defaults: k = 1, seed index 0, any FPO method, the best
  * partition, FPO_MISSING_N_FAIL. A zero-initialized query means the same
  * with n = 0. */
-FPO_API void fpo_query_init(fpo_query *out_query, uint32_t n);
+FPO_API void fpo_query_init(fpo_query* out_query, uint32_t n);
 
 /* Looks a set up.
  *
@@ -300,31 +302,29 @@ FPO_API void fpo_query_init(fpo_query *out_query, uint32_t n);
  * On success *out_set is a new reference owned by the caller (release it with
  * fpo_set_release()); on failure it is NULL. The strings in `query` are only
  * read during the call. */
-FPO_API int fpo_store_lookup(fpo_store *store, const fpo_query *query, fpo_set **out_set);
+FPO_API int fpo_store_lookup(fpo_store* store, const fpo_query* query, fpo_set** out_set);
 
 /* The plain set (k = 1) of n points at seed_index, exact n: fpo_store_lookup()
  * with those fields and the defaults. */
-FPO_API int fpo_store_find(fpo_store *store, const char *method, uint32_t n,
-                           uint32_t seed_index, fpo_set **out_set);
+FPO_API int fpo_store_find(fpo_store* store, const char* method, uint32_t n, uint32_t seed_index, fpo_set** out_set);
 
 /* The number of distinct seeds stored for `n` (and method; NULL = any FPO):
  * the valid seed indices are 0 .. count - 1. 0 when n is not stored. */
-FPO_API int fpo_store_count(fpo_store *store, const char *method, uint32_t n,
-                            uint32_t *out_count);
+FPO_API int fpo_store_count(fpo_store* store, const char* method, uint32_t n, uint32_t* out_count);
 
 /* The nearest stored n strictly below and above `n` (and method; NULL = any
  * FPO), 0 where there is none. Whether n itself is stored does not matter. */
-FPO_API int fpo_store_nearest(fpo_store *store, const char *method, uint32_t n,
-                              uint32_t *out_below, uint32_t *out_above);
+FPO_API int fpo_store_nearest(fpo_store* store, const char* method, uint32_t n, uint32_t* out_below,
+                              uint32_t* out_above);
 
 /* ---- The catalogue ------------------------------------------------------ */
 
 typedef struct fpo_catalog_entry {
-  const char *method;  /* the sets' method, e.g. "fpo-global" */
-  uint32_t n;          /* points */
-  uint32_t k;          /* subsets: 1 for the plain sets */
-  uint32_t seeds;      /* distinct seeds of (method, n) with that k */
-  const char *partition_methods; /* k >= 2: the methods present, sorted and
+  const char* method;            /* the sets' method, e.g. "fpo-global" */
+  uint32_t n;                    /* points */
+  uint32_t k;                    /* subsets: 1 for the plain sets */
+  uint32_t seeds;                /* distinct seeds of (method, n) with that k */
+  const char* partition_methods; /* k >= 2: the methods present, sorted and
                                     comma-separated ("greedy,refined");
                                     "" for k = 1 */
 } fpo_catalog_entry;
@@ -337,60 +337,59 @@ typedef struct fpo_catalog fpo_catalog;
  * seeds with at least one such partition. The catalogue is a snapshot that
  * owns its strings (destroy it with fpo_catalog_destroy()); *out_catalog is
  * NULL on failure. */
-FPO_API int fpo_store_catalog(fpo_store *store, fpo_catalog **out_catalog);
-FPO_API void fpo_catalog_destroy(fpo_catalog *catalog);
+FPO_API int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog);
+FPO_API void fpo_catalog_destroy(fpo_catalog* catalog);
 /* The old name of fpo_catalog_destroy(). */
 FPO_DEPRECATED("use fpo_catalog_destroy")
-FPO_API void fpo_catalog_release(fpo_catalog *catalog);
-FPO_API size_t fpo_catalog_size(const fpo_catalog *catalog); /* 0 for NULL */
+FPO_API void fpo_catalog_release(fpo_catalog* catalog);
+FPO_API size_t fpo_catalog_size(const fpo_catalog* catalog); /* 0 for NULL */
 /* Entry i, valid until the catalogue is destroyed; NULL if i >= size. */
-FPO_API const fpo_catalog_entry *fpo_catalog_entry_at(const fpo_catalog *catalog,
-                                                      size_t i);
+FPO_API const fpo_catalog_entry* fpo_catalog_entry_at(const fpo_catalog* catalog, size_t i);
 
 /* ---- Point sets --------------------------------------------------------- */
 
 /* Adds a reference; returns `set`. NULL is a no-op returning NULL. */
-FPO_API fpo_set *fpo_set_retain(fpo_set *set);
+FPO_API fpo_set* fpo_set_retain(fpo_set* set);
 
 /* Drops a reference; the last one frees the set. NULL is a no-op. Every
  * pointer obtained from the set is valid while the caller holds a reference. */
-FPO_API void fpo_set_release(fpo_set *set);
+FPO_API void fpo_set_release(fpo_set* set);
 
 /* The set's point count n (0 for NULL). */
-FPO_API size_t fpo_set_size(const fpo_set *set);
+FPO_API size_t fpo_set_size(const fpo_set* set);
 
 /* The points, 2n interleaved doubles in [0,1) exactly as stored, in subset
  * order when k >= 2. NULL for a NULL set. */
-FPO_API const double *fpo_set_points(const fpo_set *set);
+FPO_API const double* fpo_set_points(const fpo_set* set);
 
 /* The same points as 2n floats: each coordinate rounded to nearest, and a
  * value that rounds to 1.0f becomes the largest float below 1. */
-FPO_API const float *fpo_set_points_f32(const fpo_set *set);
+FPO_API const float* fpo_set_points_f32(const fpo_set* set);
 
 /* The seed, the method, and the store's set_id of the set (0, "" and 0 for
  * NULL). The method string lives as long as the set. */
-FPO_API uint64_t fpo_set_seed(const fpo_set *set);
-FPO_API const char *fpo_set_method(const fpo_set *set);
-FPO_API int64_t fpo_set_id(const fpo_set *set);
+FPO_API uint64_t fpo_set_seed(const fpo_set* set);
+FPO_API const char* fpo_set_method(const fpo_set* set);
+FPO_API int64_t fpo_set_id(const fpo_set* set);
 
 /* The number of subsets k (1 for a plain set, 0 for NULL), the subset size
  * m = n / k, and the partition's method ("" for k = 1). */
-FPO_API uint32_t fpo_set_subset_count(const fpo_set *set);
-FPO_API size_t fpo_set_subset_size(const fpo_set *set);
-FPO_API const char *fpo_set_partition_method(const fpo_set *set);
+FPO_API uint32_t fpo_set_subset_count(const fpo_set* set);
+FPO_API size_t fpo_set_subset_size(const fpo_set* set);
+FPO_API const char* fpo_set_partition_method(const fpo_set* set);
 
 /* The nested order's method ("greedy", "halving", "progressive") of a set
  * looked up with nested != 0, else "" (also for NULL). */
-FPO_API const char *fpo_set_order_method(const fpo_set *set);
+FPO_API const char* fpo_set_order_method(const fpo_set* set);
 
 /* Subset j as a range of points: first = j * m, count = m; its points are
  * fpo_set_points(set) + 2 * first. j >= k gives FPO_INVALID_ARGUMENT. */
-FPO_API int fpo_set_subset(const fpo_set *set, uint32_t j, size_t *out_first, size_t *out_count);
+FPO_API int fpo_set_subset(const fpo_set* set, uint32_t j, size_t* out_first, size_t* out_count);
 
 /* For k >= 2, n indices: position i holds the stored index of the point at
  * position i (the store's permutation). NULL for k = 1, where the points are
  * in stored order. */
-FPO_API const uint32_t *fpo_set_permutation(const fpo_set *set);
+FPO_API const uint32_t* fpo_set_permutation(const fpo_set* set);
 
 /* ---- Toroidal shifts ---------------------------------------------------- */
 
@@ -403,11 +402,11 @@ FPO_API const uint32_t *fpo_set_permutation(const fpo_set *set);
  * The shift keeps every toroidal distance, so a shifted FPO set keeps its
  * quality, and under a uniformly random (u, v) each point is uniform in
  * [0,1)^2: estimates from shifted sets are unbiased. */
-FPO_API int fpo_shift(const double *in, size_t n, double u, double v, double *out_points);
+FPO_API int fpo_shift(const double* in, size_t n, double u, double v, double* out_points);
 
 /* The same, into float32 output (2n floats), each coordinate in [0,1): a
  * value that rounds to 1.0f becomes the largest float below 1. */
-FPO_API int fpo_shift_f32(const double *in, size_t n, double u, double v, float *out_points);
+FPO_API int fpo_shift_f32(const double* in, size_t n, double u, double v, float* out_points);
 
 /* ---- Hashed per-pixel offsets ------------------------------------------- */
 
@@ -432,8 +431,7 @@ FPO_API uint64_t fpo_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed)
  * each in [0,1) with 53 random bits. Over pixels (or seeds) the offsets are
  * uniform, so fpo_shift() by them gives unbiased per-pixel estimates with
  * decorrelated patterns. NULL outputs give FPO_INVALID_ARGUMENT. */
-FPO_API int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed,
-                             double *out_u, double *out_v);
+FPO_API int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed, double* out_u, double* out_v);
 
 /* ---- Image-plane tiles -------------------------------------------------- */
 
@@ -460,27 +458,25 @@ typedef struct fpo_tile fpo_tile;
 /* Builds the pixel index of `set` over T x T pixels, 1 <= T <=
  * FPO_TILE_MAX_SIZE. Within each pixel the samples keep the set's order, so
  * with k >= 2 a pixel's samples come subset by subset. */
-FPO_API int fpo_tile_create(const fpo_set *set, uint32_t tile_size, fpo_tile **out_tile);
-FPO_API void fpo_tile_destroy(fpo_tile *tile);
+FPO_API int fpo_tile_create(const fpo_set* set, uint32_t tile_size, fpo_tile** out_tile);
+FPO_API void fpo_tile_destroy(fpo_tile* tile);
 
 /* T (0 for NULL). */
-FPO_API uint32_t fpo_tile_size(const fpo_tile *tile);
+FPO_API uint32_t fpo_tile_size(const fpo_tile* tile);
 
 /* A capacity that holds the result of any pixel query, shifted or not: the
  * largest number of points in any 2 x 2 block of tile pixels (toroidally).
  * 0 for NULL. */
-FPO_API size_t fpo_tile_max_samples(const fpo_tile *tile);
+FPO_API size_t fpo_tile_max_samples(const fpo_tile* tile);
 
 /* The samples of image pixel (px, py), unshifted, without copying:
  * *out_points is count pixel-local points (2 * count coordinates), and
  * *out_indices (optional, may be NULL) their positions in the set. The arrays
  * live as long as the tile. */
-FPO_API int fpo_tile_pixel(const fpo_tile *tile, uint32_t px, uint32_t py,
-                           const double **out_points, const uint32_t **out_indices,
-                           size_t *out_count);
-FPO_API int fpo_tile_pixel_f32(const fpo_tile *tile, uint32_t px, uint32_t py,
-                               const float **out_points, const uint32_t **out_indices,
-                               size_t *out_count);
+FPO_API int fpo_tile_pixel(const fpo_tile* tile, uint32_t px, uint32_t py, const double** out_points,
+                           const uint32_t** out_indices, size_t* out_count);
+FPO_API int fpo_tile_pixel_f32(const fpo_tile* tile, uint32_t px, uint32_t py, const float** out_points,
+                               const uint32_t** out_indices, size_t* out_count);
 
 /* The samples of image pixel (px, py) after shifting the tile's set by
  * (u, v) on its torus (in tile widths; any finite value, reduced modulo 1),
@@ -498,13 +494,10 @@ FPO_API int fpo_tile_pixel_f32(const fpo_tile *tile, uint32_t px, uint32_t py,
  * FPO_BUFFER_TOO_SMALL, *out_count the number needed and the first
  * `capacity` samples written (out_points may be NULL when capacity is 0). Cost:
  * O(samples of the four source pixels). */
-FPO_API int fpo_tile_pixel_shifted(const fpo_tile *tile, uint32_t px, uint32_t py,
-                                   double u, double v, double *out_points, uint32_t *out_indices,
-                                   size_t capacity, size_t *out_count);
-FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile *tile, uint32_t px, uint32_t py,
-                                       double u, double v, float *out_points,
-                                       uint32_t *out_indices,
-                                       size_t capacity, size_t *out_count);
+FPO_API int fpo_tile_pixel_shifted(const fpo_tile* tile, uint32_t px, uint32_t py, double u, double v,
+                                   double* out_points, uint32_t* out_indices, size_t capacity, size_t* out_count);
+FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32_t py, double u, double v,
+                                       float* out_points, uint32_t* out_indices, size_t capacity, size_t* out_count);
 
 /* ---- The sampler --------------------------------------------------------- */
 
@@ -551,17 +544,17 @@ typedef struct fpo_sampler fpo_sampler;
 #define FPO_SAMPLER_MAX_SPP 65536
 
 typedef struct fpo_sampler_options {
-  uint32_t spp;        /* samples per pixel, 1 .. FPO_SAMPLER_MAX_SPP */
-  uint32_t k;          /* 0 or 1: whole sets; >= 2: subsets of partitioned sets */
-  uint32_t seeds;      /* the most stored seeds used; 0: all */
-  uint32_t seed;       /* the sampler seed: each seed gives other patterns */
-  const char *method;  /* set method; NULL: any FPO method */
-  int missing_spp;     /* FPO_MISSING_SPP_* */
+  uint32_t spp;       /* samples per pixel, 1 .. FPO_SAMPLER_MAX_SPP */
+  uint32_t k;         /* 0 or 1: whole sets; >= 2: subsets of partitioned sets */
+  uint32_t seeds;     /* the most stored seeds used; 0: all */
+  uint32_t seed;      /* the sampler seed: each seed gives other patterns */
+  const char* method; /* set method; NULL: any FPO method */
+  int missing_spp;    /* FPO_MISSING_SPP_* */
 } fpo_sampler_options;
 
 /* Fills in spp and the defaults: k = 1, every stored seed, seed 0, any FPO
  * method, FPO_MISSING_SPP_PREFIX. */
-FPO_API void fpo_sampler_options_init(fpo_sampler_options *out_options, uint32_t spp);
+FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
 
 /* Builds a sampler (the store may be closed afterwards). Errors:
  * FPO_INVALID_HANDLE (NULL store), FPO_INVALID_ARGUMENT (NULL options or
@@ -570,22 +563,21 @@ FPO_API void fpo_sampler_options_init(fpo_sampler_options *out_options, uint32_t
  * serve spp: see "Missing spp"), FPO_PARTITION_NOT_FOUND, and the lookup
  * errors (FPO_CORRUPT, FPO_OUT_OF_MEMORY, FPO_INTERNAL); the message is on
  * the store (fpo_store_errmsg()). *out_sampler is NULL on failure. */
-FPO_API int fpo_sampler_create(fpo_store *store, const fpo_sampler_options *options,
-                               fpo_sampler **out_sampler);
-FPO_API void fpo_sampler_destroy(fpo_sampler *sampler);
+FPO_API int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler);
+FPO_API void fpo_sampler_destroy(fpo_sampler* sampler);
 
 /* 2D sample `index` (0 <= index < spp) of pixel (px, py) in dimension `dim`:
  * out_xy[0], out_xy[1] in [0,1), exactly fpo_sample_2d() of fpo/sample.h
  * over fpo_sampler_table() with the sampler's seed. Any px, py and dim. A
  * NULL sampler gives FPO_INVALID_HANDLE, NULL out_xy or index >= spp
  * FPO_INVALID_ARGUMENT (out_xy then untouched). */
-FPO_API int fpo_sampler_sample_2d(const fpo_sampler *sampler, uint32_t px, uint32_t py,
-                                  uint32_t index, uint32_t dim, float *out_xy);
+FPO_API int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
+                                  float* out_xy);
 
 /* 1D sample `index` of pixel (px, py) in dimension `dim`, in [0,1): exactly
  * fpo_sample_1d(), x = (permute(index) + u) / spp. Errors as above. */
-FPO_API int fpo_sampler_sample_1d(const fpo_sampler *sampler, uint32_t px, uint32_t py,
-                                  uint32_t index, uint32_t dim, float *out_x);
+FPO_API int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
+                                  float* out_x);
 
 /* What a sampler serves. */
 typedef struct fpo_sampler_info {
@@ -598,12 +590,11 @@ typedef struct fpo_sampler_info {
   uint32_t flags; /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2 */
 } fpo_sampler_info;
 
-FPO_API int fpo_sampler_get_info(const fpo_sampler *sampler, fpo_sampler_info *out_info);
+FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);
 
 /* The sampler's table (fpo/sample.h layout, one entry, entry index 0):
  * *out_words floats owned by the sampler, valid while it lives. */
-FPO_API int fpo_sampler_table(const fpo_sampler *sampler, const float **out_table,
-                              size_t *out_words);
+FPO_API int fpo_sampler_table(const fpo_sampler* sampler, const float** out_table, size_t* out_words);
 
 /* Writes a table serving every spp in `spp_list` (count values, each 1 ..
  * FPO_SAMPLER_MAX_SPP, any order, duplicates ignored) into `out_table`
@@ -613,9 +604,8 @@ FPO_API int fpo_sampler_table(const fpo_sampler *sampler, const float **out_tabl
  * is FPO_BUFFER_TOO_SMALL and nothing is written (out_table may be NULL when
  * capacity is 0). The bytes of a table file (`fpo export --format table`)
  * are these floats, little-endian. Errors otherwise as fpo_sampler_create(). */
-FPO_API int fpo_store_sample_table(fpo_store *store, const fpo_sampler_options *options,
-                                   const uint32_t *spp_list, size_t count, float *out_table,
-                                   size_t capacity, size_t *out_words);
+FPO_API int fpo_store_sample_table(fpo_store* store, const fpo_sampler_options* options, const uint32_t* spp_list,
+                                   size_t count, float* out_table, size_t capacity, size_t* out_words);
 
 /* ---- Quality measure ---------------------------------------------------- */
 
@@ -637,8 +627,7 @@ typedef struct fpo_quality {
  * (likewise dy); d_avg sums the local mindists in index order. NULL pointers,
  * n < 2, or a coordinate outside [0,1) (NaN included) give
  * FPO_INVALID_ARGUMENT. */
-FPO_API int fpo_measure(const double *points, size_t n, fpo_quality *out_quality,
-                        double *out_local_mindist);
+FPO_API int fpo_measure(const double* points, size_t n, fpo_quality* out_quality, double* out_local_mindist);
 
 /* sqrt(2 / (sqrt(3) n)); 0 for n == 0. */
 FPO_API double fpo_d_max(size_t n);

@@ -11,8 +11,6 @@
 #ifndef FPO_FPO_HPP
 #define FPO_FPO_HPP
 
-#include "fpo/fpo.h"
-
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -20,15 +18,17 @@
 #include <utility>
 #include <vector>
 
+#include "fpo/fpo.h"
+
 namespace fpo {
 
 /* A failed call: what() is the detailed message, code() the FPO_* code. */
 class Error : public std::runtime_error {
-public:
-  Error(int code, const std::string &message) : std::runtime_error(message), code_(code) {}
+ public:
+  Error(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
   int code() const noexcept { return code_; }
 
-private:
+ private:
   int code_;
 };
 
@@ -36,16 +36,15 @@ namespace detail {
 
 // Call the C function first, then fetch its message: as arguments of one call
 // their order would be unspecified.
-inline void check(int rc, const char *context, const char *message = nullptr) {
-  if (rc == FPO_OK)
-    return;
+inline void check(int rc, const char* context, const char* message = nullptr) {
+  if (rc == FPO_OK) return;
   std::string text = context;
   text += ": ";
   text += (message != nullptr && *message != '\0') ? message : fpo_errstr(rc);
   throw Error(rc, text);
 }
 
-} // namespace detail
+}  // namespace detail
 
 using Quality = fpo_quality;
 using CacheStats = fpo_cache_stats;
@@ -61,13 +60,13 @@ struct Range {
  * reference count, no copy of the points). A default-constructed or
  * moved-from set is empty (size() == 0). */
 class PointSet {
-public:
+ public:
   PointSet() noexcept = default;
   /* Takes ownership of one reference, e.g. from fpo_store_lookup(). */
-  explicit PointSet(fpo_set *set) noexcept : set_(set) {}
-  PointSet(const PointSet &other) noexcept : set_(fpo_set_retain(other.set_)) {}
-  PointSet(PointSet &&other) noexcept : set_(std::exchange(other.set_, nullptr)) {}
-  PointSet &operator=(PointSet other) noexcept {
+  explicit PointSet(fpo_set* set) noexcept : set_(set) {}
+  PointSet(const PointSet& other) noexcept : set_(fpo_set_retain(other.set_)) {}
+  PointSet(PointSet&& other) noexcept : set_(std::exchange(other.set_, nullptr)) {}
+  PointSet& operator=(PointSet other) noexcept {
     std::swap(set_, other.set_);
     return *this;
   }
@@ -75,8 +74,8 @@ public:
 
   size_t size() const noexcept { return fpo_set_size(set_); }
   bool empty() const noexcept { return size() == 0; }
-  const double *data() const noexcept { return fpo_set_points(set_); }
-  const float *data_f32() const noexcept { return fpo_set_points_f32(set_); }
+  const double* data() const noexcept { return fpo_set_points(set_); }
+  const float* data_f32() const noexcept { return fpo_set_points_f32(set_); }
   /* Unchecked, like operator[]: i < size(). */
   double x(size_t i) const noexcept { return data()[2 * i]; }
   double y(size_t i) const noexcept { return data()[2 * i + 1]; }
@@ -96,31 +95,31 @@ public:
     return r;
   }
   /* Stored index of each position (NULL for k = 1). */
-  const uint32_t *permutation() const noexcept { return fpo_set_permutation(set_); }
+  const uint32_t* permutation() const noexcept { return fpo_set_permutation(set_); }
 
-  fpo_set *handle() const noexcept { return set_; }
+  fpo_set* handle() const noexcept { return set_; }
 
-private:
-  fpo_set *set_ = nullptr;
+ private:
+  fpo_set* set_ = nullptr;
 };
 
 /* A lookup (see fpo_query): Query(1024).subsets(4).seed(2). */
 class Query {
-public:
+ public:
   explicit Query(uint32_t n) noexcept { fpo_query_init(&q_, n); }
-  Query &subsets(uint32_t k) noexcept { return q_.k = k, *this; }
-  Query &seed(uint32_t seed_index) noexcept { return q_.seed_index = seed_index, *this; }
+  Query& subsets(uint32_t k) noexcept { return q_.k = k, *this; }
+  Query& seed(uint32_t seed_index) noexcept { return q_.seed_index = seed_index, *this; }
   /* The pointer is kept: the string must outlive the lookup. */
-  Query &method(const char *m) noexcept { return q_.method = m, *this; }
-  Query &partition_method(const char *m) noexcept { return q_.partition_method = m, *this; }
+  Query& method(const char* m) noexcept { return q_.method = m, *this; }
+  Query& partition_method(const char* m) noexcept { return q_.partition_method = m, *this; }
   // The points in a stored nested order (order method m, NULL: the best).
-  Query &nested(const char *m = nullptr) noexcept { return q_.nested = 1, q_.order_method = m, *this; }
-  Query &nearest_above(bool on = true) noexcept {
+  Query& nested(const char* m = nullptr) noexcept { return q_.nested = 1, q_.order_method = m, *this; }
+  Query& nearest_above(bool on = true) noexcept {
     return q_.missing_n = on ? FPO_MISSING_N_NEAREST_ABOVE : FPO_MISSING_N_FAIL, *this;
   }
-  const fpo_query &get() const noexcept { return q_; }
+  const fpo_query& get() const noexcept { return q_; }
 
-private:
+ private:
   fpo_query q_;
 };
 
@@ -136,27 +135,27 @@ struct CatalogEntry {
 /* An open store (read-only). Move-only; every method of a closed or
  * moved-from store throws Error(FPO_INVALID_HANDLE). */
 class Store {
-public:
+ public:
   Store() noexcept = default;
-  Store(Store &&other) noexcept : store_(std::exchange(other.store_, nullptr)) {}
-  Store &operator=(Store &&other) noexcept {
+  Store(Store&& other) noexcept : store_(std::exchange(other.store_, nullptr)) {}
+  Store& operator=(Store&& other) noexcept {
     if (this != &other) {
       fpo_store_close(store_);
       store_ = std::exchange(other.store_, nullptr);
     }
     return *this;
   }
-  Store(const Store &) = delete;
-  Store &operator=(const Store &) = delete;
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
   ~Store() { fpo_store_close(store_); }
 
-  static Store open(const std::string &path, int flags = FPO_OPEN_DEFAULT,
+  static Store open(const std::string& path, int flags = FPO_OPEN_DEFAULT,
                     size_t cache_bytes = FPO_DEFAULT_CACHE_BYTES) {
     fpo_open_options options;
     fpo_open_options_init(&options);
     options.flags = flags;
     options.cache_bytes = cache_bytes;
-    fpo_store *s = nullptr;
+    fpo_store* s = nullptr;
     const int rc = fpo_store_open(path.c_str(), &options, &s);
     detail::check(rc, "fpo::Store::open", fpo_open_errmsg());
     Store store;
@@ -165,20 +164,20 @@ public:
   }
 
   /* Any lookup (see fpo_store_lookup). */
-  PointSet lookup(const Query &query) const {
-    fpo_set *set = nullptr;
+  PointSet lookup(const Query& query) const {
+    fpo_set* set = nullptr;
     const int rc = fpo_store_lookup(live("lookup"), &query.get(), &set);
     detail::check(rc, "fpo::Store::lookup", fpo_store_errmsg(store_));
     return PointSet(set);
   }
 
   /* The plain set of n points at seed_index (see fpo_store_find). */
-  PointSet find(uint32_t n, uint32_t seed_index = 0, const char *method = nullptr) const {
+  PointSet find(uint32_t n, uint32_t seed_index = 0, const char* method = nullptr) const {
     return lookup(Query(n).seed(seed_index).method(method));
   }
 
   /* The number of distinct seeds stored for n (and method). */
-  uint32_t count(uint32_t n, const char *method = nullptr) const {
+  uint32_t count(uint32_t n, const char* method = nullptr) const {
     uint32_t c = 0;
     const int rc = fpo_store_count(live("count"), method, n, &c);
     detail::check(rc, "fpo::Store::count", fpo_store_errmsg(store_));
@@ -186,7 +185,7 @@ public:
   }
 
   /* The nearest stored n below and above (0: none). */
-  std::pair<uint32_t, uint32_t> nearest(uint32_t n, const char *method = nullptr) const {
+  std::pair<uint32_t, uint32_t> nearest(uint32_t n, const char* method = nullptr) const {
     uint32_t below = 0, above = 0;
     const int rc = fpo_store_nearest(live("nearest"), method, n, &below, &above);
     detail::check(rc, "fpo::Store::nearest", fpo_store_errmsg(store_));
@@ -194,13 +193,13 @@ public:
   }
 
   std::vector<CatalogEntry> catalog() const {
-    fpo_catalog *cat = nullptr;
+    fpo_catalog* cat = nullptr;
     const int rc = fpo_store_catalog(live("catalog"), &cat);
     detail::check(rc, "fpo::Store::catalog", fpo_store_errmsg(store_));
     std::vector<CatalogEntry> out;
     try {
       for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
-        const fpo_catalog_entry *e = fpo_catalog_entry_at(cat, i);
+        const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
         out.push_back({e->method, e->n, e->k, e->seeds, e->partition_methods});
       }
     } catch (...) {
@@ -224,8 +223,7 @@ public:
     return s;
   }
   void set_cache_limit(size_t bytes) const {
-    detail::check(fpo_store_set_cache_limit(live("set_cache_limit"), bytes),
-                  "fpo::Store::set_cache_limit");
+    detail::check(fpo_store_set_cache_limit(live("set_cache_limit"), bytes), "fpo::Store::set_cache_limit");
   }
 
   /* Closes now instead of at destruction; sets already found stay valid. */
@@ -235,41 +233,40 @@ public:
   }
 
   bool is_open() const noexcept { return store_ != nullptr; }
-  fpo_store *handle() const noexcept { return store_; }
+  fpo_store* handle() const noexcept { return store_; }
 
-private:
-  fpo_store *live(const char *method) const {
+ private:
+  fpo_store* live(const char* method) const {
     if (store_ == nullptr)
-      throw Error(FPO_INVALID_HANDLE,
-                  std::string("fpo::Store::") + method + ": the store is closed");
+      throw Error(FPO_INVALID_HANDLE, std::string("fpo::Store::") + method + ": the store is closed");
     return store_;
   }
 
-  fpo_store *store_ = nullptr;
+  fpo_store* store_ = nullptr;
 };
 
 /* The samples of one pixel, pixel-local in [0,1)^2 (see fpo_tile_pixel). */
 template <class T>
 struct PixelSamples {
-  const T *points = nullptr;        /* 2 * count coordinates */
-  const uint32_t *indices = nullptr; /* positions in the set */
+  const T* points = nullptr;         /* 2 * count coordinates */
+  const uint32_t* indices = nullptr; /* positions in the set */
   size_t count = 0;
 };
 
 /* An image-plane tile: one set over T x T pixels (see fpo_tile_create).
  * Move-only. */
 class Tile {
-public:
+ public:
   Tile() noexcept = default;
-  Tile(const PointSet &set, uint32_t tile_size) {
+  Tile(const PointSet& set, uint32_t tile_size) {
     detail::check(fpo_tile_create(set.handle(), tile_size, &tile_), "fpo::Tile");
   }
-  Tile(Tile &&other) noexcept : tile_(std::exchange(other.tile_, nullptr)) {}
-  Tile &operator=(Tile other) noexcept {
+  Tile(Tile&& other) noexcept : tile_(std::exchange(other.tile_, nullptr)) {}
+  Tile& operator=(Tile other) noexcept {
     std::swap(tile_, other.tile_);
     return *this;
   }
-  Tile(const Tile &) = delete;
+  Tile(const Tile&) = delete;
   ~Tile() { fpo_tile_destroy(tile_); }
 
   uint32_t size() const noexcept { return fpo_tile_size(tile_); }
@@ -277,89 +274,83 @@ public:
 
   PixelSamples<double> pixel(uint32_t px, uint32_t py) const {
     PixelSamples<double> s;
-    detail::check(fpo_tile_pixel(tile_, px, py, &s.points, &s.indices, &s.count),
-                  "fpo::Tile::pixel");
+    detail::check(fpo_tile_pixel(tile_, px, py, &s.points, &s.indices, &s.count), "fpo::Tile::pixel");
     return s;
   }
   PixelSamples<float> pixel_f32(uint32_t px, uint32_t py) const {
     PixelSamples<float> s;
-    detail::check(fpo_tile_pixel_f32(tile_, px, py, &s.points, &s.indices, &s.count),
-                  "fpo::Tile::pixel_f32");
+    detail::check(fpo_tile_pixel_f32(tile_, px, py, &s.points, &s.indices, &s.count), "fpo::Tile::pixel_f32");
     return s;
   }
   /* Pixel (px, py) with the tile's set shifted by (u, v); out is resized to
    * 2 * count, indices (if given) to count. */
-  void pixel_shifted(uint32_t px, uint32_t py, double u, double v, std::vector<double> &out,
-                     std::vector<uint32_t> *indices = nullptr) const {
+  void pixel_shifted(uint32_t px, uint32_t py, double u, double v, std::vector<double>& out,
+                     std::vector<uint32_t>* indices = nullptr) const {
     shifted(fpo_tile_pixel_shifted, px, py, u, v, out, indices);
   }
-  void pixel_shifted(uint32_t px, uint32_t py, double u, double v, std::vector<float> &out,
-                     std::vector<uint32_t> *indices = nullptr) const {
+  void pixel_shifted(uint32_t px, uint32_t py, double u, double v, std::vector<float>& out,
+                     std::vector<uint32_t>* indices = nullptr) const {
     shifted(fpo_tile_pixel_shifted_f32, px, py, u, v, out, indices);
   }
 
-  fpo_tile *handle() const noexcept { return tile_; }
+  fpo_tile* handle() const noexcept { return tile_; }
 
-private:
+ private:
   template <class Fn, class T>
-  void shifted(Fn fn, uint32_t px, uint32_t py, double u, double v, std::vector<T> &out,
-               std::vector<uint32_t> *indices) const {
+  void shifted(Fn fn, uint32_t px, uint32_t py, double u, double v, std::vector<T>& out,
+               std::vector<uint32_t>* indices) const {
     const size_t cap = max_samples();
     out.resize(2 * cap);
-    if (indices != nullptr)
-      indices->resize(cap);
+    if (indices != nullptr) indices->resize(cap);
     size_t count = 0;
-    detail::check(fn(tile_, px, py, u, v, out.data(), indices ? indices->data() : nullptr, cap,
-                     &count),
+    detail::check(fn(tile_, px, py, u, v, out.data(), indices ? indices->data() : nullptr, cap, &count),
                   "fpo::Tile::pixel_shifted");
     out.resize(2 * count);
-    if (indices != nullptr)
-      indices->resize(count);
+    if (indices != nullptr) indices->resize(count);
   }
 
-  fpo_tile *tile_ = nullptr;
+  fpo_tile* tile_ = nullptr;
 };
 
 /* What a Sampler is built for (see fpo_sampler_options):
  * SamplerOptions(16).subsets(4).seed(7). */
 class SamplerOptions {
-public:
+ public:
   explicit SamplerOptions(uint32_t spp) noexcept { fpo_sampler_options_init(&o_, spp); }
-  SamplerOptions &subsets(uint32_t k) noexcept { return o_.k = k, *this; }
-  SamplerOptions &seeds(uint32_t count) noexcept { return o_.seeds = count, *this; }
-  SamplerOptions &seed(uint32_t seed) noexcept { return o_.seed = seed, *this; }
+  SamplerOptions& subsets(uint32_t k) noexcept { return o_.k = k, *this; }
+  SamplerOptions& seeds(uint32_t count) noexcept { return o_.seeds = count, *this; }
+  SamplerOptions& seed(uint32_t seed) noexcept { return o_.seed = seed, *this; }
   /* The pointer is kept: the string must outlive the Sampler's creation. */
-  SamplerOptions &method(const char *m) noexcept { return o_.method = m, *this; }
-  SamplerOptions &fail_on_missing_spp(bool on = true) noexcept {
+  SamplerOptions& method(const char* m) noexcept { return o_.method = m, *this; }
+  SamplerOptions& fail_on_missing_spp(bool on = true) noexcept {
     return o_.missing_spp = on ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX, *this;
   }
-  const fpo_sampler_options &get() const noexcept { return o_; }
+  const fpo_sampler_options& get() const noexcept { return o_; }
 
-private:
+ private:
   fpo_sampler_options o_;
 };
 
 /* 2D and 1D samples of any pixel and dimension (see fpo_sampler). Immutable:
  * one Sampler may serve every thread. Move-only. */
 class Sampler {
-public:
+ public:
   Sampler() noexcept = default;
-  Sampler(const Store &store, const SamplerOptions &options) {
-    fpo_store *s = store.handle();
+  Sampler(const Store& store, const SamplerOptions& options) {
+    fpo_store* s = store.handle();
     const int rc = fpo_sampler_create(s, &options.get(), &sampler_);
     detail::check(rc, "fpo::Sampler", s != nullptr ? fpo_store_errmsg(s) : "the store is closed");
   }
-  Sampler(Sampler &&other) noexcept : sampler_(std::exchange(other.sampler_, nullptr)) {}
-  Sampler &operator=(Sampler other) noexcept {
+  Sampler(Sampler&& other) noexcept : sampler_(std::exchange(other.sampler_, nullptr)) {}
+  Sampler& operator=(Sampler other) noexcept {
     std::swap(sampler_, other.sampler_);
     return *this;
   }
-  Sampler(const Sampler &) = delete;
+  Sampler(const Sampler&) = delete;
   ~Sampler() { fpo_sampler_destroy(sampler_); }
 
   /* Sample `index` (< spp()) of pixel (px, py) in dimension dim. */
-  std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index,
-                                    uint32_t dim) const {
+  std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim) const {
     float xy[2] = {0.0f, 0.0f};
     detail::check(fpo_sampler_sample_2d(sampler_, px, py, index, dim, xy), "fpo::Sampler::sample_2d");
     return {xy[0], xy[1]};
@@ -381,16 +372,16 @@ public:
   bool serves_prefix() const { return (info().flags & FPO_SAMPLE_FLAG_PREFIX) != 0; }
 
   /* The table (fpo/sample.h layout, entry 0), owned by the sampler. */
-  std::pair<const float *, size_t> table() const {
-    std::pair<const float *, size_t> t{nullptr, 0};
+  std::pair<const float*, size_t> table() const {
+    std::pair<const float*, size_t> t{nullptr, 0};
     detail::check(fpo_sampler_table(sampler_, &t.first, &t.second), "fpo::Sampler::table");
     return t;
   }
 
-  fpo_sampler *handle() const noexcept { return sampler_; }
+  fpo_sampler* handle() const noexcept { return sampler_; }
 
-private:
-  fpo_sampler *sampler_ = nullptr;
+ private:
+  fpo_sampler* sampler_ = nullptr;
 };
 
 /* pbrt-v4's sampler flow over a Sampler: start_pixel_sample(), then
@@ -401,10 +392,10 @@ private:
  * are the Sampler's (fpo/sample.h computed inline: no C call per sample).
  * Cheap to copy; one per thread; the Sampler must outlive it. */
 class PixelSampler {
-public:
+ public:
   static constexpr uint32_t kPixelDimension = 0xffffffffu;
 
-  explicit PixelSampler(const Sampler &sampler) {
+  explicit PixelSampler(const Sampler& sampler) {
     const auto t = sampler.table();
     table_ = t.first;
     entry_ = fpo_sample_entry_at(table_, 0);
@@ -417,9 +408,7 @@ public:
     index_ = index;
     dim_ = dim;
   }
-  float get_1d() noexcept {
-    return fpo_sample_1d_keyed(entry_, fpo_sample_dim_key(pixel_key_, dim_++), index_);
-  }
+  float get_1d() noexcept { return fpo_sample_1d_keyed(entry_, fpo_sample_dim_key(pixel_key_, dim_++), index_); }
   std::pair<float, float> get_2d() noexcept { return sample(dim_++); }
   std::pair<float, float> get_pixel_2d() noexcept { return sample(kPixelDimension); }
 
@@ -427,31 +416,31 @@ public:
   /* The dimension the next get_1d() / get_2d() uses. */
   uint32_t dimension() const noexcept { return dim_; }
 
-private:
+ private:
   std::pair<float, float> sample(uint32_t dim) const noexcept {
     float xy[2];
     fpo_sample_2d_keyed(table_, entry_, fpo_sample_dim_key(pixel_key_, dim), index_, xy);
     return {xy[0], xy[1]};
   }
 
-  const float *table_ = nullptr;
+  const float* table_ = nullptr;
   fpo_sample_entry entry_{};
   uint32_t seed_key_ = 0, pixel_key_ = 0, index_ = 0, dim_ = 0;
 };
 
 /* Toroidal shift of n points (see fpo_shift); out may equal in. */
-inline void shift(const double *in, size_t n, double u, double v, double *out) {
+inline void shift(const double* in, size_t n, double u, double v, double* out) {
   detail::check(fpo_shift(in, n, u, v, out), "fpo::shift");
 }
-inline void shift(const double *in, size_t n, double u, double v, float *out) {
+inline void shift(const double* in, size_t n, double u, double v, float* out) {
   detail::check(fpo_shift_f32(in, n, u, v, out), "fpo::shift");
 }
 /* The same for a whole set; out is resized to 2 * set.size(). */
-inline void shift(const PointSet &set, double u, double v, std::vector<double> &out) {
+inline void shift(const PointSet& set, double u, double v, std::vector<double>& out) {
   out.resize(2 * set.size());
   shift(set.data(), set.size(), u, v, out.data());
 }
-inline void shift(const PointSet &set, double u, double v, std::vector<float> &out) {
+inline void shift(const PointSet& set, double u, double v, std::vector<float>& out) {
   out.resize(2 * set.size());
   shift(set.data(), set.size(), u, v, out.data());
 }
@@ -460,32 +449,31 @@ inline void shift(const PointSet &set, double u, double v, std::vector<float> &o
 inline uint64_t hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed) noexcept {
   return fpo_hash(px, py, dim, seed);
 }
-inline std::pair<double, double> pixel_offset(uint32_t px, uint32_t py, uint32_t dim,
-                                              uint64_t seed) noexcept {
+inline std::pair<double, double> pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed) noexcept {
   std::pair<double, double> uv{0.0, 0.0};
   fpo_pixel_offset(px, py, dim, seed, &uv.first, &uv.second);
   return uv;
 }
 
 /* Exact mindist statistics of n >= 2 points (see fpo_measure). */
-inline Quality measure(const double *points, size_t n) {
+inline Quality measure(const double* points, size_t n) {
   Quality q{};
   detail::check(fpo_measure(points, n, &q, nullptr), "fpo::measure");
   return q;
 }
 /* The same, also filling local_mindist (resized to n). */
-inline Quality measure(const double *points, size_t n, std::vector<double> &local_mindist) {
+inline Quality measure(const double* points, size_t n, std::vector<double>& local_mindist) {
   local_mindist.resize(n);
   Quality q{};
   detail::check(fpo_measure(points, n, &q, local_mindist.data()), "fpo::measure");
   return q;
 }
-inline Quality measure(const PointSet &set) { return measure(set.data(), set.size()); }
+inline Quality measure(const PointSet& set) { return measure(set.data(), set.size()); }
 
 inline double d_max(size_t n) noexcept { return fpo_d_max(n); }
 
-inline const char *version() noexcept { return fpo_version(); }
+inline const char* version() noexcept { return fpo_version(); }
 
-} // namespace fpo
+}  // namespace fpo
 
 #endif /* FPO_FPO_HPP */

@@ -171,15 +171,13 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_seed_key(uint32_t seed) {
 }
 
 /* P from a precomputed seed_key. */
-FPO_HOST_DEVICE static inline uint32_t fpo_sample_pixel_key_seeded(uint32_t seed_key,
-                                                                  uint32_t px, uint32_t py) {
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_pixel_key_seeded(uint32_t seed_key, uint32_t px, uint32_t py) {
   const uint32_t h = fpo_sample_mix(seed_key ^ (px + 2u * FPO_SAMPLE_GOLDEN));
   return fpo_sample_mix(h ^ (py + 3u * FPO_SAMPLE_GOLDEN));
 }
 
 /* P: computed once per pixel sample by a renderer's sampler. */
-FPO_HOST_DEVICE static inline uint32_t fpo_sample_pixel_key(uint32_t px, uint32_t py,
-                                                           uint32_t seed) {
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_pixel_key(uint32_t px, uint32_t py, uint32_t seed) {
   return fpo_sample_pixel_key_seeded(fpo_sample_seed_key(seed), px, py);
 }
 
@@ -199,8 +197,7 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_mask(uint32_t l) {
 }
 
 /* permute(i, l, p) with m = fpo_sample_permute_mask(l) given. */
-FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_masked(uint32_t i, uint32_t l,
-                                                                uint32_t m, uint32_t p) {
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_masked(uint32_t i, uint32_t l, uint32_t m, uint32_t p) {
   do {
     i ^= p;
     i *= 0xe170893du;
@@ -242,9 +239,8 @@ typedef struct fpo_sample_entry {
 } fpo_sample_entry;
 
 /* Entry e of a valid table, e < t[2]. Unchecked, for the hot path. */
-FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float *table,
-                                                                  uint32_t e) {
-  const float *b = table + FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e;
+FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float* table, uint32_t e) {
+  const float* b = table + FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e;
   fpo_sample_entry r;
   r.spp = (uint32_t)b[0];
   r.n = (uint32_t)b[1];
@@ -258,14 +254,12 @@ FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float *
 
 /* The index of the entry that serves `spp` in a valid table, or -1 if none
  * does (binary search over the ascending spp). */
-FPO_HOST_DEVICE static inline int32_t fpo_sample_find(const float *table, uint32_t spp) {
+FPO_HOST_DEVICE static inline int32_t fpo_sample_find(const float* table, uint32_t spp) {
   uint32_t lo = 0, hi = (uint32_t)table[2];
   while (lo < hi) {
     const uint32_t mid = lo + (hi - lo) / 2u;
-    const uint32_t s =
-        (uint32_t)table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * mid];
-    if (s == spp)
-      return (int32_t)mid;
+    const uint32_t s = (uint32_t)table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * mid];
+    if (s == spp) return (int32_t)mid;
     if (s < spp)
       lo = mid + 1u;
     else
@@ -285,30 +279,26 @@ FPO_HOST_DEVICE static inline float fpo_sample_wrap(float z) {
 }
 
 /* The 24 high bits of a hash word as an exact float in [0,1). */
-FPO_HOST_DEVICE static inline float fpo_sample_unit(uint32_t word) {
-  return (float)(word >> 8) * (1.0f / 16777216.0f);
-}
+FPO_HOST_DEVICE static inline float fpo_sample_unit(uint32_t word) { return (float)(word >> 8) * (1.0f / 16777216.0f); }
 
 #define FPO_SAMPLE_SALT_U 0x68e31da4u
 #define FPO_SAMPLE_SALT_V 0xb5297a4du
 
 /* 2D sample `index` (< spp) of the dimension whose key is H (see
  * fpo_sample_dim_key), from entry `ent`. */
-FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float *table, fpo_sample_entry ent,
-                                                      uint32_t dim_key, uint32_t index,
-                                                      float *out_xy) {
+FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float* table, fpo_sample_entry ent, uint32_t dim_key,
+                                                       uint32_t index, float* out_xy) {
   const uint32_t a = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U);
   const uint32_t b = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_V);
   const uint32_t s = ((((a & 0xffu) << 8) | (b & 0xffu)) * ent.sets) >> 16;
   const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
-  const float *p = table + ent.offset + 2u * (s * ent.n + j);
+  const float* p = table + ent.offset + 2u * (s * ent.n + j);
   out_xy[0] = fpo_sample_wrap(p[0] + fpo_sample_unit(a));
   out_xy[1] = fpo_sample_wrap(p[1] + fpo_sample_unit(b));
 }
 
 /* 1D sample `index` (< spp) of the dimension whose key is H. */
-FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, uint32_t dim_key,
-                                                       uint32_t index) {
+FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, uint32_t dim_key, uint32_t index) {
   const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
   const float u = fpo_sample_unit(fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U));
   const float x = ((float)j + u) * ent.inv_spp;
@@ -318,17 +308,15 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, ui
 /* 2D sample `index` of pixel (px, py) in dimension `dim` under sampler seed
  * `seed`, from entry e of a valid table. index < spp (an index >= spp still
  * reads inside the table, but is not a sample of the pattern). */
-FPO_HOST_DEVICE static inline void fpo_sample_2d(const float *table, uint32_t e, uint32_t px,
-                                                uint32_t py, uint32_t index, uint32_t dim,
-                                                uint32_t seed, float *out_xy) {
+FPO_HOST_DEVICE static inline void fpo_sample_2d(const float* table, uint32_t e, uint32_t px, uint32_t py,
+                                                 uint32_t index, uint32_t dim, uint32_t seed, float* out_xy) {
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim);
   fpo_sample_2d_keyed(table, fpo_sample_entry_at(table, e), h, index, out_xy);
 }
 
 /* 1D sample `index` of pixel (px, py) in dimension `dim`. */
-FPO_HOST_DEVICE static inline float fpo_sample_1d(const float *table, uint32_t e, uint32_t px,
-                                                 uint32_t py, uint32_t index, uint32_t dim,
-                                                 uint32_t seed) {
+FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e, uint32_t px, uint32_t py,
+                                                  uint32_t index, uint32_t dim, uint32_t seed) {
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim);
   return fpo_sample_1d_keyed(fpo_sample_entry_at(table, e), h, index);
 }
@@ -345,53 +333,39 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d(const float *table, uint32_t e
  *   8 a set's points reach outside the table or into the header/entries
  *   9 a point coordinate outside [0,1) (NaN included)
  * Reads every point once. */
-FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float *table, size_t words) {
+FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, size_t words) {
   uint32_t e, count, prev = 0, dir_end;
-  if (table == NULL || words < FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS)
-    return 1;
-  if (!(table[0] == (float)FPO_SAMPLE_TABLE_VERSION))
-    return 2;
-  if (words >= FPO_SAMPLE_MAX_WORDS || !(table[1] == (float)words))
-    return 3;
-  if (!(table[2] >= 1.0f && table[2] < (float)FPO_SAMPLE_MAX_WORDS) ||
-      table[2] != (float)(uint32_t)table[2] ||
+  if (table == NULL || words < FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS) return 1;
+  if (!(table[0] == (float)FPO_SAMPLE_TABLE_VERSION)) return 2;
+  if (words >= FPO_SAMPLE_MAX_WORDS || !(table[1] == (float)words)) return 3;
+  if (!(table[2] >= 1.0f && table[2] < (float)FPO_SAMPLE_MAX_WORDS) || table[2] != (float)(uint32_t)table[2] ||
       !(table[3] == (float)FPO_SAMPLE_ENTRY_WORDS))
     return 4;
   count = (uint32_t)table[2];
   dir_end = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * count;
-  if ((size_t)count > (words - FPO_SAMPLE_HEADER_WORDS) / FPO_SAMPLE_ENTRY_WORDS)
-    return 4;
+  if ((size_t)count > (words - FPO_SAMPLE_HEADER_WORDS) / FPO_SAMPLE_ENTRY_WORDS) return 4;
   for (e = 0; e < count; ++e) {
-    const float *b = table + FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e;
+    const float* b = table + FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e;
     int f;
     fpo_sample_entry ent;
     size_t first, last, w;
     for (f = 0; f < 6; ++f) {
-      if (f == 4)
-        continue;
-      if (!(b[f] >= 0.0f && b[f] < (float)FPO_SAMPLE_MAX_WORDS) ||
-          b[f] != (float)(uint32_t)b[f])
-        return 5;
+      if (f == 4) continue;
+      if (!(b[f] >= 0.0f && b[f] < (float)FPO_SAMPLE_MAX_WORDS) || b[f] != (float)(uint32_t)b[f]) return 5;
     }
     ent = fpo_sample_entry_at(table, e);
-    if (ent.spp == 0 || ent.n == 0 || ent.sets == 0 || ent.spp > FPO_SAMPLE_MAX_SPP ||
-        ent.sets > FPO_SAMPLE_MAX_SETS)
+    if (ent.spp == 0 || ent.n == 0 || ent.sets == 0 || ent.spp > FPO_SAMPLE_MAX_SPP || ent.sets > FPO_SAMPLE_MAX_SETS)
       return 5;
-    if ((e > 0 && ent.spp <= prev) || ent.n < ent.spp)
-      return 6;
+    if ((e > 0 && ent.spp <= prev) || ent.n < ent.spp) return 6;
     prev = ent.spp;
-    if (!(ent.inv_spp == 1.0f / (float)ent.spp))
-      return 7;
+    if (!(ent.inv_spp == 1.0f / (float)ent.spp)) return 7;
     /* n * S <= words / 2 first, so that 2 n S cannot overflow. */
-    if ((size_t)ent.n > words / 2u / ent.sets)
-      return 8;
+    if ((size_t)ent.n > words / 2u / ent.sets) return 8;
     first = ent.offset;
     last = first + (size_t)2 * ent.n * ent.sets;
-    if (first < dir_end || last > words)
-      return 8;
+    if (first < dir_end || last > words) return 8;
     for (w = first; w < last; ++w)
-      if (!(table[w] >= 0.0f && table[w] < 1.0f))
-        return 9;
+      if (!(table[w] >= 0.0f && table[w] < 1.0f)) return 9;
   }
   return 0;
 }
