@@ -47,6 +47,7 @@ add_library(fpo_analysis STATIC
   src/analysis/quadrature.cpp
   src/analysis/render_bench.cpp
   src/analysis/render_integrands.cpp
+  src/analysis/render_library_sampler.cpp
   src/analysis/render_sampler.cpp
   src/analysis/spectrum.cpp
   src/analysis/stratification.cpp
@@ -71,6 +72,7 @@ add_library(fpo_generator_core STATIC
   src/cmd/partition.cpp
   src/cmd/prefixes.cpp
   src/cmd/render_bench.cpp
+  src/cmd/render_bench_sets.cpp
   src/cmd/spectrum.cpp
   src/cmd/stats.cpp
   src/cmd/stratification.cpp

@@ -2,16 +2,22 @@
 // The render benchmark: exact references, the samplers' properties, and that
 // every estimator is unbiased (mean error within 3 standard errors).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fpo/fpo.hpp>
 #include <memory>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "analysis/disc_square_area.h"
 #include "analysis/index_permutation.h"
 #include "analysis/render_bench.h"
+#include "analysis/render_library_sampler.h"
+#include "store/store.h"
 #include "support/fpo_sets.h"
 
 namespace {
@@ -93,6 +99,41 @@ std::shared_ptr<const SetsBySpp> n_rooks_sets() {
   return sets;
 }
 
+// A store holding test_sets() as fpo-global sets (seed = position), written
+// once per test program and removed at exit: what the library sampler reads.
+class TestStore {
+ public:
+  TestStore() : path_(::testing::TempDir() + "render_bench_" + std::to_string(getpid()) + ".sqlite") {
+    std::remove(path_.c_str());
+    fpo::gen::Store store = fpo::gen::Store::open(path_, fpo::gen::Store::Mode::CreateOrOpen);
+    for (const auto& [n, sets] : *test_sets())
+      for (std::size_t s = 0; s < sets.size(); ++s) {
+        fpo::gen::SetRecord r;
+        r.method = "fpo-global";
+        r.n = n;
+        r.seed = s;
+        r.params = "{}";
+        r.generator_version = "test";
+        r.stop_reason = "test";
+        r.points = sets[s];
+        std::vector<double> flat;
+        for (const Point2& p : r.points) flat.insert(flat.end(), {p.x, p.y});
+        EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
+        store.insert(r);
+      }
+  }
+  ~TestStore() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+const std::string& library_store() {
+  static const TestStore store;
+  return store.path();
+}
+
 std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& sets) {
   const SamplerSpec fpo = fpo_sets_sampler("fpo", sets);
   return {random_sampler(),
@@ -102,7 +143,39 @@ std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& se
           fpo,
           with_symmetries(fpo),
           with_baker(fpo),
-          fpo_sets_sampler("n-rooks+strata", n_rooks_sets(), SetRandomisation::Strata)};
+          fpo_sets_sampler("n-rooks+strata", n_rooks_sets(), SetRandomisation::Strata),
+          library_sampler("fpo-sampler", library_store(), "fpo-global")};
+}
+
+// The fpo-sampler row's samples are the library's, taken as a renderer takes
+// them in pbrt-v4's flow: dimension 0 is get_pixel_2d(), dimension 1 get_2d().
+TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
+  const auto row = library_sampler("fpo-sampler", library_store(), "fpo-global").make(16, 7);
+  const fpo::Store store = fpo::Store::open(library_store().c_str());
+  const fpo::Sampler sampler(store, fpo::SamplerOptions(16).seed(7).method("fpo-global").fail_on_missing_spp());
+  fpo::PixelSampler ps(sampler);
+  for (std::uint32_t i = 0; i < 16; ++i) {
+    ps.start_pixel_sample(3, 5, i);
+    const auto pixel = ps.get_pixel_2d();
+    const auto light = ps.get_2d();
+    const Point2 a = row->sample(3, 5, 0, i), b = row->sample(3, 5, 1, i);
+    EXPECT_EQ(a.x, static_cast<double>(pixel.first)) << i;
+    EXPECT_EQ(a.y, static_cast<double>(pixel.second)) << i;
+    EXPECT_EQ(b.x, static_cast<double>(light.first)) << i;
+    EXPECT_EQ(b.y, static_cast<double>(light.second)) << i;
+    const auto c = sampler.sample_2d(3, 5, i, 0xffffffffu);
+    EXPECT_EQ(a.x, static_cast<double>(c.first));
+  }
+  EXPECT_EQ(library_dimension(0), fpo::PixelSampler::kPixelDimension);
+  EXPECT_EQ(library_dimension(2), 1u);
+  // Another seed is another image.
+  EXPECT_NE(library_sampler("fpo-sampler", library_store(), "fpo-global").make(16, 8)->sample(3, 5, 1, 0).x,
+            row->sample(3, 5, 1, 0).x);
+  // No stored set of n = 64, no other method: refused with the library's message.
+  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-global").make(64, 0), std::invalid_argument);
+  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-nrooks").make(16, 0), std::invalid_argument);
+  EXPECT_THROW(library_sampler("fpo-sampler", ::testing::TempDir() + "no-such-store.sqlite", "fpo-global"),
+               std::invalid_argument);
 }
 
 TEST(RenderSamplers, SamplesLieInTheUnitSquareAndJitteredIsStratified) {

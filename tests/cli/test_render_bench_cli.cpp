@@ -133,12 +133,83 @@ TEST_F(RenderBenchCli, StoredSetsOfAnyMethodServeAsASampler) {
   EXPECT_NE(missing.err.find("lloyd"), std::string::npos) << missing.err;
 }
 
+TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
+  const std::string store = dir_->file("library.sqlite");
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --max-passes 40 --quiet", *dir_).exit_code, 0);
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --method fpo-nrooks --quiet", *dir_).exit_code,
+            0);
+  const auto run = run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
+                               "--integrands disc-edge,pixel-x-light --samplers fpo,fpo-sampler,fpo-sampler:fpo-nrooks",
+                           *dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(
+      query(store, "SELECT count(*) FROM render_bench_result WHERE sampler LIKE 'fpo-sampler%' AND mse > 0")[0][0],
+      "4");
+  EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'fpo-sampler:fpo-nrooks'")[0][0],
+            "fpo_sampler fpo-nrooks every stored seed");
+  // The library's construction is not the analysis' fpo row: other hashes, other estimates.
+  EXPECT_EQ(query(store,
+                  "SELECT count(DISTINCT mse) FROM render_bench_result WHERE integrand = 'disc-edge' AND sampler IN "
+                  "('fpo', 'fpo-sampler')")[0][0],
+            "2");
+  for (const char* bad : {"--spp 4 --samplers fpo-sampler",  // no set of n = 4: the library refuses
+                          "--spp 16 --samplers fpo-sampler:lloyd", "--spp 16 --samplers fpo-sampler+strata",
+                          "--spp 16 --samplers fpo-sampler:"}) {
+    const auto refused = run_fpo("render-bench --store " + store + " --seeds 2 --size 8 " + bad, *dir_);
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << bad << ": " << refused.err;
+  }
+}
+
+TEST_F(RenderBenchCli, PrefixRowsTakeTheFirstSamplesOfANestedOrder) {
+  const std::string store = dir_->file("prefix.sqlite");
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 4,16 --seeds 0-1 --max-passes 40 --quiet", *dir_).exit_code, 0);
+  // Without an order the prefix rows are refused, naming the command that makes one.
+  const auto unordered =
+      run_fpo("render-bench --store " + store + " --spp 4 --seeds 2 --size 8 --samplers prefix:fpo", *dir_);
+  EXPECT_EQ(unordered.exit_code, 2);
+  EXPECT_NE(unordered.err.find("fpo order"), std::string::npos) << unordered.err;
+  ASSERT_EQ(run_fpo("order --store " + store + " --n 16 --quiet", *dir_).exit_code, 0);
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --max-passes 40 --progressive --quiet", *dir_)
+                .exit_code,
+            0);
+  const auto run = run_fpo("render-bench --store " + store + " --spp 4,16 --seeds 2 --size 8 --quiet " +
+                               "--integrands smooth,disc-edge --samplers fpo,prefix:fpo/greedy,prefix:fpo-progressive",
+                           *dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(query(store, "SELECT count(*) FROM render_bench_result WHERE sampler LIKE 'prefix:%'")[0][0], "8");
+  EXPECT_EQ(query(store, "SELECT DISTINCT sets FROM render_bench_result WHERE sampler = 'prefix:fpo/greedy'")[0][0],
+            "prefixes of fpo-global n 16 in greedy order seeds 0,1");
+  EXPECT_EQ(
+      query(store, "SELECT DISTINCT sets FROM render_bench_result WHERE sampler = 'prefix:fpo-progressive'")[0][0],
+      "prefixes of fpo-progressive n 16 in progressive order seeds 0,1");
+  // At spp = n the prefix is the whole set: the fpo row's estimates, summed in another order.
+  EXPECT_EQ(query(store,
+                  "SELECT count(*) FROM render_bench_result AS a JOIN render_bench_result AS b USING (integrand, spp) "
+                  "WHERE a.sampler = 'fpo' AND b.sampler = 'prefix:fpo/greedy' AND spp = 16 AND "
+                  "abs(a.mse - b.mse) <= 1e-12 * a.mse")[0][0],
+            "2");
+  // At spp 4 it is 4 of the 16 points, not the stored 4-point sets.
+  EXPECT_EQ(query(store,
+                  "SELECT count(*) FROM render_bench_result AS a JOIN render_bench_result AS b USING (integrand, spp) "
+                  "WHERE a.sampler = 'fpo' AND b.sampler = 'prefix:fpo/greedy' AND spp = 4 AND a.mse <> b.mse")[0][0],
+            "2");
+  for (const char* bad : {"--spp 16 --prefix-n 4 --samplers prefix:fpo",  // spp above n
+                          "--spp 16 --samplers prefix:fpo/teapot", "--spp 16 --samplers prefix:",
+                          "--spp 16 --samplers prefix:fpo/halving",  // no halving order stored
+                          "--spp 4 --prefix-n 1 --samplers prefix:fpo"}) {
+    const auto refused = run_fpo("render-bench --store " + store + " --seeds 2 --size 8 " + bad, *dir_);
+    EXPECT_EQ(refused.exit_code, 2) << bad;
+    EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << bad << ": " << refused.err;
+  }
+}
+
 TEST_F(RenderBenchCli, HelpNamesEveryIntegrandAndSampler) {
   const auto run = run_fpo("render-bench --help", *dir_);
   ASSERT_EQ(run.exit_code, 0);
-  for (const char* word :
-       {"zoneplate-pixel", "disc-edge", "smooth", "pixel-x-light", "half-plane", "square-light", "random", "jittered",
-        "owen-sobol", "pmj02", "fpo", "set:METHOD", "+d4", "+baker", "render_bench_ranking"})
+  for (const char* word : {"zoneplate-pixel", "disc-edge", "smooth", "pixel-x-light", "half-plane", "square-light",
+                           "random", "jittered", "owen-sobol", "pmj02", "fpo", "set:METHOD", "prefix:METHOD",
+                           "fpo-sampler", "--prefix-n", "+d4", "+baker", "render_bench_ranking"})
     EXPECT_NE(run.out.find(word), std::string::npos) << word;
 }
 

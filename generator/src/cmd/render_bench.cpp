@@ -5,6 +5,7 @@
 // render_bench_fpo).
 #include "analysis/render_bench.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -12,7 +13,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "analysis/render_library_sampler.h"
 #include "cmd/cli.h"
+#include "cmd/render_bench_sets.h"
+#include "order/nested_order.h"
 #include "store/analysis_records.h"
 #include "store/render_bench_records.h"
 
@@ -22,7 +26,7 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: fpo render-bench --store PATH [--spp LIST] [--seeds K] [--size W]
                         [--integrands LIST] [--samplers LIST] [--method M]
-                        [--set-seeds LIST] [--scene-seed S] [--quiet]
+                        [--set-seeds LIST] [--prefix-n N] [--scene-seed S] [--quiet]
 
 Estimates integrals of the kinds a renderer meets, per pixel of a W x W
 image, with each sampler at each spp, and compares every estimate with the
@@ -53,7 +57,17 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
                a toroidal shift, an index permutation
   set:METHOD   like fpo, with the stored sets of another method (fpo-nrooks,
                lattice, ...), e.g. set:fpo-local
-  NAME+strata  for fpo and set: samplers over n-rooks sets (e.g.
+  prefix:METHOD[/ORDER]
+               progressive: the first spp points of each stored set of
+               METHOD with n = --prefix-n in its stored nested order (ORDER
+               greedy, halving or progressive; default the best stored
+               order), then as fpo, e.g. prefix:fpo-progressive
+  fpo-sampler  every sample from the runtime library's fpo_sampler
+               (fpo_sampler_sample_2d, one sampler per image seed, the sets
+               of --method); dimension 0 is the pixel sample (get_pixel_2d),
+               dimension 1 get_2d's dimension 0
+  fpo-sampler:METHOD  the same over the stored sets of METHOD
+  NAME+strata  for fpo, set: and prefix: samplers over n-rooks sets (e.g.
                set:fpo-nrooks+strata): whole-stratum shifts and a fresh
                jitter inside each point's 1/n cell instead of the toroidal shift
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
@@ -69,14 +83,19 @@ options:
   --samplers LIST     comma-separated names (default: random,jittered,
                       owen-sobol,pmj02,fpo,fpo+d4,fpo+baker)
   --method M          the stored method of the fpo sampler's sets (default fpo-global)
-  --set-seeds LIST    the stored seeds of the fpo and set: samplers' sets
-                      (default: every stored seed)
+  --set-seeds LIST    the stored seeds of the fpo, set: and prefix: samplers'
+                      sets (default: every stored seed; fpo-sampler always
+                      uses every stored seed, as the library does)
+  --prefix-n N        the n of the prefix: samplers' sets (default: the
+                      largest --spp)
   --scene-seed S      seed of the integrands' per-pixel parameters (default 0)
   --quiet             no progress lines on stderr
   --help              this text
 
-Exit codes: 0 success; 2 bad arguments, a missing store, or no stored set of
-n = spp for an fpo or set: sampler (generate it first: fpo generate --n 4,16,64).
+Exit codes: 0 success; 2 bad arguments, a missing store, no stored set of
+n = spp for an fpo, set: or fpo-sampler sampler (generate it first: fpo
+generate --n 4,16,64), or no nested order of a prefix: sampler's sets (fpo
+order, fpo generate --progressive).
 )";
 
 const char* const kDefaultSamplers = "random,jittered,owen-sobol,pmj02,fpo,fpo+d4,fpo+baker";
@@ -107,73 +126,95 @@ std::string base_sampler(std::string name) {
   return name;
 }
 
-// The stored sets behind the store-backed samplers, per stored method.
-struct StoredSets {
-  std::shared_ptr<analysis::SetsBySpp> sets = std::make_shared<analysis::SetsBySpp>();
-  std::string description;  // e.g. "fpo-global seeds 0,1,2,3"
+using SetsByMethod = std::map<std::string, StoredSets>;  // by stored method, or by prefix: name
+
+// Where a sampler's base name (its name without +d4, +baker, +strata) takes
+// its points from.
+struct Source {
+  enum class Kind { Builtin, Sets, Prefix, Library } kind = Kind::Builtin;
+  std::string method;  // the stored set method (Sets, Prefix, Library)
+  std::string order;   // Prefix: the order method, "" = the best stored order
+  // The key of the loaded sets in SetsByMethod.
+  std::string key() const { return kind == Kind::Prefix ? "prefix:" + method + "/" + order : method; }
 };
-using SetsByMethod = std::map<std::string, StoredSets>;
 
-std::string seed_text(const std::vector<std::uint64_t>& seeds) {
-  std::string text;
-  for (const std::uint64_t s : seeds) text += (text.empty() ? "" : ",") + std::to_string(s);
-  return text;
-}
-
-StoredSets load_stored_sets(const Store& store, const std::string& method, const std::vector<std::uint64_t>& set_seeds,
-                            const std::vector<std::uint32_t>& spps) {
-  StoredSets result;
-  std::string seeds_used;
-  for (const std::uint32_t spp : spps) {
-    std::vector<std::uint64_t> used;
-    try {
-      (*result.sets)[spp] = load_sets(store, method, spp, set_seeds, &used);
-    } catch (const StoreError& e) {
-      throw StoreError(std::string(e.what()) + " for the samplers at spp " + std::to_string(spp) +
-                       " (fpo generate --store " + store.path() + " --n " + std::to_string(spp) +
-                       (method == "fpo-global" ? "" : " --method " + method) + ")");
+// fpo and set:M read whole stored sets, prefix:M[/ORDER] prefixes of ordered
+// ones, fpo-sampler[:M] the runtime library's sampler; the others are built in.
+Source source_of(const std::string& base, const std::string& fpo_method) {
+  Source s;
+  const auto tail = [&](std::size_t from) { return stored_method_name(base.substr(from)); };
+  if (base == "fpo") {
+    s.kind = Source::Kind::Sets;
+    s.method = fpo_method;
+  } else if (base.rfind("set:", 0) == 0 && base.size() > 4) {
+    s.kind = Source::Kind::Sets;
+    s.method = tail(4);
+  } else if (base == "fpo-sampler") {
+    s.kind = Source::Kind::Library;
+    s.method = fpo_method;
+  } else if (base.rfind("fpo-sampler:", 0) == 0 && base.size() > 12) {
+    s.kind = Source::Kind::Library;
+    s.method = tail(12);
+  } else if (base.rfind("prefix:", 0) == 0 && base.size() > 7) {
+    s.kind = Source::Kind::Prefix;
+    const std::string rest = base.substr(7);
+    const std::size_t slash = rest.find('/');
+    s.method = stored_method_name(rest.substr(0, slash));
+    if (slash != std::string::npos) {
+      s.order = rest.substr(slash + 1);
+      try {
+        parse_order_method(s.order);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string(e.what()) + " in sampler '" + base + "'");
+      }
     }
-    const std::string text = seed_text(used);
-    seeds_used = seeds_used.empty() || seeds_used == text ? text : "per spp";
+    if (s.method.empty()) throw UsageError("sampler '" + base + "' names no stored method");
   }
-  result.description = method + " seeds " + seeds_used;
-  return result;
+  return s;
 }
 
-// The stored method a sampler's base name reads ("" for none): "fpo" reads
-// --method, "set:M" reads M.
-std::string stored_method_of(const std::string& base, const std::string& fpo_method) {
-  if (base == "fpo") return fpo_method;
-  if (base.rfind("set:", 0) == 0) return stored_method_name(base.substr(4));
-  return "";
-}
+struct SamplerContext {
+  std::string fpo_method;
+  const SetsByMethod* sets = nullptr;  // null while names are checked, before any set is loaded
+  std::string store_path;              // the store the library samplers open
+};
 
 // strata: the base set sampler randomises by whole strata (+strata).
-analysis::SamplerSpec make_sampler(const std::string& name, const std::string& fpo_method, const SetsByMethod& sets,
-                                   bool strata = false) {
+analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext& context, bool strata = false) {
   if (has_suffix(name, "+d4"))
-    return analysis::with_symmetries(make_sampler(name.substr(0, name.size() - 3), fpo_method, sets, strata));
+    return analysis::with_symmetries(make_sampler(name.substr(0, name.size() - 3), context, strata));
   if (has_suffix(name, "+baker"))
-    return analysis::with_baker(make_sampler(name.substr(0, name.size() - 6), fpo_method, sets, strata));
+    return analysis::with_baker(make_sampler(name.substr(0, name.size() - 6), context, strata));
   if (has_suffix(name, "+strata")) {
-    analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - 7), fpo_method, sets, true);
+    analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - 7), context, true);
     spec.name = name;
     return spec;
   }
-  if (strata && stored_method_of(name, fpo_method).empty())
-    throw UsageError("+strata applies to fpo and set:METHOD samplers, not to '" + name + "'");
+  const Source source = source_of(name, context.fpo_method);
+  if (strata && (source.kind == Source::Kind::Builtin || source.kind == Source::Kind::Library))
+    throw UsageError("+strata applies to fpo, set:METHOD and prefix:METHOD samplers, not to '" + name +
+                     "' (the library sampler's own stratum option is not served here yet)");
   if (name == "random") return analysis::random_sampler();
   if (name == "jittered") return analysis::jittered_sampler();
   if (name == "owen-sobol") return analysis::owen_sobol_sampler();
   if (name == "pmj02") return analysis::pmj02_sampler();
-  const std::string method = stored_method_of(name, fpo_method);
-  if (method.empty() || (name.rfind("set:", 0) == 0 && name.size() == 4))
+  if (source.kind == Source::Kind::Builtin)
     throw UsageError("unknown sampler '" + name +
-                     "' (random, jittered, owen-sobol, pmj02, fpo, set:METHOD, NAME+strata, NAME+d4, NAME+baker)");
-  const auto it = sets.find(method);
-  // While names are checked, before any set is loaded, an empty map stands in.
-  return analysis::fpo_sets_sampler(name, it == sets.end() ? std::make_shared<analysis::SetsBySpp>() : it->second.sets,
-                                    strata ? analysis::SetRandomisation::Strata : analysis::SetRandomisation::Shift);
+                     "' (random, jittered, owen-sobol, pmj02, fpo, set:METHOD, prefix:METHOD[/ORDER], fpo-sampler, "
+                     "fpo-sampler:METHOD, NAME+strata, NAME+d4, NAME+baker)");
+  if (!context.sets)  // names are being checked: a stand-in that serves nothing
+    return analysis::fpo_sets_sampler(name, std::make_shared<analysis::SetsBySpp>());
+  if (source.kind == Source::Kind::Library) {
+    try {
+      return analysis::library_sampler(name, context.store_path, source.method);
+    } catch (const std::invalid_argument& e) {
+      throw StoreError(e.what());
+    }
+  }
+  const auto it = context.sets->find(source.key());
+  return analysis::fpo_sets_sampler(
+      name, it == context.sets->end() ? std::make_shared<analysis::SetsBySpp>() : it->second.sets,
+      strata ? analysis::SetRandomisation::Strata : analysis::SetRandomisation::Shift);
 }
 
 }  // namespace
@@ -188,6 +229,7 @@ int run_render_bench(const std::vector<std::string>& args) {
                                {"method", true},
                                {"set-seeds", true},
                                {"scene-seed", true},
+                               {"prefix-n", true},
                                {"quiet", false}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
@@ -228,22 +270,46 @@ int run_render_bench(const std::vector<std::string>& args) {
         if (side * side != spp) throw UsageError("jittered needs square spp, not " + std::to_string(spp));
       }
 
+  std::uint32_t prefix_n = 0;
+  for (const std::uint32_t spp : bench.spp) prefix_n = std::max(prefix_n, spp);
+  if (options.has("prefix-n")) {
+    const std::uint64_t n = options.get_uint("prefix-n", 0);
+    if (n < 2 || n > 65536) throw UsageError("--prefix-n must be between 2 and 65536");
+    prefix_n = static_cast<std::uint32_t>(n);
+  }
+
   // Every name is checked before the store is opened (and upgraded).
-  for (const std::string& name : sampler_names) make_sampler(name, fpo_method, {});
+  SamplerContext context;
+  context.fpo_method = fpo_method;
+  context.store_path = path;
+  for (const std::string& name : sampler_names) {
+    make_sampler(name, context);
+    if (source_of(base_sampler(name), fpo_method).kind == Source::Kind::Prefix)
+      for (const std::uint32_t spp : bench.spp)
+        if (spp > prefix_n)
+          throw UsageError(name + ": spp " + std::to_string(spp) + " is above --prefix-n " + std::to_string(prefix_n));
+  }
 
   if (!std::ifstream(path)) throw StoreError("no store at '" + path + "'");
   Store store = Store::open(path, Store::Mode::CreateOrOpen);
   SetsByMethod stored;
   std::map<std::string, std::string> sets_of_sampler;
   for (const std::string& name : sampler_names) {
-    const std::string method = stored_method_of(base_sampler(name), fpo_method);
-    if (method.empty()) continue;
-    if (!stored.count(method))
-      stored[method] = load_stored_sets(store, method, options.get_list("set-seeds"), bench.spp);
-    sets_of_sampler[name] = stored[method].description;
+    const Source source = source_of(base_sampler(name), fpo_method);
+    if (source.kind == Source::Kind::Library)
+      sets_of_sampler[name] = "fpo_sampler " + source.method + " every stored seed";
+    if (source.kind != Source::Kind::Sets && source.kind != Source::Kind::Prefix) continue;
+    const std::string key = source.key();
+    if (!stored.count(key))
+      stored[key] = source.kind == Source::Kind::Sets
+                        ? load_stored_sets(store, source.method, options.get_list("set-seeds"), bench.spp)
+                        : load_prefix_sets(store, source.method, source.order, prefix_n, options.get_list("set-seeds"),
+                                           bench.spp);
+    sets_of_sampler[name] = stored[key].description;
   }
+  context.sets = &stored;
   std::vector<analysis::SamplerSpec> samplers;
-  for (const std::string& name : sampler_names) samplers.push_back(make_sampler(name, fpo_method, stored));
+  for (const std::string& name : sampler_names) samplers.push_back(make_sampler(name, context));
   // A sampler that cannot serve an spp (e.g. +strata over sets that are not
   // n-rooks) is bad input, refused before any work.
   for (const analysis::SamplerSpec& spec : samplers)
@@ -266,6 +332,7 @@ int run_render_bench(const std::vector<std::string>& args) {
           std::fprintf(stderr, "%s spp=%u %s: MSE %.4e\n", c.integrand.c_str(), c.spp, c.sampler.c_str(), c.mse);
       });
   std::fputs(analysis::format_render_bench(cells).c_str(), stdout);
+  samplers.clear();  // closes the library samplers' read-only store handles before the write
   save_render_bench(store, cells, scene_seed, sets_of_sampler);
   std::printf("stored %zu rows (%llux%llu pixels, %u images each) in %s: table render_bench_result\n", cells.size(),
               static_cast<unsigned long long>(width), static_cast<unsigned long long>(width), bench.seeds,
