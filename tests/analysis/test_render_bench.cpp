@@ -121,6 +121,21 @@ class TestStore {
         EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
         store.insert(r);
       }
+    for (const auto& [n, sets] : *n_rooks_sets())  // for the library's strata option
+      for (std::size_t s = 0; s < sets.size(); ++s) {
+        fpo::gen::SetRecord r;
+        r.method = "fpo-nrooks";
+        r.n = n;
+        r.seed = s;
+        r.params = "{}";
+        r.generator_version = "test";
+        r.stop_reason = "test";
+        r.points = sets[s];
+        std::vector<double> flat;
+        for (const Point2& p : r.points) flat.insert(flat.end(), {p.x, p.y});
+        EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
+        store.insert(r);
+      }
   }
   ~TestStore() { std::remove(path_.c_str()); }
   const std::string& path() const { return path_; }
@@ -146,6 +161,39 @@ std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& se
           fpo_sets_sampler("n-rooks+strata", n_rooks_sets(), SetRandomisation::Strata),
           library_sampler("fpo-sampler", library_store(), "fpo-global")};
 }
+
+#ifdef FPO_STRATA_ALL
+// The library's strata option as a row: its samples are fpo::Sampler's with
+// that option, each pixel's 16 samples of a dimension are n-rooks, and
+// estimates stay unbiased on every integrand.
+TEST(RenderSamplers, LibraryStrataRowTakesTheLibrarysStratifiedSamples) {
+  const auto row = library_sampler("fpo-sampler+strata", library_store(), "", LibraryStrata::All).make(16, 3);
+  const fpo::Store store = fpo::Store::open(library_store().c_str());
+  const fpo::Sampler sampler(store, fpo::SamplerOptions(16).seed(3).strata(FPO_STRATA_ALL).fail_on_missing_spp());
+  for (std::uint32_t dim = 0; dim < 3; ++dim) {
+    std::set<int> columns, rows;
+    for (std::uint32_t i = 0; i < 16; ++i) {
+      const Point2 p = row->sample(4, 9, dim, i);
+      const auto q = sampler.sample_2d(4, 9, i, library_dimension(dim));
+      EXPECT_EQ(p.x, static_cast<double>(q.first));
+      EXPECT_EQ(p.y, static_cast<double>(q.second));
+      columns.insert(static_cast<int>(p.x * 16));
+      rows.insert(static_cast<int>(p.y * 16));
+    }
+    EXPECT_EQ(columns.size(), 16u) << dim;
+    EXPECT_EQ(rows.size(), 16u) << dim;
+  }
+  std::vector<std::unique_ptr<RenderIntegrand>> fs;
+  for (const std::string& name : render_integrand_names()) fs.push_back(make_render_integrand(name, 16, 1));
+  RenderBenchOptions options;
+  options.spp = {4, 16};
+  const std::vector<SamplerSpec> samplers = {
+      library_sampler("fpo-sampler+strata", library_store(), "", LibraryStrata::All),
+      library_sampler("fpo-sampler+strata-pixel", library_store(), "fpo-nrooks", LibraryStrata::Pixel)};
+  for (const RenderBenchCell& c : run_render_bench(fs, samplers, options))
+    EXPECT_LE(std::fabs(c.mean_error), 3 * c.mean_error_stderr) << c.integrand << " " << c.sampler << " " << c.spp;
+}
+#endif
 
 // The fpo-sampler row's samples are the library's, taken as a renderer takes
 // them in pbrt-v4's flow: dimension 0 is get_pixel_2d(), dimension 1 get_2d().
@@ -176,6 +224,9 @@ TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
   EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-nrooks").make(16, 0), std::invalid_argument);
   EXPECT_THROW(library_sampler("fpo-sampler", ::testing::TempDir() + "no-such-store.sqlite", "fpo-global"),
                std::invalid_argument);
+  if (!library_has_strata()) {
+    EXPECT_THROW(library_sampler("fpo-sampler+strata", library_store(), "", LibraryStrata::All), std::invalid_argument);
+  }
 }
 
 TEST(RenderSamplers, SamplesLieInTheUnitSquareAndJitteredIsStratified) {

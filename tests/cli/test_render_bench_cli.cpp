@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // fpo render-bench end to end: the table printed and stored, readable through
 // both views, reruns replacing rows, and bad input refused before any write.
+#include <fpo/fpo.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
@@ -147,14 +148,36 @@ TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
       "4");
   EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'fpo-sampler:fpo-nrooks'")[0][0],
             "fpo_sampler fpo-nrooks every stored seed");
+#ifdef FPO_STRATA_ALL
+  // The library's strata option: its n-rooks default, or the method named.
+  const auto strata =
+      run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
+                  "--integrands half-plane --samplers fpo-sampler+strata,fpo-sampler:fpo-nrooks+strata-pixel",
+              *dir_);
+  ASSERT_EQ(strata.exit_code, 0) << strata.err;
+  EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'fpo-sampler+strata'")[0][0],
+            "fpo_sampler default method every stored seed strata all");
+  EXPECT_EQ(
+      query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'fpo-sampler:fpo-nrooks+strata-pixel'")[0][0],
+      "fpo_sampler fpo-nrooks every stored seed strata pixel");
+  // fpo-global sets are not n-rooks: the library refuses them with strata.
+  EXPECT_EQ(
+      run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --samplers fpo-sampler:fpo+strata", *dir_)
+          .exit_code,
+      2);
+#endif
   // The library's construction is not the analysis' fpo row: other hashes, other estimates.
   EXPECT_EQ(query(store,
                   "SELECT count(DISTINCT mse) FROM render_bench_result WHERE integrand = 'disc-edge' AND sampler IN "
                   "('fpo', 'fpo-sampler')")[0][0],
             "2");
   for (const char* bad : {"--spp 4 --samplers fpo-sampler",  // no set of n = 4: the library refuses
-                          "--spp 16 --samplers fpo-sampler:lloyd", "--spp 16 --samplers fpo-sampler+strata",
-                          "--spp 16 --samplers fpo-sampler:"}) {
+                          "--spp 16 --samplers fpo-sampler:lloyd", "--spp 16 --samplers fpo-sampler:",
+                          "--spp 16 --samplers random+strata-pixel", "--spp 16 --samplers set:fpo-nrooks+strata-pixel",
+#ifndef FPO_STRATA_ALL
+                          "--spp 16 --samplers fpo-sampler:fpo-nrooks+strata",  // this runtime has no strata option
+#endif
+                          "--spp 16 --samplers fpo-sampler+strata-pixel+strata"}) {
     const auto refused = run_fpo("render-bench --store " + store + " --seeds 2 --size 8 " + bad, *dir_);
     EXPECT_EQ(refused.exit_code, 2) << bad;
     EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << bad << ": " << refused.err;

@@ -25,10 +25,23 @@ namespace fpo::gen::analysis {
 // The library's dimension of benchmark dimension `dim` (above).
 std::uint32_t library_dimension(std::uint32_t dim);
 
+// The library sampler's stratum option (fpo_sampler_options.strata): None is
+// the toroidal shift; Pixel and All serve n-rooks sets with the library's
+// stratum-keeping shift on the pixel dimension (benchmark dimension 0) or on
+// every 2D dimension (FPO_STRATA_PIXEL / FPO_STRATA_ALL).
+enum class LibraryStrata { None, Pixel, All };
+
+// True when the fpo_runtime this is built against has the strata option
+// (FPO_STRATA_ALL is defined); without it Pixel and All are refused.
+bool library_has_strata();
+
 // A sampler named `name` over the store at `path` (opened once, read only,
-// when the spec is made) serving the sets of stored method `method`. Throws
-// std::invalid_argument if the store cannot be opened; make() throws it for
-// an spp the library cannot serve, with the library's message.
-SamplerSpec library_sampler(const std::string& name, const std::string& path, const std::string& method);
+// when the spec is made) serving the sets of stored method `method` (""
+// lets the library choose: any FPO method, or with strata its n-rooks
+// default). Throws std::invalid_argument if the store cannot be opened or
+// strata is asked of a library without it; make() throws it for an spp the
+// library cannot serve, with the library's message.
+SamplerSpec library_sampler(const std::string& name, const std::string& path, const std::string& method,
+                            LibraryStrata strata = LibraryStrata::None);
 
 }  // namespace fpo::gen::analysis

@@ -12,6 +12,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/render_library_sampler.h"
 #include "cmd/cli.h"
@@ -69,7 +70,11 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
   fpo-sampler:METHOD  the same over the stored sets of METHOD
   NAME+strata  for fpo, set: and prefix: samplers over n-rooks sets (e.g.
                set:fpo-nrooks+strata): whole-stratum shifts and a fresh
-               jitter inside each point's 1/n cell instead of the toroidal shift
+               jitter inside each point's 1/n cell instead of the toroidal shift;
+               for fpo-sampler[:METHOD]: the library's strata option
+               FPO_STRATA_ALL (fpo-sampler+strata: the library's n-rooks default)
+  NAME+strata-pixel  fpo-sampler[:METHOD] with FPO_STRATA_PIXEL (the pixel
+               dimension alone)
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
   NAME+baker   NAME with the baker's (tent) transform of each coordinate
 
@@ -117,7 +122,7 @@ bool has_suffix(const std::string& name, const std::string& suffix) {
 std::string base_sampler(std::string name) {
   for (bool trimmed = true; trimmed;) {
     trimmed = false;
-    for (const char* suffix : {"+d4", "+baker", "+strata"})
+    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel"})
       if (has_suffix(name, suffix)) {
         name.resize(name.size() - std::string(suffix).size());
         trimmed = true;
@@ -179,21 +184,45 @@ struct SamplerContext {
   std::string store_path;              // the store the library samplers open
 };
 
-// strata: the base set sampler randomises by whole strata (+strata).
-analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext& context, bool strata = false) {
+// +strata: the set samplers' whole-stratum randomisation, the library
+// sampler's FPO_STRATA_ALL; +strata-pixel: the library's FPO_STRATA_PIXEL.
+enum class Strata { None, All, Pixel };
+
+// The stored method a library row asks for: fpo-sampler with a strata option
+// leaves it to the library (its n-rooks default), as a renderer setting only
+// the option does.
+std::string library_method(const std::string& base, const Source& source, Strata strata) {
+  return strata != Strata::None && base == "fpo-sampler" ? "" : source.method;
+}
+
+Strata strata_of(const std::string& name) {
+  if (name.find("+strata-pixel") != std::string::npos) return Strata::Pixel;
+  return name.find("+strata") != std::string::npos ? Strata::All : Strata::None;
+}
+
+analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext& context,
+                                   Strata strata = Strata::None) {
   if (has_suffix(name, "+d4"))
     return analysis::with_symmetries(make_sampler(name.substr(0, name.size() - 3), context, strata));
   if (has_suffix(name, "+baker"))
     return analysis::with_baker(make_sampler(name.substr(0, name.size() - 6), context, strata));
-  if (has_suffix(name, "+strata")) {
-    analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - 7), context, true);
-    spec.name = name;
-    return spec;
-  }
+  for (const auto& [suffix, mode] :
+       {std::pair<std::string, Strata>{"+strata", Strata::All}, {"+strata-pixel", Strata::Pixel}})
+    if (has_suffix(name, suffix)) {
+      if (strata != Strata::None) throw UsageError("'" + name + "' asks for strata twice");
+      analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - suffix.size()), context, mode);
+      spec.name = name;
+      return spec;
+    }
   const Source source = source_of(name, context.fpo_method);
-  if (strata && (source.kind == Source::Kind::Builtin || source.kind == Source::Kind::Library))
-    throw UsageError("+strata applies to fpo, set:METHOD and prefix:METHOD samplers, not to '" + name +
-                     "' (the library sampler's own stratum option is not served here yet)");
+  if (strata != Strata::None && source.kind == Source::Kind::Builtin)
+    throw UsageError("+strata applies to fpo, set:METHOD, prefix:METHOD and fpo-sampler samplers, not to '" + name +
+                     "'");
+  if (strata == Strata::Pixel && source.kind != Source::Kind::Library)
+    throw UsageError("+strata-pixel applies to fpo-sampler samplers (the library's FPO_STRATA_PIXEL), not to '" + name +
+                     "'");
+  if (strata != Strata::None && source.kind == Source::Kind::Library && !analysis::library_has_strata())
+    throw UsageError("'" + name + "': this fpo_runtime's sampler has no strata option");
   if (name == "random") return analysis::random_sampler();
   if (name == "jittered") return analysis::jittered_sampler();
   if (name == "owen-sobol") return analysis::owen_sobol_sampler();
@@ -206,7 +235,10 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
     return analysis::fpo_sets_sampler(name, std::make_shared<analysis::SetsBySpp>());
   if (source.kind == Source::Kind::Library) {
     try {
-      return analysis::library_sampler(name, context.store_path, source.method);
+      return analysis::library_sampler(name, context.store_path, library_method(name, source, strata),
+                                       strata == Strata::None  ? analysis::LibraryStrata::None
+                                       : strata == Strata::All ? analysis::LibraryStrata::All
+                                                               : analysis::LibraryStrata::Pixel);
     } catch (const std::invalid_argument& e) {
       throw StoreError(e.what());
     }
@@ -214,7 +246,7 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   const auto it = context.sets->find(source.key());
   return analysis::fpo_sets_sampler(
       name, it == context.sets->end() ? std::make_shared<analysis::SetsBySpp>() : it->second.sets,
-      strata ? analysis::SetRandomisation::Strata : analysis::SetRandomisation::Shift);
+      strata != Strata::None ? analysis::SetRandomisation::Strata : analysis::SetRandomisation::Shift);
 }
 
 }  // namespace
@@ -295,9 +327,17 @@ int run_render_bench(const std::vector<std::string>& args) {
   SetsByMethod stored;
   std::map<std::string, std::string> sets_of_sampler;
   for (const std::string& name : sampler_names) {
-    const Source source = source_of(base_sampler(name), fpo_method);
-    if (source.kind == Source::Kind::Library)
-      sets_of_sampler[name] = "fpo_sampler " + source.method + " every stored seed";
+    const std::string base = base_sampler(name);
+    const Source source = source_of(base, fpo_method);
+    if (source.kind == Source::Kind::Library) {
+      const Strata strata = strata_of(name);
+      const std::string method = library_method(base, source, strata);
+      sets_of_sampler[name] = "fpo_sampler " + (method.empty() ? std::string("default method") : method) +
+                              " every stored seed" +
+                              (strata == Strata::All     ? " strata all"
+                               : strata == Strata::Pixel ? " strata pixel"
+                                                         : "");
+    }
     if (source.kind != Source::Kind::Sets && source.kind != Source::Kind::Prefix) continue;
     const std::string key = source.key();
     if (!stored.count(key))
