@@ -121,7 +121,8 @@ class TestStore {
         EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
         store.insert(r);
       }
-    for (const auto& [n, sets] : *n_rooks_sets())  // for the library's strata option
+    const std::shared_ptr<const SetsBySpp> n_rooks = n_rooks_sets();  // for the library's strata option
+    for (const auto& [n, sets] : *n_rooks)
       for (std::size_t s = 0; s < sets.size(); ++s) {
         fpo::gen::SetRecord r;
         r.method = "fpo-nrooks";
@@ -221,7 +222,7 @@ TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
             row->sample(3, 5, 1, 0).x);
   // No stored set of n = 64, no other method: refused with the library's message.
   EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-global").make(64, 0), std::invalid_argument);
-  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-nrooks").make(16, 0), std::invalid_argument);
+  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-net").make(16, 0), std::invalid_argument);
   EXPECT_THROW(library_sampler("fpo-sampler", ::testing::TempDir() + "no-such-store.sqlite", "fpo-global"),
                std::invalid_argument);
   if (!library_has_strata()) {
