@@ -185,3 +185,76 @@ TEST(StorePromisesCli, AStoreArgumentIsAlwaysAPathNeverAUri) {
 }
 
 }  // namespace
+
+// fpo stats --points: a finite number too small for a double is that number
+// rounded (0), and every bad file is one line naming the problem, exit 2.
+TEST(StorePromisesCli, PointFileIsParsedExactlyAndEveryBadFileIsOneLine) {
+  TempDir dir;
+  const std::string tiny = dir.file("tiny.txt");
+  fpo_test::write_file(tiny, "1e-400 0.5\n0.5 0.25\n0.25,1e-320\n");
+  const auto ok = run_fpo("stats --points " + tiny, dir);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("n          3\n"), std::string::npos) << ok.out;
+
+  struct Bad {
+    std::string name, contents, expected;
+  };
+  const std::vector<Bad> bad = {
+      {"empty-field.txt", "0.5,0.5\n0.1,,0.2\n", "bad.txt:2: empty field"},
+      {"trailing-comma.txt", "0.1,0.2,\n0.3,0.4\n", "bad.txt:1: empty field"},
+      {"three.txt", "0.1 0.2 0.3\n0.3 0.4\n", "bad.txt:1: expected two numbers"},
+      {"nul.txt", std::string("0.5 0.5\n0.1\0x 0.2\n", 18), "bad.txt:2: '0.1\\x00x': not a number"},
+      {"huge.txt", "0.5 0.5\n1e400 0.2\n", "bad.txt:2: '1e400': too large"},
+      {"outside.txt", "0.5 0.5\n1 0.2\n", "bad.txt:2: point outside [0,1)^2"},
+      {"nan.txt", "0.5 0.5\nnan 0.2\n", "bad.txt:2: 'nan': not a finite number"},
+      {"one.txt", "0.5 0.5\n", "holds fewer than 2 points"},
+  };
+  for (const Bad& b : bad) {
+    const std::string file = dir.file("bad.txt");
+    fpo_test::write_file(file, b.contents);
+    const auto run = run_fpo("stats --points " + file, dir);
+    EXPECT_EQ(run.exit_code, 2) << b.name << ": " << run.err;
+    EXPECT_NE(run.err.find(b.expected), std::string::npos) << b.name << ": " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << b.name << ": " << run.err;
+    EXPECT_EQ(run.out, "") << b.name;
+  }
+  for (const std::string& path : {dir.file(""), dir.file("missing.txt")}) {
+    const auto run = run_fpo("stats --points " + path, dir);
+    EXPECT_EQ(run.exit_code, 2) << path << ": " << run.err;
+    EXPECT_NE(run.err.find(path == dir.file("") ? "is a directory" : "no such file"), std::string::npos) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  }
+}
+
+// fpo partition splits the stored sets of every method (a baseline's split is
+// a comparison, as fpo generate --partitions makes for any method), and
+// --method picks one; the help says so.
+TEST(StorePromisesCli, PartitionSplitsSetsOfEveryMethodOrTheOneAsked) {
+  TempDir dir;
+  const std::string store = dir.file("methods.sqlite");
+  for (const char* method : {"random", "jittered"})
+    ASSERT_EQ(run_fpo("generate --store " + store + " --n 64 --method " + method + " --quiet", dir).exit_code, 0);
+  const auto all = run_fpo("partition --store " + store + " --n 64 --k 2 --partition-method greedy --quiet", dir);
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto split_sets = [&](int k) {
+    return query_text(store,
+                      "SELECT group_concat(x, ' ') FROM (SELECT s.method || ':' || p.k AS x FROM point_partition p "
+                      "JOIN point_set s USING (set_id) WHERE p.k = " +
+                          std::to_string(k) + " ORDER BY s.method)");
+  };
+  EXPECT_EQ(split_sets(2), "jittered:2 random:2");
+  const auto one =
+      run_fpo("partition --store " + store + " --n 64 --k 4 --method jittered --partition-method greedy --quiet", dir);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(split_sets(4), "jittered:4");
+
+  const std::string before = read_file(store);
+  const auto none = run_fpo("partition --store " + store + " --n 64 --k 2 --method fpo-global", dir);
+  EXPECT_EQ(none.exit_code, 2) << none.err;
+  EXPECT_NE(none.err.find("no set with n = 64 of method 'fpo-global'"), std::string::npos) << none.err;
+  EXPECT_EQ(std::count(none.err.begin(), none.err.end(), '\n'), 1) << none.err;
+  EXPECT_TRUE(read_file(store) == before);
+  const auto help = run_fpo("partition --help", dir);
+  EXPECT_NE(help.out.find("whatever method made it"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--method M"), std::string::npos) << help.out;
+}

@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 
 #include "batch/worker_pool.h"
 #include "cmd/cli.h"
@@ -19,8 +20,10 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: fpo partition --store PATH --n LIST --k LIST [options]
 
-Splits every stored set of each n into k subsets of n / k points for every k,
-each subset well distributed on its own (for trajectory splitting), and stores
+Splits every stored set of each n, whatever method made it (fpo-*, lloyd,
+dart, jittered, ...; --method picks one), into k subsets of n / k points for
+every k, each subset well distributed on its own (for trajectory splitting;
+a baseline's split for comparison), and stores
 each split as a permutation of the set's points with the exact statistics of
 every subset. A set's new partitions are written in one transaction; those
 already stored (same set, k, method and parameters) are skipped.
@@ -34,6 +37,8 @@ options:
   --partition-method M  refined (default): greedy, then exchanges between
                         subsets that raise the worst subset; greedy: the
                         paper's sequential discrete FPO
+  --method M            only the sets of this method, e.g. fpo-global
+                        (default: every method)
   --seeds LIST          only the sets of these seeds (default: all)
   --jobs N              sets partitioned in parallel (default 1)
   --quiet               no line per set
@@ -47,6 +52,7 @@ int run_partition(const std::vector<std::string>& args) {
                                {"n", true},
                                {"k", true},
                                {"partition-method", true},
+                               {"method", true},
                                {"seeds", true},
                                {"jobs", true},
                                {"quiet", false}});
@@ -76,15 +82,19 @@ int run_partition(const std::vector<std::string>& args) {
     const Store inspect = Store::open(path, Store::Mode::Inspect);
     sets = inspect.sets_of_size(ns);
   }
-  if (!seeds.empty())
-    sets.erase(std::remove_if(
-                   sets.begin(), sets.end(),
-                   [&](const SetRecord& s) { return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end(); }),
-               sets.end());
+  const std::optional<std::string> set_method = options.get("method");
+  sets.erase(std::remove_if(sets.begin(), sets.end(),
+                            [&](const SetRecord& s) {
+                              return (!seeds.empty() && std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end()) ||
+                                     (set_method && s.method != *set_method);
+                            }),
+             sets.end());
   for (const std::uint64_t n : ns)
     if (std::none_of(sets.begin(), sets.end(), [&](const SetRecord& s) { return s.n == n; })) {
+      const std::string of =
+          (set_method ? " of method '" + *set_method + "'" : std::string()) + (seeds.empty() ? "" : " and those seeds");
       std::fprintf(stderr, "fpo partition: no set with n = %llu%s in '%s'\n", static_cast<unsigned long long>(n),
-                   seeds.empty() ? "" : " and those seeds", path.c_str());
+                   of.c_str(), path.c_str());
       return kExitUsage;
     }
 

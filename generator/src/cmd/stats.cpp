@@ -1,10 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo stats: the quality table of a store, or the measure of a point file.
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
+#include <string_view>
 
 #include "cmd/cli.h"
 #include "optimizer/optimize.h"
@@ -23,8 +29,10 @@ mindist / d_max: min, mean, max), the mean delta_avg (average mindist / d_max),
 mean passes and mean seconds, as stored. --sets prints one row per set instead.
 
 With --points, measures a text file of points in [0,1)^2: one "x y" or "x,y"
-pair per line; blank lines, lines starting with '#' and a first line "x,y" are
-skipped. The metric is toroidal; d_max = sqrt(2 / (sqrt(3) n)).
+pair per line (spaces around the comma allowed, no empty field); blank lines,
+lines starting with '#' and a first line "x,y" are skipped. A number too small
+for a double reads as the nearest double (1e-400 is 0). A bad line is an
+error naming its line number (exit 2). The metric is toroidal; d_max = sqrt(2 / (sqrt(3) n)).
 )";
 
 void print_store_table(const Store& store, bool per_set) {
@@ -64,32 +72,96 @@ void print_store_table(const Store& store, bool per_set) {
   if (rows.empty()) std::puts("(no sets stored)");
 }
 
+// `text` with control bytes (a NUL included) as \xNN, so that a message
+// quoting a file's bytes stays one readable line.
+std::string printable(std::string_view text) {
+  std::string out;
+  for (const unsigned char c : text) {
+    if (c < 0x20 || c == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+      out += escaped;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+// One coordinate. A decimal too small for a double is the double nearest to
+// it (0, or a subnormal), as any other decimal is rounded; from_chars reports
+// both ends of the range alike, strtod tells which one was hit.
+double parse_coordinate(std::string_view text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  const std::string quoted = "'" + printable(text) + "'";
+  if (text.empty() || ec == std::errc::invalid_argument || ptr != end) throw UsageError(quoted + ": not a number");
+  if (ec == std::errc::result_out_of_range) {
+    value = std::strtod(std::string(text).c_str(), nullptr);
+    if (std::fabs(value) > 1) throw UsageError(quoted + ": too large for a double");
+  }
+  if (!std::isfinite(value)) throw UsageError(quoted + ": not a finite number");
+  return value;
+}
+
+// The two fields of a point line: "x,y" (spaces around either allowed) or
+// "x y". An empty field ("0.1,,0.2", "0.1,0.2,") is an error, not skipped.
+std::vector<std::string_view> point_fields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  const auto trim = [](std::string_view f) {
+    const auto first = f.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return std::string_view();
+    return f.substr(first, f.find_last_not_of(" \t") - first + 1);
+  };
+  if (line.find(',') != std::string_view::npos) {
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = std::min(line.find(',', start), line.size());
+      fields.push_back(trim(line.substr(start, comma - start)));
+      if (fields.back().empty()) throw UsageError("empty field");
+      if (comma == line.size()) break;
+      start = comma + 1;
+    }
+  } else {
+    for (std::size_t start = line.find_first_not_of(" \t"); start != std::string_view::npos;
+         start = line.find_first_not_of(" \t", start)) {
+      const std::size_t stop = std::min(line.find_first_of(" \t", start), line.size());
+      fields.push_back(line.substr(start, stop - start));
+      start = stop;
+    }
+  }
+  if (fields.size() != 2) throw UsageError("expected two numbers, \"x y\" or \"x,y\"");
+  return fields;
+}
+
 PointList read_points_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read points file '" + path + "'");
+  const std::string name = printable(path);
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) throw UsageError("cannot read points file '" + name + "': no such file");
+  if (std::filesystem::is_directory(status)) throw UsageError("cannot read points file '" + name + "': is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("cannot read points file '" + name + "': " + std::strerror(errno));
   PointList points;
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
-    const auto first = line.find_first_not_of(" \t\r");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
     if (number == 1 && line.rfind("x,y", 0) == 0) continue;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream fields(line);
-    std::string xs, ys, extra;
-    fields >> xs >> ys;
-    if (ys.empty() || (fields >> extra))
-      throw UsageError(path + ":" + std::to_string(number) + ": expected two numbers");
+    const std::string where = name + ":" + std::to_string(number) + ": ";
     Point2 p;
     try {
-      p = {parse_double(xs), parse_double(ys)};
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(path + ":" + std::to_string(number) + ": " + e.what());
+      const std::vector<std::string_view> fields = point_fields(line);
+      p = {parse_coordinate(fields[0]), parse_coordinate(fields[1])};
+    } catch (const UsageError& e) {
+      throw UsageError(where + e.what());
     }
-    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1))
-      throw UsageError(path + ":" + std::to_string(number) + ": point outside [0,1)^2");
+    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1)) throw UsageError(where + "point outside [0,1)^2");
     points.push_back(p);
   }
-  if (points.size() < 2) throw UsageError("'" + path + "' holds fewer than 2 points");
+  if (in.bad()) throw UsageError("cannot read points file '" + name + "': a read error");
+  if (points.size() < 2) throw UsageError("'" + name + "' holds fewer than 2 points");
   return points;
 }
 
