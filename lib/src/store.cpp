@@ -61,6 +61,39 @@ std::string unreadable_reason(const std::string& path) {
   return "";
 }
 
+// Whether `journal` is a hot rollback journal by SQLite's own test: it exists,
+// is not empty and its first byte is not zero (a committed journal in PERSIST
+// mode has its header zeroed). One we cannot read counts as hot.
+bool hot_journal(const std::string& journal) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(journal, ec);
+  if (ec || size == 0) return false;
+  std::FILE* f = std::fopen(journal.c_str(), "rb");
+  if (f == nullptr) return true;
+  const int first = std::fgetc(f);
+  std::fclose(f);
+  return first != 0;
+}
+
+// FPO_OPEN_IMMUTABLE makes SQLite take the file for the whole store: it
+// neither rolls back a hot journal nor reads a -wal file, and would serve a
+// half-written file (read as corrupt, or wrong sets) or miss the sets only
+// the -wal holds. Either file beside the store is refused as FPO_BUSY, as a
+// read-only opener refuses a hot journal.
+void check_file_is_whole_store(const std::string& path) {
+  if (hot_journal(path + "-journal"))
+    throw OpenError{FPO_BUSY, quoted(path) +
+                                  " was left mid-write by a writer that stopped (a hot journal beside it, which "
+                                  "FPO_OPEN_IMMUTABLE cannot roll back); any fpo command that writes, e.g. fpo "
+                                  "upgrade, recovers it"};
+  std::error_code ec;
+  const auto wal_size = std::filesystem::file_size(path + "-wal", ec);
+  if (!ec && wal_size > 0)
+    throw OpenError{FPO_BUSY, quoted(path) +
+                                  " has commits in its -wal file, which FPO_OPEN_IMMUTABLE does not read; open it "
+                                  "without FPO_OPEN_IMMUTABLE, or make it one file with fpo upgrade"};
+}
+
 OpenError open_failure(sqlite3* db, int rc, const std::string& path);
 
 // A single-value query at open time; its SQLite error becomes an OpenError.
@@ -149,6 +182,8 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, in
   if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
   const std::string reason = unreadable_reason(path);
   if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
+
+  if (flags & FPO_OPEN_IMMUTABLE) check_file_is_whole_store(path);
 
   std::unique_ptr<fpo_store, StoreCloser> store(new fpo_store(cache_bytes));
   store->path = path;

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
@@ -257,4 +259,124 @@ TEST(StorePromisesCli, PartitionSplitsSetsOfEveryMethodOrTheOneAsked) {
   const auto help = run_fpo("partition --help", dir);
   EXPECT_NE(help.out.find("whatever method made it"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("--method M"), std::string::npos) << help.out;
+}
+
+void exec_sql(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sql << ": " << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
+std::size_t lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
+
+// A store in WAL mode (an older fpo, another tool) is switched back to one
+// file by the next writing command. While another connection holds it, the
+// command says so in one line and exits 1; fpo upgrade finishes it later.
+TEST(StorePromisesCli, AWalStoreIsSwitchedBackOrTheCommandSaysWhoHoldsIt) {
+  TempDir dir;
+  const std::string store = dir.file("wal.sqlite");
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 64 --method random --quiet", dir).exit_code, 0);
+  exec_sql(store, "PRAGMA journal_mode = WAL");
+  ASSERT_EQ(query_text(store, "PRAGMA journal_mode"), "wal");
+  const auto free_run = run_fpo("generate --store " + store + " --n 96 --method random --quiet", dir);
+  EXPECT_EQ(free_run.exit_code, 0) << free_run.err;
+  EXPECT_EQ(query_text(store, "PRAGMA journal_mode"), "delete");
+
+  exec_sql(store, "PRAGMA journal_mode = WAL");
+  sqlite3* holder = nullptr;  // a renderer that opened the WAL store and keeps it
+  ASSERT_EQ(sqlite3_open_v2(store.c_str(), &holder, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(holder, "SELECT count(*) FROM point_set", nullptr, nullptr, nullptr), SQLITE_OK);
+  const auto held = run_fpo("generate --store " + store + " --n 128 --method random --quiet", dir);
+  EXPECT_EQ(held.exit_code, 1) << held.err;
+  EXPECT_NE(held.err.find("still in WAL mode"), std::string::npos) << held.err;
+  EXPECT_NE(held.err.find("fpo upgrade --store " + store), std::string::npos) << held.err;
+  EXPECT_EQ(lines(held.err), 1u) << held.err;
+  sqlite3_close(holder);
+
+  const auto upgraded = run_fpo("upgrade --store " + store, dir);
+  EXPECT_EQ(upgraded.exit_code, 0) << upgraded.err;
+  EXPECT_FALSE(exists(store + "-wal"));
+  const std::string copy = dir.file("copy.sqlite");
+  fpo_test::write_file(copy, read_file(store));
+  EXPECT_EQ(query_text(copy, "PRAGMA journal_mode"), "delete");
+  EXPECT_EQ(query_text(copy, "SELECT group_concat(n, ' ') FROM (SELECT n FROM point_set ORDER BY n)"), "64 96 128");
+}
+
+// A writer killed mid-transaction: fpo's read-only commands refuse the store
+// with one line (exit 2) naming the cure, and the cure, any writing command,
+// rolls it back to the store as it was.
+TEST(StorePromisesCli, AStoreLeftMidWriteIsRefusedByReadersAndRecoveredByAWriter) {
+  TempDir dir;
+  const std::string store = dir.file("killed.sqlite");
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 64 --method random --quiet", dir).exit_code, 0);
+  const std::string before = run_fpo("export --store " + store + " --n 64 --seed 0", dir).out;
+  const pid_t child = fork();
+  ASSERT_NE(child, -1);
+  if (child == 0) {
+    sqlite3* db = nullptr;
+    sqlite3_open(store.c_str(), &db);
+    sqlite3_exec(db,
+                 "PRAGMA cache_size = 2; BEGIN IMMEDIATE;"
+                 " WITH RECURSIVE i(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM i WHERE x < 200)"
+                 " INSERT INTO store_info (key, value) SELECT 'filler ' || x, randomblob(5000) FROM i;"
+                 " UPDATE point_set SET points = randomblob(length(points))",
+                 nullptr, nullptr, nullptr);
+    _exit(0);  // killed: no rollback
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(exists(store + "-journal"));
+  for (const std::string& args : {"export --store " + store + " --n 64 --seed 0", "stats --store " + store}) {
+    const auto run = run_fpo(args, dir);
+    EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
+    EXPECT_NE(run.err.find("mid-write"), std::string::npos) << args << ": " << run.err;
+    EXPECT_NE(run.err.find("fpo upgrade"), std::string::npos) << args << ": " << run.err;
+    EXPECT_EQ(lines(run.err), 1u) << args << ": " << run.err;
+    EXPECT_EQ(run.out, "") << args;
+  }
+  const auto recovered = run_fpo("upgrade --store " + store, dir);
+  EXPECT_EQ(recovered.exit_code, 0) << recovered.err;
+  EXPECT_FALSE(exists(store + "-journal"));
+  EXPECT_EQ(query_text(store, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(run_fpo("export --store " + store + " --n 64 --seed 0", dir).out, before);
+}
+
+// Read-only media: a finished store on a read-only mount opens in the runtime
+// (default flags) and in fpo's read-only commands; writing commands refuse it
+// with exit 2 and leave it as it was.
+TEST(StorePromisesCli, AFinishedStoreIsReadFromAReadOnlyMount) {
+  TempDir dir;
+  const std::string mount_point = dir.file("media");
+  std::system(("mkdir -p " + mount_point).c_str());
+  if (mount("tmpfs", mount_point.c_str(), "tmpfs", 0, "size=4m") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs (needs root with CAP_SYS_ADMIN)";
+  const std::string store = mount_point + "/s.sqlite";
+  const auto made = run_fpo("generate --store " + store + " --n 64 --max-passes 5 --quiet", dir);
+  const bool remounted = mount("tmpfs", mount_point.c_str(), "tmpfs", MS_REMOUNT | MS_RDONLY, nullptr) == 0;
+  fpo_store* opened = nullptr;
+  const int open_rc = remounted ? fpo_store_open(store.c_str(), FPO_OPEN_DEFAULT, &opened) : -1;
+  const std::string open_message = fpo_open_errmsg();
+  int lookup_rc = -1;
+  if (opened != nullptr) {
+    fpo_query q;
+    fpo_query_init(&q, 64);
+    fpo_set* set = nullptr;
+    lookup_rc = fpo_store_lookup(opened, &q, &set);
+    fpo_set_release(set);
+    fpo_store_close(opened);
+  }
+  const auto exported = run_fpo("export --store " + store + " --n 64 --seed 0", dir);
+  const auto stats = run_fpo("stats --store " + store, dir);
+  const auto write = run_fpo("generate --store " + store + " --n 96 --method random --quiet", dir);
+  umount(mount_point.c_str());
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  ASSERT_TRUE(remounted) << "remounting read-only failed";
+  EXPECT_EQ(open_rc, FPO_OK) << open_message;
+  EXPECT_EQ(lookup_rc, FPO_OK);
+  EXPECT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_EQ(lines(exported.out), 64u);
+  EXPECT_EQ(stats.exit_code, 0) << stats.err;
+  EXPECT_EQ(write.exit_code, 2) << write.err;
+  EXPECT_EQ(lines(write.err), 1u) << write.err;
 }

@@ -98,12 +98,9 @@ TEST(StoreBeingWritten, OpensReadConsistentlyAndNeverReportCorrupt) {
   std::printf("%ld opens, %ld commits meanwhile\n", opens, commits.load());
 }
 
-// A writer killed mid-transaction leaves a hot journal that only a writer
-// can roll back: a read-only opener says so with FPO_BUSY, and the store
-// itself is not corrupt.
-TEST(StoreBeingWritten, LeftMidWriteIsBusyWithAMessage) {
-  fpo_test::TempDir dir;
-  const std::string path = dir.file("killed.sqlite");
+// A store whose writer was killed mid-transaction: its hot journal beside it
+// and, with the small page cache spilling, half the transaction in the file.
+void leave_mid_write(const std::string& path) {
   {
     fpo_rt::StoreBuilder b(path);
     b.add_set(fpo_rt::SetRow{"fpo-global", 64, 0});
@@ -111,32 +108,93 @@ TEST(StoreBeingWritten, LeftMidWriteIsBusyWithAMessage) {
   const pid_t child = fork();
   ASSERT_NE(child, -1);
   if (child == 0) {
-    // A small page cache spills the transaction into the file before commit.
     sqlite3* db = nullptr;
     sqlite3_open(path.c_str(), &db);
     sqlite3_exec(db,
                  "PRAGMA journal_mode = DELETE; PRAGMA cache_size = 2; BEGIN IMMEDIATE;"
                  " WITH RECURSIVE i(x) AS (SELECT 1 UNION ALL SELECT x + 1 FROM i WHERE x < 200)"
-                 " INSERT INTO store_info (key, value) SELECT 'filler ' || x, randomblob(5000) FROM i",
+                 " INSERT INTO store_info (key, value) SELECT 'filler ' || x, randomblob(5000) FROM i;"
+                 " UPDATE point_set SET points = randomblob(length(points))",
                  nullptr, nullptr, nullptr);
     _exit(0);  // killed: no rollback, no close
   }
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   ASSERT_TRUE(std::ifstream(path + "-journal").good()) << "the child left no hot journal";
-  fpo_store* store = nullptr;
-  EXPECT_EQ(fpo_store_open(path.c_str(), FPO_OPEN_DEFAULT, &store), FPO_BUSY);
-  EXPECT_EQ(store, nullptr);
-  EXPECT_NE(std::string(fpo_open_errmsg()).find("mid-write"), std::string::npos) << fpo_open_errmsg();
+}
+
+int open_with(const std::string& path, int flags, fpo_store** store) {
+  fpo_open_options o;
+  fpo_open_options_init(&o);
+  o.flags = flags;
+  return fpo_store_open(path.c_str(), &o, store);
+}
+
+// A hot journal only a writer can roll back: a read-only opener says so with
+// FPO_BUSY, and so does FPO_OPEN_IMMUTABLE, which would otherwise read the
+// half-written file as it is. The store itself is not corrupt.
+TEST(StoreBeingWritten, LeftMidWriteIsBusyWithAMessageImmutableToo) {
+  fpo_test::TempDir dir;
+  const std::string path = dir.file("killed.sqlite");
+  leave_mid_write(path);
+  if (HasFatalFailure()) return;
+  for (const int flags : {FPO_OPEN_DEFAULT, FPO_OPEN_IMMUTABLE}) {
+    fpo_store* store = nullptr;
+    EXPECT_EQ(open_with(path, flags, &store), FPO_BUSY) << "flags " << flags << ": " << fpo_open_errmsg();
+    EXPECT_EQ(store, nullptr);
+    EXPECT_NE(std::string(fpo_open_errmsg()).find("mid-write"), std::string::npos) << fpo_open_errmsg();
+    fpo_store_close(store);
+  }
   EXPECT_STREQ(fpo_errstr(FPO_BUSY), "store busy");
-  // A writer rolls the journal back; then the store opens as it was.
+  // A writer rolls the journal back; then the store opens as it was, both ways.
   {
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
     EXPECT_EQ(sqlite3_exec(db, "SELECT count(*) FROM point_set", nullptr, nullptr, nullptr), SQLITE_OK);
     sqlite3_close(db);
   }
-  ASSERT_EQ(fpo_store_open(path.c_str(), FPO_OPEN_DEFAULT, &store), FPO_OK) << fpo_open_errmsg();
+  for (const int flags : {FPO_OPEN_DEFAULT, FPO_OPEN_IMMUTABLE}) {
+    fpo_store* store = nullptr;
+    ASSERT_EQ(open_with(path, flags, &store), FPO_OK) << fpo_open_errmsg();
+    fpo_query q;
+    fpo_query_init(&q, 64);
+    fpo_set* set = nullptr;
+    EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK) << fpo_store_errmsg(store);
+    fpo_set_release(set);
+    fpo_store_close(store);
+  }
+}
+
+// FPO_OPEN_IMMUTABLE does not read a -wal file: a store whose last commits
+// are only there (left by a killed writer in WAL mode) is refused with
+// FPO_BUSY, not served without them. A default open reads them.
+TEST(StoreBeingWritten, ImmutableOpenRefusesCommitsOnlyInTheWal) {
+  fpo_test::TempDir dir;
+  const std::string path = dir.file("wal.sqlite");
+  {
+    fpo_rt::StoreBuilder b(path);
+    b.add_set(fpo_rt::SetRow{"fpo-global", 64, 0});
+  }
+  const pid_t child = fork();
+  ASSERT_NE(child, -1);
+  if (child == 0) {
+    sqlite3* db = nullptr;
+    sqlite3_open(path.c_str(), &db);
+    sqlite3_exec(db,
+                 "PRAGMA journal_mode = WAL; PRAGMA wal_autocheckpoint = 0;"
+                 " INSERT INTO store_info (key, value) VALUES ('only in the wal', 1)",
+                 nullptr, nullptr, nullptr);
+    _exit(0);  // killed: no checkpoint, no close
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(std::ifstream(path + "-wal").good()) << "the child left no -wal";
+  fpo_store* store = nullptr;
+  EXPECT_EQ(open_with(path, FPO_OPEN_IMMUTABLE, &store), FPO_BUSY) << fpo_open_errmsg();
+  EXPECT_EQ(store, nullptr);
+  EXPECT_NE(std::string(fpo_open_errmsg()).find("-wal"), std::string::npos) << fpo_open_errmsg();
+  fpo_store_close(store);
+  ASSERT_EQ(open_with(path, FPO_OPEN_DEFAULT, &store), FPO_OK) << fpo_open_errmsg();
   fpo_store_close(store);
 }
 

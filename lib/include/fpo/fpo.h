@@ -154,7 +154,10 @@ typedef struct fpo_store fpo_store;
 /* Open flags, OR-ed together. */
 #define FPO_OPEN_DEFAULT 0
 /* The file is on read-only media and nobody changes it while it is open:
- * SQLite's `immutable=1`, no locking. */
+ * SQLite's `immutable=1`, no locking. SQLite then reads the file alone, so a
+ * hot `-journal` (a writer killed mid-write) or a non-empty `-wal` beside it
+ * makes fpo_store_open() return FPO_BUSY instead of reading a half-written
+ * file or missing commits. */
 #define FPO_OPEN_IMMUTABLE 1
 
 /* The default bound of a store's cache of decoded sets: 4 MiB holds about
