@@ -32,7 +32,8 @@ With --points, measures a text file of points in [0,1)^2: one "x y" or "x,y"
 pair per line (spaces around the comma allowed, no empty field); blank lines,
 lines starting with '#' and a first line "x,y" are skipped. A number too small
 for a double reads as the nearest double (1e-400 is 0). A bad line is an
-error naming its line number (exit 2). The metric is toroidal; d_max = sqrt(2 / (sqrt(3) n)).
+error naming its line number (exit 2).
+The metric is toroidal; d_max = sqrt(2 / (sqrt(3) n)).
 )";
 
 void print_store_table(const Store& store, bool per_set) {
