@@ -44,6 +44,19 @@ fpo_test(fpo_runtime_tests runtime
 set_target_properties(fpo_runtime_tests PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF)
 
+# ThreadSanitizer (scripts/test-sanitize) runs only the tests where threads or
+# another connection share a store; a binary of their files alone spares the
+# TSan build compiling every other test file (names: runtime_tsan.*).
+if(FPO_SANITIZE STREQUAL "thread")
+  fpo_test(fpo_runtime_thread_tests runtime_tsan
+    SOURCES
+      runtime/test_runtime_threads.cpp
+      runtime/test_runtime_writer.cpp
+      runtime/test_runtime.cpp
+      runtime/test_sampler.cpp
+    LIBS fpo::runtime SQLite::SQLite3 Threads::Threads)
+endif()
+
 # The estimator demo: unbiasedness and MSE of trajectory splitting. FPO sets
 # come from the fpo generator when it is built.
 fpo_test(fpo_estimator_tests estimator
