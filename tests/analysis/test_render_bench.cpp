@@ -225,6 +225,17 @@ TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
   EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-net").make(16, 0), std::invalid_argument);
   EXPECT_THROW(library_sampler("fpo-sampler", ::testing::TempDir() + "no-such-store.sqlite", "fpo-global"),
                std::invalid_argument);
+  // With missing_prefix an spp the store lacks (8) is the library's default: a prefix of n = 16.
+  const auto prefix =
+      library_sampler("fpo-sampler", library_store(), "fpo-global", LibraryStrata::None, true).make(8, 2);
+  const fpo::Sampler prefix_sampler(store, fpo::SamplerOptions(8).seed(2).method("fpo-global"));
+  EXPECT_TRUE(prefix_sampler.serves_prefix());
+  for (std::uint32_t i = 0; i < 8; ++i) {
+    const auto q = prefix_sampler.sample_2d(6, 1, i, 0);
+    EXPECT_EQ(prefix->sample(6, 1, 1, i).x, static_cast<double>(q.first));
+    EXPECT_EQ(prefix->sample(6, 1, 1, i).y, static_cast<double>(q.second));
+  }
+  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-global").make(8, 0), std::invalid_argument);
   if (!library_has_strata()) {
     EXPECT_THROW(library_sampler("fpo-sampler+strata", library_store(), "", LibraryStrata::All), std::invalid_argument);
   }

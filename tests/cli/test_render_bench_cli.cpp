@@ -166,6 +166,17 @@ TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
           .exit_code,
       2);
 #endif
+  // --missing-spp prefix: the library's default, a prefix of the 16-point sets at 4 spp.
+  const auto prefix = run_fpo("render-bench --store " + store +
+                                  " --spp 4 --seeds 2 --size 8 --quiet --integrands smooth --samplers fpo-sampler "
+                                  "--missing-spp prefix",
+                              *dir_);
+  ASSERT_EQ(prefix.exit_code, 0) << prefix.err;
+  EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'fpo-sampler' AND spp = 4")[0][0],
+            "fpo_sampler fpo-global every stored seed missing spp prefix");
+  EXPECT_EQ(
+      run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --missing-spp teapot", *dir_).exit_code,
+      2);
   // The library's construction is not the analysis' fpo row: other hashes, other estimates.
   EXPECT_EQ(query(store,
                   "SELECT count(DISTINCT mse) FROM render_bench_result WHERE integrand = 'disc-edge' AND sampler IN "

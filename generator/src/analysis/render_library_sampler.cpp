@@ -48,17 +48,19 @@ bool library_has_strata() { return false; }
 #endif
 
 SamplerSpec library_sampler(const std::string& name, const std::string& path, const std::string& method,
-                            LibraryStrata strata) {
+                            LibraryStrata strata, bool missing_prefix) {
   if (strata != LibraryStrata::None && !library_has_strata())
     throw std::invalid_argument(name + ": this fpo_runtime's sampler has no strata option");
   const StoreHandle store = open_store(path);
-  return {name, [name, store, method, strata](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
+  return {name,
+          [name, store, method, strata, missing_prefix](std::uint32_t spp,
+                                                        std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
             if (seed > UINT32_MAX) throw std::invalid_argument(name + ": the library's seed is 32 bits");
             fpo_sampler_options options;
             fpo_sampler_options_init(&options, spp);
             options.seed = static_cast<std::uint32_t>(seed);
             options.method = method.empty() ? nullptr : method.c_str();
-            options.missing_spp = FPO_MISSING_SPP_FAIL;
+            options.missing_spp = missing_prefix ? FPO_MISSING_SPP_PREFIX : FPO_MISSING_SPP_FAIL;
 #ifdef FPO_STRATA_ALL
             if (strata != LibraryStrata::None)
               options.strata = strata == LibraryStrata::All ? FPO_STRATA_ALL : FPO_STRATA_PIXEL;

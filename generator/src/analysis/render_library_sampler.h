@@ -6,8 +6,11 @@
 //
 // One fpo_sampler per (spp, benchmark seed): options.spp = spp, options.seed =
 // the benchmark seed, options.method = the stored method, every stored seed's
-// set, FPO_MISSING_SPP_FAIL (an spp without stored sets of n = spp is refused,
-// as the fpo rows refuse it, instead of serving a prefix of larger sets).
+// set, and by default FPO_MISSING_SPP_FAIL (an spp without stored sets of
+// n = spp is refused, as the fpo rows refuse it); with missing_prefix the
+// library's default FPO_MISSING_SPP_PREFIX (the first spp points, in stored
+// order, of the next larger stored sets), what a renderer gets at an spp the
+// store lacks.
 // Dimensions as a renderer following pbrt-v4's flow uses them: benchmark
 // dimension 0 (the pixel footprint) is the image-plane sample,
 // PixelSampler::get_pixel_2d()'s dimension 0xffffffff; benchmark dimension
@@ -42,6 +45,6 @@ bool library_has_strata();
 // strata is asked of a library without it; make() throws it for an spp the
 // library cannot serve, with the library's message.
 SamplerSpec library_sampler(const std::string& name, const std::string& path, const std::string& method,
-                            LibraryStrata strata = LibraryStrata::None);
+                            LibraryStrata strata = LibraryStrata::None, bool missing_prefix = false);
 
 }  // namespace fpo::gen::analysis

@@ -27,7 +27,8 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: fpo render-bench --store PATH [--spp LIST] [--seeds K] [--size W]
                         [--integrands LIST] [--samplers LIST] [--method M]
-                        [--set-seeds LIST] [--prefix-n N] [--scene-seed S] [--quiet]
+                        [--set-seeds LIST] [--prefix-n N] [--missing-spp P]
+                        [--scene-seed S] [--quiet]
 
 Estimates integrals of the kinds a renderer meets, per pixel of a W x W
 image, with each sampler at each spp, and compares every estimate with the
@@ -93,6 +94,10 @@ options:
                       uses every stored seed, as the library does)
   --prefix-n N        the n of the prefix: samplers' sets (default: the
                       largest --spp)
+  --missing-spp P     fpo-sampler rows at an spp without stored sets of n = spp:
+                      fail (default; exit 2) or prefix (the library's default
+                      FPO_MISSING_SPP_PREFIX: the first spp points, in stored
+                      order, of the next larger stored sets)
   --scene-seed S      seed of the integrands' per-pixel parameters (default 0)
   --quiet             no progress lines on stderr
   --help              this text
@@ -180,6 +185,7 @@ Source source_of(const std::string& base, const std::string& fpo_method) {
 
 struct SamplerContext {
   std::string fpo_method;
+  bool missing_prefix = false;         // --missing-spp prefix: the library rows serve a missing spp as a prefix
   const SetsByMethod* sets = nullptr;  // null while names are checked, before any set is loaded
   std::string store_path;              // the store the library samplers open
 };
@@ -238,7 +244,8 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
       return analysis::library_sampler(name, context.store_path, library_method(name, source, strata),
                                        strata == Strata::None  ? analysis::LibraryStrata::None
                                        : strata == Strata::All ? analysis::LibraryStrata::All
-                                                               : analysis::LibraryStrata::Pixel);
+                                                               : analysis::LibraryStrata::Pixel,
+                                       context.missing_prefix);
     } catch (const std::invalid_argument& e) {
       throw StoreError(e.what());
     }
@@ -262,6 +269,7 @@ int run_render_bench(const std::vector<std::string>& args) {
                                {"set-seeds", true},
                                {"scene-seed", true},
                                {"prefix-n", true},
+                               {"missing-spp", true},
                                {"quiet", false}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
@@ -313,6 +321,9 @@ int run_render_bench(const std::vector<std::string>& args) {
   // Every name is checked before the store is opened (and upgraded).
   SamplerContext context;
   context.fpo_method = fpo_method;
+  const std::string missing_spp = options.get("missing-spp").value_or("fail");
+  if (missing_spp != "fail" && missing_spp != "prefix") throw UsageError("--missing-spp must be fail or prefix");
+  context.missing_prefix = missing_spp == "prefix";
   context.store_path = path;
   for (const std::string& name : sampler_names) {
     make_sampler(name, context);
@@ -336,7 +347,8 @@ int run_render_bench(const std::vector<std::string>& args) {
                               " every stored seed" +
                               (strata == Strata::All     ? " strata all"
                                : strata == Strata::Pixel ? " strata pixel"
-                                                         : "");
+                                                         : "") +
+                              (context.missing_prefix ? " missing spp prefix" : "");
     }
     if (source.kind != Source::Kind::Sets && source.kind != Source::Kind::Prefix) continue;
     const std::string key = source.key();
