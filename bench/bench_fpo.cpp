@@ -51,12 +51,13 @@ void pass(benchmark::State& state, SearchScope scope, VisitOrder order) {
   state.counters["made_per_tried"] = tried == 0 ? 0.0 : static_cast<double>(counters.moves_made) / tried;
   state.counters["rebuilds_per_pass"] = static_cast<double>(counters.full_rebuilds) / passes;
   state.counters["stale_pops_per_pass"] = static_cast<double>(counters.stale_pops) / passes;
+  state.counters["refills_per_pass"] = static_cast<double>(counters.queue_refills) / passes;
 }
 
 void BM_PassGlobal(benchmark::State& s) { pass(s, SearchScope::Global, VisitOrder::Index); }
 void BM_PassGlobalHilbert(benchmark::State& s) { pass(s, SearchScope::Global, VisitOrder::Hilbert); }
-void BM_PassLocal(benchmark::State& s) { pass(s, SearchScope::Hole, VisitOrder::Index); }
-void BM_PassLocalHilbert(benchmark::State& s) { pass(s, SearchScope::Hole, VisitOrder::Hilbert); }
+void BM_PassLocal(benchmark::State& s) { pass(s, SearchScope::Local, VisitOrder::Index); }
+void BM_PassLocalHilbert(benchmark::State& s) { pass(s, SearchScope::Local, VisitOrder::Hilbert); }
 
 #define FPO_PASS_SIZES \
   ->ArgsProduct({{1024, 4096, 16384, 65536}, {0, 1}})->ArgNames({"n", "flat"})->Unit(benchmark::kMillisecond)

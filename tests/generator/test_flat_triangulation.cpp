@@ -4,7 +4,9 @@
 // force), the same edges, the same moves, the same sets.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -87,9 +89,62 @@ TEST(TorusPredicates, AreExactAcrossOffsets) {
   EXPECT_EQ(torus_side_of_circle(p, p, p, c, {0, 0}, {1, 0}, {1, 1}, {1, 1}), -1);
 }
 
+// The predicates' static filter decides only where it is sure: on points of
+// a coarse dyadic grid (exact in doubles, translations included) with many
+// exact ties and near-ties, every sign equals the exact integer determinant.
+TEST(TorusPredicates, FilterAgreesWithExactIntegerSigns) {
+  constexpr int kGrid = 1 << 20;  // coordinates are multiples of 2^-20
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 33;
+  };
+  auto coordinate = [&] {
+    // Mostly a coarse lattice (ties), sometimes one grid step off it (near-ties).
+    const std::int64_t coarse = static_cast<std::int64_t>(next() % 16) * (kGrid / 16);
+    const std::int64_t step = static_cast<std::int64_t>(next() % 3) - 1;
+    return std::clamp<std::int64_t>(coarse + (next() % 4 == 0 ? step : 0), 0, kGrid - 1);
+  };
+  auto offset = [&] { return static_cast<std::int8_t>(static_cast<int>(next() % 4) - 1); };
+  int decided[3] = {0, 0, 0};
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::int64_t X[4], Y[4];
+    Point2 p[4];
+    TorusOffset o[4];
+    for (int k = 0; k < 4; ++k) {
+      const std::int64_t x = coordinate(), y = coordinate();
+      o[k] = {offset(), offset()};
+      p[k] = {static_cast<double>(x) / kGrid, static_cast<double>(y) / kGrid};
+      X[k] = x + static_cast<std::int64_t>(o[k].x) * kGrid;
+      Y[k] = y + static_cast<std::int64_t>(o[k].y) * kGrid;
+    }
+    __extension__ typedef __int128 I;  // exact: |terms| < 2^90
+    const I ax = X[0] - X[2], ay = Y[0] - Y[2], bx = X[1] - X[2], by = Y[1] - Y[2];
+    const I orient = ax * by - ay * bx;
+    const int orient_sign = orient > 0 ? 1 : orient < 0 ? -1 : 0;
+    ASSERT_EQ(torus_orientation(p[0], p[1], p[2], o[0], o[1], o[2]), orient_sign) << "trial " << trial;
+    if (orient_sign <= 0) continue;  // the incircle sign is defined for counterclockwise triangles
+    I d[3][2];
+    for (int k = 0; k < 3; ++k) {
+      d[k][0] = X[k] - X[3];
+      d[k][1] = Y[k] - Y[3];
+    }
+    auto lift = [&](int k) { return d[k][0] * d[k][0] + d[k][1] * d[k][1]; };
+    auto cross = [&](int i, int j) { return d[i][0] * d[j][1] - d[j][0] * d[i][1]; };
+    const I det = lift(0) * cross(1, 2) + lift(1) * cross(2, 0) + lift(2) * cross(0, 1);
+    const int side = det > 0 ? 1 : det < 0 ? -1 : 0;
+    ASSERT_EQ(torus_side_of_circle(p[0], p[1], p[2], p[3], o[0], o[1], o[2], o[3]), side) << "trial " << trial;
+    ++decided[side + 1];
+  }
+  // The grid makes every kind of answer common, ties included.
+  EXPECT_GT(decided[0], 100);
+  EXPECT_GT(decided[1], 100);
+  EXPECT_GT(decided[2], 100);
+}
+
 TEST(TorusTriangulation, BuildsFromCgalFacesWithTheSameEdges) {
   for (const std::uint32_t n : {40u, 300u}) {
-    FarthestPointOptimizer cgal(uniform_random_points(n, 5), SearchScope::Hole);
+    FarthestPointOptimizer cgal(uniform_random_points(n, 5), SearchScope::Local);
     std::vector<TorusFace> faces;
     ASSERT_TRUE(cgal.export_faces(faces));
     const TorusTriangulation t(cgal.points(), faces);
@@ -101,7 +156,7 @@ TEST(TorusTriangulation, BuildsFromCgalFacesWithTheSameEdges) {
 }
 
 TEST(TorusTriangulation, RejectsFacesThatDoNotCloseUp) {
-  FarthestPointOptimizer cgal(uniform_random_points(50, 1), SearchScope::Hole);
+  FarthestPointOptimizer cgal(uniform_random_points(50, 1), SearchScope::Local);
   std::vector<TorusFace> faces;
   ASSERT_TRUE(cgal.export_faces(faces));
   std::vector<TorusFace> missing(faces.begin() + 1, faces.end());
@@ -112,13 +167,13 @@ TEST(TorusTriangulation, RejectsFacesThatDoNotCloseUp) {
 
 TEST(FlatOptimizer, EveryMoveIsDelaunayByBruteForceAndMatchesCgal) {
   expect_same_moves(64, 0, SearchScope::Global, 3, true);
-  expect_same_moves(64, 1, SearchScope::Hole, 3, true);
+  expect_same_moves(64, 1, SearchScope::Local, 3, true);
 }
 
 TEST(FlatOptimizer, EveryMoveMatchesCgalEdgesAndPoints) {
   for (std::uint64_t seed = 0; seed < 2; ++seed) {
     expect_same_moves(256, seed, SearchScope::Global, 4, false);
-    expect_same_moves(256, seed, SearchScope::Hole, 4, false);
+    expect_same_moves(256, seed, SearchScope::Local, 4, false);
   }
 }
 
@@ -154,7 +209,7 @@ TEST(FpoEngine, HandsOverToCgalWithoutChangingTheRun) {
   std::uint32_t handovers = 0, flat_starts = 0;
   for (const std::uint32_t n : {48u})
     for (std::uint64_t seed = 0; seed < 4; ++seed)
-      for (const SearchScope scope : {SearchScope::Global, SearchScope::Hole}) {
+      for (const SearchScope scope : {SearchScope::Global, SearchScope::Local}) {
         const PointList start = uniform_random_points(n, seed);
         FpoEngine engine(start, scope, TriangulationKind::Flat);
         FarthestPointOptimizer cgal(start, scope);
@@ -184,7 +239,7 @@ TEST(FlatOptimizer, SquareLatticeStaysValidAndFixed) {
   PointList lattice;
   for (int i = 0; i < 16; ++i)
     for (int j = 0; j < 16; ++j) lattice.push_back({(i + 0.5) / 16, (j + 0.5) / 16});
-  for (const SearchScope scope : {SearchScope::Global, SearchScope::Hole}) {
+  for (const SearchScope scope : {SearchScope::Global, SearchScope::Local}) {
     FpoEngine engine(lattice, scope, TriangulationKind::Flat);
     ASSERT_EQ(engine.active(), TriangulationKind::Flat);
     EXPECT_EQ(engine.run_pass(), 0u);

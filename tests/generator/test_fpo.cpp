@@ -106,7 +106,7 @@ TEST(Fpo, LocalVariantMayStallAtSmallNWhereHybridDoesNot) {
 
 TEST(Fpo, HolesScopeMovesKeepInvariants) {
   // The local variant: same per-move guarantees, no circle queue.
-  FarthestPointOptimizer optimizer(uniform_random_points(150, 4), SearchScope::Hole);
+  FarthestPointOptimizer optimizer(uniform_random_points(150, 4), SearchScope::Local);
   for (int pass = 0; pass < 12; ++pass) {
     for (std::uint32_t i = 0; i < optimizer.size(); ++i) {
       const MoveReport move = optimizer.move_point(i);

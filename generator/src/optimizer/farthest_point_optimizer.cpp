@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "optimizer/move_rule.h"
 #include "optimizer/torus_geometry.h"
 #include "optimizer/torus_triangulation.h"
 #include "torus/cgal_periodic.h"
@@ -40,10 +41,6 @@ using Vertex_handle = Triangulation::Vertex_handle;
 using Face_handle = Triangulation::Face_handle;
 using CgalPoint = Triangulation::Point;
 
-// Moves that would raise a point's mindist by less than this relative amount
-// are skipped: at a fixed point, rounding noise must not keep points jittering.
-constexpr double kMinRelativeGain = 1e-13;
-
 // Stamps are counters far below 2^62; the top values mark faces during a
 // hole flood (collect_hole).
 constexpr std::uint64_t kOuterFlag = 1ULL << 63;
@@ -67,21 +64,12 @@ std::uint32_t morton_key(const Point2& p) {
   return spread(qx) | (spread(qy) << 1);
 }
 
-// One entry of the circle priority queue: valid while its face is alive and
+// One entry of the circle queue: valid while its face is alive and
 // carries the same stamp.
-struct Candidate {
+struct QueueEntry {
   double radius2;
   std::uint64_t stamp;
   Face_handle face;
-};
-
-// Max-heap order by radius; equal radii by stamp, so the order never depends
-// on memory addresses (determinism).
-struct CandidateLess {
-  bool operator()(const Candidate& a, const Candidate& b) const {
-    if (a.radius2 != b.radius2) return a.radius2 < b.radius2;
-    return a.stamp > b.stamp;
-  }
 };
 
 }  // namespace
@@ -91,7 +79,7 @@ struct FarthestPointOptimizer::Impl {
   PointList points;
   std::vector<Vertex_handle> vertex_of;  // point index -> its vertex
   SearchScope scope;
-  std::vector<Candidate> heap;  // Global scope only
+  std::vector<QueueEntry> queue;  // Global scope only
   std::uint64_t next_stamp = 1;
   OptimizerCounters counters;
 
@@ -126,11 +114,11 @@ struct FarthestPointOptimizer::Impl {
     return torus_distance2(face_corner(f, i), face_corner(f, j));
   }
 
-  // ---- Circle priority queue (Global scope) ----
-  bool is_live(const Candidate& c) const;
-  void stamp_and_push(Face_handle f);
+  // ---- The circle queue (Global scope) ----
+  bool is_live(const QueueEntry& c) const;
+  void stamp_and_queue(Face_handle f);
   void rebuild_queue();
-  const Candidate& largest_queued_circle();
+  const QueueEntry& largest_queued_circle();
 
   // ---- Moves ----
   void refresh_vertex_table();
@@ -140,7 +128,7 @@ struct FarthestPointOptimizer::Impl {
   Face_handle largest_face(const std::vector<Face_handle>& faces, double& radius2) const;
   Face_handle largest_face_anywhere(double& radius2) const;
   Vertex_handle insert_point(std::uint32_t index, const Point2& p, Face_handle hint);
-  void after_insert(Vertex_handle v, bool was_1_cover);
+  void after_insert(Vertex_handle v, bool was_one_sheet);
   MoveReport move(std::uint32_t index);
 };
 
@@ -182,44 +170,45 @@ FarthestPointOptimizer::Impl::Impl(const PointList& start, SearchScope search_sc
     const Face_handle best = largest_face_anywhere(radius2);
     const TorusCircle circle = face_circle(best);
     const Point2 target{wrap01(circle.center.x), wrap01(circle.center.y)};
-    const bool was_1_cover = triangulation.is_1_cover();
-    after_insert(insert_point(index, target, best), was_1_cover);
+    const bool was_one_sheet = triangulation.is_1_cover();
+    after_insert(insert_point(index, target, best), was_one_sheet);
     ++counters.start_duplicates;
   }
 }
 
-bool FarthestPointOptimizer::Impl::is_live(const Candidate& c) const {
+bool FarthestPointOptimizer::Impl::is_live(const QueueEntry& c) const {
   return triangulation.tds().faces().is_used(c.face) && c.face->stamp == c.stamp;
 }
 
-void FarthestPointOptimizer::Impl::stamp_and_push(Face_handle f) {
+void FarthestPointOptimizer::Impl::stamp_and_queue(Face_handle f) {
   f->stamp = next_stamp++;
-  heap.push_back({face_circle(f).radius2, f->stamp, f});
-  std::push_heap(heap.begin(), heap.end(), CandidateLess());
+  queue.push_back({face_circle(f).radius2, f->stamp, f});
+  std::push_heap(queue.begin(), queue.end(), QueueOrder());
 }
 
 void FarthestPointOptimizer::Impl::rebuild_queue() {
   ++counters.full_rebuilds;
-  heap.clear();
+  queue.clear();
   for (auto f = triangulation.faces_begin(); f != triangulation.faces_end(); ++f) {
     f->stamp = next_stamp++;
-    heap.push_back({face_circle(f).radius2, f->stamp, f});
+    queue.push_back({face_circle(f).radius2, f->stamp, f});
   }
-  std::make_heap(heap.begin(), heap.end(), CandidateLess());
+  std::make_heap(queue.begin(), queue.end(), QueueOrder());
 }
 
-const Candidate& FarthestPointOptimizer::Impl::largest_queued_circle() {
+const QueueEntry& FarthestPointOptimizer::Impl::largest_queued_circle() {
   // Dead entries pile up; compact when they outnumber the live ones 3:1.
-  if (heap.size() > 4 * triangulation.tds().number_of_faces() + 1024) {
-    heap.erase(std::remove_if(heap.begin(), heap.end(), [&](const Candidate& c) { return !is_live(c); }), heap.end());
-    std::make_heap(heap.begin(), heap.end(), CandidateLess());
+  if (queue.size() > 4 * triangulation.tds().number_of_faces() + 1024) {
+    queue.erase(std::remove_if(queue.begin(), queue.end(), [&](const QueueEntry& c) { return !is_live(c); }),
+                queue.end());
+    std::make_heap(queue.begin(), queue.end(), QueueOrder());
   }
-  while (!is_live(heap.front())) {
-    std::pop_heap(heap.begin(), heap.end(), CandidateLess());
-    heap.pop_back();
+  while (!is_live(queue.front())) {
+    std::pop_heap(queue.begin(), queue.end(), QueueOrder());
+    queue.pop_back();
     ++counters.stale_pops;
   }
-  return heap.front();
+  return queue.front();
 }
 
 void FarthestPointOptimizer::Impl::refresh_vertex_table() {
@@ -310,8 +299,8 @@ Vertex_handle FarthestPointOptimizer::Impl::insert_point(std::uint32_t index, co
   return v;
 }
 
-void FarthestPointOptimizer::Impl::after_insert(Vertex_handle v, bool was_1_cover) {
-  const bool covering_changed = !was_1_cover || !triangulation.is_1_cover();
+void FarthestPointOptimizer::Impl::after_insert(Vertex_handle v, bool was_one_sheet) {
+  const bool covering_changed = !was_one_sheet || !triangulation.is_1_cover();
   if (covering_changed) refresh_vertex_table();
   if (scope != SearchScope::Global) return;
   if (covering_changed) {
@@ -320,16 +309,27 @@ void FarthestPointOptimizer::Impl::after_insert(Vertex_handle v, bool was_1_cove
   }
   // Every face the insertion created or flipped is incident to the new vertex.
   auto face = triangulation.incident_faces(v), done = face;
-  do stamp_and_push(face);
+  do stamp_and_queue(face);
   while (++face != done);
 }
 
 MoveReport FarthestPointOptimizer::Impl::move(std::uint32_t index) {
+  // The paper's step for one point (the flat engine's move_point() has the
+  // same map):
+  //  1. Read the point's mindist off its star (and, in the 1-sheeted
+  //     covering, the faces around its hole); remove it.
+  //  2. Find the largest empty circle in scope: Global, the queue's top
+  //     after queueing the hole's faces; Local, the largest of the hole's
+  //     faces. Outside the 1-sheeted covering CGAL gives no hole: the
+  //     bookkeeping is rebuilt and the search is global.
+  //  3. Re-insert at that circle's centre if it gains (move_rule.h), else put
+  //     the point back where it was.
+  //  4. Queue the faces the insertion made (Global).
   ++counters.moves_tried;
   MoveReport report;
   Vertex_handle v = vertex_of[index];
-  const bool was_1_cover = triangulation.is_1_cover();
-  const double before2 = was_1_cover ? squared_mindist_and_hole_boundary(v) : squared_mindist(v);
+  const bool was_one_sheet = triangulation.is_1_cover();
+  const double before2 = was_one_sheet ? squared_mindist_and_hole_boundary(v) : squared_mindist(v);
   report.mindist_before = std::sqrt(before2);
   const Point2 old_position = points[index];
   triangulation.remove(v);
@@ -337,7 +337,7 @@ MoveReport FarthestPointOptimizer::Impl::move(std::uint32_t index) {
 
   // Find the farthest point of the scope: the best face and its radius^2.
   hole.clear();
-  const bool hole_known = was_1_cover && triangulation.is_1_cover();
+  const bool hole_known = was_one_sheet && triangulation.is_1_cover();
   if (hole_known) {
     collect_hole();
   } else {
@@ -347,8 +347,8 @@ MoveReport FarthestPointOptimizer::Impl::move(std::uint32_t index) {
   Face_handle best;
   double best_radius2 = 0;
   if (scope == SearchScope::Global) {
-    for (const Face_handle f : hole) stamp_and_push(f);
-    const Candidate& top = largest_queued_circle();
+    for (const Face_handle f : hole) stamp_and_queue(f);
+    const QueueEntry& top = largest_queued_circle();
     best = top.face;
     best_radius2 = top.radius2;
   } else if (hole_known) {
@@ -358,7 +358,7 @@ MoveReport FarthestPointOptimizer::Impl::move(std::uint32_t index) {
     best = largest_face_anywhere(best_radius2);
   }
 
-  const bool improves = best_radius2 > before2 * (1 + 2 * kMinRelativeGain);
+  const bool improves = move_gains(best_radius2, before2);
   Point2 target = old_position;
   Face_handle hint = best;
   if (improves) {
@@ -367,9 +367,9 @@ MoveReport FarthestPointOptimizer::Impl::move(std::uint32_t index) {
   } else if (!hole.empty()) {
     hint = hole.front();
   }
-  const bool cover_before_insert = triangulation.is_1_cover();
+  const bool one_sheet_before_insert = triangulation.is_1_cover();
   Vertex_handle inserted = insert_point(index, target, hint);
-  after_insert(inserted, cover_before_insert);
+  after_insert(inserted, one_sheet_before_insert);
 
   report.moved = improves;
   report.mindist_after = improves ? std::sqrt(best_radius2) : report.mindist_before;
@@ -392,8 +392,8 @@ void FarthestPointOptimizer::set_scope(SearchScope scope) {
   if (scope == SearchScope::Global) {
     impl_->rebuild_queue();
   } else {
-    impl_->heap.clear();
-    impl_->heap.shrink_to_fit();
+    impl_->queue.clear();
+    impl_->queue.shrink_to_fit();
   }
 }
 
@@ -490,7 +490,7 @@ std::string FarthestPointOptimizer::check_invariants() const {
     largest = std::max(largest, m.face_circle(f).radius2);
   // The queue's top live entry must be the largest circle, found by brute force.
   double top = -1;
-  for (const Candidate& c : m.heap)
+  for (const QueueEntry& c : m.queue)
     if (m.is_live(c)) top = std::max(top, c.radius2);
   if (top != largest) {
     failure << "queue top radius^2 " << top << " differs from the largest circle " << largest;

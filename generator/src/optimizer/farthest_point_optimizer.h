@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Farthest-point optimization on the unit torus (Schlömer, Heck, Deussen 2011).
+// Farthest-point optimization on the unit torus (Schlömer, Heck, Deussen 2011)
+// on CGAL's periodic Delaunay triangulation: the reference engine
+// (`--triangulation cgal`) and the fallback of the flat one (fpo_engine.h).
+// Also the types every engine shares (MoveReport, SearchScope, counters).
 //
-// The only interface to the CGAL periodic Delaunay triangulation: no CGAL
-// header is reachable from here, so only fpo_optimizer.cpp pays CGAL's
-// compile time.
+// No CGAL header is reachable from here, so only farthest_point_optimizer.cpp
+// pays CGAL's compile time (the flat triangulation reaches CGAL through
+// torus_predicates.cpp, the tiled engine through tiled_optimizer.cpp).
 #pragma once
 
 #include <cstddef>
@@ -37,20 +40,22 @@ struct OptimizerCounters {
   std::uint64_t moves_tried = 0;
   std::uint64_t moves_made = 0;
   std::uint64_t full_rebuilds = 0;     // bookkeeping rebuilt from scratch (9-sheeted covering)
-  std::uint64_t stale_pops = 0;        // dead circle candidates discarded from the priority queue
+  std::uint64_t stale_pops = 0;        // dead entries discarded from the circle queue
+  std::uint64_t queue_refills = 0;     // flat triangulation: the circle queue's floor lowered (O(faces))
   std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
 };
 
 // Where a removed point may go.
 enum class SearchScope {
   // The centre of the largest empty circumcircle of the whole triangulation
-  // (the paper's main algorithm). A max-priority queue of circumcircles keeps
-  // a move at O(log n).
+  // (the paper's main algorithm). The circle queue (a max-heap of
+  // circumcircles) keeps a move at O(log n).
   Global,
   // The centre of the largest circumcircle among the faces that fill the
-  // point's own hole (the paper's local variant): O(1) per move, no queue.
-  // In CGAL's 9-sheeted covering (tiny n) it searches globally instead.
-  Hole,
+  // point's own hole (the paper's local variant, Variant::Local): O(1) per
+  // move, no queue. In CGAL's 9-sheeted covering (tiny n) it searches
+  // globally instead.
+  Local,
 };
 
 // Each point, in turn, is removed and re-inserted at the farthest point of its
@@ -67,7 +72,7 @@ class FarthestPointOptimizer {
   FarthestPointOptimizer& operator=(const FarthestPointOptimizer&) = delete;
 
   SearchScope scope() const;
-  // Switching to Global builds the circle queue (O(n log n)); to Hole frees it.
+  // Switching to Global builds the circle queue (O(n log n)); to Local frees it.
   void set_scope(SearchScope scope);
 
   // Moves every point once, in index order. Returns how many moved.

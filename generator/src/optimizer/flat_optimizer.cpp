@@ -3,27 +3,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
+
+#include "optimizer/move_rule.h"
 
 namespace fpo::gen {
 namespace {
 
-// As in farthest_point_optimizer.cpp: the move rule and the queue order must be the same.
-constexpr double kMinRelativeGain = 1e-13;
-
-struct CandidateLess {
-  template <class C>
-  bool operator()(const C& a, const C& b) const {
-    if (a.radius2 != b.radius2) return a.radius2 < b.radius2;
-    return a.stamp > b.stamp;
-  }
-};
+// A refill queues about this share of the faces (at least kMinQueued): the
+// heap stays small enough for the cache, and a refill (O(faces)) comes
+// rarely enough to cost little per move.
+constexpr std::size_t kQueuedShare = 16;
+constexpr std::size_t kMinQueued = 256;
 
 }  // namespace
 
 FlatOptimizer::FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope)
-    : triangulation_(points, faces), scope_(scope), stamps_(triangulation_.face_capacity(), 0) {
+    : triangulation_(points, faces),
+      scope_(scope),
+      stamps_(triangulation_.face_capacity(), 0),
+      radius2_(triangulation_.face_capacity(), 0) {
   if (scope_ == SearchScope::Global) rebuild_queue();
 }
 
@@ -33,44 +34,69 @@ void FlatOptimizer::set_scope(SearchScope scope) {
   if (scope == SearchScope::Global) {
     rebuild_queue();
   } else {
-    heap_.clear();
-    heap_.shrink_to_fit();
+    queue_.clear();
+    queue_.shrink_to_fit();
   }
 }
 
-void FlatOptimizer::stamp_and_push(std::uint32_t f) {
+void FlatOptimizer::stamp_and_queue(std::uint32_t f) {
   stamps_[f] = next_stamp_++;
-  heap_.push_back({triangulation_.circle(f).radius2, stamps_[f], f});
-  std::push_heap(heap_.begin(), heap_.end(), CandidateLess());
+  const double r2 = triangulation_.circle(f).radius2;
+  radius2_[f] = r2;
+  if (r2 < queue_floor_) return;
+  queue_.push_back({r2, stamps_[f], f});
+  std::push_heap(queue_.begin(), queue_.end(), QueueOrder());
 }
 
 void FlatOptimizer::rebuild_queue() {
   ++counters_.full_rebuilds;
-  heap_.clear();
   for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
     if (!triangulation_.face_alive(f)) continue;
     stamps_[f] = next_stamp_++;
-    heap_.push_back({triangulation_.circle(f).radius2, stamps_[f], f});
+    radius2_[f] = triangulation_.circle(f).radius2;
   }
-  std::make_heap(heap_.begin(), heap_.end(), CandidateLess());
+  refill_queue();
 }
 
-const FlatOptimizer::Candidate& FlatOptimizer::largest_queued_circle() {
-  // Dead entries pile up; compact when they outnumber the live ones 3:1.
-  if (heap_.size() > 4 * 2 * size() + 1024) {
-    heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Candidate& c) { return !is_live(c); }),
-                heap_.end());
-    std::make_heap(heap_.begin(), heap_.end(), CandidateLess());
-  }
-  while (!is_live(heap_.front())) {
-    std::pop_heap(heap_.begin(), heap_.end(), CandidateLess());
-    heap_.pop_back();
+void FlatOptimizer::refill_queue() {
+  // The floor: the radius^2 of about the k-th largest circle.
+  scratch_.clear();
+  for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f)
+    if (triangulation_.face_alive(f)) scratch_.push_back(radius2_[f]);
+  const std::size_t k = std::min(scratch_.size(), std::max(kMinQueued, scratch_.size() / kQueuedShare));
+  std::nth_element(scratch_.begin(), scratch_.begin() + static_cast<std::ptrdiff_t>(k - 1), scratch_.end(),
+                   std::greater<double>());
+  queue_floor_ = scratch_[k - 1];
+  queue_.clear();
+  for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f)
+    if (triangulation_.face_alive(f) && radius2_[f] >= queue_floor_) queue_.push_back({radius2_[f], stamps_[f], f});
+  std::make_heap(queue_.begin(), queue_.end(), QueueOrder());
+  ++counters_.queue_refills;
+}
+
+const FlatOptimizer::QueueEntry& FlatOptimizer::largest_queued_circle() {
+  while (!queue_.empty() && !is_live(queue_.front())) {
+    std::pop_heap(queue_.begin(), queue_.end(), QueueOrder());
+    queue_.pop_back();
     ++counters_.stale_pops;
   }
-  return heap_.front();
+  // No live face at or above the floor: the largest circle is below it.
+  if (queue_.empty()) refill_queue();
+  return queue_.front();
 }
 
 MoveReport FlatOptimizer::move_point(std::uint32_t index) {
+  // The paper's step for one point:
+  //  1. Read the point's mindist off its star; remove it (the hole is
+  //     retriangulated, its faces go to hole_).
+  //  2. Find the largest empty circle in scope: Global, the circle queue's
+  //     top after queueing the hole's faces; Local, the largest of the hole's
+  //     faces (global where CGAL would search globally, see star_too_big).
+  //  3. Re-insert at that circle's centre if it gains (move_rule.h), else put
+  //     the point back where it was (into a hole face, at its old offset).
+  //  4. Queue the faces of the new star (Global).
+  // A step that would leave the 1-sheeted covering throws LeavesOneSheet
+  // before any point changed.
   if (broken_) throw std::logic_error("FlatOptimizer used after it left the 1-sheeted covering");
   MoveReport report;
   bool star_too_big = false;
@@ -83,8 +109,8 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   std::uint32_t best = hole_.front();
   double best_radius2 = -1;
   if (scope_ == SearchScope::Global) {
-    for (const std::uint32_t f : hole_) stamp_and_push(f);
-    const Candidate& top = largest_queued_circle();
+    for (const std::uint32_t f : hole_) stamp_and_queue(f);
+    const QueueEntry& top = largest_queued_circle();
     best = top.face;
     best_radius2 = top.radius2;
   } else if (star_too_big) {
@@ -108,7 +134,7 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     }
   }
 
-  const bool improves = best_radius2 > before2 * (1 + 2 * kMinRelativeGain);
+  const bool improves = move_gains(best_radius2, before2);
   Point2 target = old_position;
   std::uint32_t face = hole_.front();
   TorusOffset offset = old_offset;
@@ -124,9 +150,12 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     broken_ = true;
     throw LeavesOneSheet();  // the points are still as before the move
   }
-  if (triangulation_.face_capacity() > stamps_.size()) stamps_.resize(triangulation_.face_capacity(), 0);
+  if (triangulation_.face_capacity() > stamps_.size()) {
+    stamps_.resize(triangulation_.face_capacity(), 0);
+    radius2_.resize(triangulation_.face_capacity(), 0);
+  }
   if (scope_ == SearchScope::Global)
-    for (const std::uint32_t f : star_) stamp_and_push(f);
+    for (const std::uint32_t f : star_) stamp_and_queue(f);
 
   ++counters_.moves_tried;
   report.moved = improves;
@@ -169,13 +198,29 @@ std::string FlatOptimizer::check_invariants() const {
       return "point " + std::to_string(i) + " is no vertex";
   }
   if (scope_ != SearchScope::Global) return "";
+  // Every live face at or above the floor is queued once, with its circle.
   double largest = 0;
-  for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f)
-    if (triangulation_.face_alive(f)) largest = std::max(largest, triangulation_.circle(f).radius2);
+  std::size_t above_floor = 0;
+  for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
+    if (!triangulation_.face_alive(f)) continue;
+    const double r2 = triangulation_.circle(f).radius2;
+    if (radius2_[f] != r2) return "face " + std::to_string(f) + " has a stale radius";
+    largest = std::max(largest, r2);
+    above_floor += r2 >= queue_floor_ ? 1 : 0;
+  }
   double top = -1;
-  for (const Candidate& c : heap_)
-    if (is_live(c)) top = std::max(top, c.radius2);
-  if (top != largest) {
+  std::size_t live = 0;
+  for (const QueueEntry& e : queue_)
+    if (is_live(e)) {
+      top = std::max(top, e.radius2);
+      ++live;
+    }
+  if (live != above_floor) {
+    std::ostringstream out;
+    out << live << " live queue entries for " << above_floor << " faces at or above the floor";
+    return out.str();
+  }
+  if (above_floor > 0 && top != largest) {
     std::ostringstream out;
     out << "queue top radius^2 " << top << " differs from the largest circle " << largest;
     return out.str();

@@ -47,20 +47,32 @@ class FlatOptimizer {
   std::string check_invariants() const;
 
  private:
-  struct Candidate {
+  // One entry of the circle queue: valid while its face is alive and carries
+  // the same stamp (the stamp names one incarnation of a face).
+  struct QueueEntry {
     double radius2;
     std::uint64_t stamp;
     std::uint32_t face;
   };
-  bool is_live(const Candidate& c) const { return triangulation_.face_alive(c.face) && stamps_[c.face] == c.stamp; }
-  void stamp_and_push(std::uint32_t f);
+  bool is_live(const QueueEntry& e) const { return triangulation_.face_alive(e.face) && stamps_[e.face] == e.stamp; }
+  void stamp_and_queue(std::uint32_t f);
   void rebuild_queue();
-  const Candidate& largest_queued_circle();
+  void refill_queue();
+  const QueueEntry& largest_queued_circle();
 
   TorusTriangulation triangulation_;
   SearchScope scope_;
-  std::vector<Candidate> heap_;
+  // The circle queue (Global scope): a max-heap that holds every live face
+  // whose circle has radius^2 >= queue_floor_ (and dead entries, discarded
+  // when they surface). Faces below the floor wait in radius2_ only; when the
+  // heap runs out of live entries, refill_queue() lowers the floor. The top is
+  // the same as that of a heap of every face (the same radius^2 and stamp
+  // order), at a fraction of the heap's size.
+  std::vector<QueueEntry> queue_;
+  double queue_floor_ = 0;
   std::vector<std::uint64_t> stamps_;  // per face
+  std::vector<double> radius2_;        // per face: its circle's radius^2 when stamped (Global scope)
+  std::vector<double> scratch_;        // refill_queue's selection
   std::uint64_t next_stamp_ = 1;
   OptimizerCounters counters_;
   bool broken_ = false;

@@ -17,7 +17,7 @@ const char* triangulation_name(TriangulationKind kind) { return kind == Triangul
 
 FpoEngine::FpoEngine(const PointList& start, SearchScope scope, TriangulationKind kind) : scope_(scope) {
   // The flat triangulation needs no queue from CGAL: build CGAL's without one.
-  cgal_ = std::make_unique<FarthestPointOptimizer>(start, kind == TriangulationKind::Flat ? SearchScope::Hole : scope);
+  cgal_ = std::make_unique<FarthestPointOptimizer>(start, kind == TriangulationKind::Flat ? SearchScope::Local : scope);
   if (kind != TriangulationKind::Flat) return;
   std::vector<TorusFace> faces;
   if (!cgal_->export_faces(faces)) {
@@ -51,6 +51,7 @@ MoveReport FpoEngine::move_point(std::uint32_t index) {
       carried_.moves_made += c.moves_made;
       carried_.full_rebuilds += c.full_rebuilds;
       carried_.stale_pops += c.stale_pops;
+      carried_.queue_refills += c.queue_refills;
       cgal_ = std::make_unique<FarthestPointOptimizer>(flat_->points(), scope_);
       flat_.reset();
       ++handovers_;
@@ -81,6 +82,7 @@ OptimizerCounters FpoEngine::counters() const {
   sum.moves_made += carried_.moves_made;
   sum.full_rebuilds += carried_.full_rebuilds;
   sum.stale_pops += carried_.stale_pops;
+  sum.queue_refills += carried_.queue_refills;
   sum.start_duplicates += carried_.start_duplicates;
   return sum;
 }

@@ -144,7 +144,7 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
       }
       const double previous_avg = progress.quality.delta_avg;
       if (options.variant == Variant::Hybrid && previous_avg >= options.hybrid_switch)
-        set_scope_for(optimizer, SearchScope::Hole);
+        set_scope_for(optimizer, SearchScope::Local);
       progress.moved = options.order == VisitOrder::Index ? optimizer.run_pass()
                                                           : optimizer.run_pass(hilbert_order(optimizer.points()));
       ++progress.pass;
@@ -203,7 +203,7 @@ OptimizeResult optimize(const PointList& start, const StopRule& rule, const Opti
     TiledFarthestPointOptimizer optimizer(start);
     return run_passes(optimizer, rule, options, on_pass, t0);
   }
-  FpoEngine optimizer(start, options.variant == Variant::Local ? SearchScope::Hole : SearchScope::Global,
+  FpoEngine optimizer(start, options.variant == Variant::Local ? SearchScope::Local : SearchScope::Global,
                       options.triangulation);
   return run_passes(optimizer, rule, options, on_pass, t0);
 }

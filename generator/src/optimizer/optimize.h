@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Runs FPO passes until a stopping rule fires, measuring each pass exactly.
+// Runs FPO passes until a stopping rule fires. Between passes the rules read
+// the mindists off the triangulation (cheap, exact up to rounding); a
+// delta_X stop is confirmed, and the result measured, by the runtime's exact
+// measure.
 #pragma once
 
 #include <fpo/fpo.h>

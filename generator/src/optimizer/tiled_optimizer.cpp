@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "optimizer/move_rule.h"
+
 namespace fpo::gen {
 namespace {
 
@@ -58,10 +60,6 @@ using Vertex_handle = Triangulation::Vertex_handle;
 using Face_handle = Triangulation::Face_handle;
 using CgalPoint = Kernel::Point_2;
 
-// As in the periodic engine: a move must raise the mindist by more than this
-// relative amount, so rounding noise cannot keep a converged point moving.
-constexpr double kMinRelativeGain = 1e-13;
-
 // The margin is kept at kMarginSlack times twice the largest empty circle
 // (the bound the correctness argument needs, docs/small-n.md), and shrunk
 // between passes once it exceeds that by kShrinkFactor more.
@@ -84,20 +82,12 @@ struct Circle {
   double radius2 = 0;
 };
 
-// One entry of the queue of candidate circles (centred in the unit square,
+// One entry of the circle queue: a candidate circle (centred in the unit square,
 // inside the margin): valid while its face is alive with the same stamp.
-struct Candidate {
+struct QueueEntry {
   double radius2;
   std::uint64_t stamp;
   Face_handle face;
-};
-
-// Max-heap by radius; ties by stamp, never by address (determinism).
-struct CandidateLess {
-  bool operator()(const Candidate& a, const Candidate& b) const {
-    if (a.radius2 != b.radius2) return a.radius2 < b.radius2;
-    return a.stamp > b.stamp;
-  }
 };
 
 inline Point2 to_point(const CgalPoint& p) { return {p.x(), p.y()}; }
@@ -145,7 +135,7 @@ struct TiledFarthestPointOptimizer::Impl {
   // The largest empty circle's radius (exact up to rounding); the margin
   // stays >= 2 * kMarginSlack * radius_bound, or 1, which holds every copy.
   double radius_bound = 1;
-  std::vector<Candidate> heap;
+  std::vector<QueueEntry> queue;
   std::uint64_t next_stamp = 1;
   TiledCounters counters;
 
@@ -176,14 +166,14 @@ struct TiledFarthestPointOptimizer::Impl {
     return c.radius2 <= margin * margin && c.center.x >= lo && c.center.x < hi && c.center.y >= lo && c.center.y < hi;
   }
 
-  // ---- Candidate queue ----
-  bool is_live(const Candidate& c) const {
+  // ---- The circle queue (candidate faces) ----
+  bool is_live(const QueueEntry& c) const {
     return triangulation.tds().faces().is_used(c.face) && c.face->stamp == c.stamp;
   }
   void stamp_and_queue(Face_handle f);
   void rebuild_queue();
   // The largest candidate circle; radius^2 -1 if there is none.
-  const Candidate* largest_circle();
+  const QueueEntry* largest_circle();
 
   void build(const std::vector<std::uint32_t>& which, double new_margin);
   void build_all(double new_margin) {
@@ -224,7 +214,7 @@ TiledFarthestPointOptimizer::Impl::Impl(const PointList& start) : points(start),
   build(placed, 1);
   for (std::uint32_t i = 0; i < start.size(); ++i) {
     if (!repeat[i]) continue;
-    const Candidate* best = largest_circle();
+    const QueueEntry* best = largest_circle();
     const Circle circle = face_circle(best->face);
     insert_copies(i, {wrap01(circle.center.x), wrap01(circle.center.y)}, best->face);
     ++counters.start_duplicates;
@@ -237,32 +227,33 @@ void TiledFarthestPointOptimizer::Impl::stamp_and_queue(Face_handle f) {
   if (triangulation.is_infinite(f)) return;
   const Circle c = face_circle(f);
   if (!is_candidate(c)) return;
-  heap.push_back({c.radius2, f->stamp, f});
-  std::push_heap(heap.begin(), heap.end(), CandidateLess());
+  queue.push_back({c.radius2, f->stamp, f});
+  std::push_heap(queue.begin(), queue.end(), QueueOrder());
 }
 
 void TiledFarthestPointOptimizer::Impl::rebuild_queue() {
-  heap.clear();
+  queue.clear();
   for (auto f = triangulation.all_faces_begin(); f != triangulation.all_faces_end(); ++f) {
     f->stamp = next_stamp++;
     if (triangulation.is_infinite(f)) continue;
     const Circle c = face_circle(f);
-    if (is_candidate(c)) heap.push_back({c.radius2, f->stamp, f});
+    if (is_candidate(c)) queue.push_back({c.radius2, f->stamp, f});
   }
-  std::make_heap(heap.begin(), heap.end(), CandidateLess());
+  std::make_heap(queue.begin(), queue.end(), QueueOrder());
 }
 
-const Candidate* TiledFarthestPointOptimizer::Impl::largest_circle() {
+const QueueEntry* TiledFarthestPointOptimizer::Impl::largest_circle() {
   // Dead entries pile up; compact when they outnumber the faces 4:1.
-  if (heap.size() > 4 * triangulation.tds().number_of_faces() + 256) {
-    heap.erase(std::remove_if(heap.begin(), heap.end(), [&](const Candidate& c) { return !is_live(c); }), heap.end());
-    std::make_heap(heap.begin(), heap.end(), CandidateLess());
+  if (queue.size() > 4 * triangulation.tds().number_of_faces() + 256) {
+    queue.erase(std::remove_if(queue.begin(), queue.end(), [&](const QueueEntry& c) { return !is_live(c); }),
+                queue.end());
+    std::make_heap(queue.begin(), queue.end(), QueueOrder());
   }
-  while (!heap.empty() && !is_live(heap.front())) {
-    std::pop_heap(heap.begin(), heap.end(), CandidateLess());
-    heap.pop_back();
+  while (!queue.empty() && !is_live(queue.front())) {
+    std::pop_heap(queue.begin(), queue.end(), QueueOrder());
+    queue.pop_back();
   }
-  return heap.empty() ? nullptr : &heap.front();
+  return queue.empty() ? nullptr : &queue.front();
 }
 
 void TiledFarthestPointOptimizer::Impl::build(const std::vector<std::uint32_t>& which, double new_margin) {
@@ -362,7 +353,7 @@ double TiledFarthestPointOptimizer::Impl::squared_mindist(std::uint32_t index) c
 }
 
 void TiledFarthestPointOptimizer::Impl::update_bound_and_margin(bool allow_shrink) {
-  const Candidate* top = largest_circle();
+  const QueueEntry* top = largest_circle();
   radius_bound = top ? std::sqrt(top->radius2) : 0;
   const double needed = 2 * kMarginSlack * radius_bound;
   if (margin < 1 && needed > margin) {
@@ -373,6 +364,14 @@ void TiledFarthestPointOptimizer::Impl::update_bound_and_margin(bool allow_shrin
 }
 
 MoveReport TiledFarthestPointOptimizer::Impl::move(std::uint32_t index) {
+  // The paper's step for one point (the flat engine's move_point() has the
+  // same map, with its bookkeeping):
+  //  1. Read the point's mindist off its star; remove it and its copies
+  //     (remove_copies: the faces filling each hole are queued).
+  //  2. The largest empty circle: the queue's top (the search is always global).
+  //  3. Re-insert at that circle's centre if it gains (move_rule.h), else put
+  //     the point back where it was.
+  //  4. Keep the margin above twice the largest circle (rebuild if not).
   ++counters.moves_tried;
   MoveReport report;
   const double before2 = squared_mindist(index);
@@ -382,9 +381,9 @@ MoveReport TiledFarthestPointOptimizer::Impl::move(std::uint32_t index) {
 
   // The margin is >= 2 * (the largest circle before the removal), and no
   // circle after it is larger than that: the queue holds every circle.
-  const Candidate* best = largest_circle();
+  const QueueEntry* best = largest_circle();
   const double best2 = best ? best->radius2 : -1;
-  const bool improves = best2 > before2 * (1 + 2 * kMinRelativeGain);
+  const bool improves = move_gains(best2, before2);
   const Face_handle face = best ? best->face : triangulation.finite_faces_begin();
   if (improves) {
     const Circle circle = face_circle(face);
@@ -486,7 +485,7 @@ std::string TiledFarthestPointOptimizer::check_invariants() const {
     if (m.is_candidate(c)) largest2 = std::max(largest2, c.radius2);
   }
   double top2 = 0;
-  for (const Candidate& c : m.heap)
+  for (const QueueEntry& c : m.queue)
     if (m.is_live(c)) top2 = std::max(top2, c.radius2);
   if (top2 != largest2) {
     failure << "queue top radius^2 " << top2 << " differs from the largest circle " << largest2;

@@ -6,8 +6,8 @@
 // change there (n = 48: ~0.7 ms per move). This engine instead keeps a plain
 // Delaunay triangulation (CGAL, EPICK: exact predicates) of the points and
 // of their toroidal copies that fall within a margin m around the unit
-// square, [-m, 1+m)^2, and searches the largest empty circle by a scan of
-// its faces (a few hundred at the n it serves). docs/small-n.md has the
+// square, [-m, 1+m)^2, and takes the largest empty circle from a queue of
+// its candidate faces (those whose circle is centred in the unit square). docs/small-n.md has the
 // argument why the circles it sees are exactly the torus's empty circles.
 //
 // No CGAL header is reachable from here; only tiled_optimizer.cpp pays
@@ -34,8 +34,8 @@ struct TiledCounters {
 };
 
 // Global FPO (every move goes to the largest empty circle of the torus) on
-// the unrolled torus. Valid for every n >= 2; fast while n is small (the
-// face scan is O(n) per move).
+// the unrolled torus. Valid for every n >= 2; made for small n (each point
+// has up to nine copies, and every copy moves with it).
 class TiledFarthestPointOptimizer {
  public:
   // `start` holds n >= 2 points in [0,1)^2; coincident points are allowed

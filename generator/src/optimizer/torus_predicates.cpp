@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// CGAL's filtered-exact predicates with periodic offsets (EPICK): the filter
-// and the exact fallback both see the translated points exactly.
+// The exact fallback of torus_predicates.h's static filter: CGAL's
+// filtered-exact predicates with periodic offsets (EPICK), which see the
+// translated points exactly.
 #include "optimizer/torus_predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -25,17 +26,17 @@ inline CgalOffset cgal(TorusOffset o) { return CgalOffset(o.x, o.y); }
 
 }  // namespace
 
-int torus_orientation(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
-                      TorusOffset orr) {
+int torus_orientation_exact(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
+                            TorusOffset orr) {
   // One common translation changes no sign: the kernel's plain predicate
-  // (the cheaper static filter) decides exactly on the untranslated points.
+  // decides exactly on the untranslated points.
   if (op == oq && oq == orr) return static_cast<int>(CGAL::orientation(cgal(p), cgal(q), cgal(r)));
   static const auto orientation = traits().orientation_2_object();
   return static_cast<int>(orientation(cgal(p), cgal(q), cgal(r), cgal(op), cgal(oq), cgal(orr)));
 }
 
-int torus_side_of_circle(const Point2& p, const Point2& q, const Point2& r, const Point2& s, TorusOffset op,
-                         TorusOffset oq, TorusOffset orr, TorusOffset os) {
+int torus_side_of_circle_exact(const Point2& p, const Point2& q, const Point2& r, const Point2& s, TorusOffset op,
+                               TorusOffset oq, TorusOffset orr, TorusOffset os) {
   // CGAL: ON_POSITIVE_SIDE (+1) is inside a counterclockwise circle.
   if (op == oq && oq == orr && orr == os)
     return static_cast<int>(CGAL::side_of_oriented_circle(cgal(p), cgal(q), cgal(r), cgal(s)));

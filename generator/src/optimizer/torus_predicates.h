@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Exact orientation and incircle tests on the unit torus: points in [0,1)^2
-// translated by integer offsets. The only interface to CGAL's kernel
-// predicates for the flat triangulation; no CGAL header is reachable from here.
+// translated by integer offsets. A static filter (inline, below) decides
+// almost every call; the rest go to CGAL's exact kernel predicates
+// (torus_predicates.cpp, the flat triangulation's only CGAL user; no CGAL
+// header is reachable from here).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "torus/point.h"
@@ -24,14 +28,98 @@ struct TorusOffset {
   friend bool operator!=(TorusOffset a, TorusOffset b) { return !(a == b); }
 };
 
+// The exact predicates (CGAL), for what the filter leaves open.
+int torus_orientation_exact(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
+                            TorusOffset orr);
+int torus_side_of_circle_exact(const Point2& p, const Point2& q, const Point2& r, const Point2& s, TorusOffset op,
+                               TorusOffset oq, TorusOffset orr, TorusOffset os);
+
+// ---- The static filter ----
+// Each predicate first evaluates its determinant in doubles on coordinates
+// relative to the last point, with a bound on the absolute error, and decides
+// when the determinant's magnitude exceeds the bound; otherwise CGAL's exact
+// predicate decides (ties included). So the answer is always the exact sign.
+//
+// A relative coordinate is t + k: t = fl(a - b) (a, b in [0,1)) and k the
+// integer offset difference, so d = fl(t + k) is off the exact a - b + k by at
+// most u |t| + u |d| <= u (1 + m), u = 2^-53 and m the largest |d| of the
+// call (both roundings are to nearest). A product of j such coordinates is
+// then off by at most j E (m + E)^(j-1), E = u (1 + m); the evaluation's own
+// rounding is bounded as in Shewchuk's orient2d / incircle (errboundA times
+// the permanent). The bound is computed with a safety factor for its own
+// rounding; tiny coordinates (underflow) go to the exact predicate.
+
+namespace torus_filter {
+
+inline constexpr double kUnit = 0x1p-53;
+inline constexpr double kOrientErrA = (3 + 16 * kUnit) * kUnit;
+inline constexpr double kIncircleErrA = (10 + 96 * kUnit) * kUnit;
+inline constexpr double kBoundSafety = 1 + 1e-10;
+inline constexpr double kTinyCoordinate = 1e-60;
+
+inline double relative(double a, double b, int k) {
+  const double t = a - b;
+  return k == 0 ? t : t + static_cast<double>(k);
+}
+
+// +1 / -1 when the filter decides, 0 when the exact predicate must.
+inline int orientation(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
+                       TorusOffset orr) {
+  const double ax = relative(p.x, r.x, op.x - orr.x), ay = relative(p.y, r.y, op.y - orr.y);
+  const double bx = relative(q.x, r.x, oq.x - orr.x), by = relative(q.y, r.y, oq.y - orr.y);
+  const double left = ax * by, right = ay * bx;
+  const double det = left - right;
+  const double m = std::max(std::max(std::fabs(ax), std::fabs(ay)), std::max(std::fabs(bx), std::fabs(by)));
+  if (m < kTinyCoordinate) return 0;
+  const double e = kUnit * (1 + m);
+  const double bound = (kOrientErrA * (std::fabs(left) + std::fabs(right)) + 4 * e * (m + e)) * kBoundSafety;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  return 0;
+}
+
+inline int side_of_circle(const Point2& p, const Point2& q, const Point2& r, const Point2& s, TorusOffset op,
+                          TorusOffset oq, TorusOffset orr, TorusOffset os) {
+  const double adx = relative(p.x, s.x, op.x - os.x), ady = relative(p.y, s.y, op.y - os.y);
+  const double bdx = relative(q.x, s.x, oq.x - os.x), bdy = relative(q.y, s.y, oq.y - os.y);
+  const double cdx = relative(r.x, s.x, orr.x - os.x), cdy = relative(r.y, s.y, orr.y - os.y);
+  const double bc_l = bdx * cdy, bc_r = cdx * bdy;
+  const double ca_l = cdx * ady, ca_r = adx * cdy;
+  const double ab_l = adx * bdy, ab_r = bdx * ady;
+  const double alift = adx * adx + ady * ady;
+  const double blift = bdx * bdx + bdy * bdy;
+  const double clift = cdx * cdx + cdy * cdy;
+  const double det = alift * (bc_l - bc_r) + blift * (ca_l - ca_r) + clift * (ab_l - ab_r);
+  const double permanent = (std::fabs(bc_l) + std::fabs(bc_r)) * alift + (std::fabs(ca_l) + std::fabs(ca_r)) * blift +
+                           (std::fabs(ab_l) + std::fabs(ab_r)) * clift;
+  const double m =
+      std::max({std::fabs(adx), std::fabs(ady), std::fabs(bdx), std::fabs(bdy), std::fabs(cdx), std::fabs(cdy)});
+  if (m < kTinyCoordinate) return 0;
+  const double e = kUnit * (1 + m);
+  const double me = m + e;
+  // 12 monomials of degree 4.
+  const double bound = (kIncircleErrA * permanent + 48 * e * me * me * me) * kBoundSafety;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  return 0;
+}
+
+}  // namespace torus_filter
+
 // Sign of the orientation of (p+op, q+oq, r+or), exactly (the translations
 // are exact too): +1 counterclockwise, -1 clockwise, 0 collinear.
-int torus_orientation(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
-                      TorusOffset orr);
+inline int torus_orientation(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
+                             TorusOffset orr) {
+  if (const int sign = torus_filter::orientation(p, q, r, op, oq, orr)) return sign;
+  return torus_orientation_exact(p, q, r, op, oq, orr);
+}
 
 // Where s+os lies relative to the circle through the counterclockwise triangle
 // (p+op, q+oq, r+or), exactly: +1 inside, 0 on it, -1 outside.
-int torus_side_of_circle(const Point2& p, const Point2& q, const Point2& r, const Point2& s, TorusOffset op,
-                         TorusOffset oq, TorusOffset orr, TorusOffset os);
+inline int torus_side_of_circle(const Point2& p, const Point2& q, const Point2& r, const Point2& s, TorusOffset op,
+                                TorusOffset oq, TorusOffset orr, TorusOffset os) {
+  if (const int sign = torus_filter::side_of_circle(p, q, r, s, op, oq, orr, os)) return sign;
+  return torus_side_of_circle_exact(p, q, r, s, op, oq, orr, os);
+}
 
 }  // namespace fpo::gen
