@@ -71,10 +71,19 @@ void FlatOptimizer::refill_queue() {
   for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f)
     if (triangulation_.face_alive(f) && radius2_[f] >= queue_floor_) queue_.push_back({radius2_[f], stamps_[f], f});
   std::make_heap(queue_.begin(), queue_.end(), QueueOrder());
+  compact_at_ = 2 * queue_.size() + 1024;
   ++counters_.queue_refills;
 }
 
 const FlatOptimizer::QueueEntry& FlatOptimizer::largest_queued_circle() {
+  // Dead entries below the top pile up: drop them once they could outnumber
+  // the live ones (amortized O(1) per entry).
+  if (queue_.size() > compact_at_) {
+    queue_.erase(std::remove_if(queue_.begin(), queue_.end(), [&](const QueueEntry& e) { return !is_live(e); }),
+                 queue_.end());
+    std::make_heap(queue_.begin(), queue_.end(), QueueOrder());
+    compact_at_ = 2 * queue_.size() + 1024;
+  }
   while (!queue_.empty() && !is_live(queue_.front())) {
     std::pop_heap(queue_.begin(), queue_.end(), QueueOrder());
     queue_.pop_back();

@@ -70,6 +70,7 @@ class FlatOptimizer {
   // order), at a fraction of the heap's size.
   std::vector<QueueEntry> queue_;
   double queue_floor_ = 0;
+  std::size_t compact_at_ = 0;         // queue size at which dead entries are dropped
   std::vector<std::uint64_t> stamps_;  // per face
   std::vector<double> radius2_;        // per face: its circle's radius^2 when stamped (Global scope)
   std::vector<double> scratch_;        // refill_queue's selection
