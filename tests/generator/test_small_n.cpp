@@ -200,6 +200,18 @@ TEST(SmallN, UnreachableTargetsEndWithinTheBudget) {
   EXPECT_EQ(patient.restarts, kRestartPatience);  // no attempt improves on the first
 }
 
+TEST(SmallN, SetsBelowThePromisedNRestartAtMostTheirCap) {
+  // n = 10: no seed reaches 0.925, and the best delta_X creeps up attempt
+  // after attempt (up to 44 restarts before the cap).
+  MethodOptions options = default_fpo();
+  options.restarts.max_restarts = 1000;
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    const GeneratedSet set = generate_set(options, 10, seed);
+    EXPECT_EQ(set.stop_reason, "restart-budget") << "seed " << seed;
+    EXPECT_LE(set.restarts, kMaxRestartsBelowPromise) << "seed " << seed;
+  }
+}
+
 TEST(SmallN, ParamsNameTheRestartPolicyOnlyWhenItApplies) {
   MethodOptions options = default_fpo();
   const std::string before = R"({"max_passes":5000,"order":"index","stop_converged":null,"stop_mindist":0.925})";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "optimizer/restarts.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -68,6 +69,8 @@ RestartedResult optimize_with_restarts(const PointList& start, std::uint64_t see
     total.pass += passes_before;
     on_pass(total);
   };
+  const std::uint32_t max_restarts =
+      n < kTargetPromisedFromN ? std::min(policy.max_restarts, kMaxRestartsBelowPromise) : policy.max_restarts;
   std::uint32_t last_gain = 0;
   for (std::uint32_t attempt = 0;; ++attempt) {
     attempt_rule.max_passes = rule.max_passes - out.passes;
@@ -94,7 +97,7 @@ RestartedResult optimize_with_restarts(const PointList& start, std::uint64_t see
       out.stop_reason = stop_reason_name(StopReason::MaxPasses);
       break;
     }
-    if (attempt >= policy.max_restarts || patience_lost) {
+    if (attempt >= max_restarts || patience_lost) {
       out.stop_reason = attempt == 0 ? stop_reason_name(out.best.reason) : "restart-budget";
       break;
     }

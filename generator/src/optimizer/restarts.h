@@ -27,6 +27,13 @@ inline constexpr std::uint32_t kRestartMaxN = 256;
 // attempts only cost time.
 inline constexpr std::uint32_t kRestartPatience = 16;
 
+// Below kTargetPromisedFromN points the delta_X target is reported as
+// reached, not promised: at n = 3, 5, 6, 7 and 10 no seed reaches 0.925, and
+// slow gains kept n = 10 restarting up to 44 times (75 ms a set). There at
+// most kMaxRestartsBelowPromise restarts are made.
+inline constexpr std::uint32_t kTargetPromisedFromN = 16;
+inline constexpr std::uint32_t kMaxRestartsBelowPromise = 16;
+
 struct RestartPolicy {
   // Restarts after the first attempt; 0 turns restarts (and the stall rule)
   // off.
@@ -56,7 +63,8 @@ struct RestartedResult {
 bool restarts_apply(std::uint32_t n, const StopRule& rule, const RestartPolicy& policy);
 
 // Optimizes `start` (the points of seed `seed`) and restarts as described
-// above while the target is missed, the restart budget lasts and the
+// above while the target is missed, the restart budget (for n <
+// kTargetPromisedFromN at most kMaxRestartsBelowPromise) lasts and the
 // passes over all attempts stay within rule.max_passes. Without
 // restarts_apply() this is optimize() alone.
 RestartedResult optimize_with_restarts(const PointList& start, std::uint64_t seed, const StopRule& rule,
