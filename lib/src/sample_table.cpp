@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Sampler tables from a store: which stored sets serve each spp (the missing
-// spp rule of fpo.h), laid out as fpo/sample.h specifies. Uses the public
+// spp rule of fpo.h, with nested orders when stored), laid out as
+// fpo/sample.h specifies. Uses the public
 // lookups, so the sets are exactly those fpo_store_lookup() returns.
 #include "sample_table.h"
 
@@ -102,6 +103,37 @@ int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint
   return FPO_OK;
 }
 
+// Under the prefix rule with k = 1: the sets of n that have a stored nested
+// order, each in its best one (as fpo_store_lookup() with nested = 1 returns
+// them, seed index 0, 1, ...), so that their first spp points are a
+// well-spaced spp-set and not a random-like subset. out_sets = 0: none.
+int append_nested_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t n, std::vector<float>& table,
+                       uint32_t& out_sets) {
+  out_sets = 0;
+  for (uint32_t si = 0; o.seeds == 0 || si < o.seeds; ++si) {
+    fpo_query q;
+    fpo_query_init(&q, n);
+    q.nested = 1;
+    q.seed_index = si;
+    q.method = o.method;
+    fpo_set* set = nullptr;
+    const int rc = fpo_store_lookup(store, &q, &set);
+    if (rc == FPO_ORDER_NOT_FOUND) break;  // past the last seed with an order (or none at all)
+    if (rc != FPO_OK) return rc;
+    const float* p = fpo_set_points_f32(set);
+    table.insert(table.end(), p, p + 2 * size_t{n});
+    fpo_set_release(set);
+    ++out_sets;
+  }
+  return FPO_OK;
+}
+
+// Where an entry's points lie in the table.
+struct Placed {
+  uint32_t offset = 0, sets = 0;
+  bool nested = false;  // in nested order (append_nested_sets)
+};
+
 }  // namespace
 
 namespace fpo::internal {
@@ -128,34 +160,49 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& options, con
   const size_t dir = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * spp_list.size();
   table.assign(dir, 0.0f);
   served.assign(spp_list.size(), ServedSets{});
-  std::map<uint32_t, std::pair<uint32_t, uint32_t>> placed;  // stored n -> (offset, sets)
+  // (stored n, nested order wanted) -> where its sets lie; a prefix entry
+  // wants the nested order, an exact one the stored order.
+  std::map<std::pair<uint32_t, bool>, Placed> placed;
   for (size_t e = 0; e < spp_list.size(); ++e) {
     const uint32_t spp = spp_list[e];
     ServedSets& sv = served[e];
     uint32_t n = 0;
     if (const int rc = choose_n(store, options, k, spp, n, sv.flags)) return rc;
-    auto it = placed.find(n);
+    const bool want_nested = k == 1 && (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
+    auto it = placed.find({n, want_nested});
     if (it == placed.end()) {
-      const size_t offset = table.size();
-      uint32_t sets = 0;
-      if (const int rc = append_sets(store, options, k, n, table, sets)) return rc;
+      Placed at;
+      at.offset = static_cast<uint32_t>(table.size());
+      if (want_nested) {
+        if (const int rc = append_nested_sets(store, options, n, table, at.sets)) return rc;
+        at.nested = at.sets > 0;
+      }
+      if (!at.nested) {  // no nested order: the stored order, shared with an exact entry of n
+        const auto plain = placed.find({n, false});
+        if (plain != placed.end()) {
+          at = plain->second;
+        } else if (const int rc = append_sets(store, options, k, n, table, at.sets)) {
+          return rc;
+        }
+      }
       if (table.size() >= FPO_SAMPLE_MAX_WORDS)
         return store_fail(store, FPO_INVALID_ARGUMENT,
                           "the table would exceed 2^24 words; use fewer seeds or spp values");
-      if (sets > FPO_SAMPLE_MAX_SETS)
+      if (at.sets > FPO_SAMPLE_MAX_SETS)
         return store_fail(store, FPO_INVALID_ARGUMENT,
-                          std::to_string(sets) + " sets exceed the table's 65536; use fewer seeds");
-      it = placed.emplace(n, std::make_pair(static_cast<uint32_t>(offset), sets)).first;
+                          std::to_string(at.sets) + " sets exceed the table's 65536; use fewer seeds");
+      it = placed.emplace(std::make_pair(n, want_nested), at).first;
     }
     sv.n = n / k;
     sv.k = k;
-    sv.sets = it->second.second;
+    sv.sets = it->second.sets;
+    if (it->second.nested) sv.flags |= FPO_SAMPLE_FLAG_NESTED;
     if (k >= 2) sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
     float* b = &table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
     b[0] = static_cast<float>(spp);
     b[1] = static_cast<float>(sv.n);
     b[2] = static_cast<float>(sv.sets);
-    b[3] = static_cast<float>(it->second.first);
+    b[3] = static_cast<float>(it->second.offset);
     b[4] = 1.0f / static_cast<float>(spp);
     b[5] = static_cast<float>(sv.flags);
   }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "order/nested_order.h"
@@ -227,6 +228,83 @@ TEST_F(OrderStore, RuntimeServesTheNestedOrder) {
   EXPECT_STREQ(fpo_set_order_method(set), "");
   fpo_set_release(set);
   EXPECT_STREQ(fpo_errstr(FPO_ORDER_NOT_FOUND), "nested order not found");
+  fpo_store_close(store);
+}
+
+double prefix_delta_min(const float* xy, std::size_t m) {
+  const std::vector<double> points(xy, xy + 2 * m);
+  fpo_quality q{};
+  EXPECT_EQ(fpo_measure(points.data(), m, &q, nullptr), FPO_OK);
+  return q.delta_min;
+}
+
+// The missing spp rule serves a prefix of the next larger sets in their
+// nested order when they have one: the same points as the nested lookup,
+// and a much better spaced prefix than the stored order's.
+TEST_F(OrderStore, SamplerServesMissingSppAsANestedPrefix) {
+  fpo_store* store = nullptr;
+  ASSERT_EQ(fpo_store_open(store_.c_str(), FPO_OPEN_DEFAULT, &store), FPO_OK) << fpo_open_errmsg();
+  // Any m of n points keep delta_X >= delta_X(n) sqrt(m / n): the order
+  // matters for small m / n.
+  for (const std::uint32_t spp : {12u, 16u}) {
+    const std::uint32_t n = 64;
+    fpo_sampler_options o;
+    fpo_sampler_options_init(&o, spp);
+    fpo_sampler* sampler = nullptr;
+    ASSERT_EQ(fpo_sampler_create(store, &o, &sampler), FPO_OK) << fpo_store_errmsg(store);
+    fpo_sampler_info info{};
+    ASSERT_EQ(fpo_sampler_get_info(sampler, &info), FPO_OK);
+    EXPECT_EQ(info.n, n);
+    EXPECT_EQ(info.flags, FPO_SAMPLE_FLAG_PREFIX | FPO_SAMPLE_FLAG_NESTED) << "spp " << spp;
+    EXPECT_EQ(info.sets, 2u);  // seeds 0 and 1 have orders
+    const float* table = nullptr;
+    std::size_t words = 0;
+    ASSERT_EQ(fpo_sampler_table(sampler, &table, &words), FPO_OK);
+    const fpo_sample_entry entry = fpo_sample_entry_at(table, 0);
+    EXPECT_EQ(entry.flags, info.flags);
+    for (std::uint32_t seed_index = 0; seed_index < info.sets; ++seed_index) {
+      const float* served = table + entry.offset + 2 * std::size_t{seed_index} * n;
+      fpo_query q;
+      fpo_query_init(&q, n);
+      q.nested = 1;
+      q.seed_index = seed_index;
+      fpo_set* nested = nullptr;
+      ASSERT_EQ(fpo_store_lookup(store, &q, &nested), FPO_OK) << fpo_store_errmsg(store);
+      EXPECT_EQ(std::memcmp(served, fpo_set_points_f32(nested), 2 * std::size_t{n} * sizeof(float)), 0)
+          << "spp " << spp << " seed index " << seed_index;
+      fpo_set_release(nested);
+      q.nested = 0;
+      fpo_set* stored = nullptr;
+      ASSERT_EQ(fpo_store_lookup(store, &q, &stored), FPO_OK) << fpo_store_errmsg(store);
+      const double served_delta = prefix_delta_min(served, spp);
+      const double stored_delta = prefix_delta_min(fpo_set_points_f32(stored), spp);
+      fpo_set_release(stored);
+      // Measured: 0.67 (12) and 0.77 (16) against 0.40 and 0.46, the bound
+      // 0.93 sqrt(m / n) of any subset.
+      EXPECT_GT(served_delta, 0.6) << "spp " << spp << " seed index " << seed_index;
+      EXPECT_GT(served_delta, stored_delta + 0.2) << "spp " << spp << " seed index " << seed_index;
+    }
+    fpo_sampler_destroy(sampler);
+  }
+
+  // An exact spp keeps the stored order; a table of both holds both orders.
+  const std::uint32_t spp_list[] = {32, 64};
+  fpo_sampler_options o;
+  fpo_sampler_options_init(&o, 32);
+  std::size_t words = 0;
+  ASSERT_EQ(fpo_store_sample_table(store, &o, spp_list, 2, nullptr, 0, &words), FPO_BUFFER_TOO_SMALL);
+  std::vector<float> table(words);
+  ASSERT_EQ(fpo_store_sample_table(store, &o, spp_list, 2, table.data(), table.size(), &words), FPO_OK);
+  const fpo_sample_entry prefix = fpo_sample_entry_at(table.data(), 0), exact = fpo_sample_entry_at(table.data(), 1);
+  EXPECT_EQ(prefix.flags, FPO_SAMPLE_FLAG_PREFIX | FPO_SAMPLE_FLAG_NESTED);
+  EXPECT_EQ(exact.flags, 0u);
+  EXPECT_EQ(prefix.n, 64u);
+  EXPECT_EQ(exact.n, 64u);
+  EXPECT_NE(prefix.offset, exact.offset);
+  fpo_set* stored = nullptr;
+  ASSERT_EQ(fpo_store_find(store, nullptr, 64, 0, &stored), FPO_OK);
+  EXPECT_EQ(std::memcmp(table.data() + exact.offset, fpo_set_points_f32(stored), 128 * sizeof(float)), 0);
+  fpo_set_release(stored);
   fpo_store_close(store);
 }
 

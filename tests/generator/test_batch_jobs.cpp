@@ -90,6 +90,42 @@ TEST(JobsFile, BadFilesFailWithOneLineNamingFileAndGroup) {
   }
 }
 
+TEST(JobsFile, ProgressiveIsABoolean) {
+  const auto groups = fpo::gen::parse_jobs_text(R"({"groups": [
+      {"n": 64, "progressive": true, "prefix-target": 0.75, "relax-passes": 5},
+      {"n": 64, "progressive": false},
+      {"n": 64}]})",
+                                                "jobs.json");
+  ASSERT_EQ(groups.size(), 3u);
+  EXPECT_TRUE(groups[0].progressive);
+  EXPECT_EQ(groups[0].method, "fpo-progressive");
+  EXPECT_EQ(groups[0].relax.prefix_target, 0.75);
+  EXPECT_EQ(groups[0].relax.passes, 5u);
+  EXPECT_FALSE(groups[1].progressive);
+  EXPECT_EQ(groups[1].method, "fpo-global");
+  EXPECT_EQ(groups[1].params_for(64), groups[2].params_for(64));
+
+  // The same as the command line's --progressive.
+  const fpo::gen::Options cli({"--n=64", "--progressive", "--prefix-target=0.75", "--relax-passes=5"},
+                              fpo::gen::job_group_option_specs());
+  EXPECT_EQ(fpo::gen::parse_job_group(cli).params_for(64), groups[0].params_for(64));
+
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"groups": [{"n": 64}, {"n": 64, "progressive": "true"}]})",
+       "group 2: \"progressive\" is a string; use true or false"},
+      {R"({"groups": [{"n": 64, "progressive": 1}]})", "group 1: \"progressive\" is a number; use true or false"},
+      {R"({"groups": [{"n": 64, "progressive": null}]})", "group 1: \"progressive\" is null; use true or false"},
+      {R"({"groups": [{"n": 64, "progressive": [true]}]})", "group 1: \"progressive\" is an array"},
+      {R"({"groups": [{"n": 64, "progressive": false, "relax-passes": 5}]})", "applies to --progressive only"},
+      {R"({"groups": [{"n": 64, "method": "random", "progressive": true}]})", "applies to --method fpo only"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string message = usage_error(text);
+    EXPECT_EQ(message.rfind("jobs file 'jobs.json': ", 0), 0u) << text << " -> " << message;
+    EXPECT_NE(message.find(expected), std::string::npos) << text << " -> " << message;
+  }
+}
+
 TEST(BatchJobs, LargestFirstWithoutDuplicates) {
   const auto groups =
       fpo::gen::parse_jobs_text(R"({"groups": [{"n": "16,64", "seeds": "0-1"}, {"n": "64,32", "seeds": "1-2"}]})", "j");

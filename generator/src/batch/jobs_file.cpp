@@ -37,9 +37,17 @@ JobGroup parse_group(const JsonValue& object) {
   // The same option map the command line produces, so the same checks apply.
   std::vector<std::string> args;
   for (const auto& [key, value] : object.members) {
-    bool known = false;
-    for (const OptionSpec& spec : job_group_option_specs()) known = known || spec.name == key;
-    if (!known) throw UsageError("unknown key \"" + key + "\"");
+    const OptionSpec* spec = nullptr;
+    for (const OptionSpec& s : job_group_option_specs())
+      if (s.name == key) spec = &s;
+    if (!spec) throw UsageError("unknown key \"" + key + "\"");
+    if (!spec->takes_value) {
+      // A command-line flag (--progressive) is a JSON boolean: true sets it, false leaves it out.
+      if (value.type != JsonValue::Type::Bool)
+        throw UsageError("\"" + key + "\" is " + json_type_name(value.type) + "; use true or false");
+      if (value.boolean) args.push_back("--" + key);
+      continue;
+    }
     args.push_back("--" + key + "=" + option_text(key, value));
   }
   return parse_job_group(Options(args, job_group_option_specs()));

@@ -159,8 +159,8 @@ int run_export_table(const std::vector<std::string>& args) {
   for (std::uint32_t e = 0; e < entries; ++e) {
     const fpo_sample_entry en = fpo_sample_entry_at(table.data(), e);
     if ((en.flags & FPO_SAMPLE_FLAG_PREFIX) != 0)
-      std::fprintf(stderr, "fpo export: spp %u is not stored: served by the first %u points of sets of %u\n", en.spp,
-                   en.spp, en.n);
+      std::fprintf(stderr, "fpo export: spp %u is not stored: served by the first %u points of sets of %u%s\n", en.spp,
+                   en.spp, en.n, (en.flags & FPO_SAMPLE_FLAG_NESTED) != 0 ? " in nested order" : "");
   }
   const std::string bytes = format == "table" ? little_endian(table) : c_header(table, name, spp_text);
   if (!options.has("out")) {

@@ -525,13 +525,19 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * sets per seed.
  *
  * Missing spp. When the store has no such sets, FPO_MISSING_SPP_PREFIX (the
- * default) serves the first spp points (in stored order) of the sets of the
- * smallest stored size above: the smallest n > spp (k <= 1), or the smallest
- * n = m * k with m > spp that has a partition into k (k >= 2). Each sample is
- * still uniform over pixels, so estimates stay unbiased, but a prefix of a
- * stored set is spaced like a random subset of it, not like an FPO set of
- * spp points. The sampler reports it: fpo_sampler_info() gives the n served
- * and the FPO_SAMPLE_FLAG_PREFIX flag. FPO_MISSING_SPP_FAIL fails instead
+ * default) serves the first spp points of the sets of the smallest stored
+ * size above: the smallest n > spp (k <= 1), or the smallest n = m * k with
+ * m > spp that has a partition into k (k >= 2). With k <= 1, if sets of that
+ * n have a stored nested order (fpo order, fpo generate --progressive), the
+ * sets served are those, each in its nested order (exactly the points
+ * fpo_store_lookup() with nested = 1 returns for seed index 0, 1, ...), so
+ * the first spp points are a well-spaced spp-set; the flag
+ * FPO_SAMPLE_FLAG_NESTED says so. Otherwise (no order, or k >= 2) they are
+ * the first spp points in stored order, spaced like a random subset of the
+ * set, not like an FPO set of spp points. Each sample is still uniform over
+ * pixels either way, so estimates stay unbiased. The sampler reports it:
+ * fpo_sampler_info() gives the n served and the FPO_SAMPLE_FLAG_PREFIX flag
+ * (and NESTED). FPO_MISSING_SPP_FAIL fails instead
  * (FPO_NOT_FOUND, or FPO_PARTITION_NOT_FOUND when sets of n = spp * k exist
  * but none split into k), with a message naming what the store has. */
 
@@ -587,7 +593,8 @@ typedef struct fpo_sampler_info {
   uint32_t k;     /* subsets per stored set (1: whole sets) */
   uint32_t sets;  /* sets the dimensions choose from */
   uint32_t seed;  /* the sampler seed */
-  uint32_t flags; /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2 */
+  uint32_t flags; /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
+                     NESTED = 4 (a prefix in a stored nested order) */
 } fpo_sampler_info;
 
 FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);

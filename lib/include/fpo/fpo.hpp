@@ -370,6 +370,9 @@ class Sampler {
   /* True when the store lacked sets of spp points and a prefix of larger
    * sets is served (FPO_SAMPLE_FLAG_PREFIX). */
   bool serves_prefix() const { return (info().flags & FPO_SAMPLE_FLAG_PREFIX) != 0; }
+  /* True when that prefix is of sets in a stored nested order, so a
+   * well-spaced spp-set (FPO_SAMPLE_FLAG_NESTED). */
+  bool serves_nested_prefix() const { return (info().flags & FPO_SAMPLE_FLAG_NESTED) != 0; }
 
   /* The table (fpo/sample.h layout, entry 0), owned by the sampler. */
   std::pair<const float*, size_t> table() const {

@@ -46,6 +46,8 @@
  * entry serves the first spp points of sets of n > spp points (see
  * fpo_sampler in fpo.h for the rule). FPO_SAMPLE_FLAG_SUBSETS — the sets are
  * the subsets of partitioned stored sets (each a well-spaced set itself).
+ * FPO_SAMPLE_FLAG_NESTED (with PREFIX) — the sets' points are in a stored
+ * nested order, so the first spp of them are a well-spaced spp-set.
  *
  * ---- The hash ---------------------------------------------------------------
  *
@@ -144,6 +146,7 @@
 
 #define FPO_SAMPLE_FLAG_PREFIX 1u
 #define FPO_SAMPLE_FLAG_SUBSETS 2u
+#define FPO_SAMPLE_FLAG_NESTED 4u
 
 /* The largest float32 below 1, 1 - 2^-24. */
 #define FPO_SAMPLE_BELOW_ONE 0.99999994f

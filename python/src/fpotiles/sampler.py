@@ -114,7 +114,8 @@ class Sampler:
 
     @property
     def flags(self) -> int:
-        """The entry's FPO_SAMPLE_FLAG_* bits (1: prefix of a larger set, 2: subsets)."""
+        """The entry's FPO_SAMPLE_FLAG_* bits (1: prefix of a larger set, 2: subsets,
+        4: that prefix in a stored nested order)."""
         return self._row["flags"]
 
     @property
