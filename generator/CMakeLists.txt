@@ -88,6 +88,7 @@ add_library(fpo_generator_core STATIC
   src/optimizer/torus_predicates.cpp
   src/optimizer/torus_triangulation.cpp
   src/optimizer/optimize.cpp
+  src/order/lattice_start.cpp
   src/order/level_build.cpp
   src/order/nested_order.cpp
   src/order/order_records.cpp

@@ -308,6 +308,49 @@ TEST_F(OrderStore, SamplerServesMissingSppAsANestedPrefix) {
   fpo_store_close(store);
 }
 
+// The lattice start: no FPO stage, its own params, the same order storage.
+TEST(ProgressiveLatticeCli, StoresTheRelaxedLatticeWithItsOrder) {
+  TempDir dir;
+  const std::string store = dir.file("lattice.sqlite");
+  const std::string args = "generate --store " + store +
+                           " --n 64,128 --seeds 0 --progressive --progressive-start lattice --relax-passes 10 "
+                           "--prefix-target 0.85 --quiet";
+  const auto run = run_fpo(args, dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Rows rows = query(store,
+                          "SELECT s.method, s.params, o.method, o.worst_prefix_delta_min, s.delta_min FROM point_set s "
+                          "JOIN point_order o USING (set_id) WHERE s.n = 64");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0][0], "fpo-progressive");
+  EXPECT_EQ(rows[0][1],
+            "{\"progressive\":{\"prefix-target\":0.84999999999999998,\"full-target\":0.90000000000000002,"
+            "\"passes\":10,\"spread-passes\":0,\"start\":\"lattice\",\"jitter\":0.20000000000000001}}");
+  EXPECT_EQ(rows[0][2], "progressive");
+  EXPECT_GT(std::stod(rows[0][3]), 0.75);  // the worst prefix m >= 16, the whole set included
+  EXPECT_GT(std::stod(rows[0][4]), 0.85);
+  // Stored again: skipped; exported in its order.
+  EXPECT_NE(run_fpo(args, dir).out.find("skipped 2"), std::string::npos);
+  const auto exported = run_fpo("export --store " + store + " --n 64 --seed 0 --progressive", dir);
+  EXPECT_EQ(exported.exit_code, 0) << exported.err;
+  EXPECT_EQ(parse_txt(exported.out).size(), 128u);
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--n 48 --progressive --progressive-start lattice", "needs n a power of two >= 4 (got 48)"},
+      {"--n 64 --progressive --progressive-start grid", "unknown progressive start 'grid'"},
+      {"--n 64 --progressive --lattice-jitter 0.2", "--lattice-jitter applies to --progressive-start lattice only"},
+      {"--n 64 --progressive --progressive-start lattice --lattice-jitter 2", "--lattice-jitter must lie in [0, 1]"},
+      {"--n 64 --progressive --progressive-start lattice --variant local", "does not apply to --progressive-start"},
+      {"--n 64 --progressive-start lattice", "--progressive-start applies to --progressive only"},
+  };
+  const std::string before = read_file(store);
+  for (const auto& [options, message] : bad) {
+    const auto refused = run_fpo("generate --store " + store + " " + options, dir);
+    EXPECT_EQ(refused.exit_code, 2) << options;
+    EXPECT_NE(refused.err.find(message), std::string::npos) << options << ": " << refused.err;
+  }
+  EXPECT_TRUE(read_file(store) == before);
+}
+
 TEST_F(OrderStore, BadRequestsExitTwoAndLeaveTheStoreAsItWas) {
   const std::string before = read_file(store_);
   const std::vector<std::pair<std::string, std::string>> cases = {

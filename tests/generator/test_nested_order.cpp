@@ -2,7 +2,7 @@
 // Nested orders and progressive sets (generator/src/order/): the orders are
 // permutations, deterministic, keep their levels; the prefix statistics equal
 // a brute-force measure; the relaxation never lowers the worst weighted
-// distance it maximizes.
+// distance it maximizes; the lattice start's prefixes are square lattices.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <numeric>
 
 #include "optimizer/optimize.h"
+#include "order/lattice_start.h"
 #include "order/nested_order.h"
 #include "order/order_records.h"
 #include "order/prefix_quality.h"
@@ -187,4 +188,50 @@ TEST(ProgressiveRelax, ProgressiveSetIsDeterministicAndMeasuredExactly) {
   const fpo::gen::WorstPrefix worst = fpo::gen::worst_prefix(a.order.prefixes);
   EXPECT_GT(worst.delta_min, 0.7);
   EXPECT_GT(a.quality.delta_min, 0.8);
+}
+
+TEST(LatticeStart, EveryPowerOfTwoPrefixIsASquareLattice) {
+  // delta_X of a square lattice of m points, axis-aligned or at 45 degrees:
+  // spacing 1/sqrt(m) over d_max(m) = sqrt(2 / (sqrt(3) m)).
+  const double square = std::sqrt(std::sqrt(3.0) / 2);
+  for (const std::uint32_t n : {16u, 32u, 64u, 128u, 256u}) {
+    const PointList points = fpo::gen::lattice_start(n, 7, 0.0);
+    ASSERT_EQ(points.size(), n);
+    Permutation identity(n);
+    std::iota(identity.begin(), identity.end(), 0u);
+    for (const fpo::gen::PrefixQuality& p : fpo::gen::measure_prefixes(points, identity)) {
+      EXPECT_NEAR(p.quality.delta_min, square, 1e-9) << "n " << n << " m " << p.m;
+      EXPECT_NEAR(p.quality.delta_avg, square, 1e-9) << "n " << n << " m " << p.m;
+    }
+  }
+  // Jittered: deterministic, every point within jitter cells of a site, so
+  // the whole set keeps delta_X >= (1 - 2 jitter) * 0.9306.
+  const PointList a = fpo::gen::lattice_start(256, 3, 0.2), b = fpo::gen::lattice_start(256, 3, 0.2);
+  EXPECT_TRUE(a == b);
+  EXPECT_FALSE(a == fpo::gen::lattice_start(256, 4, 0.2));
+  EXPECT_GE(fpo::gen::measure_quality(a).delta_min, (1 - 2 * 0.2) * square - 1e-12);
+  for (const std::uint32_t bad : {0u, 2u, 48u, 100u})
+    EXPECT_THROW(fpo::gen::lattice_start(bad, 0, 0.3), std::invalid_argument) << bad;
+}
+
+TEST(LatticeStart, RelaxedPrefixesAndWholeSetAreWellSpacedAtOnce) {
+  fpo::gen::RelaxOptions options;
+  options.start = fpo::gen::ProgressiveStart::Lattice;
+  options.prefix_target = 0.85;
+  options.passes = 15;
+  const fpo::gen::ProgressiveSet a = fpo::gen::make_progressive_lattice(256, 0, options);
+  const fpo::gen::ProgressiveSet b = fpo::gen::make_progressive_lattice(256, 0, options);
+  ASSERT_EQ(a.points.size(), 256u);
+  EXPECT_TRUE(a.points == b.points);
+  EXPECT_EQ(a.order.params, options.params_json());
+  EXPECT_NE(a.order.params.find("\"start\":\"lattice\",\"jitter\":0.20000000000000001"), std::string::npos)
+      << a.order.params;
+  // Measured 0.855 / 0.906 (seed 0); the FPO start reaches 0.765 / 0.861 there.
+  const fpo::gen::WorstPrefix worst = fpo::gen::worst_prefix(a.order.prefixes);
+  EXPECT_GT(worst.delta_min, 0.8);
+  EXPECT_GT(a.quality.delta_min, 0.88);
+  // The FPO start's JSON is what it was before the lattice start existed.
+  EXPECT_EQ(fpo::gen::RelaxOptions{}.params_json(),
+            "{\"prefix-target\":0.80000000000000004,\"full-target\":0.90000000000000002,\"passes\":60,"
+            "\"spread-passes\":0}");
 }

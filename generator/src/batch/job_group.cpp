@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "order/lattice_start.h"
 #include "partition/options.h"
 #include "util/int_list.h"
 
@@ -37,7 +38,9 @@ const std::vector<OptionSpec>& job_group_option_specs() {
                                                 {"prefix-target", true},
                                                 {"full-target", true},
                                                 {"relax-passes", true},
-                                                {"spread-passes", true}};
+                                                {"spread-passes", true},
+                                                {"progressive-start", true},
+                                                {"lattice-jitter", true}};
   return specs;
 }
 
@@ -135,7 +138,8 @@ JobGroup parse_job_group(const Options& options) {
   group.method = method_options.name();
   group.progressive = options.has("progressive");
   if (!group.progressive)
-    for (const char* progressive_only : {"prefix-target", "full-target", "relax-passes", "spread-passes"})
+    for (const char* progressive_only :
+         {"prefix-target", "full-target", "relax-passes", "spread-passes", "progressive-start", "lattice-jitter"})
       if (options.has(progressive_only))
         throw UsageError(std::string("--") + progressive_only + " applies to --progressive only");
   if (group.progressive) {
@@ -152,6 +156,26 @@ JobGroup parse_job_group(const Options& options) {
     const std::uint64_t spread = options.get_uint("spread-passes", relax.spread_passes);
     if (spread > 100'000) throw UsageError("--spread-passes must be at most 100000");
     relax.spread_passes = static_cast<std::uint32_t>(spread);
+    try {
+      relax.start = parse_progressive_start(options.get("progressive-start").value_or("fpo"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    if (relax.start == ProgressiveStart::Lattice) {
+      // No FPO stage: its options would change nothing.
+      for (const char* fpo_only : {"variant", "order", "triangulation", "hybrid-switch", "stop-mindist",
+                                   "stop-converged", "max-passes", "restarts", "stall-passes", "restart-shake"})
+        if (options.has(fpo_only))
+          throw UsageError(std::string("--") + fpo_only +
+                           " does not apply to --progressive-start lattice (no FPO stage)");
+      for (const std::uint64_t n : group.ns)
+        if (n > UINT32_MAX || !has_lattice_start(static_cast<std::uint32_t>(n)))
+          throw UsageError("--progressive-start lattice needs n a power of two >= 4 (got " + std::to_string(n) + ")");
+      if (const auto jitter = options.get_double("lattice-jitter")) relax.jitter = *jitter;
+      if (!(relax.jitter >= 0 && relax.jitter <= 1)) throw UsageError("--lattice-jitter must lie in [0, 1]");
+    } else if (options.has("lattice-jitter")) {
+      throw UsageError("--lattice-jitter applies to --progressive-start lattice only");
+    }
     group.method = "fpo-progressive";
   }
   group.partition_counts = options.has("partitions")

@@ -23,6 +23,8 @@ struct JobGroup {
   // The stored params of the group's n-point sets (they depend on n only
   // through whether restarts apply, optimizer/restarts.h).
   std::string params_for(std::uint64_t n) const {
+    if (progressive && relax.start == ProgressiveStart::Lattice)
+      return "{\"progressive\":" + relax.params_json() + "}";  // no FPO stage
     const std::string fpo = method_options.params_json(static_cast<std::uint32_t>(n));
     return progressive ? "{\"fpo\":" + fpo + ",\"progressive\":" + relax.params_json() + "}" : fpo;
   }

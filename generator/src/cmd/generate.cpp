@@ -100,6 +100,12 @@ options:
   --relax-passes N      progressive: relaxation passes at most (default 60)
   --spread-passes N     progressive: then passes raising the prefixes' average
                         mindist at the worst distance reached (default 0)
+  --progressive-start S progressive: fpo (default: the FPO set in
+                        farthest-point order) or lattice (a jittered nested
+                        square lattice, n a power of two, no FPO stage: every
+                        power-of-two prefix reaches the targets, but the set
+                        stays near a lattice; docs/progressive.md)
+  --lattice-jitter J    lattice start: jitter in lattice cells (default 0.2)
   --quiet               no progress bar and no line per finished set
   --help                this text
 
@@ -184,9 +190,23 @@ int run_generate(const std::vector<std::string>& args) {
     Outcome outcome{todo[i], std::nullopt, {}, {}, {}};
     const JobGroup& group = groups[outcome.job.group];
     try {
-      outcome.result = generate_set(group.method_options, outcome.job.n, outcome.job.seed,
-                                    [&](const PassProgress& pass) { progress.working_on(outcome.job.n, pass.pass); });
-      if (group.progressive) {
+      if (group.progressive && group.relax.start == ProgressiveStart::Lattice) {
+        // No FPO stage: the relaxation of the jittered nested lattice is the set.
+        progress.working_on(outcome.job.n, 0);
+        ProgressiveSet made =
+            make_progressive_lattice(static_cast<std::uint32_t>(outcome.job.n), outcome.job.seed, group.relax);
+        GeneratedSet set;
+        set.points = std::move(made.points);
+        set.quality = made.quality;
+        set.seconds = made.order.seconds;
+        set.stop_reason = "complete";
+        outcome.result = std::move(set);
+        outcome.orders.push_back(std::move(made.order));
+      } else {
+        outcome.result = generate_set(group.method_options, outcome.job.n, outcome.job.seed,
+                                      [&](const PassProgress& pass) { progress.working_on(outcome.job.n, pass.pass); });
+      }
+      if (group.progressive && group.relax.start == ProgressiveStart::Fpo) {
         ProgressiveSet made = make_progressive(outcome.result->points, group.relax);
         outcome.result->points = std::move(made.points);
         outcome.result->quality = made.quality;

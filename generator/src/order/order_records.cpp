@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "optimizer/optimize.h"
+#include "order/lattice_start.h"
 #include "store/version.h"
 
 namespace fpo::gen {
@@ -43,9 +44,13 @@ OrderRecord make_order_record(const PointList& points, OrderMethod method) {
   return record;
 }
 
-ProgressiveSet make_progressive(const PointList& points, const RelaxOptions& relax) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const RelaxResult relaxed = relax_nested(in_order(points, order_greedy(points)), relax);
+namespace {
+
+// Relaxes `nested` (a set in nested order), orders each level farthest-first
+// and measures the prefixes; the time counts from t0.
+ProgressiveSet finish_progressive(const PointList& nested, const RelaxOptions& relax,
+                                  std::chrono::steady_clock::time_point t0) {
+  const RelaxResult relaxed = relax_nested(nested, relax);
   Permutation within(relaxed.points.size());
   std::iota(within.begin(), within.end(), 0u);
   order_within_levels(relaxed.points, within);
@@ -60,6 +65,18 @@ ProgressiveSet make_progressive(const PointList& points, const RelaxOptions& rel
   out.order.prefixes = measure_prefixes(out.points, out.order.permutation);
   out.quality = out.order.prefixes.back().quality;
   return out;
+}
+
+}  // namespace
+
+ProgressiveSet make_progressive(const PointList& points, const RelaxOptions& relax) {
+  const auto t0 = std::chrono::steady_clock::now();
+  return finish_progressive(in_order(points, order_greedy(points)), relax, t0);
+}
+
+ProgressiveSet make_progressive_lattice(std::uint32_t n, std::uint64_t seed, const RelaxOptions& relax) {
+  const auto t0 = std::chrono::steady_clock::now();
+  return finish_progressive(lattice_start(n, seed, relax.jitter), relax, t0);
 }
 
 }  // namespace fpo::gen

@@ -30,4 +30,9 @@ struct ProgressiveSet {
 // farthest-point order. Deterministic.
 ProgressiveSet make_progressive(const PointList& points, const RelaxOptions& relax);
 
+// The progressive set of n points from the lattice start (lattice_start.h,
+// relax.jitter, seed), relaxed and ordered the same way; no FPO stage.
+// Throws std::invalid_argument unless has_lattice_start(n).
+ProgressiveSet make_progressive_lattice(std::uint32_t n, std::uint64_t seed, const RelaxOptions& relax);
+
 }  // namespace fpo::gen

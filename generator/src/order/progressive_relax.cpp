@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "order/nested_order.h"
@@ -15,11 +16,26 @@
 
 namespace fpo::gen {
 
+const char* progressive_start_name(ProgressiveStart start) {
+  return start == ProgressiveStart::Lattice ? "lattice" : "fpo";
+}
+
+ProgressiveStart parse_progressive_start(const std::string& name) {
+  if (name == "fpo") return ProgressiveStart::Fpo;
+  if (name == "lattice") return ProgressiveStart::Lattice;
+  throw std::invalid_argument("unknown progressive start '" + name + "' (known: fpo, lattice)");
+}
+
 std::string RelaxOptions::params_json() const {
-  char text[200];
-  std::snprintf(text, sizeof text, "{\"prefix-target\":%.17g,\"full-target\":%.17g,\"passes\":%u,\"spread-passes\":%u}",
+  char text[300];
+  std::snprintf(text, sizeof text, "{\"prefix-target\":%.17g,\"full-target\":%.17g,\"passes\":%u,\"spread-passes\":%u",
                 prefix_target, full_target, passes, spread_passes);
-  return text;
+  std::string json = text;
+  if (start == ProgressiveStart::Lattice) {
+    std::snprintf(text, sizeof text, ",\"start\":\"lattice\",\"jitter\":%.17g", jitter);
+    json += text;
+  }
+  return json + "}";
 }
 
 namespace {
@@ -57,6 +73,8 @@ bool circumcentre(const Point2& a, const Point2& b, const Point2& c, Point2& out
 
 class Relaxer {
  public:
+  static constexpr double kMinReach = 0.5;
+
   Relaxer(const PointList& nested, const RelaxOptions& options)
       : points_(nested), grid_(points_, nested.size()), first_free_(options.first_free) {
     const std::uint32_t n = static_cast<std::uint32_t>(nested.size());
@@ -126,10 +144,14 @@ class Relaxer {
 
   bool move(std::uint32_t i) {
     const Point2 x0 = points_[i];
-    const double s = current_score(i);
+    // A point pressed against a neighbour (s far below the targets) still
+    // looks as far as half its level's target spacing, or it could never
+    // leave (measured: jittered lattice starts kept pairs at 0.1 d_max).
+    const double s = std::max(current_score(i), kMinReach);
     const double wi = weight_[level_[i]];
-    // Moves reach at most H; scores are exact up to the cap 1.5 s (beyond it
-    // any candidate is an improvement, and the cap keeps the gathering local).
+    // Moves reach at most s * w(level); scores are exact up to the cap 1.5 s
+    // (beyond it any candidate is an improvement, and the cap keeps the
+    // gathering local).
     const double cap = 1.5 * s;
     const double reach = s * wi;
     const double gather = std::min(reach + cap * wi, 0.75);
@@ -200,14 +222,6 @@ class Relaxer {
       }
     }
     if (!(best > start * (1 + 1e-12))) return false;
-    if (false) {
-      const Point2 np{wrap01(x0.x + at.x), wrap01(x0.y + at.y)};
-      const NearestMember nm = grid_.nearest(np, i);
-      const double w = pair_weight(i, nm.index);
-      if (std::sqrt(nm.distance2) / w < std::sqrt(best) * 0.999)
-        std::fprintf(stderr, "bad move i=%u level=%u s=%g best=%g nearest %u d=%g w=%g list=%zu reach=%g\n", i,
-                     level_[i], s, std::sqrt(best), nm.index, std::sqrt(nm.distance2), w, neighbours_.size(), reach);
-    }
     grid_.erase(i);
     points_[i] = {wrap01(x0.x + at.x), wrap01(x0.y + at.y)};
     grid_.insert(i);

@@ -11,6 +11,14 @@
 
 namespace fpo::gen {
 
+// Where a progressive set starts: the FPO set in farthest-point order, or
+// the jittered nested square lattice of lattice_start.h (no FPO stage).
+enum class ProgressiveStart { Fpo, Lattice };
+
+// "fpo", "lattice"; parse throws std::invalid_argument naming the known ones.
+const char* progressive_start_name(ProgressiveStart start);
+ProgressiveStart parse_progressive_start(const std::string& name);
+
 struct RelaxOptions {
   // Targets of delta_X for the prefixes and for the whole set: only their
   // ratio shapes the result (the weights of pairs between levels).
@@ -20,13 +28,17 @@ struct RelaxOptions {
   // Then passes that raise the prefixes' average mindists without letting
   // any pair below the worst weighted distance reached.
   std::uint32_t spread_passes = 0;
+  ProgressiveStart start = ProgressiveStart::Fpo;
+  double jitter = 0.2;  // the lattice start's jitter, in lattice cells
   // For building level by level (level_build.h), not stored: only positions
   // >= first_free move, and with `flat` every pair weighs the same (plain
   // local FPO of the free points among the fixed ones).
   std::uint32_t first_free = 0;
   bool flat = false;
 
-  // The canonical JSON of these options, stored with the order and the set.
+  // The canonical JSON of these options, stored with the order and the set
+  // ("start" and "jitter" only for the lattice start, so the FPO start's
+  // JSON is what it was before the lattice start existed).
   std::string params_json() const;
 };
 
