@@ -36,6 +36,10 @@ class FlatOptimizer {
   // point's star).
   MoveReport move_point(std::uint32_t index);
 
+  // A hint before moving point `index` soon (fpo_engine.cpp: two moves
+  // ahead); changes nothing.
+  void prefetch(std::uint32_t index) const { triangulation_.prefetch_star(index); }
+
   std::size_t size() const { return triangulation_.number_of_vertices(); }
   const PointList& points() const { return triangulation_.points(); }
   const OptimizerCounters& counters() const { return counters_; }

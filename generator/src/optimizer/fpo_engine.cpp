@@ -60,16 +60,27 @@ MoveReport FpoEngine::move_point(std::uint32_t index) {
   return cgal_->move_point(index);
 }
 
+// The pass loops hint the flat triangulation a few moves ahead: at large n a
+// move's first loads (the point and its star) are cache misses otherwise.
+constexpr std::size_t kPrefetchAhead = 2;
+
 std::size_t FpoEngine::run_pass() {
   std::size_t moved = 0;
   const auto n = static_cast<std::uint32_t>(size());
-  for (std::uint32_t i = 0; i < n; ++i) moved += move_point(i).moved ? 1 : 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (flat_ && i + kPrefetchAhead < n) flat_->prefetch(i + static_cast<std::uint32_t>(kPrefetchAhead));
+    moved += move_point(i).moved ? 1 : 0;
+  }
   return moved;
 }
 
 std::size_t FpoEngine::run_pass(const std::vector<std::uint32_t>& order) {
   std::size_t moved = 0;
-  for (const std::uint32_t i : order) moved += move_point(i).moved ? 1 : 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (flat_ && k + kPrefetchAhead < order.size() && order[k + kPrefetchAhead] < size())
+      flat_->prefetch(order[k + kPrefetchAhead]);
+    moved += move_point(order[k]).moved ? 1 : 0;
+  }
   return moved;
 }
 

@@ -105,6 +105,19 @@ class TorusTriangulation {
   std::vector<Edge> edges() const;
   static std::vector<Edge> edges_of(const std::vector<TorusFace>& faces);
 
+  // Asks the memory system for vertex v's point and one face of its star
+  // ahead of a move of v: a pass visits points in index order, not by
+  // position, so without this most of a move at large n waits for memory.
+  // Changes nothing.
+  void prefetch_star(std::uint32_t v) const {
+    __builtin_prefetch(&points_[v]);
+    const std::uint32_t c = corner_of_[v];
+    if (c == kNone) return;
+    __builtin_prefetch(&vertex_[c]);
+    __builtin_prefetch(&offset_[c]);
+    __builtin_prefetch(&adj_[c]);
+  }
+
   // Moves the point of a removed vertex (between remove and insert).
   void set_point(std::uint32_t v, const Point2& p) { points_[v] = p; }
 
