@@ -148,3 +148,8 @@ endif()
 
 # The Python package's test helpers (pytest runs from scripts/test-python).
 add_subdirectory(python)
+
+# Every README example, run against the default store (label readme).
+if(FPO_BUILD_GENERATOR)
+  add_subdirectory(readme)
+endif()
