@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Runtime library benchmarks: lookups (cached and from SQLite), shifts, pixel
 // offsets, tile queries and the sampler (target: a 2D sample <= 10 ns on one
-// thread, no contention on two). Targets (fpo-tiles issue): cached lookup <= 200 ns,
+// thread, no contention on two). Targets: cached lookup <= 200 ns,
 // cold n = 4096 lookup <= 200 us, float32 shift >= 300 M points/s per core.
 // The store is written to a temporary file at start (random points: speed
 // does not depend on their quality).

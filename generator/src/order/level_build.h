@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The baseline of issue 14: a progressive set built level by level, each new
-// half placed at the farthest points and optimized with the earlier points
-// fixed.
+// The level-by-level baseline of docs/progressive.md: a progressive set built
+// level by level, each new half placed at the farthest points and optimized
+// with the earlier points fixed.
 #pragma once
 
 #include <cstdint>
