@@ -35,24 +35,25 @@ add_library(fpo_torus STATIC
 target_include_directories(fpo_torus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fpo_torus PUBLIC fpo::runtime PRIVATE fpo::warnings)
 
-# analysis/: baselines, spectra, the zone plate, EXR I/O. It links the torus
+# analysis/: the render benchmark, baselines/ (the comparison sets) and
+# measures/ (spectra, zone plate, stratification, EXR I/O). It links the torus
 # core and the runtime, never fpo_generator_core (which links it).
 add_library(fpo_analysis STATIC
-  src/analysis/baselines.cpp
+  src/analysis/baselines/baselines.cpp
   src/analysis/disc_square_area.cpp
-  src/analysis/exr_image.cpp
-  src/analysis/irregularity.cpp
-  src/analysis/lloyd.cpp
-  src/analysis/pmj02.cpp
+  src/analysis/measures/exr_image.cpp
+  src/analysis/measures/irregularity.cpp
+  src/analysis/baselines/lloyd.cpp
+  src/analysis/baselines/pmj02.cpp
   src/analysis/quadrature.cpp
   src/analysis/render_bench.cpp
   src/analysis/render_integrands.cpp
   src/analysis/render_library_sampler.cpp
   src/analysis/render_sampler.cpp
-  src/analysis/spectrum.cpp
-  src/analysis/stratification.cpp
-  src/analysis/stratified_sets.cpp
-  src/analysis/zoneplate.cpp)
+  src/analysis/measures/spectrum.cpp
+  src/analysis/measures/stratification.cpp
+  src/analysis/baselines/stratified_sets.cpp
+  src/analysis/measures/zoneplate.cpp)
 target_link_libraries(fpo_analysis
   PUBLIC fpo_torus fpo::runtime
   PRIVATE OpenEXR::OpenEXR fpo_cgal fpo::warnings)

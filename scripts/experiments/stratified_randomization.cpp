@@ -13,8 +13,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/stratification.h"
-#include "analysis/stratified_sets.h"
+#include "analysis/baselines/stratified_sets.h"
+#include "analysis/measures/stratification.h"
 #include "methods/set_method.h"
 #include "torus/random_points.h"
 using namespace fpo::gen;

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/baselines.h"
-#include "analysis/exr_image.h"
-#include "analysis/spectrum.h"
+#include "analysis/baselines/baselines.h"
+#include "analysis/measures/exr_image.h"
+#include "analysis/measures/spectrum.h"
 #include "support/test_helpers.h"
 #include "torus/random_points.h"
 

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "analysis/owen_sobol.h"
-#include "analysis/pmj02.h"
-#include "analysis/stratification.h"
-#include "analysis/stratified_sets.h"
+#include "analysis/baselines/owen_sobol.h"
+#include "analysis/baselines/pmj02.h"
+#include "analysis/baselines/stratified_sets.h"
+#include "analysis/measures/stratification.h"
 
 namespace {
 

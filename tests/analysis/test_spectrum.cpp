@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/baselines.h"
-#include "analysis/spectrum.h"
+#include "analysis/baselines/baselines.h"
+#include "analysis/measures/spectrum.h"
 #include "support/fpo_sets.h"
 
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/baselines.h"
+#include "analysis/baselines/baselines.h"
+#include "analysis/measures/zoneplate.h"
 #include "analysis/quadrature.h"
-#include "analysis/zoneplate.h"
 #include "support/fpo_sets.h"
 
 namespace {

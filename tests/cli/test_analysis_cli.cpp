@@ -6,7 +6,7 @@
 
 #include <fstream>
 
-#include "analysis/exr_image.h"
+#include "analysis/measures/exr_image.h"
 #include "support/cli_runner.h"
 
 using fpo_test::run_fpo;

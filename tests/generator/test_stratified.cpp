@@ -6,10 +6,10 @@
 
 #include <cstdint>
 
-#include "analysis/baselines.h"
-#include "analysis/irregularity.h"
-#include "analysis/stratification.h"
-#include "analysis/stratified_sets.h"
+#include "analysis/baselines/baselines.h"
+#include "analysis/baselines/stratified_sets.h"
+#include "analysis/measures/irregularity.h"
+#include "analysis/measures/stratification.h"
 #include "methods/set_method.h"
 #include "methods/stratified_fpo.h"
 #include "optimizer/optimize.h"

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "analysis/disc_square_area.h"
+#include "analysis/measures/zoneplate.h"
 #include "analysis/quadrature.h"
-#include "analysis/zoneplate.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen::analysis {

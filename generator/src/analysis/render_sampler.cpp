@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/baselines/owen_sobol.h"
+#include "analysis/baselines/pmj02.h"
 #include "analysis/index_permutation.h"
-#include "analysis/owen_sobol.h"
-#include "analysis/pmj02.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen::analysis {

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo spectrum: the averaged periodogram of stored sets as an EXR image, the
 // radial spectrum as CSV, and the summary numbers into the store.
-#include "analysis/spectrum.h"
+#include "analysis/measures/spectrum.h"
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
-#include "analysis/exr_image.h"
+#include "analysis/measures/exr_image.h"
 #include "cmd/cli.h"
 #include "store/analysis_records.h"
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo stratification: exact n-rooks / net flags and irregularity measures of
 // the stored sets, into table set_stratification (schema v4).
-#include "analysis/stratification.h"
+#include "analysis/measures/stratification.h"
 
 #include <cstdio>
 #include <fstream>
 
-#include "analysis/irregularity.h"
+#include "analysis/measures/irregularity.h"
 #include "cmd/cli.h"
 #include "store/sqlite_statement.h"
 #include "store/stratification_records.h"

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo zoneplate: renders the zone plate with stored sets, writes the image and
 // its error as EXR, and stores the MSE of each reconstruction.
-#include "analysis/zoneplate.h"
+#include "analysis/measures/zoneplate.h"
 
 #include <cstdio>
 #include <fstream>
 
-#include "analysis/exr_image.h"
+#include "analysis/measures/exr_image.h"
 #include "cmd/cli.h"
 #include "store/analysis_records.h"
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/baselines.h"
-#include "analysis/lloyd.h"
-#include "analysis/pmj02.h"
-#include "analysis/stratified_sets.h"
+#include "analysis/baselines/baselines.h"
+#include "analysis/baselines/lloyd.h"
+#include "analysis/baselines/pmj02.h"
+#include "analysis/baselines/stratified_sets.h"
 #include "torus/random_points.h"
 #include "util/json_writer.h"
 

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/stratification.h"
+#include "analysis/measures/stratification.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/irregularity.h"
+#include "analysis/measures/irregularity.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/spectrum.h"
+#include "analysis/measures/spectrum.h"
 
 namespace fpo::gen::analysis {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/baselines.h"
+#include "analysis/baselines/baselines.h"
 
 #include <fpo/fpo.h>
 

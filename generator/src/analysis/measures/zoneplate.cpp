@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/zoneplate.h"
+#include "analysis/measures/zoneplate.h"
 
 #include <fpo/fpo.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/pmj02.h"
+#include "analysis/baselines/pmj02.h"
 
 #include <stdexcept>
 #include <string>
