@@ -2,28 +2,18 @@
 // fpo spectrum and fpo zoneplate end to end: files written and readable,
 // summaries stored, the paper's ordering (FPO beats random), bad input.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <fstream>
 
 #include "analysis/measures/exr_image.h"
 #include "support/cli_runner.h"
+#include "support/sql_rows.h"
 
+using fpo_test::query_double;
 using fpo_test::run_fpo;
 using fpo_test::TempDir;
 
 namespace {
-
-double query_double(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-  sqlite3_stmt* stmt = nullptr;
-  sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr);
-  const double value = stmt && sqlite3_step(stmt) == SQLITE_ROW ? sqlite3_column_double(stmt, 0) : -1;
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  return value;
-}
 
 class AnalysisCli : public ::testing::Test {
  protected:

@@ -18,6 +18,7 @@
 #include "support/test_helpers.h"
 
 using fpo_test::CliRun;
+using fpo_test::parse_txt;
 using fpo_test::read_file;
 using fpo_test::TempDir;
 using fpo_test::write_file;
@@ -54,13 +55,6 @@ std::vector<StoredSet> stored_sets(const std::string& path) {
   sqlite3_finalize(stmt);
   sqlite3_close(db);
   return sets;
-}
-
-std::vector<double> parse_txt(const std::string& text) {
-  std::vector<double> xy;
-  std::istringstream in(text);
-  for (double v; in >> v;) xy.push_back(v);
-  return xy;
 }
 
 std::string count_lines(const std::string& text) { return std::to_string(std::count(text.begin(), text.end(), '\n')); }

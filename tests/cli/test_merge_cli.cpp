@@ -8,9 +8,11 @@
 #include <algorithm>
 
 #include "support/cli_runner.h"
+#include "support/sql_rows.h"
 #include "support/store_snapshot.h"
 #include "support/test_helpers.h"
 
+using fpo_test::execute;
 using fpo_test::run_fpo;
 using fpo_test::snapshot_store;
 using fpo_test::TempDir;
@@ -18,15 +20,6 @@ using fpo_test::TempDir;
 namespace {
 
 constexpr const char* kSets = "--n 16..64:16 --seeds 0-1 --max-passes 20 --partitions 2,4 --quiet";
-
-void sql(const std::string& path, const std::string& statement) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* error = nullptr;
-  EXPECT_EQ(sqlite3_exec(db, statement.c_str(), nullptr, nullptr, &error), SQLITE_OK) << (error ? error : "");
-  sqlite3_free(error);
-  sqlite3_close(db);
-}
 
 // Swaps the first two points of a store's first set: same key, other points.
 void alter_first_set(const std::string& path) {
@@ -124,7 +117,7 @@ TEST_F(MergeCli, UnusableShardIsRefusedBeforeAnyWrite) {
   EXPECT_NE(run.err.find("not-a-store.sqlite"), std::string::npos) << run.err;
   EXPECT_FALSE(std::ifstream(target_).good()) << "the target is not even created";
 
-  sql(shard(1), "PRAGMA user_version = 99");
+  execute(shard(1), "PRAGMA user_version = 99");
   run = run_fpo("merge --into " + target_ + " " + shard(0) + " " + shard(1), dir_);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("newer"), std::string::npos) << run.err;
@@ -150,7 +143,7 @@ TEST_F(MergeCli, DamagedShardContentsAreRefused) {
     SCOPED_TRACE(statement);
     const std::string copy = dir_.file("damaged.sqlite");
     ASSERT_EQ(std::system(("cp " + made_->file("shard0.sqlite") + " " + copy).c_str()), 0);
-    sql(copy, std::string("PRAGMA ignore_check_constraints = 1; ") + statement);
+    execute(copy, std::string("PRAGMA ignore_check_constraints = 1; ") + statement);
     const auto run = run_fpo("merge --into " + target_ + " " + copy, dir_);
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_NE(run.err.find("damaged"), std::string::npos) << run.err;

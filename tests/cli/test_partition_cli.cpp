@@ -16,53 +16,17 @@
 #include "store/store.h"
 #include "support/brute_force.h"
 #include "support/cli_runner.h"
+#include "support/sql_rows.h"
 #include "support/test_helpers.h"
 
+using fpo_test::execute;
+using fpo_test::query;
 using fpo_test::read_file;
+using fpo_test::Rows;
 using fpo_test::run_fpo;
 using fpo_test::TempDir;
 
 namespace {
-
-// Rows of a query, every column as text: BLOBs as raw bytes, REALs with 17
-// significant digits (lossless).
-using Rows = std::vector<std::vector<std::string>>;
-
-Rows query(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  Rows rows;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) return rows;
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK) {
-    while (sqlite3_step(stmt) == SQLITE_ROW) {
-      std::vector<std::string> row;
-      for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
-        if (sqlite3_column_type(stmt, c) == SQLITE_FLOAT) {
-          char text[32];
-          std::snprintf(text, sizeof text, "%.17g", sqlite3_column_double(stmt, c));
-          row.emplace_back(text);
-          continue;
-        }
-        const auto* data = static_cast<const char*>(sqlite3_column_blob(stmt, c));
-        row.emplace_back(data ? std::string(data, static_cast<std::size_t>(sqlite3_column_bytes(stmt, c))) : "");
-      }
-      rows.push_back(std::move(row));
-    }
-  }
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  return rows;
-}
-
-void execute(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* error = nullptr;
-  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
-  EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
-  sqlite3_free(error);
-  sqlite3_close(db);
-}
 
 double real(const std::string& text) { return std::stod(text); }
 

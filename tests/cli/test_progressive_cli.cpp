@@ -17,48 +17,17 @@
 #include "store/store.h"
 #include "support/brute_force.h"
 #include "support/cli_runner.h"
+#include "support/sql_rows.h"
 #include "support/test_helpers.h"
 
+using fpo_test::parse_txt;
+using fpo_test::query;
 using fpo_test::read_file;
+using fpo_test::Rows;
 using fpo_test::run_fpo;
 using fpo_test::TempDir;
 
 namespace {
-
-using Rows = std::vector<std::vector<std::string>>;
-
-Rows query(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  Rows rows;
-  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) return rows;
-  sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr) == SQLITE_OK) {
-    while (sqlite3_step(stmt) == SQLITE_ROW) {
-      std::vector<std::string> row;
-      for (int c = 0; c < sqlite3_column_count(stmt); ++c) {
-        if (sqlite3_column_type(stmt, c) == SQLITE_FLOAT) {
-          char text[32];
-          std::snprintf(text, sizeof text, "%.17g", sqlite3_column_double(stmt, c));
-          row.emplace_back(text);
-          continue;
-        }
-        const auto* data = static_cast<const char*>(sqlite3_column_blob(stmt, c));
-        row.emplace_back(data ? std::string(data, static_cast<std::size_t>(sqlite3_column_bytes(stmt, c))) : "");
-      }
-      rows.push_back(std::move(row));
-    }
-  }
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  return rows;
-}
-
-std::vector<double> parse_txt(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<double> xy;
-  for (double v; in >> v;) xy.push_back(v);
-  return xy;
-}
 
 // Sets of n = 64 and 128, seeds 0-1, with greedy and halving orders, and
 // progressive sets of n = 64, seeds 0-1.

@@ -2,27 +2,13 @@
 // fpo generate with the stratified methods and fpo stratification end to
 // end: the flags stored per set agree with each method's guarantee.
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include "support/cli_runner.h"
+#include "support/sql_rows.h"
 
+using fpo_test::query_double;
 using fpo_test::run_fpo;
 using fpo_test::TempDir;
-
-namespace {
-
-double query_double(const std::string& path, const std::string& sql) {
-  sqlite3* db = nullptr;
-  sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
-  sqlite3_stmt* stmt = nullptr;
-  sqlite3_prepare_v2(db, sql.c_str(), -1, &stmt, nullptr);
-  const double value = stmt && sqlite3_step(stmt) == SQLITE_ROW ? sqlite3_column_double(stmt, 0) : -1;
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
-  return value;
-}
-
-}  // namespace
 
 TEST(StratificationCli, FlagsMatchEachMethodsGuarantee) {
   TempDir dir;

@@ -49,35 +49,16 @@ void exec(sqlite3* db, const std::string& sql) {
   ASSERT_EQ(rc, SQLITE_OK) << msg << "\nin: " << sql;
 }
 
-// Creates a store with the real schema and the given rows.
+// Creates a store with the real schema and the given rows (the shared builder).
 void make_store(const fs::path& path, const std::vector<Row>& rows, const std::string& extra_sql = "") {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  exec(db, "PRAGMA synchronous = OFF; PRAGMA journal_mode = MEMORY");  // test files: speed
-  exec(db, read_file(FPO_SCHEMA_SQL_PATH));
-  exec(db, "PRAGMA ignore_check_constraints = ON");  // lets corrupt rows in
-  sqlite3_stmt* st = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db,
-                               "INSERT INTO point_set (method, n, seed, params, generator_version,"
-                               " passes, stop_reason, seconds, created_at, points, d_min,"
-                               " delta_min, d_avg, delta_avg) VALUES (?, ?, ?, ?, 'test', 1,"
-                               " 'converged', 0.5, '2024-01-01T00:00:00Z', ?, 0.01, 0.8, 0.02, ?)",
-                               -1, &st, nullptr),
-            SQLITE_OK);
+  fpo_rt::StoreBuilder store(path.string());
   for (const Row& r : rows) {
-    const std::string blob = r.blob.empty() ? encode(points_for(r.n, static_cast<uint64_t>(r.seed))) : r.blob;
-    sqlite3_bind_text(st, 1, r.method.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_int64(st, 2, r.n);
-    sqlite3_bind_int64(st, 3, r.seed);
-    sqlite3_bind_text(st, 4, r.params.c_str(), -1, SQLITE_TRANSIENT);
-    sqlite3_bind_blob(st, 5, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
-    sqlite3_bind_double(st, 6, r.delta_avg);
-    ASSERT_EQ(sqlite3_step(st), SQLITE_DONE) << sqlite3_errmsg(db);
-    sqlite3_reset(st);
+    fpo_rt::SetRow row(r.method, r.n, r.seed, r.delta_avg);
+    row.params = r.params;
+    row.blob = r.blob;
+    store.add_set(row);
   }
-  sqlite3_finalize(st);
-  if (!extra_sql.empty()) exec(db, extra_sql);
-  ASSERT_EQ(sqlite3_close(db), SQLITE_OK);
+  if (!extra_sql.empty()) store.exec(extra_sql);
 }
 
 // Seeds inserted out of order; n = 512 has a second method and a non-FPO set.

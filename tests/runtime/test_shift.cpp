@@ -11,21 +11,13 @@
 
 #include "fpo/fpo.h"
 #include "fpo/fpo.hpp"
+#include "support/split_mix64.h"
+
+using fpo_test::SplitMix64;
 
 namespace {
 
 constexpr double kTop = 0x1.fffffffffffffp-1;  // 1 - 2^-53, the largest double < 1
-
-struct SplitMix64 {
-  uint64_t state;
-  uint64_t next() {
-    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1p-53; }
-};
 
 // Random points plus the coordinates where rounding is worst.
 std::vector<double> test_points() {

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
-// Runs the fpo executable for end-to-end tests: exit code, stdout, stderr.
+// Runs the fpo executable for end-to-end tests (exit code, stdout, stderr)
+// and reads what it prints.
 #pragma once
 
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "support/test_helpers.h"
 
@@ -30,6 +33,14 @@ inline CliRun run_fpo(const std::string& args, const TempDir& dir) {
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   run.err = read_file(err_path);
   return run;
+}
+
+// The numbers of `fpo export`'s txt output (x y per line), in order.
+inline std::vector<double> parse_txt(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<double> xy;
+  for (double v; in >> v;) xy.push_back(v);
+  return xy;
 }
 
 }  // namespace fpo_test
