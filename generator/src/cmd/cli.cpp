@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cmd/cli.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "store/store.h"
@@ -94,6 +95,41 @@ int finish_writing(Store& store, const char* command, int code) {
   if (problem.empty()) return code;
   std::fprintf(stderr, "fpo %s: %s\n", command, problem.c_str());
   return code == kExitOk ? kExitFailure : code;
+}
+
+StoredSetSelection parse_stored_set_selection(const Options& options) {
+  StoredSetSelection selection;
+  try {
+    selection.ns = parse_int_list(options.required("n"));
+    if (options.has("seeds")) selection.seeds = parse_int_list(*options.get("seeds"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("bad list ") + e.what());
+  }
+  for (const std::uint64_t n : selection.ns)
+    if (n < 2 || n > UINT32_MAX) throw UsageError("n must be at least 2 (got " + std::to_string(n) + ")");
+  return selection;
+}
+
+std::vector<SetRecord> find_stored_sets(const std::string& path, const StoredSetSelection& selection,
+                                        const char* command) {
+  std::vector<SetRecord> sets;
+  {
+    const Store inspect = Store::open(path, Store::Mode::Inspect);
+    sets = inspect.sets_of_size(selection.ns);
+  }
+  const std::vector<std::uint64_t>& seeds = selection.seeds;
+  if (!seeds.empty())
+    sets.erase(std::remove_if(
+                   sets.begin(), sets.end(),
+                   [&](const SetRecord& s) { return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end(); }),
+               sets.end());
+  for (const std::uint64_t n : selection.ns)
+    if (std::none_of(sets.begin(), sets.end(), [&](const SetRecord& s) { return s.n == n; })) {
+      std::fprintf(stderr, "fpo %s: no set with n = %llu%s in '%s'\n", command, static_cast<unsigned long long>(n),
+                   seeds.empty() ? "" : " and those seeds", path.c_str());
+      return {};
+    }
+  return sets;
 }
 
 }  // namespace fpo::gen

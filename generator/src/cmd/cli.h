@@ -2,6 +2,7 @@
 // Command-line plumbing shared by the subcommands.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -49,6 +50,23 @@ std::string replace_extension(const std::string& path, const std::string& suffix
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
+
+// The stored sets fpo partition and fpo order work on: every set of each
+// --n, only those of --seeds when given.
+struct StoredSetSelection {
+  std::vector<std::uint64_t> ns;     // each in [2, 2^32)
+  std::vector<std::uint64_t> seeds;  // empty: every seed
+};
+// Reads --n (required) and --seeds; a bad list or n is a UsageError.
+StoredSetSelection parse_stored_set_selection(const Options& options);
+
+struct SetRecord;
+// The selected sets of the store at `path`, read without writing, so that a
+// request for missing sets leaves even an older store exactly as it was. If
+// some n has no such set, says so in one line ("fpo COMMAND: no set with
+// n = ...") and returns none: the command then exits with kExitUsage.
+std::vector<SetRecord> find_stored_sets(const std::string& path, const StoredSetSelection& selection,
+                                        const char* command);
 
 class Store;
 // The exit code of a command that wrote to `store`: `code`, unless the store

@@ -44,15 +44,7 @@ int run_order(const std::vector<std::string>& args) {
     return kExitOk;
   }
   const std::string path = options.required("store");
-  std::vector<std::uint64_t> ns, seeds;
-  try {
-    ns = parse_int_list(options.required("n"));
-    if (options.has("seeds")) seeds = parse_int_list(*options.get("seeds"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("bad list ") + e.what());
-  }
-  for (const std::uint64_t n : ns)
-    if (n < 2 || n > UINT32_MAX) throw UsageError("n must be at least 2 (got " + std::to_string(n) + ")");
+  const StoredSetSelection selection = parse_stored_set_selection(options);
   OrderMethod method = OrderMethod::Greedy;
   try {
     method = parse_order_method(options.get("order-method").value_or("greedy"));
@@ -62,24 +54,8 @@ int run_order(const std::vector<std::string>& args) {
   if (method == OrderMethod::Progressive)
     throw UsageError("--order-method progressive moves the points; make such sets with fpo generate --progressive");
 
-  // Find the sets without writing, so that a request for missing sets
-  // leaves even an older store exactly as it was.
-  std::vector<SetRecord> sets;
-  {
-    const Store inspect = Store::open(path, Store::Mode::Inspect);
-    sets = inspect.sets_of_size(ns);
-  }
-  if (!seeds.empty())
-    sets.erase(std::remove_if(
-                   sets.begin(), sets.end(),
-                   [&](const SetRecord& s) { return std::find(seeds.begin(), seeds.end(), s.seed) == seeds.end(); }),
-               sets.end());
-  for (const std::uint64_t n : ns)
-    if (std::none_of(sets.begin(), sets.end(), [&](const SetRecord& s) { return s.n == n; })) {
-      std::fprintf(stderr, "fpo order: no set with n = %llu%s in '%s'\n", static_cast<unsigned long long>(n),
-                   seeds.empty() ? "" : " and those seeds", path.c_str());
-      return kExitUsage;
-    }
+  const std::vector<SetRecord> sets = find_stored_sets(path, selection, "order");
+  if (sets.empty()) return kExitUsage;
 
   Store store = Store::open(path, Store::Mode::CreateOrOpen);
   const auto t0 = std::chrono::steady_clock::now();
