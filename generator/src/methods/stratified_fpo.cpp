@@ -348,8 +348,8 @@ PointList optimize_nrooks(const PointList& start, const StratifiedOptions& optio
         candidates.push_back(set.col_owner((set.a(i) + d) % n));
         candidates.push_back(set.col_owner((set.a(i) + n - d) % n));
       }
-      if (best_swap(set, i, candidates)) ++moves, ++report.swaps;
-      if (options.offsets && best_offset(set, i, report.passes)) ++moves, ++report.offset_moves;
+      if (best_swap(set, i, candidates)) ++moves;
+      if (options.offsets && best_offset(set, i, report.passes)) ++moves;
     }
     return moves;
   });
@@ -383,12 +383,10 @@ PointList optimize_net(const PointList& start, const StratifiedOptions& options,
           }
         };
         apply();
-        if (better(set.spacing(group), before)) {
+        if (better(set.spacing(group), before))
           ++moves;
-          ++report.flips;
-        } else {
+        else
           apply();  // a flip is its own inverse
-        }
       }
     }
     return moves;
@@ -417,8 +415,8 @@ PointList optimize_net(const PointList& start, const StratifiedOptions& options,
           }
         }
       }
-      if (best_swap(set, i, candidates)) ++moves, ++report.swaps;
-      if (options.offsets && best_offset(set, i, report.passes)) ++moves, ++report.offset_moves;
+      if (best_swap(set, i, candidates)) ++moves;
+      if (options.offsets && best_offset(set, i, report.passes)) ++moves;
     }
     return moves;
   });

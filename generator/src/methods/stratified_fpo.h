@@ -43,10 +43,10 @@ struct StratifiedOptions {
   bool offsets = true;
 };
 
+// What the store records of a run (point_set.passes and stop_reason).
 struct StratifiedReport {
   std::uint32_t passes = 0;
   std::string stop_reason;  // "converged", "fixed-point", "max-passes"
-  std::uint64_t swaps = 0, flips = 0, offset_moves = 0;
 };
 
 // The rank clamp: each point is clamped into the 1/n column of its x rank and
