@@ -7,6 +7,7 @@
 
 #include "analysis/measures/exr_image.h"
 #include "support/cli_runner.h"
+#include "support/shared_store_suite.h"
 #include "support/sql_rows.h"
 
 using fpo_test::query_double;
@@ -15,23 +16,17 @@ using fpo_test::TempDir;
 
 namespace {
 
-class AnalysisCli : public ::testing::Test {
+class AnalysisCli : public fpo_test::SharedStoreSuite<AnalysisCli> {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    store_ = dir_->file("a.sqlite");
+    make_suite_dir("a.sqlite");
     for (const char* method : {"fpo", "random"}) {
       const auto run =
           run_fpo("generate --store " + store_ + " --n 16,256 --seeds 0-3 --quiet --method " + method, *dir_);
       ASSERT_EQ(run.exit_code, 0) << run.err;
     }
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static TempDir* dir_;
-  static std::string store_;
 };
-TempDir* AnalysisCli::dir_ = nullptr;
-std::string AnalysisCli::store_;
 
 }  // namespace
 

@@ -15,6 +15,7 @@
 
 #include "support/brute_force.h"
 #include "support/cli_runner.h"
+#include "support/shared_store_suite.h"
 #include "support/test_helpers.h"
 
 using fpo_test::CliRun;
@@ -60,20 +61,14 @@ std::vector<StoredSet> stored_sets(const std::string& path) {
 std::string count_lines(const std::string& text) { return std::to_string(std::count(text.begin(), text.end(), '\n')); }
 
 // One small store shared by the tests that only read it.
-class CliStore : public ::testing::Test {
+class CliStore : public fpo_test::SharedStoreSuite<CliStore> {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    store_ = dir_->file("store.sqlite");
+    make_suite_dir("store.sqlite");
     const CliRun run = fpo_cli("generate --store " + store_ + " --n 256,1024 --seeds 0-1 --jobs 2 --quiet", *dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static TempDir* dir_;
-  static std::string store_;
 };
-TempDir* CliStore::dir_ = nullptr;
-std::string CliStore::store_;
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include "store/store.h"
 #include "support/brute_force.h"
 #include "support/cli_runner.h"
+#include "support/shared_store_suite.h"
 #include "support/sql_rows.h"
 #include "support/test_helpers.h"
 
@@ -60,11 +61,10 @@ std::vector<StoredPartition> stored_partitions(const std::string& path) {
 
 // A store of two sizes and two seeds with refined partitions from generate
 // and greedy ones from fpo partition, shared by the tests that only read it.
-class PartitionStore : public ::testing::Test {
+class PartitionStore : public fpo_test::SharedStoreSuite<PartitionStore> {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    store_ = dir_->file("store.sqlite");
+    make_suite_dir("store.sqlite");
     const auto made = run_fpo("generate --store " + store_ +
                                   " --n 256,512 --seeds 0-1 --jobs 2 --quiet"
                                   " --partitions 1,2,4,8,16",
@@ -77,12 +77,7 @@ class PartitionStore : public ::testing::Test {
     ASSERT_EQ(split.exit_code, 0) << split.err;
     EXPECT_NE(split.out.find("12 partitions written"), std::string::npos) << split.out;
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static TempDir* dir_;
-  static std::string store_;
 };
-TempDir* PartitionStore::dir_ = nullptr;
-std::string PartitionStore::store_;
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include "store/store.h"
 #include "support/brute_force.h"
 #include "support/cli_runner.h"
+#include "support/shared_store_suite.h"
 #include "support/sql_rows.h"
 #include "support/test_helpers.h"
 
@@ -31,11 +32,10 @@ namespace {
 
 // Sets of n = 64 and 128, seeds 0-1, with greedy and halving orders, and
 // progressive sets of n = 64, seeds 0-1.
-class OrderStore : public ::testing::Test {
+class OrderStore : public fpo_test::SharedStoreSuite<OrderStore> {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    store_ = dir_->file("store.sqlite");
+    make_suite_dir("store.sqlite");
     for (const std::string& args :
          {"generate --store " + store_ + " --n 64,128 --seeds 0-1 --quiet",
           "order --store " + store_ + " --n 64,128 --quiet",
@@ -45,12 +45,7 @@ class OrderStore : public ::testing::Test {
       ASSERT_EQ(run.exit_code, 0) << args << ": " << run.err;
     }
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static TempDir* dir_;
-  static std::string store_;
 };
-TempDir* OrderStore::dir_ = nullptr;
-std::string OrderStore::store_;
 
 }  // namespace
 
