@@ -219,11 +219,15 @@ def run_command(command, work, env):
     return True, ""
 
 
-def find_block(blocks, name):
+def block_and_work_dir(args):
+    """The block args.block of a well-marked README, and a fresh work dir for it."""
+    blocks, _, errors = parse_readme(args.readme)
+    if errors:
+        sys.exit("\n".join(errors))
     for b in blocks:
-        if b.kind and b.name == name:
-            return b
-    sys.exit("readme_examples: no block %s in the README" % name)
+        if b.kind and b.name == args.block:
+            return b, fresh_dir(os.path.join(args.work, b.name))
+    sys.exit("readme_examples: no block %s in the README" % args.block)
 
 
 def cmd_check(args):
@@ -296,12 +300,7 @@ def cmd_write_snippets(args):
 
 
 def cmd_run_sh(args):
-    blocks, _, errors = parse_readme(args.readme)
-    if errors:
-        print("\n".join(errors), file=sys.stderr)
-        return 1
-    b = find_block(blocks, args.block)
-    work = fresh_dir(os.path.join(args.work, b.name))
+    b, work = block_and_work_dir(args)
     env = tool_env(args.fpo, work)
     commands = join_commands(b.lines)
     provide_inputs("\n".join(commands), work, args.store, args.fpo, args.source, env)
@@ -321,12 +320,7 @@ def cmd_run_sh(args):
 
 
 def cmd_run_jobs_file(args):
-    blocks, _, errors = parse_readme(args.readme)
-    if errors:
-        print("\n".join(errors), file=sys.stderr)
-        return 1
-    b = find_block(blocks, args.block)
-    work = fresh_dir(os.path.join(args.work, b.name))
+    b, work = block_and_work_dir(args)
     jobs = os.path.join(work, "jobs.json")
     with open(jobs, "w") as f:
         f.write("\n".join(b.lines) + "\n")
