@@ -24,7 +24,7 @@ add_test(NAME readme.markers COMMAND ${Python3_EXECUTABLE} ${harness} check ${re
 # The default store, as scripts/quickstart makes it, once for all examples.
 add_test(NAME readme.default_store
   COMMAND ${Python3_EXECUTABLE} ${harness} build-store ${readme} --fpo $<TARGET_FILE:fpo>
-          --store ${store} --jobs-file ${PROJECT_SOURCE_DIR}/scripts/default-store.json --jobs 2)
+          --store ${store} --make-script ${PROJECT_SOURCE_DIR}/scripts/make-default-store --jobs 2)
 set_tests_properties(readme.default_store PROPERTIES FIXTURES_SETUP readme_store TIMEOUT 900)
 
 add_test(NAME readme.inline_sqlite

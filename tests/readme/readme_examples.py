@@ -367,13 +367,12 @@ def cmd_inline_sqlite(args):
 
 
 def cmd_build_store(args):
-    """The default store, afresh: scripts/default-store.json as scripts/quickstart runs it."""
+    """The default store, afresh, as scripts/quickstart makes it (scripts/make-default-store)."""
     os.makedirs(os.path.dirname(args.store), exist_ok=True)
     for suffix in ("", "-journal"):
         if os.path.exists(args.store + suffix):
             os.remove(args.store + suffix)
-    command = [args.fpo, "generate", "--store", args.store, "--jobs-file", args.jobs_file, "--jobs",
-               str(args.jobs), "--quiet"]
+    command = ["bash", args.make_script, args.fpo, args.store, str(args.jobs), "--quiet"]
     print("+ " + " ".join(command), flush=True)
     return subprocess.run(command).returncode
 
@@ -397,7 +396,7 @@ def main():
     add("run-jobs-file", cmd_run_jobs_file, "block", "fpo", "work")
     add("run-program", cmd_run_program, "name", "program", "store", "work")
     add("inline-sqlite", cmd_inline_sqlite, "fpo", "store", "work", "source")
-    s = add("build-store", cmd_build_store, "fpo", "store", "jobs-file")
+    s = add("build-store", cmd_build_store, "fpo", "store", "make-script")
     s.add_argument("--jobs", type=int, default=2)
     args = p.parse_args()
     return args.func(args)
