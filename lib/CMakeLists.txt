@@ -19,6 +19,7 @@ add_library(fpo_runtime
   src/lookup.cpp
   src/measure.cpp
   src/sample_table.cpp
+  src/sample_strata.cpp
   src/sampler.cpp
   src/set.cpp
   src/shift.cpp

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "sample_strata.h"
 #include "store.h"
 
 namespace {
@@ -91,8 +92,12 @@ int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint
     const int rc = fpo_store_lookup(store, &q, &set);
     if (rc == FPO_PARTITION_NOT_FOUND) continue;  // this seed has no such partition; others may
     if (rc != FPO_OK) return rc;
-    const float* p = fpo_set_points_f32(set);
-    table.insert(table.end(), p, p + 2 * size_t{n});
+    if (o.strata != FPO_STRATA_NONE) {
+      fpo::internal::append_points_in_strata(fpo_set_points(set), n, table);
+    } else {
+      const float* p = fpo_set_points_f32(set);
+      table.insert(table.end(), p, p + 2 * size_t{n});
+    }
     fpo_set_release(set);
     ++used;
     out_sets += k;
@@ -142,6 +147,10 @@ int check_sampler_options(fpo_store* store, const fpo_sampler_options* options) 
   if (options == nullptr) return invalid_argument(store, "sampler options are NULL");
   if (options->missing_spp != FPO_MISSING_SPP_PREFIX && options->missing_spp != FPO_MISSING_SPP_FAIL)
     return invalid_argument(store, "unknown missing_spp policy");
+  if (options->strata != FPO_STRATA_NONE && options->strata != FPO_STRATA_PIXEL && options->strata != FPO_STRATA_ALL)
+    return invalid_argument(store, "unknown strata mode (FPO_STRATA_NONE, _PIXEL or _ALL)");
+  if (options->strata != FPO_STRATA_NONE && options->k >= 2)
+    return invalid_argument(store, "strata need whole n-rooks sets: k >= 2 subsets are not n-rooks");
   return FPO_OK;
 }
 
@@ -152,8 +161,15 @@ int check_spp(fpo_store* store, uint32_t spp) {
   return FPO_OK;
 }
 
-int build_sample_table(fpo_store* store, const fpo_sampler_options& options, const std::vector<uint32_t>& spp_list,
+int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, const std::vector<uint32_t>& spp_list,
                        std::vector<float>& table, std::vector<ServedSets>& served) {
+  // Strata serve n-rooks sets: method fpo-nrooks unless another is named.
+  fpo_sampler_options options = requested;
+  const bool strata = options.strata != FPO_STRATA_NONE;
+  if (strata && options.method == nullptr) options.method = "fpo-nrooks";
+  const uint32_t strata_flag = options.strata == FPO_STRATA_ALL     ? FPO_SAMPLE_FLAG_STRATA_ALL
+                               : options.strata == FPO_STRATA_PIXEL ? FPO_SAMPLE_FLAG_STRATA_PIXEL
+                                                                    : 0u;
   const uint32_t k = options.k < 2 ? 1 : options.k;
   if (uint64_t{FPO_SAMPLER_MAX_SPP} * k >= FPO_SAMPLE_MAX_WORDS)
     return store_fail(store, FPO_INVALID_ARGUMENT, "k " + std::to_string(k) + " is too large");
@@ -168,6 +184,10 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& options, con
     ServedSets& sv = served[e];
     uint32_t n = 0;
     if (const int rc = choose_n(store, options, k, spp, n, sv.flags)) return rc;
+    if (strata && n != spp)
+      return store_fail(store, FPO_NOT_FOUND,
+                        "strata: the store has no " + sets_text(spp, 1, options.method) + " (the next larger is n = " +
+                            std::to_string(n) + "; a prefix of a larger n-rooks set is not n-rooks)");
     const bool want_nested = k == 1 && (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
     auto it = placed.find({n, want_nested});
     if (it == placed.end()) {
@@ -181,8 +201,16 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& options, con
         const auto plain = placed.find({n, false});
         if (plain != placed.end()) {
           at = plain->second;
-        } else if (const int rc = append_sets(store, options, k, n, table, at.sets)) {
-          return rc;
+        } else {
+          if (const int rc = append_sets(store, options, k, n, table, at.sets)) return rc;
+          if (strata) {  // n == spp here: check the sets, then their stratum bounds follow them
+            std::string why;
+            if (!sets_are_nrooks(&table[at.offset], n, at.sets, why))
+              return store_fail(
+                  store, FPO_NOT_FOUND,
+                  "strata: the " + sets_text(spp, 1, options.method) + " are not n-rooks in float32: " + why);
+            append_stratum_bounds(n, table);
+          }
         }
       }
       if (table.size() >= FPO_SAMPLE_MAX_WORDS)
@@ -198,6 +226,7 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& options, con
     sv.sets = it->second.sets;
     if (it->second.nested) sv.flags |= FPO_SAMPLE_FLAG_NESTED;
     if (k >= 2) sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
+    sv.flags |= strata_flag;
     float* b = &table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
     b[0] = static_cast<float>(spp);
     b[1] = static_cast<float>(sv.n);
@@ -206,7 +235,7 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& options, con
     b[4] = 1.0f / static_cast<float>(spp);
     b[5] = static_cast<float>(sv.flags);
   }
-  table[0] = FPO_SAMPLE_TABLE_VERSION;
+  table[0] = strata ? 2.0f : 1.0f;  // version 2 only where a version-1 reader would serve other samples
   table[1] = static_cast<float>(table.size());
   table[2] = static_cast<float>(spp_list.size());
   table[3] = FPO_SAMPLE_ENTRY_WORDS;

@@ -38,6 +38,7 @@ extern "C" void fpo_sampler_options_init(fpo_sampler_options* out_options, uint3
   out_options->spp = spp;
   out_options->k = 1;
   out_options->missing_spp = FPO_MISSING_SPP_PREFIX;
+  out_options->strata = FPO_STRATA_NONE;
 }
 
 extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler) {
@@ -73,7 +74,7 @@ extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, ui
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_xy == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);
-  fpo_sample_2d_keyed(sampler->table.data(), sampler->entry, h, index, out_xy);
+  fpo_sample_2d_dim_keyed(sampler->table.data(), sampler->entry, h, dim, index, out_xy);
   return FPO_OK;
 }
 

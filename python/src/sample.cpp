@@ -87,7 +87,8 @@ std::pair<float, float> sample_2d_one(Table table, uint32_t entry, uint32_t px, 
   const fpo_sample_entry ent = checked_entry(table, entry);
   if (index >= ent.spp) bad_index(index, ent.spp);
   float xy[2];
-  fpo_sample_2d_keyed(table.data(), ent, fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim), index, xy);
+  fpo_sample_2d_dim_keyed(table.data(), ent, fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim), dim, index,
+                          xy);
   return {xy[0], xy[1]};
 }
 

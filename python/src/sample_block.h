@@ -111,9 +111,22 @@ FPOTILES_CLONES size_t sample_lanes(const float* __restrict table, fpo_sample_en
         V[k] = static_cast<float>(b2 >> 8) * (1.0f / 16777216.0f);
         A[k] = e.offset + 2u * (s * e.n + I[k]);  // A now: the point's word
       }
-      for (size_t k = 0; k < c; ++k) {
-        out[2 * (b + k)] = fpo_sample_wrap(table[A[k]] + U[k]);
-        out[2 * (b + k) + 1] = fpo_sample_wrap(table[A[k] + 1] + V[k]);
+      if ((e.flags & FPO_SAMPLE_FLAG_STRATA) == 0) {
+        for (size_t k = 0; k < c; ++k) {
+          out[2 * (b + k)] = fpo_sample_wrap(table[A[k]] + U[k]);
+          out[2 * (b + k) + 1] = fpo_sample_wrap(table[A[k] + 1] + V[k]);
+        }
+      } else {  // strata entries: the stratum-keeping shift where the dimension asks for it
+        for (size_t k = 0; k < c; ++k) {
+          if (fpo_sample_uses_strata(e, D[k])) {
+            const uint32_t wu = fpo_sample_mix(H[k] ^ FPO_SAMPLE_SALT_U), wv = fpo_sample_mix(H[k] ^ FPO_SAMPLE_SALT_V);
+            out[2 * (b + k)] = fpo_sample_strata_shift(table + e.bounds, e, table[A[k]], wu);
+            out[2 * (b + k) + 1] = fpo_sample_strata_shift(table + e.bounds, e, table[A[k] + 1], wv);
+          } else {
+            out[2 * (b + k)] = fpo_sample_wrap(table[A[k]] + U[k]);
+            out[2 * (b + k) + 1] = fpo_sample_wrap(table[A[k] + 1] + V[k]);
+          }
+        }
       }
     }
   }

@@ -131,4 +131,77 @@ TEST_F(ExportTableCli, BadArgumentsFailWithOneLine) {
   EXPECT_EQ(missing.exit_code, 1);
 }
 
+// --strata: n-rooks sets (fpo-nrooks) with the stratum-keeping shift.
+class ExportStrataCli : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    auto run = run_fpo("generate --store " + store() + " --n 16,24 --seeds 0-1 --method fpo-nrooks --quiet", *dir_);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    run = run_fpo("generate --store " + store() + " --n 16 --seeds 0 --quiet", *dir_);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static std::string store() { return dir_->file("s.fpo"); }
+  static TempDir* dir_;
+};
+TempDir* ExportStrataCli::dir_ = nullptr;
+
+TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
+  for (const char* mode : {"pixel", "all"}) {
+    const std::string out = dir_->file(std::string(mode) + ".bin");
+    const auto run =
+        run_fpo("export --store " + store() + " --format table --spp 16,24 --strata " + mode + " --out " + out, *dir_);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::vector<float> table = read_table(out);
+    ASSERT_EQ(fpo_sample_table_check(table.data(), table.size()), 0);
+    EXPECT_EQ(table[0], 2.0f);
+    fpo_store* s = nullptr;
+    ASSERT_EQ(fpo_store_open(store().c_str(), nullptr, &s), FPO_OK) << fpo_open_errmsg();
+    for (uint32_t spp : {16u, 24u}) {
+      fpo_sampler_options o;
+      fpo_sampler_options_init(&o, spp);
+      o.seed = 4;
+      o.strata = std::strcmp(mode, "all") == 0 ? FPO_STRATA_ALL : FPO_STRATA_PIXEL;
+      fpo_sampler* sampler = nullptr;
+      ASSERT_EQ(fpo_sampler_create(s, &o, &sampler), FPO_OK) << fpo_store_errmsg(s);
+      const int32_t e = fpo_sample_find(table.data(), spp);
+      ASSERT_GE(e, 0);
+      EXPECT_EQ(fpo_sample_entry_at(table.data(), static_cast<uint32_t>(e)).flags,
+                o.strata == FPO_STRATA_ALL ? FPO_SAMPLE_FLAG_STRATA_ALL : FPO_SAMPLE_FLAG_STRATA_PIXEL);
+      for (uint32_t py = 0; py < 32; ++py)
+        for (uint32_t px = 0; px < 32; ++px)
+          for (uint32_t dim : {FPO_SAMPLE_PIXEL_DIM, 0u, 1u, 2u})
+            for (uint32_t i = 0; i < spp; ++i) {
+              float lib[2], hdr[2];
+              ASSERT_EQ(fpo_sampler_sample_2d(sampler, px, py, i, dim, lib), FPO_OK);
+              fpo_sample_2d(table.data(), static_cast<uint32_t>(e), px, py, i, dim, 4, hdr);
+              ASSERT_EQ(std::memcmp(lib, hdr, sizeof lib), 0) << mode << " spp " << spp << " dim " << dim;
+            }
+      fpo_sampler_destroy(sampler);
+    }
+    fpo_store_close(s);
+  }
+}
+
+TEST_F(ExportStrataCli, BadArgumentsFailWithOneLine) {
+  const std::string base = "export --store " + store() + " --format table --out " + dir_->file("v.bin") + " ";
+  struct Case {
+    std::string args;
+    int exit_code;
+    std::string says;
+  } cases[] = {
+      {"--spp 16 --strata rows", 2, "--strata: 'rows' is not none, pixel or all"},
+      {"--spp 20 --strata pixel", 1, "a prefix of a larger n-rooks set is not n-rooks"},
+      {"--spp 16 --strata all --method fpo-global", 1, "not n-rooks"},
+      {"--spp 16 --strata all --partitions 2", 1, "k >= 2"},
+  };
+  for (const Case& c : cases) {
+    const auto run = run_fpo(base + c.args, *dir_);
+    EXPECT_EQ(run.exit_code, c.exit_code) << c.args << ": " << run.err;
+    EXPECT_NE(run.err.find(c.says), std::string::npos) << c.args << ": " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << c.args << ": " << run.err;
+  }
+}
+
 }  // namespace

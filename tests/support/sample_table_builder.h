@@ -24,7 +24,7 @@ struct SampleTable {
   SampleTable(const std::vector<TableEntry>& entries, uint64_t seed) {
     const size_t dir = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * entries.size();
     words.assign(dir, 0.0f);
-    words[0] = FPO_SAMPLE_TABLE_VERSION;
+    words[0] = 1.0f;  // no strata entries: version 1
     words[2] = static_cast<float>(entries.size());
     words[3] = FPO_SAMPLE_ENTRY_WORDS;
     uint64_t s = seed * 0x9e3779b97f4a7c15ULL + 1;

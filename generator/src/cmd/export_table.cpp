@@ -18,7 +18,7 @@ namespace fpo::gen {
 namespace {
 
 constexpr const char* kHelp = R"(usage: fpo export --store PATH --format table --spp LIST --out FILE
-         [--seeds K] [--partitions K] [--method M] [--fail-missing]
+         [--seeds K] [--partitions K] [--method M] [--fail-missing] [--strata pixel|all]
        fpo export --store PATH --format c-header --spp LIST [--out FILE] [--name NAME] ...
 
 Writes the sampler table of lib/include/fpo/sample.h serving every spp in LIST:
@@ -37,6 +37,11 @@ options:
   --method M        only sets of this method (default: any FPO method)
   --fail-missing    fail for an spp the store lacks instead of serving the
                     first spp points of the next larger sets (fpo.h, "Missing spp")
+  --strata MODE     none (default), pixel or all: serve n-rooks sets (method
+                    fpo-nrooks unless --method names another) with the
+                    stratum-keeping shift on the pixel dimension or on every
+                    2D dimension (fpo.h, "Strata"; every spp needs n-rooks sets
+                    of exactly spp points)
   --name NAME       the C array's name (default fpo_sample_table)
   --out FILE        the output file
   --help            this text
@@ -106,6 +111,7 @@ int run_export_table(const std::vector<std::string>& args) {
                                {"partitions", true},
                                {"method", true},
                                {"fail-missing", false},
+                               {"strata", true},
                                {"name", true},
                                {"out", true}});
   if (options.help()) {
@@ -131,6 +137,9 @@ int run_export_table(const std::vector<std::string>& args) {
   if (seeds > UINT32_MAX) throw UsageError("--seeds is too large");
   if (k < 1 || k > 4096) throw UsageError("--partitions must be 1 .. 4096");
   const std::string method = options.get("method").value_or("");
+  const std::string strata = options.get("strata").value_or("none");
+  if (strata != "none" && strata != "pixel" && strata != "all")
+    throw UsageError("--strata: '" + strata + "' is not none, pixel or all");
 
   fpo_store* store = nullptr;
   if (fpo_store_open(path.c_str(), nullptr, &store) != FPO_OK) {
@@ -143,6 +152,7 @@ int run_export_table(const std::vector<std::string>& args) {
   o.seeds = static_cast<std::uint32_t>(seeds);
   o.method = method.empty() ? nullptr : method.c_str();
   o.missing_spp = options.has("fail-missing") ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX;
+  o.strata = strata == "pixel" ? FPO_STRATA_PIXEL : strata == "all" ? FPO_STRATA_ALL : FPO_STRATA_NONE;
   std::size_t words = 0;
   int rc = fpo_store_sample_table(store, &o, spp.data(), spp.size(), nullptr, 0, &words);
   std::vector<float> table(words);

@@ -539,12 +539,32 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * fpo_sampler_info() gives the n served and the FPO_SAMPLE_FLAG_PREFIX flag
  * (and NESTED). FPO_MISSING_SPP_FAIL fails instead
  * (FPO_NOT_FOUND, or FPO_PARTITION_NOT_FOUND when sets of n = spp * k exist
- * but none split into k), with a message naming what the store has. */
+ * but none split into k), with a message naming what the store has.
+ *
+ * Strata. strata = FPO_STRATA_PIXEL or FPO_STRATA_ALL serves n-rooks sets
+ * (each of the spp columns and rows of width 1/spp holds one point; method
+ * "fpo-nrooks" unless `method` names another) and replaces the toroidal shift
+ * by the stratum-keeping shift of fpo/sample.h, which keeps them n-rooks:
+ * the spp 2D samples of one pixel and dimension are then exactly n-rooks.
+ * FPO_STRATA_PIXEL does so for the pixel dimension FPO_SAMPLE_PIXEL_DIM
+ * (0xffffffff, fpo::PixelSampler::get_pixel_2d()) alone, the other 2D
+ * dimensions get the same sets with the toroidal shift; FPO_STRATA_ALL for
+ * every 2D dimension. 1D samples are unchanged (already stratified).
+ * Estimates stay unbiased (each sample is uniform; sample.h). The sets must
+ * be of n = spp exactly and are checked to be n-rooks on their float32
+ * points when the table is built: a store without such sets for spp gives
+ * FPO_NOT_FOUND whatever missing_spp says (a prefix of a larger n-rooks set
+ * is not n-rooks), and a message naming what was found. k >= 2 with strata
+ * is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not n-rooks). */
 
 typedef struct fpo_sampler fpo_sampler;
 
 #define FPO_MISSING_SPP_PREFIX 0 /* serve a prefix of the next larger sets */
 #define FPO_MISSING_SPP_FAIL 1   /* FPO_NOT_FOUND */
+
+#define FPO_STRATA_NONE 0  /* toroidal shifts only (the default) */
+#define FPO_STRATA_PIXEL 1 /* n-rooks sets; stratum-keeping shift on the pixel dimension */
+#define FPO_STRATA_ALL 2   /* n-rooks sets; stratum-keeping shift on every 2D dimension */
 
 /* The most samples per pixel a sampler serves. */
 #define FPO_SAMPLER_MAX_SPP 65536
@@ -556,17 +576,19 @@ typedef struct fpo_sampler_options {
   uint32_t seed;      /* the sampler seed: each seed gives other patterns */
   const char* method; /* set method; NULL: any FPO method */
   int missing_spp;    /* FPO_MISSING_SPP_* */
+  int strata;         /* FPO_STRATA_*: see "Strata" above */
 } fpo_sampler_options;
 
 /* Fills in spp and the defaults: k = 1, every stored seed, seed 0, any FPO
- * method, FPO_MISSING_SPP_PREFIX. */
+ * method, FPO_MISSING_SPP_PREFIX, FPO_STRATA_NONE. */
 FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
 
 /* Builds a sampler (the store may be closed afterwards). Errors:
  * FPO_INVALID_HANDLE (NULL store), FPO_INVALID_ARGUMENT (NULL options or
- * out_sampler, spp 0 or above FPO_SAMPLER_MAX_SPP, an unknown missing_spp, a
- * table that would exceed FPO_SAMPLE_MAX_WORDS), FPO_NOT_FOUND (no sets to
- * serve spp: see "Missing spp"), FPO_PARTITION_NOT_FOUND, and the lookup
+ * out_sampler, spp 0 or above FPO_SAMPLER_MAX_SPP, an unknown missing_spp or
+ * strata, strata with k >= 2, a table that would exceed
+ * FPO_SAMPLE_MAX_WORDS), FPO_NOT_FOUND (no sets to serve spp: see "Missing
+ * spp"; with strata: no n-rooks sets of n = spp, see "Strata"), FPO_PARTITION_NOT_FOUND, and the lookup
  * errors (FPO_CORRUPT, FPO_OUT_OF_MEMORY, FPO_INTERNAL); the message is on
  * the store (fpo_store_errmsg()). *out_sampler is NULL on failure. */
 FPO_API int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler);
@@ -594,7 +616,8 @@ typedef struct fpo_sampler_info {
   uint32_t sets;  /* sets the dimensions choose from */
   uint32_t seed;  /* the sampler seed */
   uint32_t flags; /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
-                     NESTED = 4 (a prefix in a stored nested order) */
+                     NESTED = 4 (a prefix in a stored nested order),
+                     STRATA_PIXEL = 8, STRATA_ALL = 16 */
 } fpo_sampler_info;
 
 FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);

@@ -322,6 +322,8 @@ class SamplerOptions {
   SamplerOptions& seed(uint32_t seed) noexcept { return o_.seed = seed, *this; }
   /* The pointer is kept: the string must outlive the Sampler's creation. */
   SamplerOptions& method(const char* m) noexcept { return o_.method = m, *this; }
+  /* FPO_STRATA_NONE, FPO_STRATA_PIXEL or FPO_STRATA_ALL (see fpo_sampler). */
+  SamplerOptions& strata(int mode) noexcept { return o_.strata = mode, *this; }
   SamplerOptions& fail_on_missing_spp(bool on = true) noexcept {
     return o_.missing_spp = on ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX, *this;
   }
@@ -396,7 +398,7 @@ class Sampler {
  * Cheap to copy; one per thread; the Sampler must outlive it. */
 class PixelSampler {
  public:
-  static constexpr uint32_t kPixelDimension = 0xffffffffu;
+  static constexpr uint32_t kPixelDimension = FPO_SAMPLE_PIXEL_DIM;
 
   explicit PixelSampler(const Sampler& sampler) {
     const auto t = sampler.table();
@@ -413,6 +415,8 @@ class PixelSampler {
   }
   float get_1d() noexcept { return fpo_sample_1d_keyed(entry_, fpo_sample_dim_key(pixel_key_, dim_++), index_); }
   std::pair<float, float> get_2d() noexcept { return sample(dim_++); }
+  /* With strata (SamplerOptions::strata) the film positions of a pixel are
+   * n-rooks. */
   std::pair<float, float> get_pixel_2d() noexcept { return sample(kPixelDimension); }
 
   uint32_t samples_per_pixel() const noexcept { return entry_.spp; }
@@ -422,7 +426,7 @@ class PixelSampler {
  private:
   std::pair<float, float> sample(uint32_t dim) const noexcept {
     float xy[2];
-    fpo_sample_2d_keyed(table_, entry_, fpo_sample_dim_key(pixel_key_, dim), index_, xy);
+    fpo_sample_2d_dim_keyed(table_, entry_, fpo_sample_dim_key(pixel_key_, dim), dim, index_, xy);
     return {xy[0], xy[1]};
   }
 

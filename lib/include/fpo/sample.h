@@ -23,7 +23,9 @@
  * a table is below 2^24 (so is W); read them with a float-to-uint32
  * conversion.
  *
- *   t[0] = 1                    table format version (FPO_SAMPLE_TABLE_VERSION)
+ *   t[0] = 1 or 2               table format version: 2 when any entry has a
+ *                               STRATA flag (a version-1 reader, which knows
+ *                               no strata, must refuse it), else 1
  *   t[1] = W                    total words, header included
  *   t[2] = E                    number of entries, E >= 1
  *   t[3] = 6                    words per entry (FPO_SAMPLE_ENTRY_WORDS)
@@ -41,6 +43,13 @@
  *                                               y = t[O + 2(s n + i) + 1],
  *   each in [0,1). A sample uses points 0 .. spp-1 of a set. Entries may share
  *   point data (equal n and O).
+ *   Strata entries (flags has FPO_SAMPLE_FLAG_STRATA_PIXEL or _ALL; then
+ *   n = spp) are followed by their stratum bounds, 2 spp words at
+ *   B = O + 2 n S: for each stratum k of [0, spp),
+ *     lo[k] = t[B + 2k]     the smallest float32 >= k / spp
+ *     hi[k] = t[B + 2k + 1] the largest float32 < (k + 1) / spp
+ *   (exact: floor(z spp) = k in real arithmetic for every float32 z in
+ *   [lo[k], hi[k]], and for no other). Such entries share no point data.
  *
  * Flags: FPO_SAMPLE_FLAG_PREFIX — the store has no set of spp points; the
  * entry serves the first spp points of sets of n > spp points (see
@@ -48,6 +57,13 @@
  * the subsets of partitioned stored sets (each a well-spaced set itself).
  * FPO_SAMPLE_FLAG_NESTED (with PREFIX) — the sets' points are in a stored
  * nested order, so the first spp of them are a well-spaced spp-set.
+ * FPO_SAMPLE_FLAG_STRATA_PIXEL — every set is n-rooks in the columns c(x0)
+ * and rows c(y0) below (each of the spp columns and rows holds one point),
+ * and the 2D samples of the pixel dimension dim = FPO_SAMPLE_PIXEL_DIM
+ * (0xffffffff, what fpo::PixelSampler::get_pixel_2d() asks for) use the
+ * stratum-keeping shift below instead of the toroidal one.
+ * FPO_SAMPLE_FLAG_STRATA_ALL — the same for the 2D samples of every
+ * dimension. At most one of the two is set.
  *
  * ---- The hash ---------------------------------------------------------------
  *
@@ -112,6 +128,36 @@
  *
  *   2D: (x0, y0) = point j of set s;  x = wrap(x0 + u), y = wrap(y0 + v),
  *       wrap(z) = min(z >= 1 ? z - 1 : z, 0x1.fffffep-1), all in float32.
+ *   2D with strata (see the STRATA flags): per coordinate, z0 = x0 with the
+ *       hash word a (for u), or y0 with b (for v); l = spp; uint32
+ *       arithmetic (mod 2^32), float-to-uint32 conversions truncate:
+ *         col(q)  = (((q >> 12) * l) + (((q & 0xfff) * l) >> 12)) >> 12
+ *                   (= floor(q l / 2^24) exactly, for q < 2^24)
+ *         frac(q) = (q * l) & 0xffffff   (= q l mod 2^24)
+ *         U = a >> 8                     (u = U 2^-24, as above)
+ *         Z = uint32(z0 * 16777216.0f)   (z0 on the 2^-24 grid, exact product)
+ *         k = col(Z) + col(U);  if k >= l: k = k - l
+ *         R = (frac(Z) + frac(U)) & 0xffffff
+ *         z = ((float)k + (float)R * 2^-24) * t[b+4]       (float32)
+ *         z = min(max(z, lo[k]), hi[k])
+ *       In units of strata, Z is in stratum col(Z) at offset frac(Z) 2^-24
+ *       and the shift moves it by col(U) strata plus frac(U) 2^-24 of one:
+ *       that is the toroidal shift, except that an offset that would carry
+ *       into the next stratum wraps inside (R is mod 2^24). So stratum c
+ *       goes to stratum (c + col(U)) mod l, always; the columns of a set
+ *       being a permutation (the n-rooks check below), the spp samples of a
+ *       pixel and dimension are n-rooks exactly (z lies in [k/l, (k+1)/l) in
+ *       real arithmetic: lo and hi are exact), and every point keeps its
+ *       neighbours' offsets except across the wrap. The integer steps are
+ *       exact and the float32 steps are one add then one multiply, so a
+ *       compiler that fuses multiply-adds (nvcc by default) gets the same
+ *       bits. Unbiased like the toroidal shift: for a fixed point, U uniform
+ *       makes k uniform over the strata and R uniform over the offsets (to
+ *       the 2^-24 grid), so z is uniform in [0,1); u and v are independent.
+ *       The n-rooks check (done by the library when it builds the table):
+ *       in every set, col(uint32(x0 * 2^24)) equals floor(x0 l) in real
+ *       arithmetic for every point and is a permutation of [0, l); the same
+ *       for y0.
  *   1D: x = min((float(j) + u) * t[b+4], 0x1.fffffep-1), in float32:
  *       the spp samples of a pixel fall one in each stratum [k/spp, (k+1)/spp)
  *       (up to rounding at a stratum's edge), shifted together by u.
@@ -135,7 +181,8 @@
 #define FPO_HOST_DEVICE
 #endif
 
-#define FPO_SAMPLE_TABLE_VERSION 1
+/* The newest table format version this header reads (it reads 1 and 2). */
+#define FPO_SAMPLE_TABLE_VERSION 2
 #define FPO_SAMPLE_HEADER_WORDS 4
 #define FPO_SAMPLE_ENTRY_WORDS 6
 /* Table words (and so every integer field) stay below this. */
@@ -147,6 +194,12 @@
 #define FPO_SAMPLE_FLAG_PREFIX 1u
 #define FPO_SAMPLE_FLAG_SUBSETS 2u
 #define FPO_SAMPLE_FLAG_NESTED 4u
+#define FPO_SAMPLE_FLAG_STRATA_PIXEL 8u
+#define FPO_SAMPLE_FLAG_STRATA_ALL 16u
+#define FPO_SAMPLE_FLAG_STRATA (FPO_SAMPLE_FLAG_STRATA_PIXEL | FPO_SAMPLE_FLAG_STRATA_ALL)
+
+/* The pixel (film position) dimension: fpo::PixelSampler::get_pixel_2d(). */
+#define FPO_SAMPLE_PIXEL_DIM 0xffffffffu
 
 /* The largest float32 below 1, 1 - 2^-24. */
 #define FPO_SAMPLE_BELOW_ONE 0.99999994f
@@ -239,6 +292,7 @@ typedef struct fpo_sample_entry {
   float inv_spp;   /* 1.0f / spp in float32 */
   uint32_t flags;  /* FPO_SAMPLE_FLAG_* */
   uint32_t mask;   /* fpo_sample_permute_mask(spp), derived, not stored */
+  uint32_t bounds; /* strata entries: B = O + 2 n S, derived, not stored */
 } fpo_sample_entry;
 
 /* Entry e of a valid table, e < t[2]. Unchecked, for the hot path. */
@@ -252,6 +306,7 @@ FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float* 
   r.inv_spp = b[4];
   r.flags = (uint32_t)b[5];
   r.mask = fpo_sample_permute_mask(r.spp);
+  r.bounds = r.offset + 2u * r.n * r.sets;
   return r;
 }
 
@@ -288,7 +343,8 @@ FPO_HOST_DEVICE static inline float fpo_sample_unit(uint32_t word) { return (flo
 #define FPO_SAMPLE_SALT_V 0xb5297a4du
 
 /* 2D sample `index` (< spp) of the dimension whose key is H (see
- * fpo_sample_dim_key), from entry `ent`. */
+ * fpo_sample_dim_key), from entry `ent`, with the toroidal shift (what every
+ * entry without a STRATA flag serves; fpo_sample_2d_dim_keyed chooses). */
 FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float* table, fpo_sample_entry ent, uint32_t dim_key,
                                                        uint32_t index, float* out_xy) {
   const uint32_t a = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U);
@@ -298,6 +354,58 @@ FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float* table, fpo_s
   const float* p = table + ent.offset + 2u * (s * ent.n + j);
   out_xy[0] = fpo_sample_wrap(p[0] + fpo_sample_unit(a));
   out_xy[1] = fpo_sample_wrap(p[1] + fpo_sample_unit(b));
+}
+
+/* col(q) of "2D with strata": floor(q l / 2^24) for q < 2^24, l <= 2^16. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_stratum_of(uint32_t q, uint32_t l) {
+  return (((q >> 12) * l) + (((q & 0xfffu) * l) >> 12)) >> 12;
+}
+
+/* The stratum-keeping shift of one coordinate z0 by the hash word `word`
+ * (see "2D with strata"): entry `ent`, stratum bounds at `bounds`. */
+FPO_HOST_DEVICE static inline float fpo_sample_strata_shift(const float* bounds, fpo_sample_entry ent, float z0,
+                                                            uint32_t word) {
+  const uint32_t l = ent.spp, u = word >> 8, z = (uint32_t)(z0 * 16777216.0f);
+  uint32_t k = fpo_sample_stratum_of(z, l) + fpo_sample_stratum_of(u, l);
+  const uint32_t r = ((z * l) + (u * l)) & 0xffffffu;
+  float x, lo, hi;
+  if (k >= l) k -= l;
+  x = ((float)k + (float)r * (1.0f / 16777216.0f)) * ent.inv_spp;
+  lo = bounds[2u * k];
+  hi = bounds[2u * k + 1u];
+  x = x > lo ? x : lo;
+  return x < hi ? x : hi;
+}
+
+/* 2D sample `index` (< spp) with the stratum-keeping shift, from a strata
+ * entry (flags & FPO_SAMPLE_FLAG_STRATA): the same set, index and shift
+ * words as fpo_sample_2d_keyed. */
+FPO_HOST_DEVICE static inline void fpo_sample_2d_strata_keyed(const float* table, fpo_sample_entry ent,
+                                                              uint32_t dim_key, uint32_t index, float* out_xy) {
+  const uint32_t a = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U);
+  const uint32_t b = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_V);
+  const uint32_t s = ((((a & 0xffu) << 8) | (b & 0xffu)) * ent.sets) >> 16;
+  const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
+  const float* p = table + ent.offset + 2u * (s * ent.n + j);
+  out_xy[0] = fpo_sample_strata_shift(table + ent.bounds, ent, p[0], a);
+  out_xy[1] = fpo_sample_strata_shift(table + ent.bounds, ent, p[1], b);
+}
+
+/* Whether dimension `dim` of entry `ent` uses the stratum-keeping shift. */
+FPO_HOST_DEVICE static inline int fpo_sample_uses_strata(fpo_sample_entry ent, uint32_t dim) {
+  return (ent.flags & FPO_SAMPLE_FLAG_STRATA_ALL) != 0 ||
+         ((ent.flags & FPO_SAMPLE_FLAG_STRATA_PIXEL) != 0 && dim == FPO_SAMPLE_PIXEL_DIM);
+}
+
+/* 2D sample `index` of dimension `dim` whose key is H = dim_key(P, dim):
+ * the stratum-keeping shift where the entry's flags ask for it for `dim`,
+ * else fpo_sample_2d_keyed. */
+FPO_HOST_DEVICE static inline void fpo_sample_2d_dim_keyed(const float* table, fpo_sample_entry ent, uint32_t dim_key,
+                                                           uint32_t dim, uint32_t index, float* out_xy) {
+  if (fpo_sample_uses_strata(ent, dim))
+    fpo_sample_2d_strata_keyed(table, ent, dim_key, index, out_xy);
+  else
+    fpo_sample_2d_keyed(table, ent, dim_key, index, out_xy);
 }
 
 /* 1D sample `index` (< spp) of the dimension whose key is H. */
@@ -314,7 +422,7 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, ui
 FPO_HOST_DEVICE static inline void fpo_sample_2d(const float* table, uint32_t e, uint32_t px, uint32_t py,
                                                  uint32_t index, uint32_t dim, uint32_t seed, float* out_xy) {
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim);
-  fpo_sample_2d_keyed(table, fpo_sample_entry_at(table, e), h, index, out_xy);
+  fpo_sample_2d_dim_keyed(table, fpo_sample_entry_at(table, e), h, dim, index, out_xy);
 }
 
 /* 1D sample `index` of pixel (px, py) in dimension `dim`. */
@@ -326,7 +434,8 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e
 
 /* Checks a table of `words` floats before use (a file, a GPU upload):
  * 0 if valid, else the number of the first broken rule:
- *   1 NULL or fewer than 4 + 6 words     2 t[0] is not the version
+ *   1 NULL or fewer than 4 + 6 words     2 t[0] is not 1 or 2, or is 1 in
+ *                                          a table with a STRATA flag
  *   3 t[1] != words or words >= 2^24     4 E < 1 or t[3] != 6, or the
  *                                          entries do not fit
  *   5 a field is not a non-negative integer below 2^24, spp, n or S is 0,
@@ -335,11 +444,17 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e
  *   7 t[b+4] is not 1.0f / spp
  *   8 a set's points reach outside the table or into the header/entries
  *   9 a point coordinate outside [0,1) (NaN included)
- * Reads every point once. */
+ *  10 a strata entry with both STRATA flags, n != spp, or its stratum
+ *     bounds outside the table or not exact (lo[0] = 0, hi[spp-1] =
+ *     0x1.fffffep-1, floor(z spp) = k for z = lo[k] and hi[k] in double
+ *     arithmetic, hi[k] and lo[k+1] adjacent floats)
+ * Reads every point once. The n-rooks property of a strata entry's sets is
+ * not checked here (it needs memory): the library checks it when it builds
+ * the table. */
 FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, size_t words) {
   uint32_t e, count, prev = 0, dir_end;
   if (table == NULL || words < FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS) return 1;
-  if (!(table[0] == (float)FPO_SAMPLE_TABLE_VERSION)) return 2;
+  if (!(table[0] == 1.0f || table[0] == 2.0f)) return 2;
   if (words >= FPO_SAMPLE_MAX_WORDS || !(table[1] == (float)words)) return 3;
   if (!(table[2] >= 1.0f && table[2] < (float)FPO_SAMPLE_MAX_WORDS) || table[2] != (float)(uint32_t)table[2] ||
       !(table[3] == (float)FPO_SAMPLE_ENTRY_WORDS))
@@ -369,6 +484,24 @@ FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, siz
     if (first < dir_end || last > words) return 8;
     for (w = first; w < last; ++w)
       if (!(table[w] >= 0.0f && table[w] < 1.0f)) return 9;
+    if (ent.flags & FPO_SAMPLE_FLAG_STRATA) {
+      uint32_t k;
+      if (table[0] != 2.0f) return 2;
+      if ((ent.flags & FPO_SAMPLE_FLAG_STRATA) == FPO_SAMPLE_FLAG_STRATA || ent.n != ent.spp) return 10;
+      if (last + (size_t)2 * ent.spp > words) return 10;
+      for (k = 0; k < ent.spp; ++k) {
+        const float lo = table[last + 2u * k], hi = table[last + 2u * k + 1u];
+        const double l = (double)ent.spp;
+        if (!(lo >= 0.0f && lo <= hi && hi < 1.0f)) return 10;
+        if (!((double)lo * l >= (double)k && (double)lo * l < (double)k + 1.0)) return 10;
+        if (!((double)hi * l >= (double)k && (double)hi * l < (double)k + 1.0)) return 10;
+        if (k + 1u < ent.spp) {
+          const float next = table[last + 2u * k + 2u], mid = hi + (next - hi) * 0.5f;
+          if (!(next > hi && (mid == hi || mid == next))) return 10;
+        }
+      }
+      if (table[last] != 0.0f || table[last + 2u * ent.spp - 1u] != FPO_SAMPLE_BELOW_ONE) return 10;
+    }
   }
   return 0;
 }
