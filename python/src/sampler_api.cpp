@@ -26,7 +26,7 @@ using TableView = nb::ndarray<nb::numpy, const float, nb::ndim<1>, nb::c_contig>
 using TableOut = nb::ndarray<nb::numpy, float, nb::ndim<1>, nb::c_contig>;
 
 fpo_sampler_options make_options(uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
-                                 const std::optional<std::string>& method, bool fail_on_missing) {
+                                 const std::optional<std::string>& method, bool fail_on_missing, int strata) {
   fpo_sampler_options options;
   fpo_sampler_options_init(&options, spp);
   options.k = k;
@@ -34,14 +34,15 @@ fpo_sampler_options make_options(uint32_t spp, uint32_t k, uint32_t seeds, uint3
   options.seed = seed;
   options.method = method ? method->c_str() : nullptr;
   options.missing_spp = fail_on_missing ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX;
+  options.strata = strata;
   return options;
 }
 
 class CSampler {
  public:
   CSampler(fpotiles::StoreHandle& store, uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
-           const std::optional<std::string>& method, bool fail_on_missing) {
-    const fpo_sampler_options options = make_options(spp, k, seeds, seed, method, fail_on_missing);
+           const std::optional<std::string>& method, bool fail_on_missing, int strata) {
+    const fpo_sampler_options options = make_options(spp, k, seeds, seed, method, fail_on_missing, strata);
     int rc;
     {
       nb::gil_scoped_release unlocked;
@@ -90,8 +91,9 @@ class CSampler {
 };
 
 TableOut store_sample_table(fpotiles::StoreHandle& store, const std::vector<uint32_t>& spp_list, uint32_t k,
-                            uint32_t seeds, const std::optional<std::string>& method, bool fail_on_missing) {
-  const fpo_sampler_options options = make_options(1, k, seeds, 0, method, fail_on_missing);
+                            uint32_t seeds, const std::optional<std::string>& method, bool fail_on_missing,
+                            int strata) {
+  const fpo_sampler_options options = make_options(1, k, seeds, 0, method, fail_on_missing, strata);
   size_t words = 0;
   int rc;
   {
@@ -114,13 +116,13 @@ TableOut store_sample_table(fpotiles::StoreHandle& store, const std::vector<uint
 void bind_sampler_api(nb::module_& m) {
   nb::class_<CSampler>(m, "CSampler")
       .def(nb::init<fpotiles::StoreHandle&, uint32_t, uint32_t, uint32_t, uint32_t, const std::optional<std::string>&,
-                    bool>(),
+                    bool, int>(),
            nb::arg("store"), nb::arg("spp"), nb::arg("k"), nb::arg("seeds"), nb::arg("seed"), nb::arg("method").none(),
-           nb::arg("fail_on_missing"))
+           nb::arg("fail_on_missing"), nb::arg("strata") = 0)
       .def("sample_2d", &CSampler::sample_2d)
       .def("sample_1d", &CSampler::sample_1d)
       .def("info", &CSampler::info)
       .def("table", &CSampler::table);
   m.def("store_sample_table", &store_sample_table, nb::arg("store"), nb::arg("spp_list"), nb::arg("k"),
-        nb::arg("seeds"), nb::arg("method").none(), nb::arg("fail_on_missing"));
+        nb::arg("seeds"), nb::arg("method").none(), nb::arg("fail_on_missing"), nb::arg("strata") = 0);
 }

@@ -95,6 +95,47 @@ def test_scalar_calls_are_the_library_samples(scalar, store_path):
             sampler.advance()
 
 
+@pytest.mark.parametrize("strata", ["pixel", "all"])
+def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, strata):
+    """With strata the first call (Mitsuba's film position) is the pixel dimension."""
+    from fpotiles.sampler import PIXEL_DIM
+    spp, width, height, seed, render_seed = 24, 5, 3, 4, 2  # 24: cycle walking
+    sampler = make_sampler({"store": str(strata_store_path), "sample_count": spp, "seed": seed, "width": width,
+                            "strata": strata})
+    lanes = width * height * spp
+    sampler.seed(render_seed, lanes)
+    calls = [sampler.next_2d(), sampler.next_1d(), sampler.next_2d(), sampler.next_2d()]
+    lane = np.arange(lanes)
+    pixel, j = lane // spp, lane % spp
+    with fpotiles.Store(strata_store_path) as store:
+        ref = store.sampler(spp, seed=seed + render_seed, strata=strata)
+    for dim, got in zip([PIXEL_DIM, 0, 1, 2], calls):
+        if dim == 0:
+            assert np.array_equal(np.array(got), ref.sample_1d(pixel % width, pixel // width, j, dim))
+            continue
+        want = ref.sample_2d(pixel % width, pixel // width, j, dim)
+        assert np.array_equal(np.array(got.x), want[:, 0]) and np.array_equal(np.array(got.y), want[:, 1]), dim
+    film = np.stack([np.array(calls[0].x), np.array(calls[0].y)], axis=1).reshape(width * height, spp, 2)
+    strata_of = np.floor(film.astype(np.float64) * spp)
+    assert (np.sort(strata_of, axis=1) == np.arange(spp)[:, None]).all()  # n-rooks film positions per pixel
+
+
+def test_scalar_strata_calls_are_the_library_samples(scalar, strata_store_path):
+    from fpotiles.sampler import PIXEL_DIM
+    spp = 16
+    sampler = make_sampler({"store": str(strata_store_path), "sample_count": spp, "seed": 3, "strata": "pixel"})
+    with fpotiles.Store(strata_store_path) as store:
+        ref = store.sampler(spp, seed=3, strata="pixel")
+    for pixel_seed in (0, 7):
+        sampler.seed(pixel_seed)
+        for j in range(spp):
+            a, b, c = sampler.next_2d(), sampler.next_1d(), sampler.next_2d()
+            assert (a[0], a[1]) == tuple(ref.sample_2d(pixel_seed, 0, j, PIXEL_DIM))
+            assert b == ref.sample_1d(pixel_seed, 0, j, 0)
+            assert (c[0], c[1]) == tuple(ref.sample_2d(pixel_seed, 0, j, 1))
+            sampler.advance()
+
+
 def cornell(sampler: dict, size: int):
     scene = mi.cornell_box()
     scene["sensor"]["film"]["width"] = scene["sensor"]["film"]["height"] = size
@@ -104,11 +145,13 @@ def cornell(sampler: dict, size: int):
     return mi.load_dict(scene)
 
 
-def test_llvm_cornell_box_unbiased_and_better_than_independent(llvm, store_path):
+@pytest.mark.parametrize("strata", ["none", "all"])
+def test_llvm_cornell_box_unbiased_and_better_than_independent(llvm, store_path, strata_store_path, strata):
     """64 x 64, 16 spp, 8 render seeds per sampler; reference: independent at 256 spp."""
     size, spp, seeds = 64, 16, range(8)
     ref = np.array(mi.render(cornell({"type": "independent", "sample_count": 256}, size), seed=1000))
-    samplers = {"fpo": {"type": "fpo", "store": str(store_path), "sample_count": spp, "width": size},
+    store = store_path if strata == "none" else strata_store_path
+    samplers = {"fpo": {"type": "fpo", "store": str(store), "sample_count": spp, "width": size, "strata": strata},
                 "independent": {"type": "independent", "sample_count": spp}}
     mean, se, mse = {}, {}, {}
     for name, props in samplers.items():

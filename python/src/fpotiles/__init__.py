@@ -102,6 +102,15 @@ def _missing_arg(missing: str) -> bool:
     return missing == "fail"
 
 
+_STRATA = {"none": 0, "pixel": 1, "all": 2}
+
+
+def _strata_arg(strata: str) -> int:
+    if strata not in _STRATA:
+        raise InvalidArgumentError(2, f"strata must be 'none', 'pixel' or 'all', not {strata!r}")
+    return _STRATA[strata]
+
+
 def _uint32(name: str, value: int, low: int = 0) -> int:
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
         raise TypeError(f"{name} must be an int, not {type(value).__name__}")
@@ -191,7 +200,8 @@ class Store:
         return self._store.nearest(_uint32("n", n), _method_arg(method))
 
     def sample_table(self, spp: Union[int, Sequence[int]], *, k: int = 1, seeds: int = 0,
-                     method: Optional[str] = None, missing: str = "prefix") -> npt.NDArray[np.float32]:
+                     method: Optional[str] = None, missing: str = "prefix",
+                     strata: str = "none") -> npt.NDArray[np.float32]:
         """A sampler table (the float32 layout of ``fpo/sample.h``) serving
         every spp given, from ``fpo_store_sample_table()``: the bytes of
         ``fpo export --format table``. Read-only.
@@ -205,20 +215,28 @@ class Store:
             missing: ``"prefix"``: a spp the store lacks is served by the first
                 spp points of the next larger stored sets (flag
                 FPO_SAMPLE_FLAG_PREFIX); ``"fail"``: raise NotFoundError.
+            strata: ``"none"``; ``"pixel"`` or ``"all"``: serve n-rooks sets
+                (method ``"fpo-nrooks"`` unless ``method`` names another) with
+                the stratum-keeping shift on the pixel dimension
+                (0xffffffff) or on every 2D dimension, so that a pixel's
+                samples of such a dimension are exactly n-rooks (fpo.h,
+                "Strata"). Every spp needs n-rooks sets of exactly spp
+                points (else NotFoundError: a prefix is not n-rooks).
         """
         spp_list = [int(spp)] if isinstance(spp, (int, np.integer)) else [int(s) for s in spp]
         table = _core.store_sample_table(self._store, [_uint32("spp", s) for s in spp_list], _uint32("k", k),
-                                         _uint32("seeds", seeds), _method_arg(method), _missing_arg(missing))
+                                         _uint32("seeds", seeds), _method_arg(method), _missing_arg(missing),
+                                         _strata_arg(strata))
         return check_table(table)
 
     def sampler(self, spp: int, *, seed: int = 0, k: int = 1, seeds: int = 0, method: Optional[str] = None,
-                missing: str = "prefix") -> "Sampler":
+                missing: str = "prefix", strata: str = "none") -> "Sampler":
         """The library's sampler (``fpo_sampler_create()``) for ``spp`` as a
         vectorized :class:`Sampler` over its table: the same samples as the
         C call ``fpo_sampler_sample_2d()``, for numpy arrays of pixels.
         Arguments as for :meth:`sample_table`; ``seed`` is the sampler seed."""
         c = _core.CSampler(self._store, _uint32("spp", spp), _uint32("k", k), _uint32("seeds", seeds),
-                           _uint32("seed", seed), _method_arg(method), _missing_arg(missing))
+                           _uint32("seed", seed), _method_arg(method), _missing_arg(missing), _strata_arg(strata))
         return Sampler(c.table(), spp, seed, info=c.info())
 
     def schema_version(self) -> int:

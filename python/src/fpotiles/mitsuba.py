@@ -15,8 +15,14 @@ Properties:
     sample_count (int, default 4): spp, as for every Mitsuba sampler.
     k (int, default 1): with a store, >= 2 serves the k subsets of stored
         sets of spp * k points split into k (``Store.sample_table(k=...)``).
-    method (str, default: any FPO method): with a store, serve the sets of
-        this method, e.g. a stratified FPO method of #14.
+    method (str, default: any FPO method; "fpo-nrooks" with strata): with a
+        store, serve the sets of this method.
+    strata (str, default "none"): with a store, "pixel" or "all" serves
+        n-rooks sets with the stratum-keeping shift (sample.h, "2D with
+        strata") on the film position or on every 2D dimension, so that a
+        pixel's spp film positions (and, with "all", every 2D dimension's
+        samples) are exactly n-rooks. With a table file, the table's entry
+        flags decide.
     seed (int, default 0): the sampler seed, added (mod 2^32) to the seed that
         ``mi.render(seed=...)`` passes.
     samples_per_pass (int, default sample_count): must equal the integrator's
@@ -32,7 +38,11 @@ j = pass * P + (l mod P), P = samples_per_pass, pass the number of
 Mitsuba's per-pixel seed value q: pixel (q, 0), and sample j counts the
 ``advance()`` calls since that seed. The d-th ``next_1d``/``next_2d`` call
 since the last ``seed``/``advance`` is dimension d (1D and 2D calls share
-the counter). Each call returns exactly ``fpo_sample_2d`` / ``fpo_sample_1d``
+the counter). With a strata entry (``strata`` "pixel" or "all") the counter
+starts at the pixel dimension 0xffffffff instead of 0: the first call, which
+is Mitsuba's film position, is PixelSampler's ``get_pixel_2d()`` and the
+d-th call after it is dimension d - 1, as in pbrt-v4's flow. Each call returns
+exactly ``fpo_sample_2d`` / ``fpo_sample_1d``
 of sample.h for (table entry of spp, px, py, j, d, seed) - the C sampler's
 samples - computed in JIT variants by Dr.Jit array operations (a gather from
 the table, uint32 hashes, selects; traced loops keep the dimension counter as
@@ -45,7 +55,8 @@ from typing import Any, Dict, Optional
 
 import numpy as np
 
-from .sampler import Sampler as _NumpySampler, check_table, read_table, table_entries
+from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, PIXEL_DIM, Sampler as _NumpySampler, check_table,
+                      read_table, table_entries)
 
 # sample.h constants (the specification; tests compare with the C functions).
 _G = 0x9E3779B9
@@ -59,10 +70,12 @@ class _Shared:
     """Tables per spp, kept outside the sampler's attributes so that Dr.Jit
     never treats them as loop state (only the per-lane keys and counters are)."""
 
-    def __init__(self, store: Optional[str], table_path: Optional[str], k: int, method: Optional[str]) -> None:
+    def __init__(self, store: Optional[str], table_path: Optional[str], k: int, method: Optional[str],
+                 strata: str = "none") -> None:
         self.store = store
         self.k = k
         self.method = method
+        self.strata = strata
         self.table_path = table_path
         self.numpy_tables: Dict[int, np.ndarray] = {}
         self.jit_tables: Dict[int, Any] = {}
@@ -74,7 +87,7 @@ class _Shared:
             else:
                 from . import Store
                 with Store(self.store) as store:
-                    table = store.sample_table([spp], k=self.k, method=self.method)
+                    table = store.sample_table([spp], k=self.k, method=self.method, strata=self.strata)
             self.numpy_tables[spp] = table
         return self.numpy_tables[spp]
 
@@ -140,12 +153,14 @@ def _make_class(mi, dr):
                 if bool(store) == bool(table):
                     raise ValueError("fpo sampler: give exactly one of the properties 'store' and 'table'")
                 shared = _Shared(os.fspath(store) if store else None, os.fspath(table) if table else None,
-                                 int(props.get("k", 1)), props.get("method", "") or None)
+                                 int(props.get("k", 1)), props.get("method", "") or None,
+                                 str(props.get("strata", "none")))
             self.shared = shared
             self.base_seed = int(props.get("seed", 0)) & _M32
             self.width = int(props.get("width", 0))
             self.spp_per_pass = int(props.get("samples_per_pass", 0))
             self.entry_spp = 0
+            self.dim0 = 0
             # Per-lane state (loop state in traced loops): the pixel key, the
             # sample index and the dimension counter.
             self.key = UInt32(0)
@@ -165,6 +180,8 @@ def _make_class(mi, dr):
             table, entry, rows = self._entry()
             self.table_np, self.numpy_sampler, self.row = table, entry, rows
             spp = rows["spp"]
+            # With strata the first call (the film position) is the pixel dimension.
+            self.dim0 = PIXEL_DIM if rows["flags"] & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL) else 0
             if jit:
                 if spp not in self.shared.jit_tables:
                     self.shared.jit_tables[spp] = Float(table)
@@ -188,16 +205,16 @@ def _make_class(mi, dr):
             else:
                 self.px = int(seed) & _M32
                 self.index = 0
-            self.dim = dr.zeros(UInt32, wavefront_size) if jit else 0
+            self.dim = dr.full(UInt32, self.dim0, wavefront_size) if jit else self.dim0
 
         def advance(self) -> None:
             # No super() call: in Mitsuba 3.9 it would run this override again.
             if jit:
                 self.index = self.index + self.per_pass
-                self.dim = dr.zeros(UInt32, dr.width(self.index))
+                self.dim = dr.full(UInt32, self.dim0, dr.width(self.index))
             else:
                 self.index += 1
-                self.dim = 0
+                self.dim = self.dim0
 
         def schedule_state(self) -> None:
             if jit:
@@ -219,7 +236,7 @@ def _make_class(mi, dr):
         def next_1d(self, active=True):
             if not jit:
                 x = self.numpy_sampler_1d(self.dim)
-                self.dim += 1
+                self.dim = (self.dim + 1) & _M32
                 return x
             h, j = self._jit_key()
             x = (Float(j) + self._jit_unit(_dr_mix(h ^ _SALT_U))) * self.row["inv_spp"]
@@ -228,8 +245,9 @@ def _make_class(mi, dr):
         def next_2d(self, active=True):
             if not jit:
                 x, y = self.numpy_sampler_2d(self.dim)
-                self.dim += 1
+                self.dim = (self.dim + 1) & _M32
                 return mi.Point2f(x, y)
+            dim = self.dim
             h, j = self._jit_key()
             row = self.row
             a, b = _dr_mix(h ^ _SALT_U), _dr_mix(h ^ _SALT_V)
@@ -240,7 +258,34 @@ def _make_class(mi, dr):
             y = dr.gather(Float, table, at + 1) + self._jit_unit(b)
             x = dr.minimum(dr.select(x >= 1, x - 1, x), _BELOW_ONE)
             y = dr.minimum(dr.select(y >= 1, y - 1, y), _BELOW_ONE)
+            flags = row["flags"]
+            if flags & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL):
+                xs = self._jit_strata(table, dr.gather(Float, table, at), a)
+                ys = self._jit_strata(table, dr.gather(Float, table, at + 1), b)
+                if flags & FLAG_STRATA_ALL:
+                    x, y = xs, ys
+                else:
+                    pixel = dim == PIXEL_DIM
+                    x, y = dr.select(pixel, xs, x), dr.select(pixel, ys, y)
             return mi.Point2f(x, y)
+
+        def _jit_strata(self, table, z0, word):
+            """sample.h's fpo_sample_strata_shift on Dr.Jit arrays."""
+            row = self.row
+            l = row["spp"]
+
+            def col(q):
+                return (((q >> 12) * l) + (((q & 0xFFF) * l) >> 12)) >> 12
+
+            u = word >> 8
+            z = UInt32(z0 * 16777216.0)
+            k = col(z) + col(u)
+            k = dr.select(k >= l, k - l, k)
+            r = ((z * l) + (u * l)) & 0xFFFFFF
+            x = (Float(k) + Float(r) * (2.0 ** -24)) * row["inv_spp"]
+            lo = dr.gather(Float, table, row["bounds"] + 2 * k)
+            hi = dr.gather(Float, table, row["bounds"] + 2 * k + 1)
+            return dr.minimum(dr.maximum(x, lo), hi)
 
         # scalar variants: one compiled call per sample
         def numpy_sampler_2d(self, dim: int):

@@ -18,17 +18,27 @@ import numpy.typing as npt
 from . import _core
 from ._errors import InvalidArgumentError
 
-#: The table format version this build reads (``FPO_SAMPLE_TABLE_VERSION``).
-TABLE_VERSION = 1
+#: The newest table format version this build reads (``FPO_SAMPLE_TABLE_VERSION``;
+#: it reads 1 and 2, 2 being a table with strata entries).
+TABLE_VERSION = 2
+
+#: The pixel (film position) dimension (``FPO_SAMPLE_PIXEL_DIM``): the one
+#: that ``strata="pixel"`` stratifies.
+PIXEL_DIM = 0xFFFFFFFF
+
+#: Entry flags (``FPO_SAMPLE_FLAG_*``).
+FLAG_PREFIX, FLAG_SUBSETS, FLAG_NESTED, FLAG_STRATA_PIXEL, FLAG_STRATA_ALL = 1, 2, 4, 8, 16
 
 _CHECK_RULES = {
-    1: "shorter than its header and one entry", 2: "t[0] is not the table format version",
+    1: "shorter than its header and one entry",
+    2: "t[0] is not 1 or 2, or is 1 in a table with strata entries",
     3: "t[1] is not the number of words (or the table has 2^24 words or more)",
     4: "the entry count or entry size is wrong, or the entries do not fit",
     5: "a field is not a non-negative integer below 2^24, spp, n or S is 0, or spp or S is above 65536",
     6: "spp not strictly ascending, or n < spp", 7: "t[b+4] is not 1.0f / spp",
     8: "a set's points reach outside the table or into its header",
     9: "a point coordinate is outside [0, 1)",
+    10: "a strata entry has both strata flags, n != spp, or its stratum bounds do not fit or are not exact",
 }
 
 ArrayLikeU32 = Union[int, npt.ArrayLike]
@@ -58,13 +68,15 @@ def read_table(path: Union[str, "os.PathLike[str]"]) -> npt.NDArray[np.float32]:
 
 
 def table_entries(table: npt.NDArray[np.float32]) -> list:
-    """The entries of a checked table as dicts (spp, n, sets, offset, inv_spp, flags)."""
+    """The entries of a checked table as dicts (spp, n, sets, offset, inv_spp,
+    flags, and bounds: where a strata entry's stratum bounds start)."""
     count = int(table[2])
     rows = []
     for e in range(count):
         b = 4 + 6 * e
         rows.append(dict(spp=int(table[b]), n=int(table[b + 1]), sets=int(table[b + 2]),
-                         offset=int(table[b + 3]), inv_spp=float(table[b + 4]), flags=int(table[b + 5])))
+                         offset=int(table[b + 3]), inv_spp=float(table[b + 4]), flags=int(table[b + 5]),
+                         bounds=int(table[b + 3]) + 2 * int(table[b + 1]) * int(table[b + 2])))
     return rows
 
 
@@ -115,7 +127,8 @@ class Sampler:
     @property
     def flags(self) -> int:
         """The entry's FPO_SAMPLE_FLAG_* bits (1: prefix of a larger set, 2: subsets,
-        4: that prefix in a stored nested order)."""
+        4: that prefix in a stored nested order, 8: strata on the pixel dimension,
+        16: strata on every 2D dimension)."""
         return self._row["flags"]
 
     @property
@@ -135,7 +148,9 @@ class Sampler:
 
     def sample_2d(self, px: ArrayLikeU32, py: ArrayLikeU32, index: ArrayLikeU32,
                   dim: ArrayLikeU32) -> npt.NDArray[np.float32]:
-        """2D sample ``index`` (< spp) of pixel (px, py) in dimension ``dim``.
+        """2D sample ``index`` (< spp) of pixel (px, py) in dimension ``dim``
+        (``PIXEL_DIM`` for the film position; with strata the samples of a
+        stratified dimension are n-rooks per pixel).
 
         Returns:
             float32 array of the broadcast shape + (2,), each coordinate in [0, 1).

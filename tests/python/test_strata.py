@@ -1,0 +1,79 @@
+# SPDX-License-Identifier: MIT
+"""Strata (fpo.h "Strata", sample.h "2D with strata") through Python: the
+vectorized sampler gives the C sampler's bits, a pixel's samples of a
+stratified dimension are exactly n-rooks, `fpo export --strata` writes
+Store.sample_table(strata=...), and the errors carry the library's codes."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fpotiles
+from fpotiles import _core
+from fpotiles.sampler import PIXEL_DIM
+from conftest import run
+
+STRATA = {"pixel": 1, "all": 2}
+
+
+@pytest.mark.parametrize("strata", ["pixel", "all"])
+@pytest.mark.parametrize("spp,seed", [(16, 0), (24, 5), (64, 3)])
+def test_equals_library_sampler_bit_for_bit(strata_store_path, strata, spp, seed):
+    with fpotiles.Store(strata_store_path) as store:
+        sampler = store.sampler(spp, seed=seed, strata=strata)
+        c = _core.CSampler(store._store, spp, 1, 0, seed, None, False, STRATA[strata])
+    assert sampler.info == c.info() and sampler.info["n"] == spp
+    assert sampler.flags == (8 if strata == "pixel" else 16)
+    rng = np.random.default_rng(spp + seed)
+    n = 3000
+    px, py = rng.integers(0, 2**32, n, dtype=np.uint32), rng.integers(0, 2**32, n, dtype=np.uint32)
+    j = rng.integers(0, spp, n, dtype=np.uint32)
+    d = rng.integers(0, 2**32, n, dtype=np.uint32)
+    d[::3] = PIXEL_DIM  # a third of the lanes ask for the film position
+    d[1::3] %= 4
+    xy, x = sampler.sample_2d(px, py, j, d), sampler.sample_1d(px, py, j, d)
+    for i in range(n):
+        args = (int(px[i]), int(py[i]), int(j[i]), int(d[i]))
+        assert c.sample_2d(*args) == (xy[i, 0], xy[i, 1]), args
+        assert c.sample_1d(*args) == x[i], args
+
+
+@pytest.mark.parametrize("strata", ["pixel", "all"])
+def test_a_pixels_samples_are_n_rooks(strata_store_path, strata):
+    spp = 24
+    with fpotiles.Store(strata_store_path) as store:
+        sampler = store.sampler(spp, seed=2, strata=strata)
+    px, py, j = np.arange(32)[:, None, None], np.arange(32)[None, :, None], np.arange(spp)[None, None, :]
+    for dim in ([PIXEL_DIM] if strata == "pixel" else [PIXEL_DIM, 0, 1, 5]):
+        xy = sampler.sample_2d(px, py, j, dim).astype(np.float64)  # (32, 32, spp, 2)
+        strata_of = np.floor(xy * spp).astype(np.int64)  # exact: float32 times spp in double
+        for axis in (0, 1):
+            assert (np.sort(strata_of[..., axis], axis=-1) == np.arange(spp)).all(), (dim, axis)
+
+
+def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
+    out = tmp_path / "strata.bin"
+    run(fpo_exe, "export", "--store", strata_store_path, "--format", "table", "--spp", "16,24,64", "--strata", "all",
+        "--out", out)
+    with fpotiles.Store(strata_store_path) as store:
+        table = store.sample_table([16, 24, 64], strata="all")
+        assert fpotiles.read_table(out).tobytes() == table.tobytes() and table[0] == 2
+        from_file = fpotiles.Sampler(out, 24, seed=4)
+        px, j = np.arange(20)[:, None], np.arange(24)
+        assert np.array_equal(from_file.sample_2d(px, 3, j, PIXEL_DIM),
+                              store.sampler(24, seed=4, strata="all").sample_2d(px, 3, j, PIXEL_DIM))
+        # Without strata the same store serves toroidal shifts of any FPO set (version 1).
+        assert store.sample_table([16])[0] == 1
+        with pytest.raises(fpotiles.NotFoundError, match="prefix of a larger n-rooks set") as e:
+            store.sampler(32, strata="pixel")  # only n = 64 above: a prefix is not n-rooks
+        assert e.value.code == 1
+        with pytest.raises(fpotiles.NotFoundError, match="not n-rooks"):
+            store.sampler(16, strata="pixel", method="fpo-global")
+        with pytest.raises(fpotiles.InvalidArgumentError):
+            store.sampler(16, strata="rows")
+        with pytest.raises(fpotiles.InvalidArgumentError, match="k >= 2"):
+            store.sampler(16, strata="all", k=2)
+    broken = table.copy()
+    broken[0] = 1  # a version-1 reader would serve the toroidal shift
+    with pytest.raises(fpotiles.InvalidArgumentError, match="rule 2"):
+        fpotiles.check_table(broken)
