@@ -31,6 +31,16 @@ std::string& store_path() {
         const int64_t id = b.add_set(fpo_rt::SetRow{"fpo-global", n, seed});
         b.add_partition(id, 4, "refined", 0.6, fpo_rt::permutation_for(n, 3));
       }
+    for (uint32_t n : {16u, 64u})  // n-rooks sets for the strata sampler: (i + a) / n, (p(i) + b) / n
+      for (int64_t seed = 0; seed < 8; ++seed) {
+        const std::vector<uint32_t> perm = fpo_rt::permutation_for(n, 40 + seed);
+        std::vector<double> pts = fpo_rt::points_for(n, 50 + seed);
+        for (uint32_t i = 0; i < n; ++i) {
+          pts[2 * i] = (i + 0.01 + 0.98 * pts[2 * i]) / n;
+          pts[2 * i + 1] = (perm[i] + 0.01 + 0.98 * pts[2 * i + 1]) / n;
+        }
+        b.add_points(pts, seed, "fpo-nrooks");
+      }
     b.exec("COMMIT");
     return p;
   }();
@@ -255,6 +265,32 @@ void BM_PixelSamplerGet2D(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PixelSamplerGet2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
+
+// The same flow with strata (FPO_STRATA_ALL): every get_2d and
+// get_pixel_2d takes the stratum-keeping shift; one get_pixel_2d and three
+// get_2d per index.
+void BM_PixelSamplerStrata(benchmark::State& state) {
+  static const fpo::Store store = fpo::Store::open(store_path());
+  static const fpo::Sampler sampler(store, fpo::SamplerOptions(16).seed(7).strata(FPO_STRATA_ALL));
+  static const fpo::Sampler sampler64(store, fpo::SamplerOptions(64).seed(7).strata(FPO_STRATA_ALL));
+  const uint32_t spp = static_cast<uint32_t>(state.range(0));
+  fpo::PixelSampler ps(spp == 16 ? sampler : sampler64);
+  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 4;
+  for (auto _ : state) {
+    if (dim == 4) {
+      dim = 0;
+      if (++i == spp) {
+        i = 0;
+        ++px;
+      }
+      ps.start_pixel_sample(px & 1023, px >> 10, i);
+    }
+    auto xy = dim++ == 0 ? ps.get_pixel_2d() : ps.get_2d();
+    benchmark::DoNotOptimize(xy);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PixelSamplerStrata)->Arg(16)->Arg(64);
 
 void BM_Sampler1D(benchmark::State& state) {
   static fpo_sampler* sampler = sampler_of(16);

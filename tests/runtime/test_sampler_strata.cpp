@@ -19,6 +19,10 @@
 #include "support/sample_table_builder.h"
 #include "support/test_helpers.h"
 
+// sample_c99.c: the header compiled as C99.
+extern "C" void fpo_test_sample_2d_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index,
+                                       uint32_t dim, uint32_t seed, float* out);
+
 namespace {
 
 using fpo_test::Stats;
@@ -222,8 +226,9 @@ TEST_F(StrataTest, EstimatesAreUnbiasedAndDimensionsIndependent) {
   }
 }
 
-// fpo/sample.h over the sampler's table and over one exported table gives
-// the library's bits; PixelSampler's get_pixel_2d is the pixel dimension.
+// fpo/sample.h over the sampler's table (compiled as C++ and as C99) and
+// over one exported table gives the library's bits; PixelSampler's
+// get_pixel_2d is the pixel dimension.
 TEST_F(StrataTest, HeaderAndLibraryAgreeBitForBit) {
   const std::vector<uint32_t> list = {2, 3, 5, 16, 24, 64};
   for (int mode : {FPO_STRATA_PIXEL, FPO_STRATA_ALL}) {
@@ -255,6 +260,8 @@ TEST_F(StrataTest, HeaderAndLibraryAgreeBitForBit) {
               fpo_sample_2d(own.first, 0, px, py, i, dim, 9, mine);
               fpo_sample_2d(exported.data(), static_cast<uint32_t>(e), px, py, i, dim, 9, ext);
               ASSERT_EQ(std::memcmp(lib, mine, sizeof lib), 0) << "spp " << spp << " dim " << dim;
+              fpo_test_sample_2d_c99(own.first, 0, px, py, i, dim, 9, mine);
+              ASSERT_EQ(std::memcmp(lib, mine, sizeof lib), 0) << "C99, spp " << spp << " dim " << dim;
               ASSERT_EQ(std::memcmp(lib, ext, sizeof lib), 0) << "spp " << spp << " dim " << dim;
               if (dim == kPixelDim) {
                 ASSERT_EQ(lib[0], pix.first);
