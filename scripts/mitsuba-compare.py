@@ -31,7 +31,9 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--ref-spp", type=int, default=8192, help="reference spp, a multiple of 1024 (default 8192)")
     p.add_argument("--max-depth", type=int, default=6)
     p.add_argument("--variant", default="llvm_ad_rgb")
-    p.add_argument("--samplers", default=",".join(SAMPLERS))
+    p.add_argument("--samplers", default=",".join(SAMPLERS),
+                   help="comma-separated; fpo:METHOD[:STRATA] is fpo with that set method and strata "
+                        "(none, pixel or all), e.g. fpo:fpo-nrooks:pixel")
     p.add_argument("--fpo-k", type=int, default=1, help="fpo: subsets k (>= 2: partitioned sets)")
     p.add_argument("--fpo-method", default="", help="fpo: the sets' method (default: any FPO method)")
     p.add_argument("--cache", default=os.path.join(os.environ.get("FPO_BUILD_DIR", "build"), "mitsuba-compare"))
@@ -91,13 +93,18 @@ def main() -> int:
     results = {}
     for spp in spps:
         for name in samplers:
-            props = {"type": name, "sample_count": spp}
-            if name == "fpo":
+            kind, *fpo_opts = name.split(":")
+            props = {"type": kind, "sample_count": spp}
+            if kind == "fpo":
                 props.update(store=args.store, width=args.size)
                 if args.fpo_k > 1:
                     props["k"] = args.fpo_k
                 if args.fpo_method:
                     props["method"] = args.fpo_method
+                if len(fpo_opts) >= 1 and fpo_opts[0]:
+                    props["method"] = fpo_opts[0]
+                if len(fpo_opts) >= 2:
+                    props["strata"] = fpo_opts[1]
             scene = cornell(mi, props, args.size, args.max_depth)
             err_all, err_edge, err_rest, times, means = [], [], [], [], []
             for seed in range(args.seeds):
@@ -109,7 +116,9 @@ def main() -> int:
                 err_edge.append(sq[edge].sum() / sq.size)  # the edge pixels' part of the image MSE
                 err_rest.append(sq[~edge].mean())
                 means.append(img.mean())
+            sd = lambda v: np.std(v, ddof=1) / np.sqrt(len(v)) if len(v) > 1 else 0.0  # noqa: E731
             results[(spp, name)] = dict(mse=np.mean(err_all), edge=np.mean(err_edge), rest=np.mean(err_rest),
+                                        mse_se=sd(err_all), edge_se=sd(err_edge), rest_se=sd(err_rest),
                                         time=float(np.median(times[1:] if len(times) > 1 else times)),
                                         first=times[0], mean=np.mean(means),
                                         mean_se=np.std(means, ddof=1) / np.sqrt(len(means)) if len(means) > 1 else 0)
@@ -138,6 +147,24 @@ def main() -> int:
             f"{results[(spp, s)]['rest'] / base:.3f} / {100 * results[(spp, s)]['edge'] / results[(spp, s)]['mse']:.0f} %"
             for s in samplers) + " |")
     print()
+    print("With standard errors (delta method over the seeds, both samplers' errors): MSE ratio all pixels | "
+          "edge pixels' part of the MSE, ratio to independent's | off the edges:")
+
+    def ratio(r, b, key):
+        q = r[key] / b[key]
+        return q, q * np.sqrt((r[key + "_se"] / r[key]) ** 2 + (b[key + "_se"] / b[key]) ** 2)
+
+    print("| spp | sampler | all pixels | light-edge pixels' part | off the light and its edges |")
+    print("|---|---|---|---|---|")
+    for spp in spps:
+        base = results.get((spp, "independent"))
+        if base is None:
+            break
+        for s in samplers:
+            r = results[(spp, s)]
+            cells = [f"{q:.3f} +- {e:.3f}" for q, e in (ratio(r, base, k) for k in ("mse", "edge", "rest"))]
+            print(f"| {spp} | {s} | " + " | ".join(cells) + " |")
+    print()
     print("Render time, median over seeds after the first (kernel compiled), seconds; image mean +- standard error:")
     print("| spp | " + " | ".join(samplers) + " |")
     print("|---|" + "---|" * len(samplers))
@@ -145,10 +172,12 @@ def main() -> int:
         print(f"| {spp} | " + " | ".join(
             f"{results[(spp, s)]['time']:.3f} ({results[(spp, s)]['mean']:.5f} +- {results[(spp, s)]['mean_se']:.5f})"
             for s in samplers) + " |")
-    if "fpo" in samplers and "ldsampler" in samplers:
-        for spp in spps:
-            print(f"fpo / ldsampler render time at {spp} spp: "
-                  f"{results[(spp, 'fpo')]['time'] / results[(spp, 'ldsampler')]['time']:.2f}")
+    if "ldsampler" in samplers:
+        for s in samplers:
+            if s.split(":")[0] == "fpo":
+                for spp in spps:
+                    print(f"{s} / ldsampler render time at {spp} spp: "
+                          f"{results[(spp, s)]['time'] / results[(spp, 'ldsampler')]['time']:.2f}")
     return 0
 
 
