@@ -73,7 +73,6 @@ add_library(fpo_generator_core STATIC
   src/cmd/partition.cpp
   src/cmd/prefixes.cpp
   src/cmd/render_bench.cpp
-  src/cmd/render_bench_sets.cpp
   src/cmd/spectrum.cpp
   src/cmd/stats.cpp
   src/cmd/stratification.cpp
@@ -86,8 +85,8 @@ add_library(fpo_generator_core STATIC
   src/optimizer/tiled_optimizer.cpp
   src/optimizer/flat_optimizer.cpp
   src/optimizer/fpo_engine.cpp
-  src/optimizer/torus_predicates.cpp
-  src/optimizer/torus_triangulation.cpp
+  src/triangulation/torus_predicates.cpp
+  src/triangulation/torus_triangulation.cpp
   src/optimizer/optimize.cpp
   src/order/lattice_start.cpp
   src/order/level_build.cpp

@@ -153,3 +153,34 @@ TEST_F(MergeCli, DamagedShardContentsAreRefused) {
 }
 
 }  // namespace
+
+// Nested orders (with their prefix statistics) and stratification measures
+// describe a set, so they travel with it; a second merge adds nothing.
+TEST_F(MergeCli, OrdersAndStratificationMeasuresComeAlong) {
+  const std::string shard_path = dir_.file("described.sqlite");
+  ASSERT_EQ(run_fpo("generate --store " + shard_path + " --n 16,32 --seeds 0 --max-passes 20 --quiet", dir_).exit_code,
+            0);
+  ASSERT_EQ(run_fpo("order --store " + shard_path + " --n 16,32 --quiet", dir_).exit_code, 0);
+  ASSERT_EQ(run_fpo("stratification --store " + shard_path, dir_).exit_code, 0);
+  const auto count = [](const std::string& path, const std::string& table) {
+    return fpo_test::query_double(path, "SELECT count(*) FROM " + table);
+  };
+  const auto run = run_fpo("merge --into " + target_ + " " + shard_path, dir_);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const char* table : {"point_order", "order_prefix", "set_stratification"}) {
+    EXPECT_EQ(count(target_, table), count(shard_path, table)) << table;
+    EXPECT_GT(count(target_, table), 0) << table;
+  }
+  const char* orders =
+      "SELECT s.n, o.method, o.permutation FROM point_order AS o JOIN point_set AS s USING (set_id) "
+      "ORDER BY s.n, o.method";
+  EXPECT_EQ(fpo_test::query(target_, orders), fpo_test::query(shard_path, orders));
+  const char* measures =
+      "SELECT s.n, m.stratified_x, m.psi6 FROM set_stratification AS m JOIN point_set AS s "
+      "USING (set_id) ORDER BY s.n";
+  EXPECT_EQ(fpo_test::query(target_, measures), fpo_test::query(shard_path, measures));
+  const auto again = run_fpo("merge --into " + target_ + " " + shard_path, dir_);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(count(target_, "point_order"), count(shard_path, "point_order"));
+  EXPECT_EQ(count(target_, "set_stratification"), count(shard_path, "set_stratification"));
+}

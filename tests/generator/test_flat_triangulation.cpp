@@ -14,9 +14,9 @@
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/optimize.h"
-#include "optimizer/torus_predicates.h"
-#include "optimizer/torus_triangulation.h"
 #include "torus/random_points.h"
+#include "triangulation/torus_predicates.h"
+#include "triangulation/torus_triangulation.h"
 
 using namespace fpo::gen;
 

@@ -15,14 +15,16 @@ namespace {
 
 constexpr const char* kHelp = R"(usage: fpo merge --into STORE SHARD...
 
-Copies the point sets and partitions of each SHARD store (for example the
+Copies the point sets of each SHARD store, with their partitions, nested
+orders and stratification measures (for example the
 stores of `fpo generate --shard I/N` runs) into STORE, created if missing.
 Every shard must be an fpo-tiles store of the current schema version (else
 exit 2 before anything is written). A set already in STORE with the same
 method, n, seed and parameters and identical points is skipped; one with other
 points is a conflict: it is reported, nothing of that shard is merged, and
 the exit code is 1. Each shard is merged in one transaction, so STORE never
-holds part of a shard. Other tables (analysis results) are not merged.
+holds part of a shard. The analysis tables (spectra, zone plates, render
+benchmark results) are not merged: rerun those commands on STORE.
 
 options:
   --into STORE   the target store
@@ -77,8 +79,11 @@ int run_merge(const std::vector<std::string>& args) {
     identical += result.sets_identical;
     partitions += result.partitions_added;
     if (!options.has("quiet"))
-      std::fprintf(stderr, "%s: %zu sets added, %zu identical skipped, %zu partitions added\n", shard.c_str(),
-                   result.sets_added, result.sets_identical, result.partitions_added);
+      std::fprintf(stderr,
+                   "%s: %zu sets added, %zu identical skipped, %zu partitions, %zu orders and %zu stratification "
+                   "measures added\n",
+                   shard.c_str(), result.sets_added, result.sets_identical, result.partitions_added,
+                   result.orders_added, result.stratification_added);
   }
   std::printf("merged %zu sets and %zu partitions from %zu of %zu shards, skipped %zu identical, conflicts %zu\n",
               added, partitions, shards.size() - refused, shards.size(), identical, conflicts);

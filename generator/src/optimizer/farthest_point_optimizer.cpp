@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "optimizer/move_rule.h"
-#include "optimizer/torus_geometry.h"
-#include "optimizer/torus_triangulation.h"
 #include "torus/cgal_periodic.h"
+#include "triangulation/torus_geometry.h"
+#include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
 namespace {

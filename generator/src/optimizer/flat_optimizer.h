@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "optimizer/farthest_point_optimizer.h"
-#include "optimizer/torus_triangulation.h"
 #include "torus/point.h"
+#include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
 

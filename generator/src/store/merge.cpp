@@ -73,6 +73,19 @@ void check_shard_contents(sqlite3* db, std::vector<std::string>& problems) {
                          " " + partitions.text(4) + ": " + e.what());
     }
   }
+  Statement orders(db,
+                   "SELECT s.method, s.n, s.seed, o.method, o.permutation FROM shard.point_order AS o "
+                   "JOIN shard.point_set AS s USING (set_id) ORDER BY o.order_id");
+  while (orders.step()) {
+    const std::int64_t n = orders.int64(1);
+    if (n < 2 || n > static_cast<std::int64_t>(UINT32_MAX)) continue;  // reported with its set
+    try {
+      decode_permutation(orders.blob(4), static_cast<std::uint32_t>(n));
+    } catch (const StoreError& e) {
+      problems.push_back("order of set " + orders.text(0) + " n=" + std::to_string(n) +
+                         " seed=" + std::to_string(orders.int64(2)) + " " + orders.text(3) + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace
@@ -105,6 +118,15 @@ MergeResult merge_store(Store& target, const std::string& shard) {
         "partition of set " + partition_conflicts.text(0) + " n=" + std::to_string(partition_conflicts.int64(1)) +
         " seed=" + std::to_string(partition_conflicts.int64(2)) + " k=" + std::to_string(partition_conflicts.int64(3)) +
         " " + partition_conflicts.text(4) + ": another permutation than in the target");
+  Statement order_conflicts(db, std::string("SELECT s.method, s.n, s.seed, so.method FROM ") + kSameSet +
+                                    " JOIN shard.point_order AS so ON so.set_id = s.set_id "
+                                    "JOIN main.point_order AS tor ON tor.set_id = t.set_id AND tor.method = so.method "
+                                    "AND tor.params = so.params WHERE so.permutation IS NOT tor.permutation");
+  while (order_conflicts.step())
+    result.conflicts.push_back("order of set " + order_conflicts.text(0) +
+                               " n=" + std::to_string(order_conflicts.int64(1)) +
+                               " seed=" + std::to_string(order_conflicts.int64(2)) + " " + order_conflicts.text(3) +
+                               ": another permutation than in the target");
   if (!result.conflicts.empty()) return result;  // rolled back: nothing of this shard
 
   result.sets_identical = count(db, (std::string("SELECT count(*) FROM ") + kSameSet).c_str());
@@ -141,6 +163,41 @@ MergeResult merge_store(Store& target, const std::string& shard) {
             "ON CONFLICT (partition_id, subset) DO NOTHING")
                .c_str(),
            "copying partition subsets");
+  // Nested orders with their prefix statistics, and the stratification
+  // measures: they describe a set, so they travel with it.
+  exec_sql(db,
+           (std::string("INSERT INTO main.point_order (set_id, method, params, generator_version, seconds, created_at, "
+                        "worst_prefix_delta_min, worst_prefix_delta_avg, permutation) "
+                        "SELECT t.set_id, so.method, so.params, so.generator_version, so.seconds, so.created_at, "
+                        "so.worst_prefix_delta_min, so.worst_prefix_delta_avg, so.permutation FROM ") +
+            kSameSet +
+            " JOIN shard.point_order AS so ON so.set_id = s.set_id WHERE true ORDER BY so.order_id "
+            "ON CONFLICT (set_id, method, params) DO NOTHING")
+               .c_str(),
+           "copying orders");
+  result.orders_added = static_cast<std::size_t>(sqlite3_changes(db));
+  exec_sql(db,
+           (std::string("INSERT INTO main.order_prefix (order_id, m, d_min, delta_min, d_avg, delta_avg) "
+                        "SELECT tor.order_id, op.m, op.d_min, op.delta_min, op.d_avg, op.delta_avg FROM ") +
+            kSameSet +
+            " JOIN shard.point_order AS so ON so.set_id = s.set_id "
+            "JOIN main.point_order AS tor ON tor.set_id = t.set_id AND tor.method = so.method "
+            "AND tor.params = so.params "
+            "JOIN shard.order_prefix AS op ON op.order_id = so.order_id WHERE true "
+            "ON CONFLICT (order_id, m) DO NOTHING")
+               .c_str(),
+           "copying order prefixes");
+  exec_sql(db,
+           (std::string("INSERT INTO main.set_stratification (set_id, stratified_x, stratified_y, net, psi6, "
+                        "psi6_local, spectrum_size, spectrum_peak, generator_version, created_at) "
+                        "SELECT t.set_id, ss.stratified_x, ss.stratified_y, ss.net, ss.psi6, ss.psi6_local, "
+                        "ss.spectrum_size, ss.spectrum_peak, ss.generator_version, ss.created_at FROM ") +
+            kSameSet +
+            " JOIN shard.set_stratification AS ss ON ss.set_id = s.set_id WHERE true ORDER BY ss.set_id "
+            "ON CONFLICT (set_id) DO NOTHING")
+               .c_str(),
+           "copying stratification measures");
+  result.stratification_added = static_cast<std::size_t>(sqlite3_changes(db));
   transaction.commit();
   return result;
 }

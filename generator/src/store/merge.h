@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Copies the sets and partitions of one store (a shard) into another.
+// Copies the sets of one store (a shard) into another, with what describes
+// them: partitions, nested orders and stratification measures.
 #pragma once
 
 #include <cstddef>
@@ -14,6 +15,8 @@ struct MergeResult {
   std::size_t sets_added = 0;
   std::size_t sets_identical = 0;  // already in the target, same points
   std::size_t partitions_added = 0;
+  std::size_t orders_added = 0;
+  std::size_t stratification_added = 0;  // set_stratification rows
   // Sets or partitions the target holds with the same key but other points
   // (or another permutation), one line each; then nothing of the shard is merged.
   std::vector<std::string> conflicts;
@@ -21,8 +24,10 @@ struct MergeResult {
 
 // Merges `shard` (a store of the target's schema version, opened read-only
 // first to check it) into `target` in one transaction: all of the shard or,
-// on a conflict or error, none of it. Tables other than point sets and
-// partitions are not merged.
+// on a conflict or error, none of it. Sets, partitions (with subset
+// statistics), nested orders (with prefix statistics) and stratification
+// measures are merged; the analysis tables (spectra, zone plates, render
+// benchmark results) are not: rerun those commands on the merged store.
 MergeResult merge_store(Store& target, const std::string& shard);
 
 }  // namespace fpo::gen

@@ -26,9 +26,9 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/torus_geometry.h"
-#include "optimizer/torus_predicates.h"
 #include "torus/point.h"
+#include "triangulation/torus_geometry.h"
+#include "triangulation/torus_predicates.h"
 
 namespace fpo::gen {
 

@@ -8,8 +8,8 @@
 
 #include <cstdint>
 
-#include "optimizer/torus_predicates.h"
 #include "torus/point.h"
+#include "triangulation/torus_predicates.h"
 
 namespace fpo::gen {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "optimizer/torus_triangulation.h"
+#include "triangulation/torus_triangulation.h"
 
 #include <algorithm>
 #include <limits>

@@ -2,7 +2,7 @@
 // The exact fallback of torus_predicates.h's static filter: CGAL's
 // filtered-exact predicates with periodic offsets (EPICK), which see the
 // translated points exactly.
-#include "optimizer/torus_predicates.h"
+#include "triangulation/torus_predicates.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Periodic_2_Delaunay_triangulation_traits_2.h>
