@@ -17,28 +17,6 @@
 
 namespace fpotiles {
 
-// One round of sample.h's permute loop body on the low bits m.
-inline uint32_t permute_round(uint32_t i, uint32_t p, uint32_t m) {
-  i ^= p;
-  i *= 0xe170893du;
-  i ^= p >> 16;
-  i ^= (i & m) >> 4;
-  i ^= p >> 8;
-  i *= 0x0929eb3fu;
-  i ^= p >> 23;
-  i ^= (i & m) >> 1;
-  i *= 1u | (p >> 27);
-  i *= 0x6935fa69u;
-  i ^= (i & m) >> 11;
-  i *= 0x74dcb303u;
-  i ^= (i & m) >> 2;
-  i *= 0x9e501cc3u;
-  i ^= (i & m) >> 2;
-  i *= 0xc860a3dfu;
-  i &= m;
-  return i ^ (i >> 5);
-}
-
 // Lane i of an input of length N or 1 (stride 0).
 struct Lanes {
   const uint32_t* data;
@@ -86,12 +64,12 @@ FPOTILES_CLONES size_t sample_lanes(const float* __restrict table, fpo_sample_en
       h = fpo_sample_mix(h ^ (Y[k] + 3u * FPO_SAMPLE_GOLDEN));
       H[k] = fpo_sample_mix(h ^ (D[k] + 4u * FPO_SAMPLE_GOLDEN));
     }
-    for (size_t k = 0; k < c; ++k) I[k] = permute_round(J[k], H[k], m);
+    for (size_t k = 0; k < c; ++k) I[k] = fpo_sample_permute_round(J[k], H[k], m);
     if (l != m + 1u) {  // cycle walking: two vectorized rounds on every lane, then the rare rest
       for (int round = 0; round < 2; ++round)
-        for (size_t k = 0; k < c; ++k) I[k] = I[k] >= l ? permute_round(I[k], H[k], m) : I[k];
+        for (size_t k = 0; k < c; ++k) I[k] = I[k] >= l ? fpo_sample_permute_round(I[k], H[k], m) : I[k];
       for (size_t k = 0; k < c; ++k)
-        while (I[k] >= l) I[k] = permute_round(I[k], H[k], m);
+        while (I[k] >= l) I[k] = fpo_sample_permute_round(I[k], H[k], m);
     }
     for (size_t k = 0; k < c; ++k) {  // the rotation by ((p >> 16) l) >> 16, then a = mix(H ^ salt_u)
       const uint32_t i = I[k] + (((H[k] >> 16) * l) >> 16);

@@ -252,27 +252,34 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_mask(uint32_t l) {
   return m | (m >> 16);
 }
 
+/* One round of permute's invertible hash on the low bits m; permute repeats
+ * it until the value falls below l (cycle walking). Vectorized ports call it
+ * lane by lane. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_round(uint32_t i, uint32_t p, uint32_t m) {
+  i ^= p;
+  i *= 0xe170893du;
+  i ^= p >> 16;
+  i ^= (i & m) >> 4;
+  i ^= p >> 8;
+  i *= 0x0929eb3fu;
+  i ^= p >> 23;
+  i ^= (i & m) >> 1;
+  i *= 1u | (p >> 27);
+  i *= 0x6935fa69u;
+  i ^= (i & m) >> 11;
+  i *= 0x74dcb303u;
+  i ^= (i & m) >> 2;
+  i *= 0x9e501cc3u;
+  i ^= (i & m) >> 2;
+  i *= 0xc860a3dfu;
+  i &= m;
+  return i ^ (i >> 5);
+}
+
 /* permute(i, l, p) with m = fpo_sample_permute_mask(l) given. */
 FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_masked(uint32_t i, uint32_t l, uint32_t m, uint32_t p) {
   do {
-    i ^= p;
-    i *= 0xe170893du;
-    i ^= p >> 16;
-    i ^= (i & m) >> 4;
-    i ^= p >> 8;
-    i *= 0x0929eb3fu;
-    i ^= p >> 23;
-    i ^= (i & m) >> 1;
-    i *= 1u | (p >> 27);
-    i *= 0x6935fa69u;
-    i ^= (i & m) >> 11;
-    i *= 0x74dcb303u;
-    i ^= (i & m) >> 2;
-    i *= 0x9e501cc3u;
-    i ^= (i & m) >> 2;
-    i *= 0xc860a3dfu;
-    i &= m;
-    i ^= i >> 5;
+    i = fpo_sample_permute_round(i, p, m);
   } while (i >= l);
   i += ((p >> 16) * l) >> 16;
   return i >= l ? i - l : i;
