@@ -115,7 +115,7 @@ add_library(fpo_generator_core STATIC
   ${FPO_SCHEMA_CPP})
 target_link_libraries(fpo_generator_core
   PUBLIC fpo_torus fpo::runtime SQLite::SQLite3 Threads::Threads
-  PRIVATE fpo_analysis fpo_cgal fpo::warnings)
+  PRIVATE fpo_analysis fpo_cgal fpo_file_uri fpo::warnings)
 
 add_executable(fpo src/cmd/main.cpp)
 target_link_libraries(fpo PRIVATE fpo_generator_core fpo::warnings)

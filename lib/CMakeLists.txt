@@ -27,6 +27,11 @@ add_library(fpo_runtime
   src/tile.cpp)
 add_library(fpo::runtime ALIAS fpo_runtime)
 
+# The one internal header the generator shares with the runtime (a store
+# path as an SQLite file: URI). Build tree only: never installed or exported.
+add_library(fpo_file_uri INTERFACE)
+target_include_directories(fpo_file_uri INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/uri)
+
 target_include_directories(fpo_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

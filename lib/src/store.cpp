@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "sql.h"
+#include "uri/fpo_file_uri.h"
 
 namespace {
 
@@ -26,24 +27,9 @@ struct OpenError {
 
 std::string quoted(const std::string& path) { return "'" + path + "'"; }
 
-// A file: URI for `path`. Every byte outside the unreserved set and '/' is
-// percent-encoded, so '?', '#' and '%' in names cannot end the path early.
+// The store's read-only URI (fpo_file_uri.h encodes the path).
 std::string file_uri(const std::string& path, int flags) {
-  static const char hex[] = "0123456789ABCDEF";
-  // "file://" + an absolute path gives an empty authority even for "//x".
-  std::string uri = path.front() == '/' ? "file://" : "file:";
-  for (unsigned char c : path) {
-    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' ||
-                       c == '.' || c == '_' || c == '~' || c == '/';
-    if (plain) {
-      uri += static_cast<char>(c);
-    } else {
-      uri += '%';
-      uri += hex[c >> 4];
-      uri += hex[c & 0xf];
-    }
-  }
-  uri += "?mode=ro";
+  std::string uri = fpo::detail::file_uri(path) + "?mode=ro";
   if (flags & FPO_OPEN_IMMUTABLE) uri += "&immutable=1";
   return uri;
 }

@@ -131,15 +131,22 @@ TEST_F(MergeCli, UnusableShardIsRefusedBeforeAnyWrite) {
 TEST_F(MergeCli, DamagedShardContentsAreRefused) {
   ASSERT_EQ(run_fpo("merge --into " + target_ + " " + shard(1), dir_).exit_code, 0);
   const auto before = snapshot_store(target_);
-  const char* damage[] = {
+  struct Damage {
+    const char* statement;
+    const char* reason;  // what the message names
+  };
+  const Damage damage[] = {
       // The 3rd coordinate of the first set becomes a quiet NaN (bytes 16..23).
-      "UPDATE point_set SET points = substr(points, 1, 16) || x'000000000000F87F' || substr(points, 25) "
-      "WHERE set_id = (SELECT min(set_id) FROM point_set)",
-      "UPDATE point_set SET points = substr(points, 1, length(points) - 16), "
-      "n = n WHERE set_id = (SELECT max(set_id) FROM point_set)",
-      "UPDATE point_partition SET permutation = zeroblob(length(permutation)) "
-      "WHERE partition_id = (SELECT min(partition_id) FROM point_partition)"};
-  for (const char* statement : damage) {
+      {"UPDATE point_set SET points = substr(points, 1, 16) || x'000000000000F87F' || substr(points, 25) "
+       "WHERE set_id = (SELECT min(set_id) FROM point_set)",
+       "not a finite number"},
+      {"UPDATE point_set SET points = substr(points, 1, length(points) - 16), "
+       "n = n WHERE set_id = (SELECT max(set_id) FROM point_set)",
+       "bytes of points"},
+      {"UPDATE point_partition SET permutation = zeroblob(length(permutation)) "
+       "WHERE partition_id = (SELECT min(partition_id) FROM point_partition)",
+       "damaged"}};
+  for (const auto& [statement, reason] : damage) {
     SCOPED_TRACE(statement);
     const std::string copy = dir_.file("damaged.sqlite");
     ASSERT_EQ(std::system(("cp " + made_->file("shard0.sqlite") + " " + copy).c_str()), 0);
@@ -148,6 +155,7 @@ TEST_F(MergeCli, DamagedShardContentsAreRefused) {
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_NE(run.err.find("damaged"), std::string::npos) << run.err;
     EXPECT_NE(run.err.find("not merged"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(reason), std::string::npos) << run.err;
     EXPECT_EQ(snapshot_store(target_), before);
   }
 }

@@ -4,6 +4,7 @@
 // guarantee, and the irregularity measures on sets of known regularity.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 
 #include "analysis/baselines/baselines.h"
@@ -43,6 +44,23 @@ TEST(StratifiedFpo, NrooksIsExactlyNrooksAndNeverBelowTheClamp) {
       EXPECT_GE(set.quality.delta_min, clamped.quality.delta_min) << n;
       EXPECT_GT(set.quality.delta_avg, clamped.quality.delta_avg) << n;
       EXPECT_EQ(set.quality.delta_min, measure_quality(set.points).delta_min);
+    }
+  }
+}
+
+// A coordinate stays in its stratum as a double and as the float32 a
+// renderer holds, also for offsets within a float's rounding of an edge.
+TEST(StratifiedFpo, StratumCoordinateStaysInsideInDoubleAndFloat) {
+  const double offsets[] = {0.0, 1e-12, 0.25, 0.5, 1 - 1e-12, std::nextafter(1.0, 0.0)};
+  for (const std::uint32_t n : {3u, 16u, 100u, 256u, 1000u, 4096u, 1u << 20}) {
+    for (const std::uint32_t a : {0u, 1u, n / 3, n / 2, n - 2, n - 1}) {
+      for (const double o : offsets) {
+        const double x = stratum_coordinate(a, o, n);
+        const float f = static_cast<float>(x);
+        EXPECT_TRUE(x >= 0 && x < 1 && f < 1.0f) << n << ' ' << a << ' ' << o;
+        EXPECT_EQ(analysis::exact_stratum(x, n), a) << n << ' ' << a << ' ' << o;
+        EXPECT_EQ(analysis::exact_stratum(static_cast<double>(f), n), a) << n << ' ' << a << ' ' << o;
+      }
     }
   }
 }

@@ -16,15 +16,6 @@ namespace {
 
 constexpr double kEps = 1e-12;  // relative gain below which a move is noise
 
-// (a + o) / n inside [a/n, (a+1)/n) exactly.
-double stratum_coordinate(std::uint32_t a, double o, std::uint32_t n) {
-  const double nd = n;
-  double x = (a + o) / nd;
-  while (x >= 1 || analysis::exact_stratum(x, n) > a) x = std::nextafter(x, 0.0);
-  while (analysis::exact_stratum(x, n) < a) x = std::nextafter(x, 1.0);
-  return x;
-}
-
 double torus_d2(const Point2& p, const Point2& q) {
   double dx = std::fabs(p.x - q.x), dy = std::fabs(p.y - q.y);
   dx = std::min(dx, 1 - dx);
@@ -329,6 +320,22 @@ unsigned common_prefix(std::uint32_t p, std::uint32_t q, unsigned m) {
 }
 
 }  // namespace
+
+double stratum_coordinate(std::uint32_t a, double o, std::uint32_t n) {
+  double x = (a + o) / static_cast<double>(n);
+  while (x >= 1 || analysis::exact_stratum(x, n) > a) x = std::nextafter(x, 0.0);
+  while (analysis::exact_stratum(x, n) < a) x = std::nextafter(x, 1.0);
+  // Renderers and the runtime's tables hold float32: a coordinate that
+  // rounds to nearest into a neighbouring stratum (within half a float ulp
+  // of an edge) moves to the nearest float inside its own. Others keep
+  // their double bits.
+  const auto float_stratum = [n](float f) { return analysis::exact_stratum(static_cast<double>(f), n); };
+  float f = static_cast<float>(x);
+  if (f < 1.0f && float_stratum(f) == a) return x;
+  while (f >= 1.0f || float_stratum(f) > a) f = std::nextafter(f, 0.0f);
+  while (float_stratum(f) < a) f = std::nextafter(f, 1.0f);
+  return static_cast<double>(f);
+}
 
 PointList rank_clamped(const PointList& points) { return clamped_state(points).points(); }
 

@@ -49,6 +49,11 @@ struct StratifiedReport {
   std::string stop_reason;  // "converged", "fixed-point", "max-passes"
 };
 
+// The coordinate (a + o) / n of offset o in [0,1) in stratum a of n, inside
+// [a/n, (a+1)/n) exactly both as a double and rounded to float32 (so a set
+// stays stratified in a renderer's float32 too). Needs n <= 2^23.
+double stratum_coordinate(std::uint32_t a, double o, std::uint32_t n);
+
 // The rank clamp: each point is clamped into the 1/n column of its x rank and
 // the 1/n row of its y rank (ties by index): the crudest n-rooks set near
 // `points` (a baseline of the stratified comparison).

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fpo_file_uri.h"
 #include "store/sqlite_statement.h"
 
 namespace fpo::gen {
@@ -18,7 +19,7 @@ class Attached {
  public:
   Attached(sqlite3* db, const std::string& path) : db_(db) {
     // As a literal path (never a URI), read-only.
-    const std::string uri = literal_file_uri(path) + "?mode=ro";
+    const std::string uri = fpo::detail::file_uri(path) + "?mode=ro";
     Statement attach(db, "ATTACH DATABASE ?1 AS shard");
     attach.bind(1, std::string_view(uri));
     attach.step();

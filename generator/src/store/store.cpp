@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "fpo_file_uri.h"
 #include "store/schema_sql.h"
 #include "store/sqlite_statement.h"
 #include "store/utc_time.h"
@@ -87,6 +88,7 @@ PointList decode_points(std::string_view blob, std::uint32_t n) {
               << (8 * byte);
     double value;
     std::memcpy(&value, &bits, sizeof value);
+    if (!std::isfinite(value)) throw StoreError("damaged set: a coordinate that is not a finite number");
     if (!(value >= 0 && value < 1)) throw StoreError("damaged set: a coordinate outside [0,1)");
     return value;
   };
@@ -145,26 +147,6 @@ std::string directory_write_problem(const std::string& path) {
 
 }  // namespace
 
-// The path as a file: URI, every byte outside the unreserved set and '/'
-// percent-encoded: a store argument is always a file path, never an SQLite
-// URI ("file:x.sqlite" names a file of that name), as in the runtime library.
-std::string literal_file_uri(const std::string& path) {
-  static const char hex[] = "0123456789ABCDEF";
-  std::string uri = !path.empty() && path.front() == '/' ? "file://" : "file:";
-  for (const unsigned char c : path) {
-    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' ||
-                       c == '.' || c == '_' || c == '~' || c == '/';
-    if (plain) {
-      uri += static_cast<char>(c);
-    } else {
-      uri += '%';
-      uri += hex[c >> 4];
-      uri += hex[c & 0xf];
-    }
-  }
-  return uri;
-}
-
 Store Store::open(const std::string& path, Mode mode) {
   struct stat info {};
   const bool exists = ::stat(path.c_str(), &info) == 0;
@@ -179,7 +161,7 @@ Store Store::open(const std::string& path, Mode mode) {
   }
   sqlite3* db = nullptr;
   const int flags = (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_URI;
-  const int rc = sqlite3_open_v2(literal_file_uri(path).c_str(), &db, flags, nullptr);
+  const int rc = sqlite3_open_v2(fpo::detail::file_uri(path).c_str(), &db, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string reason = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     sqlite3_close(db);

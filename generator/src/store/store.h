@@ -70,18 +70,14 @@ struct OrderRecord {
 
 // Points as the store keeps them: n x (x, y) little-endian float64.
 std::string encode_points(const PointList& points);
-// Throws StoreError if the size is not 16 * n or a value lies outside [0,1).
+// Throws StoreError if the size is not 16 * n or a value is not finite or lies
+// outside [0,1).
 PointList decode_points(std::string_view blob, std::uint32_t n);
 
 // Permutations as the store keeps them: n x uint32 little-endian.
 std::string encode_permutation(const Permutation& permutation);
 // Throws StoreError unless the size is 4 * n and every index below n occurs once.
 Permutation decode_permutation(std::string_view blob, std::uint32_t n);
-
-// `path` as an SQLite file: URI that names exactly that file: every byte
-// outside the unreserved set and '/' percent-encoded. A store argument is
-// always a path, never a URI (docs/store-promises.md).
-std::string literal_file_uri(const std::string& path);
 
 class Store {
  public:
