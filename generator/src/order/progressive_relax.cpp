@@ -71,6 +71,39 @@ bool circumcentre(const Point2& a, const Point2& b, const Point2& c, Point2& out
   return true;
 }
 
+// Compass search: from offset `at` of value `best`, step to the best of the
+// eight compass neighbours at distance `step` when it improves, else halve the
+// step; at most `iterations` rounds, until the step falls to `min_step`.
+template <class Eval>
+void compass_search(Point2& at, double& best, double step, int iterations, double min_step, Eval eval) {
+  static const double kDirs[8][2] = {{1, 0},
+                                     {-1, 0},
+                                     {0, 1},
+                                     {0, -1},
+                                     {0.7071067811865476, 0.7071067811865476},
+                                     {-0.7071067811865476, 0.7071067811865476},
+                                     {0.7071067811865476, -0.7071067811865476},
+                                     {-0.7071067811865476, -0.7071067811865476}};
+  for (int iteration = 0; iteration < iterations && step > min_step; ++iteration) {
+    double local = best;
+    Point2 next = at;
+    for (const auto& dir : kDirs) {
+      const double dx = at.x + step * dir[0], dy = at.y + step * dir[1];
+      const double v = eval(dx, dy);
+      if (v > local) {
+        local = v;
+        next = {dx, dy};
+      }
+    }
+    if (local > best) {
+      best = local;
+      at = next;
+    } else {
+      step *= 0.5;
+    }
+  }
+}
+
 class Relaxer {
  public:
   static constexpr double kMinReach = 0.5;
@@ -195,32 +228,13 @@ class Relaxer {
           }
         }
     // Compass search around the best start.
-    double step = 0.25 * std::sqrt(closest[0].first) * std::sqrt(1.0 / neighbours_[closest[0].second].inv_w2);
-    static const double kDirs[8][2] = {{1, 0},
-                                       {-1, 0},
-                                       {0, 1},
-                                       {0, -1},
-                                       {0.7071067811865476, 0.7071067811865476},
-                                       {-0.7071067811865476, 0.7071067811865476},
-                                       {0.7071067811865476, -0.7071067811865476},
-                                       {-0.7071067811865476, -0.7071067811865476}};
-    for (int iteration = 0; iteration < 40 && step > 1e-4 * reach; ++iteration) {
-      double local = best;
-      Point2 next = at;
-      for (const auto& dir : kDirs) {
-        const double v = eval(at.x + step * dir[0], at.y + step * dir[1]);
-        if (v > local) {
-          local = v;
-          next = {at.x + step * dir[0], at.y + step * dir[1]};
-        }
-      }
-      if (local > best) {
-        best = local;
-        at = next;
-      } else {
-        step *= 0.5;
-      }
-    }
+    const double step = 0.25 * std::sqrt(closest[0].first) * std::sqrt(1.0 / neighbours_[closest[0].second].inv_w2);
+    compass_search(at, best, step, 40, 1e-4 * reach, eval);
+    return move_if_gained(i, x0, at, best, start);
+  }
+
+  // Moves point i from x0 by `at` if `best` gains on `start`.
+  bool move_if_gained(std::uint32_t i, Point2 x0, Point2 at, double best, double start) {
     if (!(best > start * (1 + 1e-12))) return false;
     grid_.erase(i);
     points_[i] = {wrap01(x0.x + at.x), wrap01(x0.y + at.y)};
@@ -275,39 +289,13 @@ class Relaxer {
     double best = start;
     Point2 at{0, 0};
     const NearestMember nearest = grid_.nearest(x0, i);
-    double step = 0.2 * std::sqrt(nearest.distance2);
-    static const double kDirs[8][2] = {{1, 0},
-                                       {-1, 0},
-                                       {0, 1},
-                                       {0, -1},
-                                       {0.7071067811865476, 0.7071067811865476},
-                                       {-0.7071067811865476, 0.7071067811865476},
-                                       {0.7071067811865476, -0.7071067811865476},
-                                       {-0.7071067811865476, -0.7071067811865476}};
-    for (int iteration = 0; iteration < 24 && step > 1e-3 * std::sqrt(nearest.distance2); ++iteration) {
-      double local = best;
-      Point2 next = at;
-      for (const auto& dir : kDirs) {
-        const double dx = at.x + step * dir[0], dy = at.y + step * dir[1];
-        if (dx * dx + dy * dy > reach * reach) continue;
-        const double v = spread_value(li, dx, dy, floor2, cap);
-        if (v > local) {
-          local = v;
-          next = {dx, dy};
-        }
-      }
-      if (local > best) {
-        best = local;
-        at = next;
-      } else {
-        step *= 0.5;
-      }
-    }
-    if (!(best > start * (1 + 1e-12))) return false;
-    grid_.erase(i);
-    points_[i] = {wrap01(x0.x + at.x), wrap01(x0.y + at.y)};
-    grid_.insert(i);
-    return true;
+    // Offsets beyond reach score -1, below any start (start >= 0).
+    compass_search(at, best, 0.2 * std::sqrt(nearest.distance2), 24, 1e-3 * std::sqrt(nearest.distance2),
+                   [&](double dx, double dy) {
+                     if (dx * dx + dy * dy > reach * reach) return -1.0;
+                     return spread_value(li, dx, dy, floor2, cap);
+                   });
+    return move_if_gained(i, x0, at, best, start);
   }
 
   PointList points_;
