@@ -21,3 +21,9 @@ target_link_libraries(bench_runtime PRIVATE fpo::runtime SQLite::SQLite3)
 target_include_directories(bench_runtime PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_runtime PRIVATE
   FPO_SCHEMA_SQL_PATH="${PROJECT_SOURCE_DIR}/data-schema/schema.sql")
+
+# CPU time per small-n set (scripts/bench-small-n): a plain program, not Google Benchmark.
+if(FPO_BUILD_GENERATOR)
+  add_executable(bench_small_n bench_small_n.cpp)
+  target_link_libraries(bench_small_n PRIVATE fpo_generator_core fpo::warnings)
+endif()

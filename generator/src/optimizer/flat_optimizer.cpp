@@ -20,16 +20,21 @@ constexpr std::size_t kMinQueued = 256;
 
 }  // namespace
 
-FlatOptimizer::FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope)
-    : triangulation_(points, faces),
+FlatOptimizer::FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope,
+                             TorusTriangulation::Validity validity)
+    : triangulation_(points, faces, validity),
       scope_(scope),
       stamps_(triangulation_.face_capacity(), 0),
       radius2_(triangulation_.face_capacity(), 0) {
+  if (validity == TorusTriangulation::Validity::SmallCircles && scope != SearchScope::Global)
+    throw std::invalid_argument("the small-circle flat triangulation needs the global search");
   if (scope_ == SearchScope::Global) rebuild_queue();
 }
 
 void FlatOptimizer::set_scope(SearchScope scope) {
   if (scope == scope_) return;
+  if (triangulation_.validity() == TorusTriangulation::Validity::SmallCircles)
+    throw std::logic_error("the small-circle flat triangulation needs the global search");
   scope_ = scope;
   if (scope == SearchScope::Global) {
     rebuild_queue();
@@ -56,6 +61,7 @@ void FlatOptimizer::rebuild_queue() {
     radius2_[f] = triangulation_.circle(f).radius2;
   }
   refill_queue();
+  largest_radius2_bound_ = largest_queued_circle().radius2;
 }
 
 void FlatOptimizer::refill_queue() {
@@ -106,7 +112,11 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   //  4. Queue the faces of the new star (Global).
   // A step that would leave the 1-sheeted covering throws LeavesOneSheet
   // before any point changed.
-  if (broken_) throw std::logic_error("FlatOptimizer used after it left the 1-sheeted covering");
+  if (broken_) throw std::logic_error("FlatOptimizer used after it left its validity condition");
+  // Small circles: the removal needs every circle below radius 1/4 now.
+  if (triangulation_.validity() == TorusTriangulation::Validity::SmallCircles &&
+      largest_queued_circle().radius2 >= kSmallCircleLimit2)
+    throw LeavesOneSheet();  // nothing changed
   MoveReport report;
   bool star_too_big = false;
   const double before2 = triangulation_.squared_mindist(index, star_too_big);
@@ -122,6 +132,7 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     const QueueEntry& top = largest_queued_circle();
     best = top.face;
     best_radius2 = top.radius2;
+    largest_radius2_bound_ = best_radius2;
   } else if (star_too_big) {
     // CGAL removes such a star in its 9-sheeted covering, where the CGAL
     // optimizer's hole search is global: do the same.

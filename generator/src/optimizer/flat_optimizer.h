@@ -21,12 +21,21 @@ namespace fpo::gen {
 
 class FlatOptimizer {
  public:
+  // The move would leave the triangulation's validity condition (the
+  // 1-sheeted covering, or with Validity::SmallCircles circles below 1/4).
   struct LeavesOneSheet : std::runtime_error {
-    LeavesOneSheet() : std::runtime_error("the move would leave the 1-sheeted covering") {}
+    LeavesOneSheet() : std::runtime_error("the move would leave the flat triangulation's validity condition") {}
   };
 
-  // `faces` triangulate `points` (FarthestPointOptimizer::export_faces).
-  FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope);
+  // With Validity::SmallCircles (Global scope only) a move is refused before
+  // its removal while the largest circle's radius^2 is at least this: 1/16
+  // (radius 1/4, torus_triangulation.h) less a margin for its rounding.
+  static constexpr double kSmallCircleLimit2 = 0.0625 * (1 - 1e-9);
+
+  // `faces` triangulate `points` (FarthestPointOptimizer::export_faces,
+  // TiledFarthestPointOptimizer::export_faces).
+  FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope,
+                TorusTriangulation::Validity validity = TorusTriangulation::Validity::OneSheet);
 
   SearchScope scope() const { return scope_; }
   void set_scope(SearchScope scope);
@@ -45,6 +54,10 @@ class FlatOptimizer {
   const OptimizerCounters& counters() const { return counters_; }
   EdgeMindists edge_mindists() const;
   const TorusTriangulation& triangulation() const { return triangulation_; }
+  // Global scope: an upper bound of the largest empty circle's radius^2, the
+  // largest circle seen after the last removal (a re-insertion only shrinks
+  // circles), or at the start. Still valid after LeavesOneSheet.
+  double largest_radius2_bound() const { return largest_radius2_bound_; }
 
   // The triangulation's check(), the points in [0,1), and (Global) the queue
   // top against the largest circle by brute force. "" when all hold.
@@ -79,6 +92,7 @@ class FlatOptimizer {
   std::vector<double> radius2_;        // per face: its circle's radius^2 when stamped (Global scope)
   std::vector<double> scratch_;        // refill_queue's selection
   std::uint64_t next_stamp_ = 1;
+  double largest_radius2_bound_ = 0;
   OptimizerCounters counters_;
   bool broken_ = false;
   std::vector<std::uint32_t> hole_, star_;

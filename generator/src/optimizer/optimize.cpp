@@ -10,7 +10,7 @@
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/restarts.h"
-#include "optimizer/tiled_optimizer.h"
+#include "optimizer/small_n_engine.h"
 #include "torus/spatial_order.h"
 #include "util/json_writer.h"
 
@@ -92,7 +92,7 @@ namespace {
 // The periodic engine's scope for the variant; the tiled engine always
 // searches globally.
 void set_scope_for(FpoEngine& optimizer, SearchScope scope) { optimizer.set_scope(scope); }
-void set_scope_for(TiledFarthestPointOptimizer&, SearchScope) {}
+void set_scope_for(SmallNEngine&, SearchScope) {}
 
 // A run creeping towards a limit below the target: over the last three
 // windows of K passes the gains of delta_X shrink geometrically (g1 < g2 / 2),
@@ -200,7 +200,7 @@ OptimizeResult optimize(const PointList& start, const StopRule& rule, const Opti
                         const std::function<void(const PassProgress&)>& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
   if (uses_tiled_engine(start.size())) {
-    TiledFarthestPointOptimizer optimizer(start);
+    SmallNEngine optimizer(start);
     return run_passes(optimizer, rule, options, on_pass, t0);
   }
   FpoEngine optimizer(start, options.variant == Variant::Local ? SearchScope::Local : SearchScope::Global,

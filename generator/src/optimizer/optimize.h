@@ -99,9 +99,10 @@ struct OptimizeResult {
 // Measures points with the runtime library's exact measure; throws on failure.
 fpo_quality measure_quality(const PointList& points);
 
-// Sets with fewer points than this are optimized by the tiled engine
-// (optimizer/tiled_optimizer.h, global search for every variant), the rest by the
-// periodic one (optimizer/farthest_point_optimizer.h). docs/small-n.md.
+// Sets with fewer points than this are optimized by the small-n engine
+// (optimizer/small_n_engine.h: the flat triangulation where its small-circle
+// condition holds, the tiled engine elsewhere; global search for every
+// variant), the rest by FpoEngine (optimizer/fpo_engine.h). docs/small-n.md.
 inline constexpr std::size_t kTiledEngineBelowN = 128;
 bool uses_tiled_engine(std::size_t n);
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "optimizer/move_rule.h"
+#include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
 namespace {
@@ -147,7 +148,7 @@ struct TiledFarthestPointOptimizer::Impl {
   std::vector<BoundaryEdge> boundary;
   std::vector<Face_handle> hole;
 
-  explicit Impl(const PointList& start);
+  explicit Impl(const PointList& start, double start_margin = 1);
 
   bool in_margin(const Point2& q) const {
     return q.x >= -margin && q.x < 1 + margin && q.y >= -margin && q.y < 1 + margin;
@@ -189,7 +190,8 @@ struct TiledFarthestPointOptimizer::Impl {
   MoveReport move(std::uint32_t index);
 };
 
-TiledFarthestPointOptimizer::Impl::Impl(const PointList& start) : points(start), copies(start.size()) {
+TiledFarthestPointOptimizer::Impl::Impl(const PointList& start, double start_margin)
+    : points(start), copies(start.size()) {
   if (start.size() < 2) throw std::invalid_argument("FPO needs at least 2 points");
   if (start.size() > (1u << 20)) throw std::invalid_argument("too many points for the tiled engine");
   for (const Point2& p : start)
@@ -207,11 +209,16 @@ TiledFarthestPointOptimizer::Impl::Impl(const PointList& start) : points(start),
     if (start[by_position[k]] == start[by_position[k - 1]]) repeat[by_position[k]] = true;
 
   // With every copy present (margin 1) each circle centred in the square is
-  // a true empty circle of the torus (radii are below sqrt(2)/2 < 1).
+  // a true empty circle of the torus (radii are below sqrt(2)/2 < 1). A
+  // smaller margin >= the largest circle's radius shows that circle (and
+  // update_bound_and_margin grows the margin if it is below twice that).
   std::vector<std::uint32_t> placed;
   for (std::uint32_t i = 0; i < start.size(); ++i)
     if (!repeat[i]) placed.push_back(i);
-  build(placed, 1);
+  if (!(start_margin > 0)) throw std::invalid_argument("the tiled engine's margin must be positive");
+  if (start_margin < 1 && placed.size() != start.size())
+    throw std::invalid_argument("a tiled start with a margin below 1 must have distinct points");
+  build(placed, start_margin);
   for (std::uint32_t i = 0; i < start.size(); ++i) {
     if (!repeat[i]) continue;
     const QueueEntry* best = largest_circle();
@@ -402,6 +409,8 @@ MoveReport TiledFarthestPointOptimizer::Impl::move(std::uint32_t index) {
 
 TiledFarthestPointOptimizer::TiledFarthestPointOptimizer(const PointList& start)
     : impl_(std::make_unique<Impl>(start)) {}
+TiledFarthestPointOptimizer::TiledFarthestPointOptimizer(const PointList& start, double margin)
+    : impl_(std::make_unique<Impl>(start, margin)) {}
 TiledFarthestPointOptimizer::~TiledFarthestPointOptimizer() = default;
 
 std::size_t TiledFarthestPointOptimizer::run_pass() {
@@ -422,6 +431,8 @@ std::size_t TiledFarthestPointOptimizer::run_pass(const std::vector<std::uint32_
   return moved;
 }
 
+void TiledFarthestPointOptimizer::end_pass() { impl_->update_bound_and_margin(true); }
+
 MoveReport TiledFarthestPointOptimizer::move_point(std::uint32_t index) {
   if (index >= impl_->points.size()) throw std::out_of_range("point index out of range");
   return impl_->move(index);
@@ -431,6 +442,40 @@ std::size_t TiledFarthestPointOptimizer::size() const { return impl_->points.siz
 const PointList& TiledFarthestPointOptimizer::points() const { return impl_->points; }
 const TiledCounters& TiledFarthestPointOptimizer::counters() const { return impl_->counters; }
 double TiledFarthestPointOptimizer::margin() const { return impl_->margin; }
+
+bool TiledFarthestPointOptimizer::export_faces(std::vector<TorusFace>& faces) const {
+  // Each torus face once: the plane's copy whose corner of the smallest
+  // point index is that point's original. Every face touching an original
+  // lies within the margin's exact part (its circle is at most the largest,
+  // and m >= 2R), so these are the torus's Delaunay faces.
+  const Impl& m = *impl_;
+  faces.clear();
+  const std::size_t n = m.points.size();
+  faces.reserve(2 * n);
+  for (auto f = m.triangulation.finite_faces_begin(); f != m.triangulation.finite_faces_end(); ++f) {
+    const CopyInfo c[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    int first = 0;
+    if (c[1].point < c[first].point) first = 1;
+    if (c[2].point < c[first].point) first = 2;
+    if (c[first].copy != kOriginal) continue;
+    TorusFace face{};
+    for (int i = 0; i < 3; ++i) {
+      face.vertex[i] = c[i].point;
+      face.offset[i] = {static_cast<std::int8_t>(copy_dx(c[i].copy)), static_cast<std::int8_t>(copy_dy(c[i].copy))};
+    }
+    // Two copies of one point in a face: not a triangulation the flat one takes.
+    if (face.vertex[0] == face.vertex[1] || face.vertex[1] == face.vertex[2] || face.vertex[2] == face.vertex[0]) {
+      faces.clear();
+      return false;
+    }
+    faces.push_back(face);
+  }
+  if (faces.size() != 2 * n) {
+    faces.clear();
+    return false;
+  }
+  return true;
+}
 
 EdgeMindists TiledFarthestPointOptimizer::edge_mindists() const {
   EdgeMindists result;

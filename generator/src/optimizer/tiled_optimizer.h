@@ -42,6 +42,12 @@ class TiledFarthestPointOptimizer {
   // (each repeat goes to the farthest point at once). Throws
   // std::invalid_argument otherwise.
   explicit TiledFarthestPointOptimizer(const PointList& start);
+  // Starts from `start` (distinct points) with a margin of `margin` (capped
+  // at 1) instead of 1: cheaper when the caller knows an upper bound R of
+  // the largest empty circle's radius (any margin >= R shows that circle, and
+  // the engine then keeps its margin >= 2.1 R as usual). small_n_engine.h
+  // passes a multiple of the flat triangulation's bound.
+  TiledFarthestPointOptimizer(const PointList& start, double margin);
   ~TiledFarthestPointOptimizer();
   TiledFarthestPointOptimizer(const TiledFarthestPointOptimizer&) = delete;
   TiledFarthestPointOptimizer& operator=(const TiledFarthestPointOptimizer&) = delete;
@@ -51,6 +57,9 @@ class TiledFarthestPointOptimizer {
   // Moves the points in `order` (indices below size()) in that order.
   std::size_t run_pass(const std::vector<std::uint32_t>& order);
   MoveReport move_point(std::uint32_t index);
+  // What run_pass does after its moves: shrinks the margin if it is more
+  // than needed. For callers that run a pass by move_point.
+  void end_pass();
 
   std::size_t size() const;
   const PointList& points() const;
@@ -60,6 +69,12 @@ class TiledFarthestPointOptimizer {
   EdgeMindists edge_mindists() const;
   // The current margin m (1 means all nine copies of every point).
   double margin() const;
+
+  // The faces of the torus triangulation (each once, corners counterclockwise
+  // with their offsets, in the plane's Delaunay order), for the flat
+  // triangulation; false (and no faces) if a face holds two copies of one
+  // point. O(n).
+  bool export_faces(std::vector<TorusFace>& faces) const;
 
   // Checks the triangulation (CGAL is_valid), that every point and each of
   // its copies inside the margin is a vertex at its position, that the

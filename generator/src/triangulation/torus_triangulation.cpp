@@ -20,14 +20,15 @@ void normalize(TorusOffset o[3]) {
 
 }  // namespace
 
-TorusTriangulation::TorusTriangulation(const PointList& points, const std::vector<TorusFace>& faces)
-    : points_(points), corner_of_(points.size(), kNone) {
+TorusTriangulation::TorusTriangulation(const PointList& points, const std::vector<TorusFace>& faces, Validity validity)
+    : validity_(validity), points_(points), corner_of_(points.size(), kNone) {
   const std::size_t n = points.size();
   if (faces.size() != 2 * n) throw std::invalid_argument("a torus triangulation has 2n faces");
   vertex_.resize(3 * faces.size());
   offset_.resize(3 * faces.size());
   adj_.assign(3 * faces.size(), kNone);
   mark_.assign(faces.size(), 0);
+  mark_po_.assign(faces.size(), TorusOffset{});
   for (std::uint32_t f = 0; f < faces.size(); ++f) {
     TorusOffset o[3] = {faces[f].offset[0], faces[f].offset[1], faces[f].offset[2]};
     normalize(o);
@@ -108,6 +109,7 @@ std::uint32_t TorusTriangulation::new_face() {
   offset_.insert(offset_.end(), 3, TorusOffset{});
   adj_.insert(adj_.end(), 3, kNone);
   mark_.push_back(0);
+  mark_po_.push_back(TorusOffset{});
   return f;
 }
 
@@ -134,6 +136,7 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
     do {
       star_faces_.push_back(f);
       const TorusOffset ov = offset_[3 * f + i];
+      if (vertex_[3 * f + ccw(i)] == v) return false;  // v next to its own copy: nothing changed yet
       link_.push_back({vertex_[3 * f + ccw(i)], offset_[3 * f + ccw(i)] - ov, adj_[3 * f + i]});
       const std::uint32_t half = adj_[3 * f + static_cast<std::uint32_t>(ccw(i))];
       f = half / 3;
@@ -159,7 +162,7 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
     for (int q = next(nx); ear && q != prev; q = next(q))
       ear = torus_side_of_circle(P(prev), P(mid), P(nx), P(q), O(prev), O(mid), O(nx), O(q)) <= 0;
     if (ear) {
-      if (edge_too_long_for_one_sheet(P(prev), O(prev), P(nx), O(nx))) return false;
+      if (validity_ == Validity::OneSheet && edge_too_long_for_one_sheet(P(prev), O(prev), P(nx), O(nx))) return false;
       ears_.push_back({prev, mid, nx});
       next_in_polygon_[static_cast<std::size_t>(prev)] = nx;
       --remaining;
@@ -219,19 +222,26 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
   conflicts_.clear();
   boundary_.clear();
   mark_[f] = in;
+  mark_po_[f] = po;
   conflicts_.push_back({f, po});
   for (std::size_t k = 0; k < conflicts_.size(); ++k) {
     const Conflict c = conflicts_[k];
     for (int e = 0; e < 3; ++e) {
       const std::uint32_t half = adj_[3 * c.f + e];
       const std::uint32_t h = half / 3;
-      if (mark_[h] == in) continue;
       const std::uint32_t ca = 3 * c.f + static_cast<std::uint32_t>(ccw(e)),
                           cb = 3 * c.f + static_cast<std::uint32_t>(cw(e));
-      if (mark_[h] != out) {
-        // The shared vertex a sits at corner cw(j) of h: move the point's offset into h's frame.
-        const std::uint32_t ha = 3 * h + static_cast<std::uint32_t>(cw(static_cast<int>(half % 3)));
-        const TorusOffset poh = c.po + (offset_[ha] - offset_[ca]);
+      // The shared vertex a sits at corner cw(j) of h: move the point's offset into h's frame.
+      const std::uint32_t ha = 3 * h + static_cast<std::uint32_t>(cw(static_cast<int>(half % 3)));
+      const TorusOffset poh = c.po + (offset_[ha] - offset_[ca]);
+      if (mark_[h] == in || mark_[h] == out) {
+        // A face met again in another periodic copy: the region and its
+        // neighbours wrap around the torus, which the plane's operation below
+        // cannot express. Nothing has changed yet.
+        if (mark_po_[h] != poh) return false;
+        if (mark_[h] == in) continue;
+      } else {
+        mark_po_[h] = poh;
         if (side_of_circle(h, p, poh) > 0) {
           mark_[h] = in;
           conflicts_.push_back({h, poh});
@@ -242,8 +252,9 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
       boundary_.push_back({vertex_[ca], vertex_[cb], offset_[ca], offset_[cb], c.po, half});
     }
   }
-  for (const BoundaryEdge& b : boundary_)
-    if (edge_too_long_for_one_sheet(p, b.op, points_[b.a], b.oa)) return false;
+  if (validity_ == Validity::OneSheet)
+    for (const BoundaryEdge& b : boundary_)
+      if (edge_too_long_for_one_sheet(p, b.op, points_[b.a], b.oa)) return false;
 
   // Commit: one face (a, b, v) per boundary edge a->b.
   points_[v] = p;

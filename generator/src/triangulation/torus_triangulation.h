@@ -16,6 +16,17 @@
 // and no vertex meets itself. Operations plan first and commit only if the
 // result keeps the condition; otherwise they return false and change nothing.
 //
+// A second condition serves small n (optimizer/small_n_engine.h), where
+// well-spread sets have edges beyond the covering criterion: every empty
+// circle's radius below 1/4 before a removal (Validity::SmallCircles; the
+// caller checks it, FlatOptimizer does). Then a vertex's star and the faces
+// around it lie within 1/2 of it, so they and their periodic copies are
+// disjoint, and every circle after the removal has radius below 1/2 (a new
+// circle of radius r holds the removed point, and the half of it away from
+// that point, radius r/2, was empty before), so no circle holds two copies of
+// one point: every operation is the plane's, once per copy. An insertion
+// checks the rest as it floods (a face reached in two copies refuses it).
+//
 // All decisions use exact predicates (torus_predicates.h). Points that are
 // exactly cocircular are resolved without symbolic perturbation (a point on a
 // circle is not in conflict), so such ties may triangulate differently from
@@ -42,10 +53,18 @@ class TorusTriangulation {
  public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
+  // Which validity condition the operations keep (see above).
+  enum class Validity {
+    OneSheet,      // CGAL's 1-sheeted covering: every new edge^2 <= kOneSheetEdge2
+    SmallCircles,  // the caller keeps every circle's radius below 1/4 before a removal
+  };
+
   // Takes a complete periodic triangulation (every vertex of `points` used,
   // every edge shared by exactly two faces). Throws std::invalid_argument
   // when the faces do not form one.
-  TorusTriangulation(const PointList& points, const std::vector<TorusFace>& faces);
+  TorusTriangulation(const PointList& points, const std::vector<TorusFace>& faces,
+                     Validity validity = Validity::OneSheet);
+  Validity validity() const { return validity_; }
 
   std::size_t number_of_vertices() const { return points_.size(); }
   std::size_t face_capacity() const { return vertex_.size() / 3; }
@@ -72,7 +91,7 @@ class TorusTriangulation {
 
   // Removes vertex v and fills its hole with Delaunay faces, whose indices
   // go to `hole`. Returns false (and changes nothing) if a new edge would
-  // leave the 1-sheeted covering.
+  // leave the 1-sheeted covering (OneSheet), or v is its own neighbour.
   // `v_offset` receives the offset of v's old position in the frame of
   // hole.front() (where re-inserting it restores the star).
   bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset);
@@ -80,7 +99,8 @@ class TorusTriangulation {
   // Inserts point index v (not a vertex now) at position p in [0,1)^2, whose
   // copy p + po in the frame of face f lies strictly inside f's circle. The
   // faces created (all incident to v) go to `star`. Returns false (and changes
-  // nothing) if a new edge would leave the 1-sheeted covering. If p lies only
+  // nothing) if a new edge would leave the 1-sheeted covering (OneSheet), or
+  // the conflict region meets itself in two periodic copies. If p lies only
   // on f's circle (cocircular points), it starts from the face holding p.
   bool insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star);
 
@@ -138,6 +158,7 @@ class TorusTriangulation {
     return torus_side_of_circle(points_[v[0]], points_[v[1]], points_[v[2]], p, o[0], o[1], o[2], po);
   }
 
+  Validity validity_;
   PointList points_;
   std::vector<std::uint32_t> vertex_;     // 3 per face; kNone for a free face
   std::vector<TorusOffset> offset_;       // 3 per face
@@ -145,6 +166,7 @@ class TorusTriangulation {
   std::vector<std::uint32_t> corner_of_;  // per vertex: one corner 3f+i, kNone if removed
   std::vector<std::uint32_t> free_;       // free face indices
   std::vector<std::uint32_t> mark_;       // per face: conflict flood epochs
+  std::vector<TorusOffset> mark_po_;      // per face: the point's offset in its frame when marked
   std::uint32_t epoch_ = 0;
 
   // Scratch, kept to avoid allocation per operation.

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "optimizer/small_n_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "optimizer/flat_optimizer.h"
+#include "optimizer/tiled_optimizer.h"
+#include "triangulation/torus_triangulation.h"
+
+namespace fpo::gen {
+namespace {
+
+// A tiled engine rebuilt from the flat triangulation's points starts with
+// this many times the bound of the largest empty circle as its margin: it
+// must be at least that circle's radius; the tiled engine keeps 2.1 R and
+// grows by 1.3 when short, so this first margin is already its own.
+constexpr double kRebuildMarginPerRadius = 2 * 1.05 * 1.3;
+
+}  // namespace
+
+SmallNEngine::SmallNEngine(const PointList& start) : tiled_(std::make_unique<TiledFarthestPointOptimizer>(start)) {
+  try_flat();
+}
+
+SmallNEngine::~SmallNEngine() = default;
+
+void SmallNEngine::try_flat() {
+  std::vector<TorusFace> faces;
+  if (!tiled_->export_faces(faces)) return;
+  std::unique_ptr<FlatOptimizer> flat;
+  try {
+    flat = std::make_unique<FlatOptimizer>(tiled_->points(), faces, SearchScope::Global,
+                                           TorusTriangulation::Validity::SmallCircles);
+  } catch (const std::invalid_argument&) {
+    return;  // the faces did not close up: stay tiled
+  }
+  if (flat->largest_radius2_bound() >= FlatOptimizer::kSmallCircleLimit2) return;
+  // The tiled engine decides on its copies' rounded coordinates; the flat
+  // triangulation must be Delaunay by the exact predicates on the torus.
+  if (!flat->triangulation().check().empty()) return;
+  flat_ = std::move(flat);
+  tiled_.reset();
+  ++counters_.to_flat;
+}
+
+MoveReport SmallNEngine::move_point(std::uint32_t index) {
+  if (index >= size()) throw std::out_of_range("point index out of range");
+  if (flat_) {
+    try {
+      ++counters_.flat_moves;
+      return flat_->move_point(index);
+    } catch (const FlatOptimizer::LeavesOneSheet&) {
+      // The points are as before this move: the tiled engine replays it.
+      --counters_.flat_moves;
+      const double margin = kRebuildMarginPerRadius * std::sqrt(flat_->largest_radius2_bound());
+      tiled_ = std::make_unique<TiledFarthestPointOptimizer>(flat_->points(), std::min(1.0, margin));
+      flat_.reset();
+      ++counters_.to_tiled;
+    }
+  }
+  ++counters_.tiled_moves;
+  return tiled_->move_point(index);
+}
+
+std::size_t SmallNEngine::run_pass() {
+  std::size_t moved = 0;
+  const auto n = static_cast<std::uint32_t>(size());
+  for (std::uint32_t i = 0; i < n; ++i) moved += move_point(i).moved ? 1 : 0;
+  if (tiled_) {
+    tiled_->end_pass();
+    try_flat();
+  }
+  return moved;
+}
+
+std::size_t SmallNEngine::run_pass(const std::vector<std::uint32_t>& order) {
+  std::size_t moved = 0;
+  for (const std::uint32_t i : order) moved += move_point(i).moved ? 1 : 0;
+  if (tiled_) {
+    tiled_->end_pass();
+    try_flat();
+  }
+  return moved;
+}
+
+std::size_t SmallNEngine::size() const { return flat_ ? flat_->size() : tiled_->size(); }
+const PointList& SmallNEngine::points() const { return flat_ ? flat_->points() : tiled_->points(); }
+EdgeMindists SmallNEngine::edge_mindists() const { return flat_ ? flat_->edge_mindists() : tiled_->edge_mindists(); }
+std::string SmallNEngine::check_invariants() const {
+  return flat_ ? flat_->check_invariants() : tiled_->check_invariants();
+}
+
+}  // namespace fpo::gen

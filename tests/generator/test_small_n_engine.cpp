@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+// The small-n engine (optimizer/small_n_engine.h): the flat torus
+// triangulation under its small-circle condition, with the tiled engine where
+// that does not hold. Delaunay after every move (exact local checks, and
+// empty circles by brute force), the tiled engine's moves, hand-overs both
+// ways, and refusals that change nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "optimizer/flat_optimizer.h"
+#include "optimizer/small_n_engine.h"
+#include "optimizer/tiled_optimizer.h"
+#include "support/brute_force.h"
+#include "torus/random_points.h"
+#include "triangulation/torus_predicates.h"
+#include "triangulation/torus_triangulation.h"
+
+using namespace fpo::gen;
+
+namespace {
+
+// Every face's circle against every point in the copies around the face's
+// frame: none strictly inside (exact predicates). O(n^2).
+std::string brute_force_empty_circles(const TorusTriangulation& t) {
+  const PointList& points = t.points();
+  for (std::uint32_t f = 0; f < t.face_capacity(); ++f) {
+    if (!t.face_alive(f)) continue;
+    for (std::uint32_t q = 0; q < points.size(); ++q)
+      for (int dx = -1; dx <= 2; ++dx)
+        for (int dy = -1; dy <= 2; ++dy) {
+          const TorusOffset oq{static_cast<std::int8_t>(dx), static_cast<std::int8_t>(dy)};
+          if (torus_side_of_circle(points[t.vertex(f, 0)], points[t.vertex(f, 1)], points[t.vertex(f, 2)], points[q],
+                                   t.offset(f, 0), t.offset(f, 1), t.offset(f, 2), oq) > 0)
+            return "point " + std::to_string(q) + " lies inside the circle of face " + std::to_string(f);
+        }
+  }
+  return "";
+}
+
+// The largest circle of a flat triangulation and the brute-force nearest
+// distance from its centre: an empty circle has no point closer than its radius.
+void expect_largest_circle_empty(const TorusTriangulation& t) {
+  double r2 = -1;
+  Point2 centre{};
+  for (std::uint32_t f = 0; f < t.face_capacity(); ++f) {
+    if (!t.face_alive(f)) continue;
+    const TorusCircle c = t.circle(f);
+    if (c.radius2 > r2) {
+      r2 = c.radius2;
+      centre = {wrap01(c.center.x), wrap01(c.center.y)};
+    }
+  }
+  double nearest2 = 1e300;
+  for (const Point2& p : t.points())
+    nearest2 = std::min(nearest2, fpo_test::torus_distance2(p.x, p.y, centre.x, centre.y));
+  EXPECT_NEAR(std::sqrt(nearest2), std::sqrt(r2), 1e-12);
+}
+
+}  // namespace
+
+TEST(SmallNEngine, EveryMoveIsDelaunayByBruteForce) {
+  std::uint64_t flat_moves = 0;
+  for (const std::uint32_t n : {8u, 10u, 12u, 16u, 17u, 24u, 32u})
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      SmallNEngine engine(uniform_random_points(n, seed));
+      ASSERT_EQ(engine.check_invariants(), "") << "n=" << n << " at the start";
+      for (int pass = 0; pass < 8; ++pass) {
+        for (std::uint32_t i = 0; i < n; ++i) {
+          engine.move_point(i);
+          ASSERT_EQ(engine.check_invariants(), "")
+              << "n=" << n << " seed " << seed << " pass " << pass << " point " << i;
+          if (engine.on_flat()) {
+            ASSERT_EQ(brute_force_empty_circles(engine.flat()->triangulation()), "")
+                << "n=" << n << " seed " << seed << " pass " << pass << " point " << i;
+            expect_largest_circle_empty(engine.flat()->triangulation());
+          }
+        }
+        // What run_pass does after its moves: the hand-over to flat.
+        engine.run_pass(std::vector<std::uint32_t>{});
+        ASSERT_EQ(engine.check_invariants(), "");
+      }
+      flat_moves += engine.counters().flat_moves;
+    }
+  EXPECT_GT(flat_moves, 0u);
+}
+
+// Up to rounding the flat triangulation makes the moves of the tiled engine
+// (the same largest empty circles of the torus).
+TEST(SmallNEngine, MakesTheTiledEnginesMoves) {
+  for (const std::uint32_t n : {10u, 12u, 16u, 24u, 48u, 100u, 127u})
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      const PointList start = uniform_random_points(n, seed);
+      SmallNEngine engine(start);
+      TiledFarthestPointOptimizer tiled(start);
+      for (int pass = 0; pass < 4; ++pass) {
+        for (std::uint32_t i = 0; i < n; ++i) {
+          const MoveReport a = engine.move_point(i), b = tiled.move_point(i);
+          ASSERT_EQ(a.moved, b.moved) << "n=" << n << " seed " << seed << " pass " << pass << " point " << i;
+          ASSERT_NEAR(a.mindist_after, b.mindist_after, 1e-12);
+          ASSERT_NEAR(engine.points()[i].x, tiled.points()[i].x, 1e-12);
+          ASSERT_NEAR(engine.points()[i].y, tiled.points()[i].y, 1e-12);
+        }
+        engine.run_pass(std::vector<std::uint32_t>{});
+        tiled.end_pass();
+      }
+      if (n >= 12) {
+        EXPECT_GT(engine.counters().flat_moves, 0u) << "n=" << n << " never ran on the flat triangulation";
+      }
+      const EdgeMindists a = engine.edge_mindists(), b = tiled.edge_mindists();
+      EXPECT_NEAR(a.d_min, b.d_min, 1e-12);
+      EXPECT_NEAR(a.d_avg, b.d_avg, 1e-12);
+    }
+}
+
+// A clustered start is far from the small-circle condition: the tiled engine
+// runs until the points have spread, then the flat triangulation takes over.
+TEST(SmallNEngine, HandsOverToFlatOnceThePointsSpread) {
+  PointList start = uniform_random_points(32, 4);
+  for (Point2& p : start) p = {0.2 * p.x, 0.2 * p.y};
+  SmallNEngine engine(start);
+  EXPECT_FALSE(engine.on_flat());
+  for (int pass = 0; pass < 10 && !engine.on_flat(); ++pass) engine.run_pass();
+  EXPECT_TRUE(engine.on_flat());
+  EXPECT_EQ(engine.counters().to_flat, 1u);
+  for (int pass = 0; pass < 3; ++pass) engine.run_pass();
+  EXPECT_EQ(engine.check_invariants(), "");
+  EXPECT_EQ(brute_force_empty_circles(engine.flat()->triangulation()), "");
+}
+
+// Small n hands back to the tiled engine in the moves the flat triangulation
+// refuses; the runs stay valid and match a tiled run.
+TEST(SmallNEngine, HandsBackToTiledWhereFlatRefuses) {
+  std::uint32_t to_tiled = 0;
+  for (const std::uint32_t n : {9u, 10u, 11u})
+    for (std::uint64_t seed = 0; seed < 8; ++seed) {
+      const PointList start = uniform_random_points(n, seed);
+      SmallNEngine engine(start);
+      TiledFarthestPointOptimizer tiled(start);
+      for (int pass = 0; pass < 12; ++pass) {
+        engine.run_pass();
+        tiled.run_pass();
+        ASSERT_EQ(engine.check_invariants(), "") << "n=" << n << " seed " << seed << " pass " << pass;
+      }
+      to_tiled += engine.counters().to_tiled;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        EXPECT_NEAR(engine.points()[i].x, tiled.points()[i].x, 1e-9) << "n=" << n << " seed " << seed;
+        EXPECT_NEAR(engine.points()[i].y, tiled.points()[i].y, 1e-9) << "n=" << n << " seed " << seed;
+      }
+    }
+  EXPECT_GT(to_tiled, 0u) << "no run handed back: pick smaller n";
+}
+
+// With a circle of radius >= 1/4 the small-circle flat triangulation refuses
+// a move before changing anything.
+TEST(SmallNEngine, FlatRefusesLargeCirclesWithoutChange) {
+  // Three columns of three points, the middle column missing a point: a big hole.
+  PointList points;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (!(i == 1 && j == 1)) points.push_back({0.05 + i / 3.0 + 0.01 * j, 0.1 + j / 3.0 + 0.003 * i});
+  TiledFarthestPointOptimizer tiled(points);
+  std::vector<TorusFace> faces;
+  ASSERT_TRUE(tiled.export_faces(faces));
+  FlatOptimizer flat(tiled.points(), faces, SearchScope::Global, TorusTriangulation::Validity::SmallCircles);
+  ASSERT_EQ(flat.check_invariants(), "");
+  ASSERT_GE(flat.largest_radius2_bound(), FlatOptimizer::kSmallCircleLimit2);
+  const PointList before = flat.points();
+  EXPECT_THROW(flat.move_point(0), FlatOptimizer::LeavesOneSheet);
+  EXPECT_EQ(flat.points(), before);
+  EXPECT_EQ(flat.check_invariants(), "");
+  EXPECT_THROW(FlatOptimizer(tiled.points(), faces, SearchScope::Local, TorusTriangulation::Validity::SmallCircles),
+               std::invalid_argument);
+}
+
+TEST(SmallNEngine, TiledStartWithAMarginKeepsInvariants) {
+  const PointList start = uniform_random_points(40, 2);
+  TiledFarthestPointOptimizer wide(start);
+  for (int pass = 0; pass < 5; ++pass) wide.run_pass();
+  // A margin below what it needs grows at once; moves match the wide engine's.
+  for (const double margin : {0.2, 0.5, 1.0}) {
+    TiledFarthestPointOptimizer narrow(wide.points(), margin);
+    EXPECT_EQ(narrow.check_invariants(), "") << "margin " << margin;
+    TiledFarthestPointOptimizer copy(wide.points());
+    for (std::uint32_t i = 0; i < 40; ++i) {
+      const MoveReport a = narrow.move_point(i), b = copy.move_point(i);
+      ASSERT_EQ(a.moved, b.moved);
+      ASSERT_NEAR(narrow.points()[i].x, copy.points()[i].x, 1e-12);
+      ASSERT_NEAR(narrow.points()[i].y, copy.points()[i].y, 1e-12);
+      ASSERT_EQ(narrow.check_invariants(), "");
+    }
+  }
+  PointList repeated = start;
+  repeated[1] = repeated[0];
+  EXPECT_THROW(TiledFarthestPointOptimizer(repeated, 0.5), std::invalid_argument);
+  EXPECT_NO_THROW(TiledFarthestPointOptimizer(repeated, 1.0));
+}
