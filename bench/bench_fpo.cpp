@@ -52,6 +52,11 @@ void pass(benchmark::State& state, SearchScope scope, VisitOrder order) {
   state.counters["rebuilds_per_pass"] = static_cast<double>(counters.full_rebuilds) / passes;
   state.counters["stale_pops_per_pass"] = static_cast<double>(counters.stale_pops) / passes;
   state.counters["refills_per_pass"] = static_cast<double>(counters.queue_refills) / passes;
+  // Global: the share of moves whose circle was in the point's own hole (a
+  // local move would have chosen it too), and the bound mode's scans.
+  state.counters["hole_share"] = tried == 0 ? 0.0 : static_cast<double>(counters.hole_choices) / tried;
+  state.counters["bound_share"] = tried == 0 ? 0.0 : static_cast<double>(counters.bound_moves) / tried;
+  state.counters["scans_per_pass"] = static_cast<double>(counters.bound_scans) / passes;
 }
 
 void BM_PassGlobal(benchmark::State& s) { pass(s, SearchScope::Global, VisitOrder::Index); }

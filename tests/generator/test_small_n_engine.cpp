@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/small_n_engine.h"
 #include "optimizer/tiled_optimizer.h"
@@ -197,4 +198,30 @@ TEST(SmallNEngine, TiledStartWithAMarginKeepsInvariants) {
   repeated[1] = repeated[0];
   EXPECT_THROW(TiledFarthestPointOptimizer(repeated, 0.5), std::invalid_argument);
   EXPECT_NO_THROW(TiledFarthestPointOptimizer(repeated, 1.0));
+}
+
+// Once the set is spread, the flat triangulation's global search runs in its
+// bound mode (no heap: a hole circle above the bound of every other face is
+// the top, else a scan): the same moves as CGAL's queue, move by move.
+TEST(FlatBoundMode, MakesCgalsMovesMoveByMove) {
+  for (const std::uint32_t n : {256u, 400u}) {
+    const PointList start = uniform_random_points(n, 1);
+    FarthestPointOptimizer cgal(start, SearchScope::Global);
+    std::vector<TorusFace> faces;
+    ASSERT_TRUE(cgal.export_faces(faces));
+    FlatOptimizer flat(cgal.points(), faces, SearchScope::Global);
+    for (int pass = 0; pass < 25; ++pass)
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const MoveReport a = cgal.move_point(i), b = flat.move_point(i);
+        ASSERT_EQ(a.moved, b.moved) << "n=" << n << " pass " << pass << " point " << i;
+        ASSERT_EQ(a.mindist_after, b.mindist_after);
+        ASSERT_EQ(cgal.points()[i], flat.points()[i]);
+        if (i % 16 == 0) {
+          ASSERT_EQ(flat.check_invariants(), "") << "n=" << n << " pass " << pass << " point " << i;
+        }
+      }
+    EXPECT_GT(flat.counters().bound_moves, 5u * n) << "n=" << n << ": bound mode hardly used";
+    EXPECT_GT(flat.counters().hole_choices, 20u * n);
+    EXPECT_EQ(flat.points(), cgal.points());
+  }
 }

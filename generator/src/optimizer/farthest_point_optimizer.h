@@ -43,6 +43,9 @@ struct OptimizerCounters {
   std::uint64_t stale_pops = 0;        // dead entries discarded from the circle queue
   std::uint64_t queue_refills = 0;     // flat triangulation: the circle queue's floor lowered (O(faces))
   std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
+  std::uint64_t hole_choices = 0;      // flat, Global: moves whose circle was in the point's own hole
+  std::uint64_t bound_moves = 0;       // flat, Global: moves made in bound mode
+  std::uint64_t bound_scans = 0;       // ... and of these, the ones that scanned every face
 };
 
 // Where a removed point may go.

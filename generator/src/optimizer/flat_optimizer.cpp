@@ -18,6 +18,14 @@ namespace {
 constexpr std::size_t kQueuedShare = 16;
 constexpr std::size_t kMinQueued = 256;
 
+// Bound mode (see flat_optimizer.h): entered after this many moves in a row
+// went to a circle of the point's own hole; left for the heap once its scans
+// (after kMinBoundMoves moves) cost more than kScanFacesPerMove face reads a
+// move, about what the heap's pushes and pops cost.
+constexpr std::uint64_t kEnterBoundRun = 64;
+constexpr std::uint64_t kScanFacesPerMove = 64;
+constexpr std::uint64_t kMinBoundMoves = 256;
+
 }  // namespace
 
 FlatOptimizer::FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope,
@@ -41,6 +49,8 @@ void FlatOptimizer::set_scope(SearchScope scope) {
   } else {
     queue_.clear();
     queue_.shrink_to_fit();
+    bound_mode_ = false;
+    hole_run_ = 0;
   }
 }
 
@@ -48,13 +58,41 @@ void FlatOptimizer::stamp_and_queue(std::uint32_t f) {
   stamps_[f] = next_stamp_++;
   const double r2 = triangulation_.circle(f).radius2;
   radius2_[f] = r2;
-  if (r2 < queue_floor_) return;
+  if (bound_mode_ || r2 < queue_floor_) return;
   queue_.push_back({r2, stamps_[f], f});
   std::push_heap(queue_.begin(), queue_.end(), QueueOrder());
 }
 
+FlatOptimizer::QueueEntry FlatOptimizer::scan_largest_circle() const {
+  // The heap's order: the largest radius^2, on ties the older stamp.
+  QueueEntry top{-1, 0, 0};
+  const auto faces = static_cast<std::uint32_t>(triangulation_.face_capacity());
+  for (std::uint32_t f = 0; f < faces; ++f) {
+    if (!triangulation_.face_alive(f)) continue;
+    const double r2 = radius2_[f];
+    if (r2 > top.radius2 || (r2 == top.radius2 && stamps_[f] < top.stamp)) top = {r2, stamps_[f], f};
+  }
+  return top;
+}
+
+void FlatOptimizer::enter_bound_mode() {
+  bound_mode_ = true;
+  bound2_ = scan_largest_circle().radius2;
+  bound_moves_ = 0;
+  bound_scans_ = 0;
+  queue_.clear();
+}
+
+void FlatOptimizer::leave_bound_mode() {
+  bound_mode_ = false;
+  hole_run_ = 0;
+  refill_queue();  // from the faces' radii and stamps as they are: the same order
+}
+
 void FlatOptimizer::rebuild_queue() {
   ++counters_.full_rebuilds;
+  bound_mode_ = false;
+  hole_run_ = 0;
   for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
     if (!triangulation_.face_alive(f)) continue;
     stamps_[f] = next_stamp_++;
@@ -114,9 +152,11 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   // before any point changed.
   if (broken_) throw std::logic_error("FlatOptimizer used after it left its validity condition");
   // Small circles: the removal needs every circle below radius 1/4 now.
-  if (triangulation_.validity() == TorusTriangulation::Validity::SmallCircles &&
-      largest_queued_circle().radius2 >= kSmallCircleLimit2)
-    throw LeavesOneSheet();  // nothing changed
+  if (triangulation_.validity() == TorusTriangulation::Validity::SmallCircles) {
+    if (bound_mode_ && bound2_ >= kSmallCircleLimit2) bound2_ = scan_largest_circle().radius2;
+    if ((bound_mode_ ? bound2_ : largest_queued_circle().radius2) >= kSmallCircleLimit2)
+      throw LeavesOneSheet();  // nothing changed
+  }
   MoveReport report;
   bool star_too_big = false;
   const double before2 = triangulation_.squared_mindist(index, star_too_big);
@@ -129,10 +169,31 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   double best_radius2 = -1;
   if (scope_ == SearchScope::Global) {
     for (const std::uint32_t f : hole_) stamp_and_queue(f);
-    const QueueEntry& top = largest_queued_circle();
-    best = top.face;
-    best_radius2 = top.radius2;
+    if (bound_mode_) {
+      // The hole's largest circle (on ties the older stamp: the first in
+      // hole_); if it beats the bound of every other face it is the top.
+      QueueEntry top{-1, 0, 0};
+      for (const std::uint32_t f : hole_)
+        if (radius2_[f] > top.radius2) top = {radius2_[f], stamps_[f], f};
+      ++bound_moves_;
+      ++counters_.bound_moves;
+      if (!(top.radius2 > bound2_)) {
+        top = scan_largest_circle();
+        bound2_ = top.radius2;
+        ++bound_scans_;
+        ++counters_.bound_scans;
+      }
+      best = top.face;
+      best_radius2 = top.radius2;
+    } else {
+      const QueueEntry& top = largest_queued_circle();
+      best = top.face;
+      best_radius2 = top.radius2;
+    }
     largest_radius2_bound_ = best_radius2;
+    const bool in_hole = std::find(hole_.begin(), hole_.end(), best) != hole_.end();
+    counters_.hole_choices += in_hole ? 1 : 0;
+    hole_run_ = in_hole ? hole_run_ + 1 : 0;
   } else if (star_too_big) {
     // CGAL removes such a star in its 9-sheeted covering, where the CGAL
     // optimizer's hole search is global: do the same.
@@ -174,8 +235,22 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     stamps_.resize(triangulation_.face_capacity(), 0);
     radius2_.resize(triangulation_.face_capacity(), 0);
   }
-  if (scope_ == SearchScope::Global)
+  if (scope_ == SearchScope::Global) {
+    const std::uint64_t first_star_stamp = next_stamp_;
     for (const std::uint32_t f : star_) stamp_and_queue(f);
+    if (bound_mode_) {
+      // The bound covers every face: add the new star and the hole's
+      // faces that survived the insertion (not restamped).
+      for (const std::uint32_t f : star_) bound2_ = std::max(bound2_, radius2_[f]);
+      for (const std::uint32_t f : hole_)
+        if (triangulation_.face_alive(f) && stamps_[f] < first_star_stamp) bound2_ = std::max(bound2_, radius2_[f]);
+      if (bound_moves_ >= kMinBoundMoves &&
+          bound_scans_ * triangulation_.face_capacity() > bound_moves_ * kScanFacesPerMove)
+        leave_bound_mode();
+    } else if (hole_run_ >= kEnterBoundRun) {
+      enter_bound_mode();
+    }
+  }
 
   ++counters_.moves_tried;
   report.moved = improves;
@@ -218,6 +293,15 @@ std::string FlatOptimizer::check_invariants() const {
       return "point " + std::to_string(i) + " is no vertex";
   }
   if (scope_ != SearchScope::Global) return "";
+  if (bound_mode_) {
+    for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
+      if (!triangulation_.face_alive(f)) continue;
+      const double r2 = triangulation_.circle(f).radius2;
+      if (radius2_[f] != r2) return "face " + std::to_string(f) + " has a stale radius";
+      if (r2 > bound2_) return "face " + std::to_string(f) + " exceeds the bound mode's bound";
+    }
+    return "";
+  }
   // Every live face at or above the floor is queued once, with its circle.
   double largest = 0;
   std::size_t above_floor = 0;

@@ -73,6 +73,9 @@ class FlatOptimizer {
   };
   bool is_live(const QueueEntry& e) const { return triangulation_.face_alive(e.face) && stamps_[e.face] == e.stamp; }
   void stamp_and_queue(std::uint32_t f);
+  QueueEntry scan_largest_circle() const;
+  void enter_bound_mode();
+  void leave_bound_mode();
   void rebuild_queue();
   void refill_queue();
   const QueueEntry& largest_queued_circle();
@@ -91,6 +94,17 @@ class FlatOptimizer {
   std::vector<std::uint64_t> stamps_;  // per face
   std::vector<double> radius2_;        // per face: its circle's radius^2 when stamped (Global scope)
   std::vector<double> scratch_;        // refill_queue's selection
+  // Bound mode (Global scope): once the set is spread, the largest circle
+  // after a removal is nearly always in the point's own hole (then Global
+  // and Local choose alike). Instead of the heap, bound2_ >= the radius^2 of
+  // every face (grown by each new face, exact after a scan): a hole circle
+  // above it is the top; otherwise a scan of every face finds it. The same
+  // choices as the heap (same radius^2 and stamp order), fewer pushes and pops.
+  bool bound_mode_ = false;
+  double bound2_ = 0;
+  std::uint64_t hole_run_ = 0;     // heap mode: moves in a row whose circle was in the hole
+  std::uint64_t bound_moves_ = 0;  // bound mode: moves since entering
+  std::uint64_t bound_scans_ = 0;  // ... and of these, the scans
   std::uint64_t next_stamp_ = 1;
   double largest_radius2_bound_ = 0;
   OptimizerCounters counters_;

@@ -52,6 +52,9 @@ MoveReport FpoEngine::move_point(std::uint32_t index) {
       carried_.full_rebuilds += c.full_rebuilds;
       carried_.stale_pops += c.stale_pops;
       carried_.queue_refills += c.queue_refills;
+      carried_.hole_choices += c.hole_choices;
+      carried_.bound_moves += c.bound_moves;
+      carried_.bound_scans += c.bound_scans;
       cgal_ = std::make_unique<FarthestPointOptimizer>(flat_->points(), scope_);
       flat_.reset();
       ++handovers_;
@@ -95,6 +98,9 @@ OptimizerCounters FpoEngine::counters() const {
   sum.stale_pops += carried_.stale_pops;
   sum.queue_refills += carried_.queue_refills;
   sum.start_duplicates += carried_.start_duplicates;
+  sum.hole_choices += carried_.hole_choices;
+  sum.bound_moves += carried_.bound_moves;
+  sum.bound_scans += carried_.bound_scans;
   return sum;
 }
 
