@@ -13,6 +13,7 @@
 
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/flat_optimizer.h"
+#include "optimizer/fpo_engine.h"
 #include "optimizer/small_n_engine.h"
 #include "optimizer/tiled_optimizer.h"
 #include "support/brute_force.h"
@@ -224,4 +225,34 @@ TEST(FlatBoundMode, MakesCgalsMovesMoveByMove) {
     EXPECT_GT(flat.counters().hole_choices, 20u * n);
     EXPECT_EQ(flat.points(), cgal.points());
   }
+}
+
+// The flat engine starts from a plain Delaunay triangulation of the points
+// and their copies within a margin from empty_circle_radius_bound(): the
+// same triangulation as CGAL's periodic one.
+TEST(FlatStart, FromTheTiledTriangulationEqualsCgals) {
+  for (const std::uint32_t n : {128u, 256u, 1024u})
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      const PointList start = uniform_random_points(n, seed);
+      const FpoEngine engine(start, SearchScope::Global);
+      ASSERT_NE(engine.flat(), nullptr) << "n=" << n;
+      const FarthestPointOptimizer cgal(start, SearchScope::Global);
+      std::vector<TorusFace> faces;
+      ASSERT_TRUE(cgal.export_faces(faces));
+      EXPECT_EQ(engine.flat()->triangulation().edges(), TorusTriangulation::edges_of(faces)) << "n=" << n;
+      EXPECT_EQ(engine.check_invariants(), "");
+    }
+}
+
+TEST(FlatStart, EmptyCircleBoundHolds) {
+  for (const std::uint32_t n : {16u, 64u, 300u})
+    for (std::uint64_t seed = 0; seed < 4; ++seed) {
+      TiledFarthestPointOptimizer tiled(uniform_random_points(n, seed));
+      std::vector<TorusFace> faces;
+      const double bound = empty_circle_radius_bound(tiled.points());
+      ASSERT_TRUE(tiled.export_faces(faces));
+      FlatOptimizer flat(tiled.points(), faces, SearchScope::Global, TorusTriangulation::Validity::OneSheet);
+      EXPECT_LT(std::sqrt(flat.largest_radius2_bound()), bound) << "n=" << n << " seed " << seed;
+    }
+  EXPECT_EQ(empty_circle_radius_bound(PointList{{0.1, 0.1}, {0.6, 0.6}}), 1.0);
 }

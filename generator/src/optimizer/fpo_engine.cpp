@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "optimizer/flat_optimizer.h"
+#include "optimizer/tiled_optimizer.h"
+#include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
 
@@ -15,7 +17,42 @@ TriangulationKind parse_triangulation(const std::string& name) {
 
 const char* triangulation_name(TriangulationKind kind) { return kind == TriangulationKind::Flat ? "flat" : "cgal"; }
 
+namespace {
+
+// The flat triangulation of a start from a plain Delaunay triangulation of the
+// points and their copies within a margin (the tiled engine's, fewer copies
+// than CGAL's 9-sheeted start), if the points are distinct, the margin from
+// the grid's bound below 1 and the result in the 1-sheeted covering and
+// exactly Delaunay; else null. Its triangulation is CGAL's (Delaunay
+// triangulations of points in general position are unique), so the moves are.
+std::unique_ptr<FlatOptimizer> flat_from_tiled(const PointList& start, SearchScope scope) {
+  const double margin = 2 * 1.05 * 1.3 * empty_circle_radius_bound(start);
+  if (!(margin < 1)) return nullptr;
+  try {
+    const TiledFarthestPointOptimizer tiled(start, margin);
+    std::vector<TorusFace> faces;
+    if (!tiled.export_faces(faces)) return nullptr;
+    for (const TorusFace& f : faces)
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        if (edge_too_long_for_one_sheet(start[f.vertex[i]], f.offset[i], start[f.vertex[j]], f.offset[j]))
+          return nullptr;
+      }
+    auto flat = std::make_unique<FlatOptimizer>(start, faces, scope);
+    if (!flat->triangulation().check().empty()) return nullptr;
+    return flat;
+  } catch (const std::invalid_argument&) {
+    return nullptr;  // repeated points (CGAL spreads them) or faces that do not close up
+  }
+}
+
+}  // namespace
+
 FpoEngine::FpoEngine(const PointList& start, SearchScope scope, TriangulationKind kind) : scope_(scope) {
+  if (kind == TriangulationKind::Flat) {
+    flat_ = flat_from_tiled(start, scope);
+    if (flat_) return;
+  }
   // The flat triangulation needs no queue from CGAL: build CGAL's without one.
   cgal_ = std::make_unique<FarthestPointOptimizer>(start, kind == TriangulationKind::Flat ? SearchScope::Local : scope);
   if (kind != TriangulationKind::Flat) return;

@@ -18,11 +18,24 @@ namespace {
 // grows by 1.3 when short, so this first margin is already its own.
 constexpr double kRebuildMarginPerRadius = 2 * 1.05 * 1.3;
 
+std::unique_ptr<TiledFarthestPointOptimizer> tiled_start(const PointList& start) {
+  // A margin from the grid's bound of the largest circle, if the points are
+  // distinct (the tiled engine refuses repeats below margin 1): one build of
+  // fewer copies than margin 1's nine per point.
+  const double margin = kRebuildMarginPerRadius * empty_circle_radius_bound(start);
+  if (margin < 1) {
+    try {
+      return std::make_unique<TiledFarthestPointOptimizer>(start, margin);
+    } catch (const std::invalid_argument&) {
+      // repeated points: margin 1 below
+    }
+  }
+  return std::make_unique<TiledFarthestPointOptimizer>(start);
+}
+
 }  // namespace
 
-SmallNEngine::SmallNEngine(const PointList& start) : tiled_(std::make_unique<TiledFarthestPointOptimizer>(start)) {
-  try_flat();
-}
+SmallNEngine::SmallNEngine(const PointList& start) : tiled_(tiled_start(start)) { try_flat(); }
 
 SmallNEngine::~SmallNEngine() = default;
 

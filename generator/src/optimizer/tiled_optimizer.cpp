@@ -128,6 +128,25 @@ std::uint32_t morton_key(const Point2& p, double lo, double hi) {
 
 }  // namespace
 
+double empty_circle_radius_bound(const PointList& points) {
+  const auto n = points.size();
+  std::vector<std::uint8_t> held;
+  for (auto k = static_cast<std::size_t>(std::sqrt(static_cast<double>(n))); k >= 2; --k) {
+    held.assign(k * k, 0);
+    std::size_t filled = 0;
+    for (const Point2& p : points) {
+      const auto cx = std::min(k - 1, static_cast<std::size_t>(p.x * static_cast<double>(k)));
+      const auto cy = std::min(k - 1, static_cast<std::size_t>(p.y * static_cast<double>(k)));
+      std::uint8_t& cell = held[cy * k + cx];
+      filled += cell == 0 ? 1 : 0;
+      cell = 1;
+    }
+    // A cell's rounding at its edges moves the bound by far less than this slack.
+    if (filled == k * k) return std::sqrt(2.0) / static_cast<double>(k) * (1 + 1e-9);
+  }
+  return 1;
+}
+
 struct TiledFarthestPointOptimizer::Impl {
   Triangulation triangulation;
   PointList points;
@@ -226,7 +245,7 @@ TiledFarthestPointOptimizer::Impl::Impl(const PointList& start, double start_mar
     insert_copies(i, {wrap01(circle.center.x), wrap01(circle.center.y)}, best->face);
     ++counters.start_duplicates;
   }
-  update_bound_and_margin(true);
+  update_bound_and_margin(start_margin >= 1);
 }
 
 void TiledFarthestPointOptimizer::Impl::stamp_and_queue(Face_handle f) {

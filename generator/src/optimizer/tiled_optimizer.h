@@ -33,6 +33,11 @@ struct TiledCounters {
   std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
 };
 
+// An upper bound of the largest empty circle's radius on the torus, O(n):
+// sqrt(2) / k for the finest k x k grid (k <= sqrt(n)) whose cells all hold a
+// point (a disk of radius sqrt(2) / k holds a whole cell); 1 if there is none.
+double empty_circle_radius_bound(const PointList& points);
+
 // Global FPO (every move goes to the largest empty circle of the torus) on
 // the unrolled torus. Valid for every n >= 2; made for small n (each point
 // has up to nine copies, and every copy moves with it).
@@ -45,8 +50,9 @@ class TiledFarthestPointOptimizer {
   // Starts from `start` (distinct points) with a margin of `margin` (capped
   // at 1) instead of 1: cheaper when the caller knows an upper bound R of
   // the largest empty circle's radius (any margin >= R shows that circle, and
-  // the engine then keeps its margin >= 2.1 R as usual). small_n_engine.h
-  // passes a multiple of the flat triangulation's bound.
+  // the engine then keeps its margin >= 2.1 R as usual, growing it at once if
+  // needed; it shrinks only after a pass). small_n_engine.h passes a multiple
+  // of the flat triangulation's bound or of empty_circle_radius_bound().
   TiledFarthestPointOptimizer(const PointList& start, double margin);
   ~TiledFarthestPointOptimizer();
   TiledFarthestPointOptimizer(const TiledFarthestPointOptimizer&) = delete;
