@@ -40,6 +40,10 @@ SmallNEngine::SmallNEngine(const PointList& start) : tiled_(tiled_start(start)) 
 SmallNEngine::~SmallNEngine() = default;
 
 void SmallNEngine::try_flat() {
+  // The flat triangulation would refuse its first move (n <= 10 mostly):
+  // skip the export.
+  const double r = tiled_->largest_circle_radius();
+  if (r * r >= FlatOptimizer::kSmallCircleLimit2) return;
   std::vector<TorusFace> faces;
   if (!tiled_->export_faces(faces)) return;
   std::unique_ptr<FlatOptimizer> flat;

@@ -461,6 +461,7 @@ std::size_t TiledFarthestPointOptimizer::size() const { return impl_->points.siz
 const PointList& TiledFarthestPointOptimizer::points() const { return impl_->points; }
 const TiledCounters& TiledFarthestPointOptimizer::counters() const { return impl_->counters; }
 double TiledFarthestPointOptimizer::margin() const { return impl_->margin; }
+double TiledFarthestPointOptimizer::largest_circle_radius() const { return impl_->radius_bound; }
 
 bool TiledFarthestPointOptimizer::export_faces(std::vector<TorusFace>& faces) const {
   // Each torus face once: the plane's copy whose corner of the smallest

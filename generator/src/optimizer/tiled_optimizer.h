@@ -75,6 +75,8 @@ class TiledFarthestPointOptimizer {
   EdgeMindists edge_mindists() const;
   // The current margin m (1 means all nine copies of every point).
   double margin() const;
+  // The largest empty circle's radius after the last move or pass.
+  double largest_circle_radius() const;
 
   // The faces of the torus triangulation (each once, corners counterclockwise
   // with their offsets, in the plane's Delaunay order), for the flat
