@@ -7,6 +7,7 @@
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/optimize.h"
+#include "optimizer/small_n_engine.h"
 #include "optimizer/tiled_optimizer.h"
 #include "torus/random_points.h"
 #include "torus/spatial_order.h"
@@ -87,6 +88,24 @@ void BM_PassTiled(benchmark::State& state) {
   state.counters["rebuilds_per_pass"] = static_cast<double>(counters.rebuilds) / passes;
 }
 BENCHMARK(BM_PassTiled)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecond);
+
+// The small-n engine that optimize() uses below kTiledEngineBelowN points: the
+// flat triangulation where every circle is below radius 1/4, else the tiled engine.
+void BM_PassSmallN(benchmark::State& state) {
+  const auto n = static_cast<std::uint32_t>(state.range(0));
+  SmallNEngine optimizer(uniform_random_points(n, 0));
+  for (int i = 0; i < kWarmupPasses; ++i) optimizer.run_pass();
+  std::size_t moved = 0;
+  for (auto _ : state) moved += optimizer.run_pass();
+  state.SetLabel(optimizer.on_flat() ? "flat" : "tiled");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * n);
+  state.counters["moved_per_pass"] = static_cast<double>(moved) / static_cast<double>(state.iterations());
+  const SmallNCounters& counters = optimizer.counters();
+  const double moves = static_cast<double>(counters.flat_moves + counters.tiled_moves);
+  state.counters["flat_share"] = moves == 0 ? 0.0 : static_cast<double>(counters.flat_moves) / moves;
+  state.counters["to_tiled"] = counters.to_tiled;
+}
+BENCHMARK(BM_PassSmallN)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecond);
 
 void to_target(benchmark::State& state, Variant variant) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
