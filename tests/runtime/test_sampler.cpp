@@ -313,6 +313,43 @@ TEST_F(SamplerTest, PixelSamplerFollowsTheDimensionCounter) {
   }
 }
 
+// PixelSampler keeps the per-dimension states of the current pixel; whatever
+// the call order (pixels revisited or interleaved, a dimension drawn as 1D
+// at one index and as 2D at another, dimensions past kCachedDimensions,
+// start_pixel_sample at a dimension offset, a copy made mid-pixel) it gives
+// the Sampler's bits.
+TEST_F(SamplerTest, PixelSamplerCacheKeepsTheSamplersBits) {
+  constexpr uint32_t kPixel = fpo::PixelSampler::kPixelDimension;
+  const uint32_t dims = fpo::PixelSampler::kCachedDimensions + 5;
+  const uint32_t pixels[][2] = {{0, 0}, {1, 0}, {0, 0}, {0, 1}, {5, 9}, {5, 9}, {1, 0}, {0xffffffffu, 3}};
+  for (uint32_t spp : {16u, 24u}) {
+    const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(3));
+    fpo::PixelSampler ps(sampler);
+    for (const auto& p : pixels)
+      for (uint32_t i = 0; i < spp; i += 3) {
+        const uint32_t px = p[0], py = p[1];
+        ps.start_pixel_sample(px, py, i);
+        for (uint32_t d = 0; d < dims; ++d) {
+          if ((d + i) % 3 == 0) {
+            EXPECT_EQ(ps.get_1d(), sampler.sample_1d(px, py, i, d)) << spp << " " << d;
+          } else {
+            EXPECT_EQ(ps.get_2d(), sampler.sample_2d(px, py, i, d)) << spp << " " << d;
+          }
+          if (d == 2) {
+            EXPECT_EQ(ps.get_pixel_2d(), sampler.sample_2d(px, py, i, kPixel));
+          }
+        }
+        fpo::PixelSampler copy = ps;
+        copy.start_pixel_sample(px, py, i, 7);
+        EXPECT_EQ(copy.get_2d(), sampler.sample_2d(px, py, i, 7));
+        ps.start_pixel_sample(px, py, i, dims + 40);
+        EXPECT_EQ(ps.get_2d(), sampler.sample_2d(px, py, i, dims + 40));
+        EXPECT_EQ(ps.get_1d(), sampler.sample_1d(px, py, i, dims + 41));
+        EXPECT_EQ(ps.get_pixel_2d(), sampler.sample_2d(px, py, i, kPixel));
+      }
+  }
+}
+
 // Unbiased through the renderer's flow: over many pixels, the mean of known
 // integrals of the pixel sample, of 1D and 2D dimensions and of products
 // across them lies within 3 standard errors of the exact value.

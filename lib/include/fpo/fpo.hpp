@@ -395,44 +395,90 @@ class Sampler {
  * a reserved dimension (kPixelDimension) that does not move the counter, so
  * the film position is the same whatever was drawn before it. The samples
  * are the Sampler's (fpo/sample.h computed inline: no C call per sample).
- * Cheap to copy; one per thread; the Sampler must outlive it. */
+ * A renderer that draws the indices of one pixel in turn (pbrt's loop) pays
+ * the per-dimension hashing once per pixel: the first kCachedDimensions
+ * dimensions and the pixel dimension keep their fpo_sample_dim_state until
+ * start_pixel_sample() names another pixel; later dimensions are derived
+ * per call. The same bits either way. Cheap to copy (about 0.5 KiB); one
+ * per thread; the Sampler must outlive it. */
+// The sample path inline, the once-per-pixel derivation out of line.
+#if defined(__GNUC__)
+#define FPO_HPP_INLINE inline __attribute__((always_inline))
+#define FPO_HPP_NOINLINE __attribute__((noinline))
+#else
+#define FPO_HPP_INLINE inline
+#define FPO_HPP_NOINLINE
+#endif
+
 class PixelSampler {
  public:
   static constexpr uint32_t kPixelDimension = FPO_SAMPLE_PIXEL_DIM;
+  static constexpr uint32_t kCachedDimensions = 16;
 
   explicit PixelSampler(const Sampler& sampler) {
     const auto t = sampler.table();
     table_ = t.first;
     entry_ = fpo_sample_entry_at(table_, 0);
     seed_key_ = fpo_sample_seed_key(sampler.info().seed);
+    strata_all_ = (entry_.flags & FPO_SAMPLE_FLAG_STRATA_ALL) != 0;
+    strata_pixel_ = (entry_.flags & FPO_SAMPLE_FLAG_STRATA) != 0;
   }
 
   /* index < samples_per_pixel() (unchecked, like operator[]). */
-  void start_pixel_sample(uint32_t px, uint32_t py, uint32_t index, uint32_t dim = 0) noexcept {
-    pixel_key_ = fpo_sample_pixel_key_seeded(seed_key_, px, py);
+  FPO_HPP_INLINE void start_pixel_sample(uint32_t px, uint32_t py, uint32_t index, uint32_t dim = 0) noexcept {
+    if (px != px_ || py != py_ || valid_ == kNoPixel) new_pixel(px, py);
     index_ = index;
     dim_ = dim;
   }
-  float get_1d() noexcept { return fpo_sample_1d_keyed(entry_, fpo_sample_dim_key(pixel_key_, dim_++), index_); }
-  std::pair<float, float> get_2d() noexcept { return sample(dim_++); }
+  FPO_HPP_INLINE float get_1d() noexcept { return fpo_sample_1d_state(entry_, &state(dim_++), index_); }
+  FPO_HPP_INLINE std::pair<float, float> get_2d() noexcept { return sample(state(dim_++), strata_all_); }
   /* With strata (SamplerOptions::strata) the film positions of a pixel are
    * n-rooks. */
-  std::pair<float, float> get_pixel_2d() noexcept { return sample(kPixelDimension); }
+  FPO_HPP_INLINE std::pair<float, float> get_pixel_2d() noexcept {
+    return sample(state(kPixelDimension), strata_pixel_);
+  }
 
   uint32_t samples_per_pixel() const noexcept { return entry_.spp; }
   /* The dimension the next get_1d() / get_2d() uses. */
   uint32_t dimension() const noexcept { return dim_; }
 
  private:
-  std::pair<float, float> sample(uint32_t dim) const noexcept {
+  // valid_ bit d: slots_[d] holds dimension d of the current pixel; bit
+  // kCachedDimensions: the pixel dimension's slot. kNoPixel: no pixel yet.
+  static constexpr uint32_t kPixelSlot = kCachedDimensions;
+  static constexpr uint32_t kNoPixel = 0xffffffffu;
+
+  FPO_HPP_NOINLINE void new_pixel(uint32_t px, uint32_t py) noexcept {
+    px_ = px;
+    py_ = py;
+    pixel_key_ = fpo_sample_pixel_key_seeded(seed_key_, px, py);
+    valid_ = 0;
+  }
+  FPO_HPP_INLINE const fpo_sample_dim_state& state(uint32_t dim) noexcept {
+    const uint32_t slot = dim < kCachedDimensions ? dim : dim == kPixelDimension ? kPixelSlot : kPixelSlot + 1;
+    if (slot > kPixelSlot || !(valid_ >> slot & 1u)) fill(slot, dim);
+    return slots_[slot];
+  }
+  FPO_HPP_NOINLINE void fill(uint32_t slot, uint32_t dim) noexcept {
+    slots_[slot] = fpo_sample_dim_state_of(entry_, fpo_sample_dim_key(pixel_key_, dim));
+    if (slot <= kPixelSlot) valid_ |= 1u << slot;
+  }
+  FPO_HPP_INLINE std::pair<float, float> sample(const fpo_sample_dim_state& d, bool strata) const noexcept {
     float xy[2];
-    fpo_sample_2d_dim_keyed(table_, entry_, fpo_sample_dim_key(pixel_key_, dim), dim, index_, xy);
+    if (strata)
+      fpo_sample_2d_strata_state(table_, entry_, &d, index_, xy);
+    else
+      fpo_sample_2d_state(table_, entry_, &d, index_, xy);
     return {xy[0], xy[1]};
   }
 
   const float* table_ = nullptr;
   fpo_sample_entry entry_{};
   uint32_t seed_key_ = 0, pixel_key_ = 0, index_ = 0, dim_ = 0;
+  uint32_t px_ = 0, py_ = 0, valid_ = kNoPixel;
+  bool strata_all_ = false, strata_pixel_ = false;
+  // Dimensions 0 .. kCachedDimensions-1, the pixel dimension, one scratch slot.
+  fpo_sample_dim_state slots_[kCachedDimensions + 2] = {};
 };
 
 /* Toroidal shift of n points (see fpo_shift); out may equal in. */

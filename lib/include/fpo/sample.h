@@ -181,6 +181,17 @@
 #define FPO_HOST_DEVICE
 #endif
 
+/* Forces the per-sample functions inline where the compiler knows how (a
+ * call per sample costs as much as the rest of the sample). Define it empty
+ * before including to leave the choice to the compiler. */
+#ifndef FPO_SAMPLE_INLINE
+#if defined(__GNUC__) && !defined(__CUDACC__) && !defined(__HIPCC__)
+#define FPO_SAMPLE_INLINE __attribute__((always_inline))
+#else
+#define FPO_SAMPLE_INLINE
+#endif
+#endif
+
 /* The newest table format version this header reads (it reads 1 and 2). */
 #define FPO_SAMPLE_TABLE_VERSION 2
 #define FPO_SAMPLE_HEADER_WORDS 4
@@ -252,19 +263,36 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_mask(uint32_t l) {
   return m | (m >> 16);
 }
 
-/* One round of permute's invertible hash on the low bits m; permute repeats
- * it until the value falls below l (cycle walking). Vectorized ports call it
- * lane by lane. */
-FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_round(uint32_t i, uint32_t p, uint32_t m) {
-  i ^= p;
+/* The words of permute's key p that a round reads, derived once per key. */
+typedef struct fpo_sample_permute_key {
+  uint32_t p, p16, p8, p23; /* p, p >> 16, p >> 8, p >> 23 */
+  uint32_t odd;             /* 1 | (p >> 27) */
+} fpo_sample_permute_key;
+
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline fpo_sample_permute_key fpo_sample_permute_key_of(uint32_t p) {
+  fpo_sample_permute_key k;
+  k.p = p;
+  k.p16 = p >> 16;
+  k.p8 = p >> 8;
+  k.p23 = p >> 23;
+  k.odd = 1u | (p >> 27);
+  return k;
+}
+
+/* One round of permute's invertible hash on the low bits m, from the
+ * derived key words. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_permute_round_keyed(uint32_t i,
+                                                                                        const fpo_sample_permute_key* k,
+                                                                                        uint32_t m) {
+  i ^= k->p;
   i *= 0xe170893du;
-  i ^= p >> 16;
+  i ^= k->p16;
   i ^= (i & m) >> 4;
-  i ^= p >> 8;
+  i ^= k->p8;
   i *= 0x0929eb3fu;
-  i ^= p >> 23;
+  i ^= k->p23;
   i ^= (i & m) >> 1;
-  i *= 1u | (p >> 27);
+  i *= k->odd;
   i *= 0x6935fa69u;
   i ^= (i & m) >> 11;
   i *= 0x74dcb303u;
@@ -276,13 +304,35 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_round(uint32_t i, uint
   return i ^ (i >> 5);
 }
 
+/* One round of permute's invertible hash on the low bits m; permute repeats
+ * it until the value falls below l (cycle walking). Vectorized ports call it
+ * lane by lane. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_round(uint32_t i, uint32_t p, uint32_t m) {
+  const fpo_sample_permute_key k = fpo_sample_permute_key_of(p);
+  return fpo_sample_permute_round_keyed(i, &k, m);
+}
+
+/* permute's rotation r = ((p >> 16) l) >> 16, in [0, l): fixed per key. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_rotation(uint32_t l, uint32_t p) {
+  return ((p >> 16) * l) >> 16;
+}
+
+/* permute(i, l, p) with m = fpo_sample_permute_mask(l), the key words and
+ * r = fpo_sample_permute_rotation(l, p) given (all fixed per key). */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_permute_rotated(uint32_t i, uint32_t l, uint32_t m,
+                                                                                    const fpo_sample_permute_key* k,
+                                                                                    uint32_t r) {
+  do {
+    i = fpo_sample_permute_round_keyed(i, k, m);
+  } while (i >= l);
+  i += r;
+  return i >= l ? i - l : i;
+}
+
 /* permute(i, l, p) with m = fpo_sample_permute_mask(l) given. */
 FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_masked(uint32_t i, uint32_t l, uint32_t m, uint32_t p) {
-  do {
-    i = fpo_sample_permute_round(i, p, m);
-  } while (i >= l);
-  i += ((p >> 16) * l) >> 16;
-  return i >= l ? i - l : i;
+  const fpo_sample_permute_key k = fpo_sample_permute_key_of(p);
+  return fpo_sample_permute_rotated(i, l, m, &k, fpo_sample_permute_rotation(l, p));
 }
 
 /* permute(i, l, p) above (after Kensler 2013). */
@@ -338,40 +388,82 @@ FPO_HOST_DEVICE static inline int32_t fpo_sample_find(const float* table, uint32
  * on a float compare becomes one under -ftrapping-math, and it would
  * mispredict half the time); z - 0 is z, so the bits are those of
  * z >= 1 ? z - 1 : z. */
-FPO_HOST_DEVICE static inline float fpo_sample_wrap(float z) {
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_wrap(float z) {
   z -= (float)(int32_t)z;
   return z < FPO_SAMPLE_BELOW_ONE ? z : FPO_SAMPLE_BELOW_ONE;
 }
 
 /* The 24 high bits of a hash word as an exact float in [0,1). */
-FPO_HOST_DEVICE static inline float fpo_sample_unit(uint32_t word) { return (float)(word >> 8) * (1.0f / 16777216.0f); }
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_unit(uint32_t word) {
+  return (float)(word >> 8) * (1.0f / 16777216.0f);
+}
 
 #define FPO_SAMPLE_SALT_U 0x68e31da4u
 #define FPO_SAMPLE_SALT_V 0xb5297a4du
+
+/* What one (pixel, dimension) fixes for all its sample indices, derived
+ * from its key H and the entry: the hash words a and b, the set's first
+ * word, the shift (u, v) and permute's key and rotation. A renderer that
+ * draws every index of a pixel in turn derives it once per dimension
+ * (fpo::PixelSampler does) instead of once per sample; the samples are the
+ * same bits. */
+typedef struct fpo_sample_dim_state {
+  fpo_sample_permute_key key; /* permute's key p = H, its derived words */
+  uint32_t rotation;          /* fpo_sample_permute_rotation(spp, H) */
+  uint32_t a, b;              /* mix(H ^ SALT_U), mix(H ^ SALT_V) */
+  uint32_t points;            /* word of point 0 of set s: O + 2 s n */
+  float u, v;                 /* the toroidal shift: unit(a), unit(b) */
+} fpo_sample_dim_state;
+
+/* The state of the dimension whose key is H (see fpo_sample_dim_key). */
+FPO_HOST_DEVICE static inline fpo_sample_dim_state fpo_sample_dim_state_of(fpo_sample_entry ent, uint32_t dim_key) {
+  fpo_sample_dim_state d;
+  uint32_t s;
+  d.key = fpo_sample_permute_key_of(dim_key);
+  d.rotation = fpo_sample_permute_rotation(ent.spp, dim_key);
+  d.a = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U);
+  d.b = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_V);
+  s = ((((d.a & 0xffu) << 8) | (d.b & 0xffu)) * ent.sets) >> 16;
+  d.points = ent.offset + 2u * s * ent.n;
+  d.u = fpo_sample_unit(d.a);
+  d.v = fpo_sample_unit(d.b);
+  return d;
+}
+
+/* j = permute(index, spp, H) of a dimension state. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_dim_index(fpo_sample_entry ent,
+                                                                              const fpo_sample_dim_state* d,
+                                                                              uint32_t index) {
+  return fpo_sample_permute_rotated(index, ent.spp, ent.mask, &d->key, d->rotation);
+}
+
+/* 2D sample `index` (< spp) of a dimension state, toroidal shift. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_state(const float* table, fpo_sample_entry ent,
+                                                                         const fpo_sample_dim_state* d, uint32_t index,
+                                                                         float* out_xy) {
+  const float* p = table + d->points + 2u * fpo_sample_dim_index(ent, d, index);
+  out_xy[0] = fpo_sample_wrap(p[0] + d->u);
+  out_xy[1] = fpo_sample_wrap(p[1] + d->v);
+}
 
 /* 2D sample `index` (< spp) of the dimension whose key is H (see
  * fpo_sample_dim_key), from entry `ent`, with the toroidal shift (what every
  * entry without a STRATA flag serves; fpo_sample_2d_dim_keyed chooses). */
 FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float* table, fpo_sample_entry ent, uint32_t dim_key,
                                                        uint32_t index, float* out_xy) {
-  const uint32_t a = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U);
-  const uint32_t b = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_V);
-  const uint32_t s = ((((a & 0xffu) << 8) | (b & 0xffu)) * ent.sets) >> 16;
-  const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
-  const float* p = table + ent.offset + 2u * (s * ent.n + j);
-  out_xy[0] = fpo_sample_wrap(p[0] + fpo_sample_unit(a));
-  out_xy[1] = fpo_sample_wrap(p[1] + fpo_sample_unit(b));
+  const fpo_sample_dim_state d = fpo_sample_dim_state_of(ent, dim_key);
+  fpo_sample_2d_state(table, ent, &d, index, out_xy);
 }
 
 /* col(q) of "2D with strata": floor(q l / 2^24) for q < 2^24, l <= 2^16. */
-FPO_HOST_DEVICE static inline uint32_t fpo_sample_stratum_of(uint32_t q, uint32_t l) {
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_stratum_of(uint32_t q, uint32_t l) {
   return (((q >> 12) * l) + (((q & 0xfffu) * l) >> 12)) >> 12;
 }
 
 /* The stratum-keeping shift of one coordinate z0 by the hash word `word`
  * (see "2D with strata"): entry `ent`, stratum bounds at `bounds`. */
-FPO_HOST_DEVICE static inline float fpo_sample_strata_shift(const float* bounds, fpo_sample_entry ent, float z0,
-                                                            uint32_t word) {
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_strata_shift(const float* bounds, fpo_sample_entry ent,
+                                                                              float z0, uint32_t word) {
   const uint32_t l = ent.spp, u = word >> 8, z = (uint32_t)(z0 * 16777216.0f);
   uint32_t k = fpo_sample_stratum_of(z, l) + fpo_sample_stratum_of(u, l);
   const uint32_t r = ((z * l) + (u * l)) & 0xffffffu;
@@ -387,15 +479,20 @@ FPO_HOST_DEVICE static inline float fpo_sample_strata_shift(const float* bounds,
 /* 2D sample `index` (< spp) with the stratum-keeping shift, from a strata
  * entry (flags & FPO_SAMPLE_FLAG_STRATA): the same set, index and shift
  * words as fpo_sample_2d_keyed. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_strata_state(const float* table,
+                                                                                fpo_sample_entry ent,
+                                                                                const fpo_sample_dim_state* d,
+                                                                                uint32_t index, float* out_xy) {
+  const float* p = table + d->points + 2u * fpo_sample_dim_index(ent, d, index);
+  out_xy[0] = fpo_sample_strata_shift(table + ent.bounds, ent, p[0], d->a);
+  out_xy[1] = fpo_sample_strata_shift(table + ent.bounds, ent, p[1], d->b);
+}
+
+/* The same from the dimension's key H. */
 FPO_HOST_DEVICE static inline void fpo_sample_2d_strata_keyed(const float* table, fpo_sample_entry ent,
                                                               uint32_t dim_key, uint32_t index, float* out_xy) {
-  const uint32_t a = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U);
-  const uint32_t b = fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_V);
-  const uint32_t s = ((((a & 0xffu) << 8) | (b & 0xffu)) * ent.sets) >> 16;
-  const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
-  const float* p = table + ent.offset + 2u * (s * ent.n + j);
-  out_xy[0] = fpo_sample_strata_shift(table + ent.bounds, ent, p[0], a);
-  out_xy[1] = fpo_sample_strata_shift(table + ent.bounds, ent, p[1], b);
+  const fpo_sample_dim_state d = fpo_sample_dim_state_of(ent, dim_key);
+  fpo_sample_2d_strata_state(table, ent, &d, index, out_xy);
 }
 
 /* Whether dimension `dim` of entry `ent` uses the stratum-keeping shift. */
@@ -415,12 +512,24 @@ FPO_HOST_DEVICE static inline void fpo_sample_2d_dim_keyed(const float* table, f
     fpo_sample_2d_keyed(table, ent, dim_key, index, out_xy);
 }
 
-/* 1D sample `index` (< spp) of the dimension whose key is H. */
-FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, uint32_t dim_key, uint32_t index) {
-  const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
-  const float u = fpo_sample_unit(fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U));
+/* 1D sample `index` (< spp) from j = permute(index, spp, H), u = unit(a). */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_1d_of(fpo_sample_entry ent, uint32_t j, float u) {
   const float x = ((float)j + u) * ent.inv_spp;
   return x < FPO_SAMPLE_BELOW_ONE ? x : FPO_SAMPLE_BELOW_ONE;
+}
+
+/* 1D sample `index` (< spp) of a dimension state. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_1d_state(fpo_sample_entry ent,
+                                                                          const fpo_sample_dim_state* d,
+                                                                          uint32_t index) {
+  return fpo_sample_1d_of(ent, fpo_sample_dim_index(ent, d, index), d->u);
+}
+
+/* 1D sample `index` (< spp) of the dimension whose key is H (it needs
+ * neither b nor the set). */
+FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, uint32_t dim_key, uint32_t index) {
+  const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
+  return fpo_sample_1d_of(ent, j, fpo_sample_unit(fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U)));
 }
 
 /* 2D sample `index` of pixel (px, py) in dimension `dim` under sampler seed
