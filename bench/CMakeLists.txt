@@ -27,3 +27,11 @@ if(FPO_BUILD_GENERATOR)
   add_executable(bench_small_n bench_small_n.cpp)
   target_link_libraries(bench_small_n PRIVATE fpo_generator_core fpo::warnings)
 endif()
+
+# The sampler benchmarks' loops for a fixed count, for instruction counts
+# under valgrind (see bench/sampler_loop.cpp); no Google Benchmark.
+add_executable(bench_sampler_loop sampler_loop.cpp)
+target_link_libraries(bench_sampler_loop PRIVATE fpo::runtime SQLite::SQLite3 fpo::warnings)
+target_include_directories(bench_sampler_loop PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_sampler_loop PRIVATE
+  FPO_SCHEMA_SQL_PATH="${PROJECT_SOURCE_DIR}/data-schema/schema.sql")

@@ -13,37 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "bench_store.h"
 #include "fpo/fpo.h"
 #include "fpo/fpo.hpp"
-#include "support/runtime_store_builder.h"
 
 namespace {
 
 std::string& store_path() {
-  static std::string path = [] {
-    char dir[] = "/tmp/fpo-bench-XXXXXX";
-    if (::mkdtemp(dir) == nullptr) std::abort();
-    const std::string p = std::string(dir) + "/bench.fpo";
-    fpo_rt::StoreBuilder b(p);
-    b.exec("BEGIN");
-    for (uint32_t n : {16u, 64u, 256u, 1024u, 4096u})
-      for (int64_t seed = 0; seed < 8; ++seed) {
-        const int64_t id = b.add_set(fpo_rt::SetRow{"fpo-global", n, seed});
-        b.add_partition(id, 4, "refined", 0.6, fpo_rt::permutation_for(n, 3));
-      }
-    for (uint32_t n : {16u, 64u})  // n-rooks sets for the strata sampler: (i + a) / n, (p(i) + b) / n
-      for (int64_t seed = 0; seed < 8; ++seed) {
-        const std::vector<uint32_t> perm = fpo_rt::permutation_for(n, 40 + seed);
-        std::vector<double> pts = fpo_rt::points_for(n, 50 + seed);
-        for (uint32_t i = 0; i < n; ++i) {
-          pts[2 * i] = (i + 0.01 + 0.98 * pts[2 * i]) / n;
-          pts[2 * i + 1] = (perm[i] + 0.01 + 0.98 * pts[2 * i + 1]) / n;
-        }
-        b.add_points(pts, seed, "fpo-nrooks");
-      }
-    b.exec("COMMIT");
-    return p;
-  }();
+  static std::string path = fpo_bench::make_store();
   return path;
 }
 

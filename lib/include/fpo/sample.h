@@ -401,6 +401,11 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_unit(uint32_t w
 #define FPO_SAMPLE_SALT_U 0x68e31da4u
 #define FPO_SAMPLE_SALT_V 0xb5297a4du
 
+/* col(q) of "2D with strata": floor(q l / 2^24) for q < 2^24, l <= 2^16. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_stratum_of(uint32_t q, uint32_t l) {
+  return (((q >> 12) * l) + (((q & 0xfffu) * l) >> 12)) >> 12;
+}
+
 /* What one (pixel, dimension) fixes for all its sample indices, derived
  * from its key H and the entry: the hash words a and b, the set's first
  * word, the shift (u, v) and permute's key and rotation. A renderer that
@@ -413,6 +418,9 @@ typedef struct fpo_sample_dim_state {
   uint32_t a, b;              /* mix(H ^ SALT_U), mix(H ^ SALT_V) */
   uint32_t points;            /* word of point 0 of set s: O + 2 s n */
   float u, v;                 /* the toroidal shift: unit(a), unit(b) */
+  /* The stratum-keeping shift's parts (strata entries): with U = a >> 8,
+   * V = b >> 8, l = spp: col(U), col(V), U l and V l (mod 2^32). */
+  uint32_t ucol, vcol, ul, vl;
 } fpo_sample_dim_state;
 
 /* The state of the dimension whose key is H (see fpo_sample_dim_key). */
@@ -427,6 +435,10 @@ FPO_HOST_DEVICE static inline fpo_sample_dim_state fpo_sample_dim_state_of(fpo_s
   d.points = ent.offset + 2u * s * ent.n;
   d.u = fpo_sample_unit(d.a);
   d.v = fpo_sample_unit(d.b);
+  d.ucol = fpo_sample_stratum_of(d.a >> 8, ent.spp);
+  d.vcol = fpo_sample_stratum_of(d.b >> 8, ent.spp);
+  d.ul = (d.a >> 8) * ent.spp;
+  d.vl = (d.b >> 8) * ent.spp;
   return d;
 }
 
@@ -455,18 +467,15 @@ FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float* table, fpo_s
   fpo_sample_2d_state(table, ent, &d, index, out_xy);
 }
 
-/* col(q) of "2D with strata": floor(q l / 2^24) for q < 2^24, l <= 2^16. */
-FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_stratum_of(uint32_t q, uint32_t l) {
-  return (((q >> 12) * l) + (((q & 0xfffu) * l) >> 12)) >> 12;
-}
-
-/* The stratum-keeping shift of one coordinate z0 by the hash word `word`
- * (see "2D with strata"): entry `ent`, stratum bounds at `bounds`. */
-FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_strata_shift(const float* bounds, fpo_sample_entry ent,
-                                                                              float z0, uint32_t word) {
-  const uint32_t l = ent.spp, u = word >> 8, z = (uint32_t)(z0 * 16777216.0f);
-  uint32_t k = fpo_sample_stratum_of(z, l) + fpo_sample_stratum_of(u, l);
-  const uint32_t r = ((z * l) + (u * l)) & 0xffffffu;
+/* The stratum-keeping shift of one coordinate z0 (see "2D with strata")
+ * given the shift's parts col(U) and U l (mod 2^32): entry `ent`, stratum
+ * bounds at `bounds`. */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_strata_shift_by(const float* bounds,
+                                                                                 fpo_sample_entry ent, float z0,
+                                                                                 uint32_t ucol, uint32_t ul) {
+  const uint32_t l = ent.spp, z = (uint32_t)(z0 * 16777216.0f);
+  uint32_t k = fpo_sample_stratum_of(z, l) + ucol;
+  const uint32_t r = ((z * l) + ul) & 0xffffffu;
   float x, lo, hi;
   if (k >= l) k -= l;
   x = ((float)k + (float)r * (1.0f / 16777216.0f)) * ent.inv_spp;
@@ -474,6 +483,13 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_strata_shift(co
   hi = bounds[2u * k + 1u];
   x = x > lo ? x : lo;
   return x < hi ? x : hi;
+}
+
+/* The same by the hash word `word` (U = word >> 8). */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_strata_shift(const float* bounds, fpo_sample_entry ent,
+                                                                              float z0, uint32_t word) {
+  const uint32_t u = word >> 8;
+  return fpo_sample_strata_shift_by(bounds, ent, z0, fpo_sample_stratum_of(u, ent.spp), u * ent.spp);
 }
 
 /* 2D sample `index` (< spp) with the stratum-keeping shift, from a strata
@@ -484,8 +500,8 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_strata_state(
                                                                                 const fpo_sample_dim_state* d,
                                                                                 uint32_t index, float* out_xy) {
   const float* p = table + d->points + 2u * fpo_sample_dim_index(ent, d, index);
-  out_xy[0] = fpo_sample_strata_shift(table + ent.bounds, ent, p[0], d->a);
-  out_xy[1] = fpo_sample_strata_shift(table + ent.bounds, ent, p[1], d->b);
+  out_xy[0] = fpo_sample_strata_shift_by(table + ent.bounds, ent, p[0], d->ucol, d->ul);
+  out_xy[1] = fpo_sample_strata_shift_by(table + ent.bounds, ent, p[1], d->vcol, d->vl);
 }
 
 /* The same from the dimension's key H. */
