@@ -399,7 +399,7 @@ class Sampler {
  * the per-dimension hashing once per pixel: the first kCachedDimensions
  * dimensions and the pixel dimension keep their fpo_sample_dim_state until
  * start_pixel_sample() names another pixel; later dimensions are derived
- * per call. The same bits either way. Cheap to copy (about 0.5 KiB); one
+ * per call. The same bits either way. Cheap to copy (about 1.2 KiB); one
  * per thread; the Sampler must outlive it. */
 // The sample path inline, the once-per-pixel derivation out of line.
 #if defined(__GNUC__)
