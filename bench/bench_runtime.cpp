@@ -19,9 +19,10 @@
 
 namespace {
 
-std::string& store_path() {
-  static std::string path = fpo_bench::make_store();
-  return path;
+// Removed at exit (a function-local static made before any store opens it).
+const std::string& store_path() {
+  static const fpo_bench::TempStore store;
+  return store.path();
 }
 
 fpo_store* open_store(size_t cache_bytes) {

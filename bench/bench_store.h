@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -41,5 +42,22 @@ inline std::string make_store() {
   b.exec("COMMIT");
   return p;
 }
+
+// make_store()'s store for the life of the object: the destructor removes
+// the file and its directory (an open handle keeps reading it until closed).
+class TempStore {
+ public:
+  TempStore() : path_(make_store()) {}
+  ~TempStore() {
+    std::remove(path_.c_str());
+    ::rmdir(path_.substr(0, path_.rfind('/')).c_str());
+  }
+  TempStore(const TempStore&) = delete;
+  TempStore& operator=(const TempStore&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 }  // namespace fpo_bench

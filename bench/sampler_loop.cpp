@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sampler_loop: bad arguments\n");
     return 2;
   }
-  const std::string path = fpo_bench::make_store();
+  const fpo_bench::TempStore temp;
+  const std::string& path = temp.path();
   int rc = 0;
   try {
     const fpo::Store store = fpo::Store::open(path);
@@ -103,7 +104,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_sampler_loop: %s\n", e.what());
     rc = 1;
   }
-  std::remove(path.c_str());
-  ::rmdir(path.substr(0, path.rfind('/')).c_str());
   return rc;
 }
