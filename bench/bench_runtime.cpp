@@ -16,6 +16,7 @@
 #include "bench_store.h"
 #include "fpo/fpo.h"
 #include "fpo/fpo.hpp"
+#include "fpo/sample.h"
 
 namespace {
 
@@ -243,6 +244,43 @@ void BM_PixelSamplerGet2D(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PixelSamplerGet2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
+
+// The same flow in C over the sampler's table with sample.h (what a C or GPU
+// renderer writes): the 4 dimension states derived once per pixel, then one
+// fpo_sample_2d_state per sample.
+void BM_SampleHeaderState2D(benchmark::State& state) {
+  static fpo_sampler *const s16 = sampler_of(16), *const s64 = sampler_of(64);
+  const uint32_t spp = static_cast<uint32_t>(state.range(0));
+  const float* table = nullptr;
+  size_t words = 0;
+  if (fpo_sampler_table(spp == 16 ? s16 : s64, &table, &words) != FPO_OK) std::abort();
+  const int32_t e = fpo_sample_find(table, spp);
+  if (e < 0) std::abort();
+  const fpo_sample_entry ent = fpo_sample_entry_at(table, static_cast<uint32_t>(e));
+  const uint32_t seed_key = fpo_sample_seed_key(7);
+  fpo_sample_dim_state dims[4];
+  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 0;
+  const auto start_pixel = [&] {
+    const uint32_t pixel_key = fpo_sample_pixel_key_seeded(seed_key, px & 1023, px >> 10);
+    for (uint32_t d = 0; d < 4; ++d) dims[d] = fpo_sample_dim_state_of(ent, fpo_sample_dim_key(pixel_key, d));
+  };
+  start_pixel();
+  float xy[2];
+  for (auto _ : state) {
+    fpo_sample_2d_state(table, ent, &dims[dim], i, xy);
+    benchmark::DoNotOptimize(xy);
+    if (++dim == 4) {
+      dim = 0;
+      if (++i == spp) {
+        i = 0;
+        ++px;
+        start_pixel();
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SampleHeaderState2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
 
 // The same flow with strata (FPO_STRATA_ALL): every get_2d and
 // get_pixel_2d takes the stratum-keeping shift; one get_pixel_2d and three
