@@ -14,11 +14,13 @@
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/optimize.h"
+#include "support/empty_circles.h"
 #include "torus/random_points.h"
 #include "triangulation/torus_predicates.h"
 #include "triangulation/torus_triangulation.h"
 
 using namespace fpo::gen;
+using fpo_test::brute_force_empty_circles;
 
 namespace {
 
@@ -26,24 +28,6 @@ std::vector<TorusTriangulation::Edge> cgal_edges(const FarthestPointOptimizer& c
   std::vector<TorusFace> faces;
   EXPECT_TRUE(cgal.export_faces(faces));
   return TorusTriangulation::edges_of(faces);
-}
-
-// Every face's circle, against every point in all nine copies around the
-// face: none strictly inside (exact predicates). O(n^2).
-std::string brute_force_empty_circles(const TorusTriangulation& t) {
-  const PointList& points = t.points();
-  for (std::uint32_t f = 0; f < t.face_capacity(); ++f) {
-    if (!t.face_alive(f)) continue;
-    for (std::uint32_t q = 0; q < points.size(); ++q)
-      for (int dx = -1; dx <= 2; ++dx)
-        for (int dy = -1; dy <= 2; ++dy) {
-          const TorusOffset oq{static_cast<std::int8_t>(dx), static_cast<std::int8_t>(dy)};
-          if (torus_side_of_circle(points[t.vertex(f, 0)], points[t.vertex(f, 1)], points[t.vertex(f, 2)], points[q],
-                                   t.offset(f, 0), t.offset(f, 1), t.offset(f, 2), oq) > 0)
-            return "point " + std::to_string(q) + " lies inside the circle of face " + std::to_string(f);
-        }
-  }
-  return "";
 }
 
 // Runs the flat and the CGAL optimizer in lockstep and compares after every move.
