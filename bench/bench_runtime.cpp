@@ -187,6 +187,26 @@ BENCHMARK(BM_TilePixelShifted);
 
 // The sampler: one 2D sample per iteration, a renderer's access pattern
 // (pixel by pixel, every index, 4 dimensions per index). Items are samples.
+
+// That walk: dimension, then index, then pixel (a 1024-wide image); each
+// thread starts 4096 pixels apart.
+struct SampleWalk {
+  SampleWalk(uint32_t samples_per_pixel, uint32_t dimensions, const benchmark::State& state)
+      : spp(samples_per_pixel), dims(dimensions), px(static_cast<uint32_t>(state.thread_index()) * 4096) {}
+  uint32_t x() const { return px & 1023; }
+  uint32_t y() const { return px >> 10; }
+  // To the next sample; true when it starts an index (dim is 0 again).
+  bool next() {
+    if (++dim < dims) return false;
+    dim = 0;
+    if (++i == spp) {
+      i = 0;
+      ++px;
+    }
+    return true;
+  }
+  uint32_t spp, dims, px, i = 0, dim = 0;
+};
 fpo_sampler* sampler_of(uint32_t spp) {
   static fpo_store* store = open_store(64 << 20);
   fpo_sampler_options o;
@@ -202,18 +222,12 @@ void BM_Sampler2D(benchmark::State& state) {
   static fpo_sampler *const s16 = sampler_of(16), *const s64 = sampler_of(64);
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
   const fpo_sampler* sampler = spp == 16 ? s16 : s64;
-  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 0;
+  SampleWalk walk(spp, 4, state);
   float xy[2];
   for (auto _ : state) {
-    fpo_sampler_sample_2d(sampler, px & 1023, px >> 10, i, dim, xy);
+    fpo_sampler_sample_2d(sampler, walk.x(), walk.y(), walk.i, walk.dim, xy);
     benchmark::DoNotOptimize(xy);
-    if (++dim == 4) {
-      dim = 0;
-      if (++i == spp) {
-        i = 0;
-        ++px;
-      }
-    }
+    walk.next();
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -227,19 +241,12 @@ void BM_PixelSamplerGet2D(benchmark::State& state) {
   static const fpo::Sampler sampler64(store, fpo::SamplerOptions(64).seed(7));
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
   fpo::PixelSampler ps(spp == 16 ? sampler : sampler64);
-  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 4;
+  SampleWalk walk(spp, 4, state);
+  ps.start_pixel_sample(walk.x(), walk.y(), walk.i);
   for (auto _ : state) {
-    if (dim == 4) {
-      dim = 0;
-      if (++i == spp) {
-        i = 0;
-        ++px;
-      }
-      ps.start_pixel_sample(px & 1023, px >> 10, i);
-    }
-    ++dim;
     auto xy = ps.get_2d();
     benchmark::DoNotOptimize(xy);
+    if (walk.next()) ps.start_pixel_sample(walk.x(), walk.y(), walk.i);
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -259,24 +266,17 @@ void BM_SampleHeaderState2D(benchmark::State& state) {
   const fpo_sample_entry ent = fpo_sample_entry_at(table, static_cast<uint32_t>(e));
   const uint32_t seed_key = fpo_sample_seed_key(7);
   fpo_sample_dim_state dims[4];
-  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 0;
+  SampleWalk walk(spp, 4, state);
   const auto start_pixel = [&] {
-    const uint32_t pixel_key = fpo_sample_pixel_key_seeded(seed_key, px & 1023, px >> 10);
+    const uint32_t pixel_key = fpo_sample_pixel_key_seeded(seed_key, walk.x(), walk.y());
     for (uint32_t d = 0; d < 4; ++d) dims[d] = fpo_sample_dim_state_of(ent, fpo_sample_dim_key(pixel_key, d));
   };
   start_pixel();
   float xy[2];
   for (auto _ : state) {
-    fpo_sample_2d_state(table, ent, &dims[dim], i, xy);
+    fpo_sample_2d_state(table, ent, &dims[walk.dim], walk.i, xy);
     benchmark::DoNotOptimize(xy);
-    if (++dim == 4) {
-      dim = 0;
-      if (++i == spp) {
-        i = 0;
-        ++px;
-        start_pixel();
-      }
-    }
+    if (walk.next() && walk.i == 0) start_pixel();
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -291,18 +291,12 @@ void BM_PixelSamplerStrata(benchmark::State& state) {
   static const fpo::Sampler sampler64(store, fpo::SamplerOptions(64).seed(7).strata(FPO_STRATA_ALL));
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
   fpo::PixelSampler ps(spp == 16 ? sampler : sampler64);
-  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0, dim = 4;
+  SampleWalk walk(spp, 4, state);
+  ps.start_pixel_sample(walk.x(), walk.y(), walk.i);
   for (auto _ : state) {
-    if (dim == 4) {
-      dim = 0;
-      if (++i == spp) {
-        i = 0;
-        ++px;
-      }
-      ps.start_pixel_sample(px & 1023, px >> 10, i);
-    }
-    auto xy = dim++ == 0 ? ps.get_pixel_2d() : ps.get_2d();
+    auto xy = walk.dim == 0 ? ps.get_pixel_2d() : ps.get_2d();
     benchmark::DoNotOptimize(xy);
+    if (walk.next()) ps.start_pixel_sample(walk.x(), walk.y(), walk.i);
   }
   state.SetItemsProcessed(state.iterations());
 }
@@ -310,15 +304,12 @@ BENCHMARK(BM_PixelSamplerStrata)->Arg(16)->Arg(64);
 
 void BM_Sampler1D(benchmark::State& state) {
   static fpo_sampler* sampler = sampler_of(16);
-  uint32_t px = static_cast<uint32_t>(state.thread_index()) * 4096, i = 0;
+  SampleWalk walk(16, 1, state);
   float x;
   for (auto _ : state) {
-    fpo_sampler_sample_1d(sampler, px & 1023, px >> 10, i, 3, &x);
+    fpo_sampler_sample_1d(sampler, walk.x(), walk.y(), walk.i, 3, &x);
     benchmark::DoNotOptimize(x);
-    if (++i == 16) {
-      i = 0;
-      ++px;
-    }
+    walk.next();
   }
   state.SetItemsProcessed(state.iterations());
 }
