@@ -85,21 +85,21 @@ std::size_t SmallNEngine::run_pass() {
   std::size_t moved = 0;
   const auto n = static_cast<std::uint32_t>(size());
   for (std::uint32_t i = 0; i < n; ++i) moved += move_point(i).moved ? 1 : 0;
-  if (tiled_) {
-    tiled_->end_pass();
-    try_flat();
-  }
+  end_pass();
   return moved;
 }
 
 std::size_t SmallNEngine::run_pass(const std::vector<std::uint32_t>& order) {
   std::size_t moved = 0;
   for (const std::uint32_t i : order) moved += move_point(i).moved ? 1 : 0;
-  if (tiled_) {
-    tiled_->end_pass();
-    try_flat();
-  }
+  end_pass();
   return moved;
+}
+
+void SmallNEngine::end_pass() {
+  if (!tiled_) return;
+  tiled_->end_pass();
+  try_flat();
 }
 
 std::size_t SmallNEngine::size() const { return flat_ ? flat_->size() : tiled_->size(); }

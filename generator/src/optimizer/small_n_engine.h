@@ -61,6 +61,8 @@ class SmallNEngine {
   const FlatOptimizer* flat() const { return flat_.get(); }
 
  private:
+  // After a pass on the tiled engine: its bookkeeping, then a hand-over try.
+  void end_pass();
   void try_flat();
 
   std::unique_ptr<TiledFarthestPointOptimizer> tiled_;
