@@ -97,6 +97,7 @@ add_library(fpo_generator_core STATIC
   src/order/progressive_relax.cpp
   src/partition/conflict_repair.cpp
   src/partition/greedy.cpp
+  src/partition/neighbour_lists.cpp
   src/partition/options.cpp
   src/partition/partition.cpp
   src/partition/records.cpp

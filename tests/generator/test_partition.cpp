@@ -172,11 +172,10 @@ TEST(ConflictRepair, SuccessMeansNoSubsetPairCloserThanTheThreshold) {
   for (std::size_t position = 0; position < greedy.size(); ++position)
     labels[greedy[position]] = static_cast<std::uint32_t>(position / 128);
   SubsetLabelling state(points, k, labels);
-  TorusGrid all(points, points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i) all.insert(i);
   const double d_max = fpo_d_max(128);
+  const NeighbourLists near(points, 1.5 * d_max);
   const double threshold = 0.5 * d_max;
-  ASSERT_TRUE(repair_conflicts(state, all, threshold * threshold, 1.5 * d_max, 5 * points.size()));
+  ASSERT_TRUE(repair_conflicts(state, near, threshold * threshold, 1.5 * d_max, 5 * points.size()));
   std::vector<std::uint32_t> sizes(k, 0);
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     ++sizes[state.label(i)];

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The partitioners' search structures against brute force: the torus grid's
 // nearest, radius and count queries over a changing membership, the
-// max-tree's winner, and the owner lists.
+// neighbour lists, the max-tree's winner, and the owner lists.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
 #include "partition/max_tree.h"
+#include "partition/neighbour_lists.h"
 #include "partition/owner_lists.h"
 #include "support/brute_force.h"
 #include "torus/point_grid.h"
@@ -71,6 +72,29 @@ TEST(TorusGrid, EmptyGridHasNoNearestMember) {
   const PointList points = uniform_random_points(10, 1);
   const TorusGrid grid(points, 10);
   EXPECT_EQ(grid.nearest({0.5, 0.5}).index, kNoPoint);
+}
+
+TEST(NeighbourLists, HoldEveryPointWithinTheRadiusNearestFirstTiesToTheLowestIndex) {
+  PointList points = uniform_random_points(400, 3);
+  // Exact ties and coincident points: a lattice whose neighbours are equally
+  // far, and a copy of a point.
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) points.push_back({i / 8.0, j / 8.0});
+  points.push_back(points[5]);
+  for (const double radius : {0.0, 0.01, 0.125, 0.3, 0.8}) {
+    const NeighbourLists near(points, radius);
+    EXPECT_EQ(near.radius2(), radius * radius);
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
+      std::vector<std::pair<double, std::uint32_t>> expected, got;
+      for (std::uint32_t j = 0; j < points.size(); ++j) {
+        const double d2 = brute_distance2(points[i], points[j]);
+        if (j != i && d2 <= radius * radius) expected.emplace_back(d2, j);
+      }
+      std::sort(expected.begin(), expected.end());
+      for (const auto& neighbour : near.of(i)) got.emplace_back(neighbour.distance2, neighbour.index);
+      ASSERT_EQ(got, expected) << "point " << i << " radius " << radius;
+    }
+  }
 }
 
 TEST(MaxTree, TopIsTheLargestValueTiesToTheLowestIndex) {

@@ -17,10 +17,10 @@
 #include <cmath>
 
 #include "partition/conflict_repair.h"
+#include "partition/neighbour_lists.h"
 #include "partition/partition.h"
 #include "partition/spacing_polish.h"
 #include "partition/subset_labelling.h"
-#include "torus/point_grid.h"
 
 namespace fpo::gen {
 
@@ -54,14 +54,17 @@ Permutation permutation_of(const std::vector<std::uint32_t>& labels, std::uint32
 Permutation partition_refined(const PointList& points, std::uint32_t k) {
   const std::size_t n = points.size();
   const double spacing = fpo_d_max(n / k);
-  TorusGrid all(points, n);
-  for (std::uint32_t i = 0; i < n; ++i) all.insert(i);
+  // Every radius below is at most the swap radius (a subset's mindist stays
+  // below its d_max), except a repair threshold in a degenerate case, which
+  // then gets longer lists.
+  NeighbourLists near(points, kSwapRadius * spacing);
+  const double wake = kWakeRadius * spacing, wake2 = wake * wake;
 
   SubsetLabelling state(points, k, labels_of(partition_greedy(points, k), k));
   const double bar = state.sum_nearest();
   std::vector<std::uint32_t> everyone(n);
   for (std::uint32_t i = 0; i < n; ++i) everyone[i] = i;
-  polish_spacing(state, all, everyone, state.worst2(), kWakeRadius * spacing);
+  polish_spacing(state, near, everyone, state.worst2(), wake);
   std::vector<std::uint32_t> best = state.labels();
 
   std::vector<std::uint32_t> before, changed;
@@ -69,16 +72,22 @@ Permutation partition_refined(const PointList& points, std::uint32_t k) {
     const double worst2 = state.worst2();
     before = state.labels();
     const double asked = std::sqrt(worst2) * (1 + kStep);
-    if (!repair_conflicts(state, all, asked * asked, kSwapRadius * spacing, kRepairSwapsPerPoint * n)) break;
+    if (asked * asked > near.radius2()) near = NeighbourLists(points, asked);
+    if (!repair_conflicts(state, near, asked * asked, kSwapRadius * spacing, kRepairSwapsPerPoint * n)) break;
     // Coincident points (worst 0) could otherwise loop forever.
     if (!(state.worst2() > worst2)) break;
     changed.clear();
     for (std::uint32_t i = 0; i < n; ++i)
-      if (state.label(i) != before[i])
-        all.for_each_near(points[i], kWakeRadius * spacing, [&](std::uint32_t x, double) { changed.push_back(x); });
+      if (state.label(i) != before[i]) {
+        changed.push_back(i);
+        for (const auto& neighbour : near.of(i)) {
+          if (!(neighbour.distance2 <= wake2)) break;
+          changed.push_back(neighbour.index);
+        }
+      }
     std::sort(changed.begin(), changed.end());
     changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
-    polish_spacing(state, all, changed, state.worst2(), kWakeRadius * spacing);
+    polish_spacing(state, near, changed, state.worst2(), wake);
     const double sum = state.sum_nearest();
     if (sum >= bar) best = state.labels();
     if (sum < bar * (1 - kTolerance)) break;

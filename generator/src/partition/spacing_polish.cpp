@@ -3,11 +3,14 @@
 
 #include <algorithm>
 #include <deque>
+#include <stdexcept>
 
 namespace fpo::gen {
 
-void polish_spacing(SubsetLabelling& state, const TorusGrid& all, const std::vector<std::uint32_t>& start,
+void polish_spacing(SubsetLabelling& state, const NeighbourLists& near, const std::vector<std::uint32_t>& start,
                     double floor2, double wake_radius) {
+  const double wake2 = wake_radius * wake_radius;
+  if (wake2 > near.radius2()) throw std::invalid_argument("polish_spacing: the neighbour lists are too short");
   std::vector<char> queued(state.labels().size(), 0);
   std::deque<std::uint32_t> queue;
   auto enqueue = [&](std::uint32_t x) {
@@ -39,8 +42,13 @@ void polish_spacing(SubsetLabelling& state, const TorusGrid& all, const std::vec
     state.swap(p, best_r);
     // Sorted, so the queue order does not depend on the grid's layout.
     woken.clear();
-    for (const std::uint32_t c : {p, best_r})
-      all.for_each_near(state.point(c), wake_radius, [&](std::uint32_t x, double) { woken.push_back(x); });
+    for (const std::uint32_t c : {p, best_r}) {
+      woken.push_back(c);
+      for (const auto& neighbour : near.of(c)) {
+        if (!(neighbour.distance2 <= wake2)) break;
+        woken.push_back(neighbour.index);
+      }
+    }
     std::sort(woken.begin(), woken.end());
     for (const std::uint32_t x : woken) enqueue(x);
   }

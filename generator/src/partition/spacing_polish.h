@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "partition/neighbour_lists.h"
 #include "partition/subset_labelling.h"
-#include "torus/point_grid.h"
 
 namespace fpo::gen {
 
@@ -15,9 +15,10 @@ namespace fpo::gen {
 // that raises it most, with the nearest point of every other subset, among
 // swaps that bring no two points of a subset closer than sqrt(floor2). Starts
 // with the points `start`; each swap re-queues the points within
-// `wake_radius` of the two swapped (`all` holds every point). Ends when no
-// queued point has a gaining swap. Deterministic.
-void polish_spacing(SubsetLabelling& state, const TorusGrid& all, const std::vector<std::uint32_t>& start,
+// `wake_radius` of the two swapped (`near` must reach that far; throws
+// std::invalid_argument otherwise). Ends when no queued point has a gaining
+// swap. Deterministic.
+void polish_spacing(SubsetLabelling& state, const NeighbourLists& near, const std::vector<std::uint32_t>& start,
                     double floor2, double wake_radius);
 
 }  // namespace fpo::gen
