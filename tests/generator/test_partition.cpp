@@ -12,6 +12,7 @@
 
 #include "optimizer/optimize.h"
 #include "partition/conflict_repair.h"
+#include "partition/neighbour_lists.h"
 #include "partition/partition.h"
 #include "partition/subset_labelling.h"
 #include "support/brute_force.h"
@@ -162,6 +163,46 @@ TEST(SubsetLabelling, KeepsNearestNeighboursExactAndPredictsSwapGains) {
   EXPECT_EQ(state.worst2(), worst);
   // A floor that a swap would break makes its gain -infinity.
   EXPECT_EQ(state.swap_gain(0, 1, 1.0), -std::numeric_limits<double>::infinity());
+}
+
+TEST(SubsetLabelling, NeighbourListsGiveBitIdenticalAnswers) {
+  // The lists answer nearest-member queries and stand in for grid walks
+  // that find at most one point; every answer, sum and bookkeeping order
+  // must stay exactly what the grid alone gives. Short lists (and a reach
+  // beyond them) exercise the grid fallbacks too.
+  const PointList& points = optimized_set(256, 1);
+  for (const std::uint32_t k : {2u, 4u, 8u}) {
+    const double spacing = fpo_d_max(256 / k);
+    for (const double list_radius : {0.5 * spacing, 1.5 * spacing}) {
+      const NeighbourLists near(points, list_radius);
+      const Permutation greedy = partition_points(points, k, PartitionMethod::Greedy);
+      std::vector<std::uint32_t> labels(points.size());
+      for (std::size_t position = 0; position < greedy.size(); ++position)
+        labels[greedy[position]] = static_cast<std::uint32_t>(position / (256 / k));
+      SubsetLabelling plain(points, k, labels), listed(points, k, labels, &near);
+      for (std::uint32_t round = 0; round < 300; ++round) {
+        const std::uint32_t p = (round * 37u + k) % 256u;
+        for (std::uint32_t j = 0; j < k; ++j) ASSERT_EQ(plain.nearest_member(j, p), listed.nearest_member(j, p));
+        std::uint32_t best_r = kNoPoint;
+        double best_gain = 0;
+        for (std::uint32_t j = 0; j < k; ++j) {
+          if (j == plain.label(p)) continue;
+          const std::uint32_t r = plain.nearest_member(j, p);
+          const double gain = plain.swap_gain(p, r, 0.0);
+          ASSERT_EQ(gain, listed.swap_gain(p, r, 0.0)) << "k " << k << " round " << round;
+          if (best_r == kNoPoint || gain > best_gain) {
+            best_gain = gain;
+            best_r = r;
+          }
+        }
+        plain.swap(p, best_r);
+        listed.swap(p, best_r);
+        ASSERT_EQ(plain.worst2(), listed.worst2());
+        ASSERT_EQ(plain.sum_nearest(), listed.sum_nearest());
+      }
+      for (std::uint32_t i = 0; i < points.size(); ++i) ASSERT_EQ(plain.nearest2(i), listed.nearest2(i));
+    }
+  }
 }
 
 TEST(ConflictRepair, SuccessMeansNoSubsetPairCloserThanTheThreshold) {

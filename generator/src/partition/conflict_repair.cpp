@@ -60,14 +60,19 @@ class ConflictRepair {
         conflicted_(label_.size()),
         left_(label_.size(), kNoPoint),
         tabu_until_(label_.size(), 0),
-        p_in_(subsets_) {
+        closer_(label_.size() * subsets_, 0) {
     // The labelling's own radius query keeps d2 <= sqrt(threshold2)^2 as
     // well as d2 < threshold2 when it lists conflicts (adjust_near): the
     // same bound here, so that the counts move exactly as they did.
     const double radius = std::sqrt(threshold2);
     listed2_ = radius * radius;
+    for (std::uint32_t x = 0; x < label_.size(); ++x)
+      for (const auto& neighbour : near_.of(x)) {
+        if (!(neighbour.distance2 < threshold2_)) break;
+        ++closer_[x * subsets_ + label_[neighbour.index]];
+      }
     for (std::uint32_t x = 0; x < label_.size(); ++x) {
-      conflicts_of_[x] = count_closer(label_[x], x, kNoPoint);
+      conflicts_of_[x] = closer_[x * subsets_ + label_[x]];
       total_ += conflicts_of_[x];
       if (conflicts_of_[x] > 0) conflicted_.insert(x);
     }
@@ -83,12 +88,7 @@ class ConflictRepair {
       if (p == kNoPoint) break;  // only if the counts disagreed with total_
       cursor = p + 1;
       const std::uint32_t a = label_[p];
-      // p's conflicts in every subset, in one scan.
-      std::fill(p_in_.begin(), p_in_.end(), 0u);
-      for (const auto& neighbour : near_.of(p)) {
-        if (!(neighbour.distance2 < threshold2_)) break;
-        ++p_in_[label_[neighbour.index]];
-      }
+      const std::uint32_t* p_in = &closer_[p * subsets_];  // p's conflicts in each subset
       std::int64_t best_change = std::numeric_limits<std::int64_t>::max();
       std::uint32_t best_r = kNoPoint;
       // The winner is the least (change, r), whatever the visiting order.
@@ -99,11 +99,13 @@ class ConflictRepair {
         const std::uint32_t b = label_[r];
         if (b == a) continue;
         // r is leaving b.
-        const std::int64_t p_after = std::int64_t{p_in_[b]} - (d2 < threshold2_ ? 1 : 0);
+        const bool close = d2 < threshold2_;
+        const std::int64_t p_after = std::int64_t{p_in[b]} - (close ? 1 : 0);
         const std::int64_t bound = p_after - std::int64_t{conflicts_of_[p]} - std::int64_t{conflicts_of_[r]};
         if (bound > best_change || (bound == best_change && r > best_r)) continue;  // cannot win
         const bool tabu = (left_[p] == b && tabu_until_[p] > step) || (left_[r] == a && tabu_until_[r] > step);
-        const std::int64_t change = bound + std::int64_t{count_closer(a, r, p)};
+        // r's conflicts in a once p has left it.
+        const std::int64_t change = bound + std::int64_t{closer_[r * subsets_ + a]} - (close ? 1 : 0);
         if (tabu && total_ + change >= fewest) continue;
         if (change < best_change || (change == best_change && r < best_r)) {
           best_change = change;
@@ -125,15 +127,14 @@ class ConflictRepair {
   const std::vector<std::pair<std::uint32_t, std::uint32_t>>& swaps() const { return swaps_; }
 
  private:
-  // How many points of subset j other than `skip` lie closer than the
-  // threshold to point e.
-  std::uint32_t count_closer(std::uint32_t j, std::uint32_t e, std::uint32_t skip) const {
-    std::uint32_t count = 0;
+  // Moves point e from subset `from` to `to` in its neighbours' counts.
+  void move_counts(std::uint32_t e, std::uint32_t from, std::uint32_t to) {
     for (const auto& neighbour : near_.of(e)) {
       if (!(neighbour.distance2 < threshold2_)) break;
-      count += label_[neighbour.index] == j && neighbour.index != skip;
+      std::uint32_t* counts = &closer_[neighbour.index * subsets_];
+      --counts[from];
+      ++counts[to];
     }
-    return count;
   }
 
   // Swaps p and r, updating the conflict counts of both and of the points
@@ -145,10 +146,12 @@ class ConflictRepair {
     label_[p] = b;
     label_[r] = a;
     swaps_.emplace_back(p, r);
+    move_counts(p, a, b);
+    move_counts(r, b, a);
     adjust_near(b, p, +1);
     adjust_near(a, r, +1);
-    set_conflicts(p, count_closer(b, p, kNoPoint));
-    set_conflicts(r, count_closer(a, r, kNoPoint));
+    set_conflicts(p, closer_[p * subsets_ + b]);
+    set_conflicts(r, closer_[r * subsets_ + a]);
   }
 
   void adjust_near(std::uint32_t j, std::uint32_t e, int change) {
@@ -174,12 +177,14 @@ class ConflictRepair {
   double listed2_;
   std::vector<std::uint32_t> label_;
   std::uint32_t subsets_;
-  std::vector<std::uint32_t> conflicts_of_;                     // same-subset points closer than the threshold
-  PointSet conflicted_;                                         // the points with conflicts
-  std::int64_t total_ = 0;                                      // conflicting pairs
-  std::vector<std::uint32_t> left_;                             // the subset each point left last
-  std::vector<std::uint64_t> tabu_until_;                       // ... and until when it may not return
-  std::vector<std::uint32_t> p_in_;                             // per subset: the visited point's conflicts there
+  std::vector<std::uint32_t> conflicts_of_;  // same-subset points closer than the threshold
+  PointSet conflicted_;                      // the points with conflicts
+  std::int64_t total_ = 0;                   // conflicting pairs
+  std::vector<std::uint32_t> left_;          // the subset each point left last
+  std::vector<std::uint64_t> tabu_until_;    // ... and until when it may not return
+  // [x * subsets_ + j]: the points of subset j other than x closer than the
+  // threshold to x.
+  std::vector<std::uint32_t> closer_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> swaps_;  // made, in order
 };
 

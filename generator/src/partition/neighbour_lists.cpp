@@ -2,6 +2,7 @@
 #include "partition/neighbour_lists.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "torus/point_grid.h"
 
@@ -9,7 +10,9 @@ namespace fpo::gen {
 
 NeighbourLists::NeighbourLists(const PointList& points, double radius)
     : radius2_(radius * radius), offsets_(points.size() + 1, 0) {
-  TorusGrid grid(points, points.size());
+  // Cells about as wide as the radius: a query then walks a few cells.
+  const double per_cell = radius > 0 ? 1.0 / (radius * radius) : static_cast<double>(points.size());
+  TorusGrid grid(points, static_cast<std::size_t>(std::clamp(per_cell, 1.0, static_cast<double>(points.size()) + 1)));
   for (std::uint32_t i = 0; i < points.size(); ++i) grid.insert(i);
   for (std::uint32_t i = 0; i < points.size(); ++i) {
     const std::size_t start = entries_.size();

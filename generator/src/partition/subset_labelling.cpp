@@ -5,8 +5,10 @@
 
 namespace fpo::gen {
 
-SubsetLabelling::SubsetLabelling(const PointList& points, std::uint32_t k, std::vector<std::uint32_t> labels)
+SubsetLabelling::SubsetLabelling(const PointList& points, std::uint32_t k, std::vector<std::uint32_t> labels,
+                                 const NeighbourLists* near)
     : points_(points),
+      near_(near),
       label_(std::move(labels)),
       nearest2_(points.size()),
       partners_(points.size()),
@@ -23,19 +25,12 @@ double SubsetLabelling::sum_nearest() const {
   return sum;
 }
 
-std::uint32_t SubsetLabelling::nearest_member(std::uint32_t j, std::uint32_t e) const {
-  return members_[j].nearest(points_[e], e).index;
-}
-
-std::uint32_t SubsetLabelling::count_closer(std::uint32_t j, std::uint32_t e, double radius2,
-                                            std::uint32_t skip) const {
-  return members_[j].count_closer(points_[e], radius2, e, skip);
-}
+std::uint32_t SubsetLabelling::nearest_member(std::uint32_t j, std::uint32_t e) const { return nearest_in(j, e).index; }
 
 double SubsetLabelling::swap_gain(std::uint32_t p, std::uint32_t r, double floor2) const {
   const std::uint32_t a = label_[p], b = label_[r];
-  const double p_in_b = members_[b].nearest(points_[p], r).distance2;
-  const double r_in_a = members_[a].nearest(points_[r], p).distance2;
+  const double p_in_b = nearest_in(b, p, r).distance2;
+  const double r_in_a = nearest_in(a, r, p).distance2;
   if (p_in_b < floor2 || r_in_a < floor2) return -std::numeric_limits<double>::infinity();
   double gain = std::sqrt(p_in_b) - std::sqrt(nearest2_[p]) + std::sqrt(r_in_a) - std::sqrt(nearest2_[r]);
   // In each subset one point leaves and one enters: the points the leaving
@@ -45,14 +40,14 @@ double SubsetLabelling::swap_gain(std::uint32_t p, std::uint32_t r, double floor
   auto subset_change = [&](std::uint32_t leaving, std::uint32_t entering, std::uint32_t j) {
     partners_.for_each_owned(leaving, [&](std::uint32_t x) {
       if (x == entering) return;
-      const double again = std::min(members_[j].nearest(points_[x], x, leaving).distance2,
-                                    torus_distance2(points_[x], points_[entering]));
+      const double again =
+          std::min(nearest_in(j, x, leaving).distance2, torus_distance2(points_[x], points_[entering]));
       gain += std::sqrt(again) - std::sqrt(nearest2_[x]);
     });
-    members_[j].for_each_near(points_[entering], reach, [&](std::uint32_t x, double d2) {
-      if (x != leaving && partners_.owner(x) != leaving && d2 < nearest2_[x])
-        gain += std::sqrt(d2) - std::sqrt(nearest2_[x]);
-    });
+    for_each_taker(
+        j, entering, reach,
+        [&](std::uint32_t x, double d2) { return x != leaving && partners_.owner(x) != leaving && d2 < nearest2_[x]; },
+        [&](std::uint32_t x, double d2) { gain += std::sqrt(d2) - std::sqrt(nearest2_[x]); });
   };
   subset_change(p, r, a);
   subset_change(r, p, b);
@@ -77,8 +72,16 @@ void SubsetLabelling::swap(std::uint32_t p, std::uint32_t r) {
   offer(r);
 }
 
+NearestMember SubsetLabelling::nearest_in(std::uint32_t j, std::uint32_t e, std::uint32_t skip) const {
+  // A listed member is the nearest one: every unlisted point lies farther.
+  if (near_ != nullptr)
+    for (const auto& neighbour : near_->of(e))
+      if (label_[neighbour.index] == j && neighbour.index != skip) return {neighbour.index, neighbour.distance2};
+  return members_[j].nearest(points_[e], e, skip);
+}
+
 void SubsetLabelling::find_nearest(std::uint32_t x) {
-  const NearestMember best = members_[label_[x]].nearest(points_[x], x);
+  const NearestMember best = nearest_in(label_[x], x);
   set_nearest(x, best.distance2, best.index);
 }
 
@@ -86,10 +89,10 @@ void SubsetLabelling::find_nearest(std::uint32_t x) {
 // closer to it than to their current nearest (ties to the lower index).
 void SubsetLabelling::offer(std::uint32_t c) {
   const double reach = std::sqrt(widest_.top_value());
-  members_[label_[c]].for_each_near(points_[c], reach, [&](std::uint32_t x, double d2) {
-    if (x == c) return;
-    if (d2 < nearest2_[x] || (d2 == nearest2_[x] && c < partners_.owner(x))) set_nearest(x, d2, c);
-  });
+  for_each_taker(
+      label_[c], c, reach,
+      [&](std::uint32_t x, double d2) { return d2 < nearest2_[x] || (d2 == nearest2_[x] && c < partners_.owner(x)); },
+      [&](std::uint32_t x, double d2) { set_nearest(x, d2, c); });
 }
 
 void SubsetLabelling::set_nearest(std::uint32_t x, double d2, std::uint32_t partner) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "partition/max_tree.h"
+#include "partition/neighbour_lists.h"
 #include "partition/owner_lists.h"
 #include "torus/point.h"
 #include "torus/point_grid.h"
@@ -17,8 +18,12 @@ namespace fpo::gen {
 
 class SubsetLabelling {
  public:
-  // labels[i] in [0, k) is point i's subset. `points` must outlive this.
-  SubsetLabelling(const PointList& points, std::uint32_t k, std::vector<std::uint32_t> labels);
+  // labels[i] in [0, k) is point i's subset. `points` (and `near`) must
+  // outlive this. With `near` (lists of the same points), nearest-member
+  // queries scan a point's list first and search the subset's grid only
+  // when no member is listed: the same answers, far fewer grid walks.
+  SubsetLabelling(const PointList& points, std::uint32_t k, std::vector<std::uint32_t> labels,
+                  const NeighbourLists* near = nullptr);
 
   std::uint32_t subsets() const { return static_cast<std::uint32_t>(members_.size()); }
   const std::vector<std::uint32_t>& labels() const { return label_; }
@@ -35,18 +40,6 @@ class SubsetLabelling {
 
   // The member of subset j nearest to point e (e itself excluded).
   std::uint32_t nearest_member(std::uint32_t j, std::uint32_t e) const;
-  // How many points of subset j other than e and `skip` lie closer than
-  // sqrt(radius2) to point e.
-  std::uint32_t count_closer(std::uint32_t j, std::uint32_t e, double radius2, std::uint32_t skip = kNoPoint) const;
-  // Calls visit(x) for the points of subset j other than e closer than
-  // sqrt(radius2) to point e.
-  template <class Visit>
-  void for_each_closer(std::uint32_t j, std::uint32_t e, double radius2, Visit&& visit) const {
-    members_[j].for_each_near(points_[e], std::sqrt(radius2), [&](std::uint32_t x, double d2) {
-      if (x != e && d2 < radius2) visit(x);
-    });
-  }
-
   // The change of sum_nearest() if points p and r (of different subsets)
   // swapped subsets; -infinity if either would come closer than
   // sqrt(floor2) to a point of its new subset.
@@ -54,11 +47,44 @@ class SubsetLabelling {
   void swap(std::uint32_t p, std::uint32_t r);
 
  private:
+  // The member of subset j nearest to point e other than e and `skip`, ties
+  // to the lower index: members_[j].nearest(points_[e], e, skip).
+  NearestMember nearest_in(std::uint32_t j, std::uint32_t e, std::uint32_t skip = kNoPoint) const;
   void find_nearest(std::uint32_t x);
+  // Calls act(x, d2) for the members x of subset j other than e within
+  // `reach` of point e for which takes(x, d2), in the grid's order (which
+  // sums and owner lists depend on). That order matters only when two or
+  // more qualify, so e's list, when it reaches that far, answers first and
+  // the grid is walked only then. act may change what takes reads of x only.
+  template <class Takes, class Act>
+  void for_each_taker(std::uint32_t j, std::uint32_t e, double reach, Takes&& takes, Act&& act) const {
+    const double reach2 = reach * reach;
+    if (near_ != nullptr && reach2 <= near_->radius2()) {
+      const NeighbourLists::Neighbour* first = nullptr;
+      bool several = false;
+      for (const auto& neighbour : near_->of(e)) {
+        if (!(neighbour.distance2 <= reach2)) break;
+        if (label_[neighbour.index] != j || !takes(neighbour.index, neighbour.distance2)) continue;
+        if (first != nullptr) {
+          several = true;
+          break;
+        }
+        first = &neighbour;
+      }
+      if (!several) {
+        if (first != nullptr) act(first->index, first->distance2);
+        return;
+      }
+    }
+    members_[j].for_each_near(points_[e], reach, [&](std::uint32_t x, double d2) {
+      if (x != e && takes(x, d2)) act(x, d2);
+    });
+  }
   void offer(std::uint32_t c);
   void set_nearest(std::uint32_t x, double d2, std::uint32_t partner);
 
   const PointList& points_;
+  const NeighbourLists* near_;
   std::vector<TorusGrid> members_;  // per subset
   std::vector<std::uint32_t> label_;
   std::vector<double> nearest2_;
