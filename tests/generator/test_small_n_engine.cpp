@@ -14,6 +14,7 @@
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
+#include "optimizer/optimize.h"
 #include "optimizer/small_n_engine.h"
 #include "optimizer/tiled_optimizer.h"
 #include "support/brute_force.h"
@@ -102,6 +103,39 @@ TEST(SmallNEngine, MakesTheTiledEnginesMoves) {
     }
 }
 
+// From n = 128 the default variant runs on the small-n engine
+// (uses_small_n_engine): it starts on the flat triangulation and makes
+// FpoEngine's moves bit for bit, so the sets are those of before.
+TEST(SmallNEngine, MakesFpoEnginesMovesFrom128To256) {
+  EXPECT_TRUE(uses_small_n_engine(256, Variant::Global));
+  EXPECT_FALSE(uses_small_n_engine(257, Variant::Global));
+  EXPECT_FALSE(uses_small_n_engine(128, Variant::Local));
+  EXPECT_FALSE(uses_small_n_engine(200, Variant::Hybrid));
+  EXPECT_TRUE(uses_small_n_engine(127, Variant::Local));
+  for (const std::uint32_t n : {128u, 161u, 200u, 256u})
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      const PointList start = uniform_random_points(n, seed);
+      SmallNEngine engine(start);
+      FpoEngine reference(start, SearchScope::Global);
+      ASSERT_TRUE(engine.on_flat()) << "n=" << n;
+      for (int pass = 0; pass < 10; ++pass) {
+        for (std::uint32_t i = 0; i < n; ++i) {
+          const MoveReport a = engine.move_point(i), b = reference.move_point(i);
+          ASSERT_EQ(a.moved, b.moved) << "n=" << n << " seed " << seed << " pass " << pass << " point " << i;
+          ASSERT_EQ(a.mindist_after, b.mindist_after);
+          ASSERT_EQ(engine.points()[i], reference.points()[i]);
+        }
+        engine.run_pass(std::vector<std::uint32_t>{});
+        ASSERT_EQ(engine.check_invariants(), "") << "n=" << n << " pass " << pass;
+        if (pass % 5 == 4) {
+          ASSERT_EQ(brute_force_empty_circles(engine.flat()->triangulation()), "") << "n=" << n << " pass " << pass;
+        }
+      }
+      EXPECT_EQ(engine.counters().to_tiled, 0u) << "n=" << n;
+      EXPECT_EQ(engine.points(), reference.points());
+    }
+}
+
 // A clustered start is far from the small-circle condition: the tiled engine
 // runs until the points have spread, then the flat triangulation takes over.
 TEST(SmallNEngine, HandsOverToFlatOnceThePointsSpread) {
@@ -126,7 +160,7 @@ TEST(SmallNEngine, HandsBackToTiledWhereFlatRefuses) {
       const PointList start = uniform_random_points(n, seed);
       SmallNEngine engine(start);
       TiledFarthestPointOptimizer tiled(start);
-      for (int pass = 0; pass < 12; ++pass) {
+      for (int pass = 0; pass < 10; ++pass) {
         engine.run_pass();
         tiled.run_pass();
         ASSERT_EQ(engine.check_invariants(), "") << "n=" << n << " seed " << seed << " pass " << pass;

@@ -195,11 +195,14 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
 }  // namespace
 
 bool uses_tiled_engine(std::size_t n) { return n < kTiledEngineBelowN; }
+bool uses_small_n_engine(std::size_t n, Variant variant) {
+  return uses_tiled_engine(n) || (variant == Variant::Global && n <= kSmallNEngineGlobalMaxN);
+}
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options,
                         const std::function<void(const PassProgress&)>& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (uses_tiled_engine(start.size())) {
+  if (uses_small_n_engine(start.size(), options.variant)) {
     SmallNEngine optimizer(start);
     return run_passes(optimizer, rule, options, on_pass, t0);
   }

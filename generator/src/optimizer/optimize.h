@@ -105,6 +105,11 @@ fpo_quality measure_quality(const PointList& points);
 // variant), the rest by FpoEngine (optimizer/fpo_engine.h). docs/small-n.md.
 inline constexpr std::size_t kTiledEngineBelowN = 128;
 bool uses_tiled_engine(std::size_t n);
+// Global-variant sets up to this many points run on the small-n engine too:
+// from n = 128 it starts on the flat triangulation and makes FpoEngine's
+// moves (the same sets) at less cost. docs/small-n.md.
+inline constexpr std::size_t kSmallNEngineGlobalMaxN = 256;
+bool uses_small_n_engine(std::size_t n, Variant variant);
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options = {},
                         const std::function<void(const PassProgress&)>& on_pass = {});
