@@ -274,3 +274,73 @@ TEST(FlatStart, EmptyCircleBoundHolds) {
     }
   EXPECT_EQ(empty_circle_radius_bound(PointList{{0.1, 0.1}, {0.6, 0.6}}), 1.0);
 }
+
+// The block bound (empty_circle_radius_bound) holds against the largest empty
+// circle of the tiled engine with all nine copies, on random, clustered and
+// lattice-like sets, and is tighter than the full-grid bound on random sets.
+TEST(FlatStart, BlockBoundHoldsAndIsTighterThanTheFullGrids) {
+  double block_sum = 0, grid_sum = 0;
+  for (const std::uint32_t n : {2u, 3u, 5u, 9u, 16u, 40u, 64u, 128u, 200u, 256u, 700u})
+    for (std::uint64_t seed = 0; seed < 4; ++seed)
+      for (int shape = 0; shape < 3; ++shape) {
+        PointList points = uniform_random_points(n, seed);
+        if (shape == 1)  // clustered: a few points spread over the square
+          for (std::size_t i = 0; i < points.size(); ++i)
+            if (i % 8 != 0) points[i] = {0.3 * points[i].x, 0.3 * points[i].y};
+        if (shape == 2)  // a jittered lattice
+          for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto k = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(n))));
+            points[i] = {(static_cast<double>(i % k) + 0.5 + 0.2 * (points[i].x - 0.5)) / static_cast<double>(k),
+                         (static_cast<double>(i / k) + 0.5 + 0.2 * (points[i].y - 0.5)) / static_cast<double>(k)};
+          }
+        const TiledFarthestPointOptimizer tiled(points);
+        const double largest = tiled.largest_circle_radius();
+        const double block = empty_circle_radius_bound(points), grid = full_grid_radius_bound(points);
+        EXPECT_GT(block, largest) << "n=" << n << " seed " << seed << " shape " << shape;
+        EXPECT_GT(grid, largest) << "n=" << n << " seed " << seed << " shape " << shape;
+        if (shape == 0 && n >= 64) {
+          block_sum += block;
+          grid_sum += grid;
+        }
+      }
+  EXPECT_LT(block_sum, 0.85 * grid_sum) << "the block bound should be clearly tighter on random sets";
+}
+
+// A start straight on the flat triangulation (plain_torus_faces with the
+// block bound's margin, no tiled engine): CGAL's periodic triangulation,
+// empty circles by brute force; a margin too small or repeated points are
+// refused or caught by the exact check, never taken.
+TEST(FlatStart, SmallNEngineStartsFlatFromPlainFaces) {
+  for (const std::uint32_t n : {64u, 100u, 128u, 200u, 256u})
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      const PointList start = uniform_random_points(n, seed);
+      const SmallNEngine engine(start);
+      ASSERT_TRUE(engine.on_flat()) << "n=" << n << " seed " << seed;
+      EXPECT_EQ(engine.counters().to_flat, 1u);
+      const FarthestPointOptimizer cgal(start, SearchScope::Global);
+      std::vector<TorusFace> faces;
+      ASSERT_TRUE(cgal.export_faces(faces));
+      EXPECT_EQ(engine.flat()->triangulation().edges(), TorusTriangulation::edges_of(faces)) << "n=" << n;
+      EXPECT_EQ(engine.check_invariants(), "");
+      EXPECT_EQ(brute_force_empty_circles(engine.flat()->triangulation()), "") << "n=" << n;
+
+      // Too small a margin: no faces, or faces the exact check refuses.
+      std::vector<TorusFace> thin;
+      if (plain_torus_faces(start, 0.02, thin)) {
+        try {
+          const TorusTriangulation t(start, thin, TorusTriangulation::Validity::SmallCircles);
+          EXPECT_NE(t.check(), "") << "n=" << n << ": a margin of 0.02 cannot show every face";
+        } catch (const std::invalid_argument&) {
+        }
+      }
+    }
+  PointList repeated = uniform_random_points(100, 1);
+  repeated[7] = repeated[3];
+  std::vector<TorusFace> faces;
+  EXPECT_FALSE(plain_torus_faces(repeated, 0.5, faces));
+  EXPECT_TRUE(faces.empty());
+  EXPECT_FALSE(plain_torus_faces(uniform_random_points(100, 1), 1.0, faces));
+  // The engine still starts (tiled, which spreads the repeat) and hands over.
+  SmallNEngine engine(repeated);
+  EXPECT_EQ(engine.check_invariants(), "");
+}

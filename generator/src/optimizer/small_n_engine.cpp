@@ -22,7 +22,7 @@ std::unique_ptr<TiledFarthestPointOptimizer> tiled_start(const PointList& start)
   // A margin from the grid's bound of the largest circle, if the points are
   // distinct (the tiled engine refuses repeats below margin 1): one build of
   // fewer copies than margin 1's nine per point.
-  const double margin = kRebuildMarginPerRadius * empty_circle_radius_bound(start);
+  const double margin = kRebuildMarginPerRadius * full_grid_radius_bound(start);
   if (margin < 1) {
     try {
       return std::make_unique<TiledFarthestPointOptimizer>(start, margin);
@@ -33,9 +33,43 @@ std::unique_ptr<TiledFarthestPointOptimizer> tiled_start(const PointList& start)
   return std::make_unique<TiledFarthestPointOptimizer>(start);
 }
 
+// A start straight on the flat triangulation needs only the torus's faces:
+// a plain triangulation of the copies within twice the bound of the largest
+// circle (the faces' need, tiled_optimizer.h; 1.05 absorbs rounding), a
+// smaller margin than the tiled engine's own, and no circle queue.
+constexpr double kFlatStartMarginPerRadius = 2 * 1.05;
+
+// The flat triangulation of `start`, if its faces come out of one plain
+// triangulation and it is exactly Delaunay and under the small-circle
+// condition; else null (the tiled engine starts instead).
+std::unique_ptr<FlatOptimizer> flat_start(const PointList& start) {
+  const double margin = kFlatStartMarginPerRadius * empty_circle_radius_bound(start);
+  std::vector<TorusFace> faces;
+  if (!(margin < 1) || !plain_torus_faces(start, margin, faces)) return nullptr;
+  std::unique_ptr<FlatOptimizer> flat;
+  try {
+    flat =
+        std::make_unique<FlatOptimizer>(start, faces, SearchScope::Global, TorusTriangulation::Validity::SmallCircles);
+  } catch (const std::invalid_argument&) {
+    return nullptr;  // the faces did not close up
+  }
+  if (flat->largest_radius2_bound() >= FlatOptimizer::kSmallCircleLimit2) return nullptr;
+  // The faces are the torus's Delaunay triangulation only if the margin
+  // covered them: the exact check decides.
+  if (!flat->triangulation().check().empty()) return nullptr;
+  return flat;
+}
+
 }  // namespace
 
-SmallNEngine::SmallNEngine(const PointList& start) : tiled_(tiled_start(start)) { try_flat(); }
+SmallNEngine::SmallNEngine(const PointList& start) : flat_(flat_start(start)) {
+  if (flat_) {
+    ++counters_.to_flat;
+    return;
+  }
+  tiled_ = tiled_start(start);
+  try_flat();
+}
 
 SmallNEngine::~SmallNEngine() = default;
 

@@ -126,9 +126,73 @@ std::uint32_t morton_key(const Point2& p, double lo, double hi) {
   return spread(qx) | (spread(qy) << 1);
 }
 
+Point2 copy_position(const Point2& p, int code) { return {p.x + copy_dx(code), p.y + copy_dy(code)}; }
+bool in_box(const Point2& q, double margin) {
+  return q.x >= -margin && q.x < 1 + margin && q.y >= -margin && q.y < 1 + margin;
+}
+
+// Inserts into `t` the copies of points[i], i in `which`, that fall into
+// [-margin, 1 + margin)^2, in Morton order over that box (short locate
+// walks), and calls on_vertex(vertex, i, copy code) for each.
+template <class OnVertex>
+void insert_copies_in_box(Triangulation& t, const PointList& points, const std::vector<std::uint32_t>& which,
+                          double margin, OnVertex on_vertex) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> order;  // (key, point * 9 + copy)
+  for (const std::uint32_t i : which)
+    for (int code = 0; code < kCopies; ++code) {
+      const Point2 q = copy_position(points[i], code);
+      if (in_box(q, margin))
+        order.push_back({morton_key(q, -margin, 1 + margin), i * kCopies + static_cast<std::uint32_t>(code)});
+    }
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Face_handle hint;
+  for (const auto& entry : order) {
+    const std::uint32_t i = entry.second / kCopies;
+    const int code = static_cast<int>(entry.second % kCopies);
+    const Point2 q = copy_position(points[i], code);
+    const Vertex_handle v = t.insert(CgalPoint(q.x, q.y), hint);
+    on_vertex(v, i, code);
+    hint = v->face();
+  }
+}
+
+// The torus faces of a triangulation of the points' copies
+// (TiledFarthestPointOptimizer::export_faces).
+bool export_torus_faces(const Triangulation& t, std::size_t n, std::vector<TorusFace>& faces) {
+  // Each torus face once: the plane's copy whose corner of the smallest
+  // point index is that point's original. Every face touching an original
+  // lies within the margin's exact part when m >= 2R (its circle is at most
+  // the largest, R), so these are the torus's Delaunay faces.
+  faces.clear();
+  faces.reserve(2 * n);
+  for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f) {
+    const CopyInfo c[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    int first = 0;
+    if (c[1].point < c[first].point) first = 1;
+    if (c[2].point < c[first].point) first = 2;
+    if (c[first].copy != kOriginal) continue;
+    TorusFace face{};
+    for (int i = 0; i < 3; ++i) {
+      face.vertex[i] = c[i].point;
+      face.offset[i] = {static_cast<std::int8_t>(copy_dx(c[i].copy)), static_cast<std::int8_t>(copy_dy(c[i].copy))};
+    }
+    // Two copies of one point in a face: not a triangulation the flat one takes.
+    if (face.vertex[0] == face.vertex[1] || face.vertex[1] == face.vertex[2] || face.vertex[2] == face.vertex[0]) {
+      faces.clear();
+      return false;
+    }
+    faces.push_back(face);
+  }
+  if (faces.size() != 2 * n) {
+    faces.clear();
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
-double empty_circle_radius_bound(const PointList& points) {
+double full_grid_radius_bound(const PointList& points) {
   const auto n = points.size();
   std::vector<std::uint8_t> held;
   for (auto k = static_cast<std::size_t>(std::sqrt(static_cast<double>(n))); k >= 2; --k) {
@@ -145,6 +209,63 @@ double empty_circle_radius_bound(const PointList& points) {
     if (filled == k * k) return std::sqrt(2.0) / static_cast<double>(k) * (1 + 1e-9);
   }
   return 1;
+}
+
+namespace {
+
+// The block bound on a k x k grid of about kBlockCellsPerPoint cells a
+// point: (J + 2) h / sqrt(2), h = 1/k, J the side of the largest square block
+// of empty cells on the torus (wrapping). An empty open disk of radius r
+// holds the open square of side s = r sqrt(2) around its centre, and an open
+// interval of length s holds at least floor(s / h) - 1 whole half-open cells
+// along each axis: a block of j = floor(s / h) - 1 empty cells. So j <= J,
+// and r < (J + 2) h / sqrt(2). Blocks up to kBlockMaxSide cells are
+// searched (one row of a largest-empty-square DP over the grid extended by
+// that many wrapped rows and columns); a larger one gives 1.
+constexpr double kBlockCellsPerPoint = 4;
+constexpr std::size_t kBlockMaxSide = 64;
+
+double empty_block_radius_bound(const PointList& points) {
+  const auto n = points.size();
+  const auto k = std::max<std::size_t>(
+      2, static_cast<std::size_t>(std::ceil(std::sqrt(kBlockCellsPerPoint * static_cast<double>(n)))));
+  std::vector<std::uint8_t> held(k * k, 0);
+  for (const Point2& p : points) {
+    const auto cx = std::min(k - 1, static_cast<std::size_t>(p.x * static_cast<double>(k)));
+    const auto cy = std::min(k - 1, static_cast<std::size_t>(p.y * static_cast<double>(k)));
+    held[cy * k + cx] = 1;
+  }
+  // Every block of side <= kBlockMaxSide (and < k) starts at a cell of the
+  // grid and ends within the extension: the DP of the largest empty square
+  // ending at each cell finds it.
+  const std::size_t side_cap = std::min(kBlockMaxSide, k - 1);
+  const std::size_t width = k + side_cap;
+  std::vector<std::uint32_t> above(width, 0), row(width, 0);
+  std::uint32_t largest = 0;
+  for (std::size_t y = 0; y < width; ++y) {
+    for (std::size_t x = 0; x < width; ++x) {
+      if (held[(y % k) * k + x % k]) {
+        row[x] = 0;
+        continue;
+      }
+      const std::uint32_t v = x == 0 || y == 0 ? 1 : 1 + std::min({above[x], row[x - 1], above[x - 1]});
+      row[x] = v;
+      largest = std::max(largest, v);
+    }
+    std::swap(above, row);
+  }
+  if (largest >= side_cap) return 1;
+  return (largest + 2) / (std::sqrt(2.0) * static_cast<double>(k));
+}
+
+}  // namespace
+
+double empty_circle_radius_bound(const PointList& points) {
+  // The full-grid bound only where the block bound gives nothing (it costs
+  // O(n) per grid tried). A cell's rounding at its edges moves the bound by
+  // far less than the slack.
+  const double bound = empty_block_radius_bound(points);
+  return bound < 1 ? bound * (1 + 1e-9) : full_grid_radius_bound(points);
 }
 
 struct TiledFarthestPointOptimizer::Impl {
@@ -169,10 +290,7 @@ struct TiledFarthestPointOptimizer::Impl {
 
   explicit Impl(const PointList& start, double start_margin = 1);
 
-  bool in_margin(const Point2& q) const {
-    return q.x >= -margin && q.x < 1 + margin && q.y >= -margin && q.y < 1 + margin;
-  }
-  static Point2 copy_position(const Point2& p, int code) { return {p.x + copy_dx(code), p.y + copy_dy(code)}; }
+  bool in_margin(const Point2& q) const { return in_box(q, margin); }
 
   Circle face_circle(Face_handle f) const {
     return circumcircle(to_point(f->vertex(0)->point()), to_point(f->vertex(1)->point()),
@@ -287,25 +405,10 @@ void TiledFarthestPointOptimizer::Impl::build(const std::vector<std::uint32_t>& 
   margin = std::min(1.0, new_margin);
   triangulation.clear();
   for (auto& slots : copies) slots.fill(Vertex_handle());
-  // Morton order over the margin box keeps each locate walk short.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> order;  // (key, point * 9 + copy)
-  for (const std::uint32_t i : which)
-    for (int code = 0; code < kCopies; ++code) {
-      const Point2 q = copy_position(points[i], code);
-      if (in_margin(q))
-        order.push_back({morton_key(q, -margin, 1 + margin), i * kCopies + static_cast<std::uint32_t>(code)});
-    }
-  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  Face_handle hint;
-  for (const auto& entry : order) {
-    const std::uint32_t i = entry.second / kCopies;
-    const int code = static_cast<int>(entry.second % kCopies);
-    const Point2 q = copy_position(points[i], code);
-    const Vertex_handle v = triangulation.insert(CgalPoint(q.x, q.y), hint);
+  insert_copies_in_box(triangulation, points, which, margin, [&](Vertex_handle v, std::uint32_t i, int code) {
     v->info() = {i, static_cast<std::uint8_t>(code)};
     copies[i][static_cast<std::size_t>(code)] = v;
-    hint = v->face();
-  }
+  });
   rebuild_queue();
 }
 
@@ -464,37 +567,25 @@ double TiledFarthestPointOptimizer::margin() const { return impl_->margin; }
 double TiledFarthestPointOptimizer::largest_circle_radius() const { return impl_->radius_bound; }
 
 bool TiledFarthestPointOptimizer::export_faces(std::vector<TorusFace>& faces) const {
-  // Each torus face once: the plane's copy whose corner of the smallest
-  // point index is that point's original. Every face touching an original
-  // lies within the margin's exact part (its circle is at most the largest,
-  // and m >= 2R), so these are the torus's Delaunay faces.
-  const Impl& m = *impl_;
+  return export_torus_faces(impl_->triangulation, impl_->points.size(), faces);
+}
+
+bool plain_torus_faces(const PointList& points, double margin, std::vector<TorusFace>& faces) {
   faces.clear();
-  const std::size_t n = m.points.size();
-  faces.reserve(2 * n);
-  for (auto f = m.triangulation.finite_faces_begin(); f != m.triangulation.finite_faces_end(); ++f) {
-    const CopyInfo c[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
-    int first = 0;
-    if (c[1].point < c[first].point) first = 1;
-    if (c[2].point < c[first].point) first = 2;
-    if (c[first].copy != kOriginal) continue;
-    TorusFace face{};
-    for (int i = 0; i < 3; ++i) {
-      face.vertex[i] = c[i].point;
-      face.offset[i] = {static_cast<std::int8_t>(copy_dx(c[i].copy)), static_cast<std::int8_t>(copy_dy(c[i].copy))};
-    }
-    // Two copies of one point in a face: not a triangulation the flat one takes.
-    if (face.vertex[0] == face.vertex[1] || face.vertex[1] == face.vertex[2] || face.vertex[2] == face.vertex[0]) {
-      faces.clear();
-      return false;
-    }
-    faces.push_back(face);
-  }
-  if (faces.size() != 2 * n) {
-    faces.clear();
-    return false;
-  }
-  return true;
+  if (points.size() < 2 || !(margin > 0 && margin < 1)) return false;
+  for (const Point2& p : points)
+    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1)) return false;
+  Triangulation t;
+  std::vector<std::uint32_t> all(points.size());
+  std::iota(all.begin(), all.end(), 0u);
+  std::size_t inserted = 0;
+  insert_copies_in_box(t, points, all, margin, [&](Vertex_handle v, std::uint32_t i, int code) {
+    v->info() = {i, static_cast<std::uint8_t>(code)};
+    ++inserted;
+  });
+  // A repeated position is one vertex for several copies.
+  if (t.number_of_vertices() != inserted) return false;
+  return export_torus_faces(t, points.size(), faces);
 }
 
 EdgeMindists TiledFarthestPointOptimizer::edge_mindists() const {
@@ -522,7 +613,7 @@ std::string TiledFarthestPointOptimizer::check_invariants() const {
       return failure.str();
     }
     for (int code = 0; code < kCopies; ++code) {
-      const Point2 q = Impl::copy_position(p, code);
+      const Point2 q = copy_position(p, code);
       const Vertex_handle v = m.copies[i][static_cast<std::size_t>(code)];
       const bool inside = m.in_margin(q);
       if (inside != (v != Vertex_handle())) {

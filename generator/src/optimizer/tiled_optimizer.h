@@ -34,9 +34,26 @@ struct TiledCounters {
 };
 
 // An upper bound of the largest empty circle's radius on the torus, O(n):
-// sqrt(2) / k for the finest k x k grid (k <= sqrt(n)) whose cells all hold a
-// point (a disk of radius sqrt(2) / k holds a whole cell); 1 if there is none.
+// (J + 2) h / sqrt(2) on a grid of cell side h with about 4 cells a point,
+// J the side of its largest square block of empty cells (a disk of radius r
+// holds a block of floor(r sqrt(2) / h) - 1 cells); where that gives
+// nothing, sqrt(2) / k for the finest k x k grid (k <= sqrt(n)) whose cells
+// all hold a point; 1 if neither bounds it. docs/small-n.md.
 double empty_circle_radius_bound(const PointList& points);
+// The full-grid bound alone (as empty_circle_radius_bound was before the
+// block bound): the tiled engine's start margin keeps it, so the runs that
+// start tiled stay bit for bit those of before.
+double full_grid_radius_bound(const PointList& points);
+
+// The torus's Delaunay faces, as TiledFarthestPointOptimizer::export_faces
+// gives them, from one plain Delaunay triangulation of the points and their
+// copies in [-margin, 1 + margin)^2, without the engine's circle queue:
+// cheaper when the faces are all a caller needs. The faces are the torus's
+// if margin >= 2 R (R the largest empty circle); a caller that only knows a
+// bound checks them (TorusTriangulation::check()). False (and no faces) if
+// the points are fewer than 2, outside [0,1)^2 or repeated, the margin is
+// not in (0, 1), a face holds two copies of one point, or the faces are not 2n.
+bool plain_torus_faces(const PointList& points, double margin, std::vector<TorusFace>& faces);
 
 // Global FPO (every move goes to the largest empty circle of the torus) on
 // the unrolled torus. Valid for every n >= 2; made for small n (each point
