@@ -190,6 +190,15 @@ TEST(SubsetLabelling, NeighbourListsGiveBitIdenticalAnswers) {
           const std::uint32_t r = plain.nearest_member(j, p);
           const double gain = plain.swap_gain(p, r, 0.0);
           ASSERT_EQ(gain, listed.swap_gain(p, r, 0.0)) << "k " << k << " round " << round;
+          // With a bar: the exact gain when above it, else anything at most it.
+          for (const double bar : {gain - 1e-3, gain, gain + 1e-3, 0.0})
+            for (const SubsetLabelling* state : {&plain, &listed}) {
+              const double got = state->swap_gain(p, r, 0.0, bar);
+              if (gain > bar)
+                ASSERT_EQ(got, gain);
+              else
+                ASSERT_LE(got, bar);
+            }
           if (best_r == kNoPoint || gain > best_gain) {
             best_gain = gain;
             best_r = r;

@@ -68,6 +68,31 @@ TEST(TorusGrid, QueriesMatchBruteForceWhileMembersComeAndGo) {
   }
 }
 
+TEST(TorusGrid, VisitRanksAndCellOrderGiveTheWalksOrder) {
+  const PointList points = uniform_random_points(500, 11);
+  for (const std::size_t sizing : {std::size_t{4}, std::size_t{60}, std::size_t{500}}) {
+    TorusGrid grid(points, sizing);
+    for (std::uint32_t i = 0; i < points.size(); ++i) grid.insert(i);
+    for (std::uint32_t i = 0; i < points.size(); i += 7) grid.erase(i);  // cells reordered by erasing
+    for (const Point2& q : uniform_random_points(30, 12))
+      for (const double radius : {0.02, 0.09, 0.3, 0.6}) {
+        std::vector<std::uint32_t> walk;
+        grid.for_each_near(q, radius, [&](std::uint32_t i, double) { walk.push_back(i); });
+        // Rebuilt from ranks and each cell's own order.
+        std::vector<std::pair<std::size_t, std::size_t>> keys;  // (rank, place in cell)
+        for (const std::uint32_t i : walk) {
+          std::size_t place = 0, at = 0;
+          grid.for_each_in_cell(points[i], [&](std::uint32_t x) {
+            if (x == i) place = at;
+            ++at;
+          });
+          keys.emplace_back(grid.visit_rank(q, radius, points[i]), place);
+        }
+        EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end())) << "sizing " << sizing << " radius " << radius;
+      }
+  }
+}
+
 TEST(TorusGrid, EmptyGridHasNoNearestMember) {
   const PointList points = uniform_random_points(10, 1);
   const TorusGrid grid(points, 10);

@@ -32,6 +32,10 @@ std::string partition_problem(std::uint64_t n, std::uint64_t k);
 // partition_problem(points.size(), k); k = 1 gives the identity.
 using Permutation = std::vector<std::uint32_t>;
 Permutation partition_greedy(const PointList& points, std::uint32_t k);
+// The same permutation, faster: nearest and radius queries scan the points'
+// lists first (any radius; refined passes the ones it builds anyway).
+class NeighbourLists;
+Permutation partition_greedy(const PointList& points, std::uint32_t k, const NeighbourLists* near);
 Permutation partition_refined(const PointList& points, std::uint32_t k);
 Permutation partition_points(const PointList& points, std::uint32_t k, PartitionMethod method);
 

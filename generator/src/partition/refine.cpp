@@ -60,7 +60,7 @@ Permutation partition_refined(const PointList& points, std::uint32_t k) {
   NeighbourLists near(points, kSwapRadius * spacing);
   const double wake = kWakeRadius * spacing, wake2 = wake * wake;
 
-  SubsetLabelling state(points, k, labels_of(partition_greedy(points, k), k), &near);
+  SubsetLabelling state(points, k, labels_of(partition_greedy(points, k, &near), k), &near);
   const double bar = state.sum_nearest();
   std::vector<std::uint32_t> everyone(n);
   for (std::uint32_t i = 0; i < n; ++i) everyone[i] = i;

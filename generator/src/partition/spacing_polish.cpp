@@ -32,7 +32,7 @@ void polish_spacing(SubsetLabelling& state, const NeighbourLists& near, const st
     for (std::uint32_t j = 0; j < state.subsets(); ++j) {
       if (j == state.label(p)) continue;
       const std::uint32_t r = state.nearest_member(j, p);
-      const double gain = state.swap_gain(p, r, floor2);
+      const double gain = state.swap_gain(p, r, floor2, best_gain);
       if (gain > best_gain) {
         best_gain = gain;
         best_r = r;

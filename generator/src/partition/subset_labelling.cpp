@@ -2,6 +2,7 @@
 #include "partition/subset_labelling.h"
 
 #include <limits>
+#include <utility>
 
 namespace fpo::gen {
 
@@ -27,30 +28,58 @@ double SubsetLabelling::sum_nearest() const {
 
 std::uint32_t SubsetLabelling::nearest_member(std::uint32_t j, std::uint32_t e) const { return nearest_in(j, e).index; }
 
-double SubsetLabelling::swap_gain(std::uint32_t p, std::uint32_t r, double floor2) const {
+double SubsetLabelling::swap_gain(std::uint32_t p, std::uint32_t r, double floor2, double bar) const {
   const std::uint32_t a = label_[p], b = label_[r];
   const double p_in_b = nearest_in(b, p, r).distance2;
   const double r_in_a = nearest_in(a, r, p).distance2;
   if (p_in_b < floor2 || r_in_a < floor2) return -std::numeric_limits<double>::infinity();
-  double gain = std::sqrt(p_in_b) - std::sqrt(nearest2_[p]) + std::sqrt(r_in_a) - std::sqrt(nearest2_[r]);
+  const double base = std::sqrt(p_in_b) - std::sqrt(nearest2_[p]) + std::sqrt(r_in_a) - std::sqrt(nearest2_[r]);
+  // A first, cheap bound (see below why bounds hold): a point that looks
+  // again finds at most the entering point's distance.
+  if (bar > -std::numeric_limits<double>::infinity()) {
+    double bound = base;
+    for (const auto& [leaving, entering] : {std::pair{p, r}, std::pair{r, p}})
+      partners_.for_each_owned(leaving, [&](std::uint32_t x) {
+        if (x != entering) bound += std::sqrt(torus_distance2(points_[x], points_[entering])) - std::sqrt(nearest2_[x]);
+      });
+    if (bound <= bar) return bound;
+  }
   // In each subset one point leaves and one enters: the points the leaving
-  // one was nearest to look again, and nearby points may find the new one
-  // nearer. Nobody's nearest point lies beyond the widest gap.
-  const double reach = std::sqrt(widest_.top_value());
-  auto subset_change = [&](std::uint32_t leaving, std::uint32_t entering, std::uint32_t j) {
+  // one was nearest to look again (`again_`, per subset in owner list order),
+  // and nearby points may find the new one nearer (`takers`, never a gain).
+  auto look_again = [&](std::uint32_t leaving, std::uint32_t entering, std::uint32_t j) {
     partners_.for_each_owned(leaving, [&](std::uint32_t x) {
       if (x == entering) return;
       const double again =
           std::min(nearest_in(j, x, leaving).distance2, torus_distance2(points_[x], points_[entering]));
-      gain += std::sqrt(again) - std::sqrt(nearest2_[x]);
+      again_.push_back(std::sqrt(again) - std::sqrt(nearest2_[x]));
     });
+  };
+  again_.clear();
+  look_again(p, r, a);
+  const std::size_t of_a = again_.size();
+  look_again(r, p, b);
+  // The gain is the sum, in this order, of base, the terms of a, the takers
+  // of a, the terms of b and the takers of b. Rounding is monotonic, so
+  // leaving out the takers' terms (all <= 0) bounds it from above, and so
+  // does raising a term: when a bound is at most bar, the rest need not be
+  // found.
+  double gain = base;
+  for (const double term : again_) gain += term;
+  if (gain <= bar) return gain;
+  // Nobody's nearest point lies beyond the widest gap.
+  const double reach = std::sqrt(widest_.top_value());
+  auto takers = [&](std::uint32_t leaving, std::uint32_t entering, std::uint32_t j) {
     for_each_taker(
         j, entering, reach,
         [&](std::uint32_t x, double d2) { return x != leaving && partners_.owner(x) != leaving && d2 < nearest2_[x]; },
         [&](std::uint32_t x, double d2) { gain += std::sqrt(d2) - std::sqrt(nearest2_[x]); });
   };
-  subset_change(p, r, a);
-  subset_change(r, p, b);
+  gain = base;
+  for (std::size_t t = 0; t < of_a; ++t) gain += again_[t];
+  takers(p, r, a);
+  for (std::size_t t = of_a; t < again_.size(); ++t) gain += again_[t];
+  takers(r, p, b);
   return gain;
 }
 

@@ -4,8 +4,10 @@
 // to date: the state the refined partitioner works on.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "partition/max_tree.h"
@@ -43,7 +45,10 @@ class SubsetLabelling {
   // The change of sum_nearest() if points p and r (of different subsets)
   // swapped subsets; -infinity if either would come closer than
   // sqrt(floor2) to a point of its new subset.
-  double swap_gain(std::uint32_t p, std::uint32_t r, double floor2) const;
+  // A gain at most `bar` may come back as any value at most bar (cheaper:
+  // callers that only look for gains above bar get the same answers).
+  double swap_gain(std::uint32_t p, std::uint32_t r, double floor2,
+                   double bar = -std::numeric_limits<double>::infinity()) const;
   void swap(std::uint32_t p, std::uint32_t r);
 
  private:
@@ -52,33 +57,42 @@ class SubsetLabelling {
   NearestMember nearest_in(std::uint32_t j, std::uint32_t e, std::uint32_t skip = kNoPoint) const;
   void find_nearest(std::uint32_t x);
   // Calls act(x, d2) for the members x of subset j other than e within
-  // `reach` of point e for which takes(x, d2), in the grid's order (which
-  // sums and owner lists depend on). That order matters only when two or
-  // more qualify, so e's list, when it reaches that far, answers first and
-  // the grid is walked only then. act may change what takes reads of x only.
+  // `reach` of point e for which takes(x, d2), in the order the subset's grid
+  // walk visits them (sums and owner lists depend on it). When e's list
+  // reaches that far it names them, and the grid only orders them: by cell
+  // rank, and within a cell by its storage order. act may change what takes
+  // reads of x only.
   template <class Takes, class Act>
   void for_each_taker(std::uint32_t j, std::uint32_t e, double reach, Takes&& takes, Act&& act) const {
+    const TorusGrid& grid = members_[j];
     const double reach2 = reach * reach;
-    if (near_ != nullptr && reach2 <= near_->radius2()) {
-      const NeighbourLists::Neighbour* first = nullptr;
-      bool several = false;
-      for (const auto& neighbour : near_->of(e)) {
-        if (!(neighbour.distance2 <= reach2)) break;
-        if (label_[neighbour.index] != j || !takes(neighbour.index, neighbour.distance2)) continue;
-        if (first != nullptr) {
-          several = true;
-          break;
-        }
-        first = &neighbour;
-      }
-      if (!several) {
-        if (first != nullptr) act(first->index, first->distance2);
-        return;
-      }
+    if (near_ == nullptr || reach2 > near_->radius2()) {
+      grid.for_each_near(points_[e], reach, [&](std::uint32_t x, double d2) {
+        if (x != e && takes(x, d2)) act(x, d2);
+      });
+      return;
     }
-    members_[j].for_each_near(points_[e], reach, [&](std::uint32_t x, double d2) {
-      if (x != e && takes(x, d2)) act(x, d2);
-    });
+    takers_.clear();
+    for (const auto& neighbour : near_->of(e)) {
+      if (!(neighbour.distance2 <= reach2)) break;
+      if (label_[neighbour.index] == j && takes(neighbour.index, neighbour.distance2))
+        takers_.push_back({0, neighbour.index, neighbour.distance2});
+    }
+    if (takers_.size() == 1) act(takers_[0].index, takers_[0].distance2);
+    if (takers_.size() < 2) return;
+    for (Taker& taker : takers_) taker.rank = grid.visit_rank(points_[e], reach, points_[taker.index]);
+    std::sort(takers_.begin(), takers_.end(), [](const Taker& a, const Taker& b) { return a.rank < b.rank; });
+    for (std::size_t first = 0, last; first < takers_.size(); first = last) {
+      for (last = first + 1; last < takers_.size() && takers_[last].rank == takers_[first].rank;) ++last;
+      if (last - first == 1) {
+        act(takers_[first].index, takers_[first].distance2);
+        continue;
+      }
+      grid.for_each_in_cell(points_[takers_[first].index], [&](std::uint32_t x) {
+        for (std::size_t t = first; t < last; ++t)
+          if (takers_[t].index == x) act(x, takers_[t].distance2);
+      });
+    }
   }
   void offer(std::uint32_t c);
   void set_nearest(std::uint32_t x, double d2, std::uint32_t partner);
@@ -92,6 +106,13 @@ class SubsetLabelling {
   MaxTree closest_;                  // -nearest2, for the worst point
   MaxTree widest_;                   // nearest2, bounding every search for affected points
   std::vector<std::uint32_t> lost_;  // scratch: points whose nearest point left
+  struct Taker {
+    std::size_t rank;  // of its cell in the grid walk
+    std::uint32_t index;
+    double distance2;
+  };
+  mutable std::vector<Taker> takers_;  // scratch of for_each_taker
+  mutable std::vector<double> again_;  // scratch of swap_gain
 };
 
 }  // namespace fpo::gen

@@ -80,6 +80,33 @@ class TorusGrid {
     });
   }
 
+  // Where the cell holding p comes in the order in which for_each_near(q,
+  // radius) visits cells, for a p within radius of q: two members in cells
+  // of different ranks are visited in rank order, two in one cell in the
+  // order for_each_in_cell visits them. A caller that already knows which
+  // members it wants can so visit them in for_each_near's order without the
+  // walk.
+  std::size_t visit_rank(const Point2& q, double radius, const Point2& p) const {
+    const int g = cells_per_side_;
+    const int reach = walk_reach(radius);
+    if (2 * reach + 1 > g) return static_cast<std::size_t>(cell_coord(p.y) * g + cell_coord(p.x));
+    // The offsets the walk's loops give p's cell: the one in [-reach, reach].
+    auto offset = [&](int cell, int centre) {
+      const int d = cell - centre;
+      return d > reach ? d - g : d < -reach ? d + g : d;
+    };
+    const int dy = offset(cell_coord(p.y), cell_coord(q.y)), dx = offset(cell_coord(p.x), cell_coord(q.x));
+    return static_cast<std::size_t>((dy + reach) * (2 * reach + 1) + (dx + reach));
+  }
+
+  // Calls visit(index) for the members in the cell holding p, in the order
+  // the searches visit them.
+  template <class Visit>
+  void for_each_in_cell(const Point2& p, Visit&& visit) const {
+    for (const Member& member : cells_[static_cast<std::size_t>(cell_coord(p.y) * cells_per_side_ + cell_coord(p.x))])
+      visit(member.index);
+  }
+
  private:
   // Coordinates are copied into the cells: the searches then read memory
   // in order instead of chasing indices.
@@ -93,10 +120,7 @@ class TorusGrid {
   template <class VisitCell>
   void for_each_cell_near(const Point2& q, double radius, VisitCell&& visit_cell) const {
     const int g = cells_per_side_;
-    // Members lie at most floor(radius * g) + 1 cells away; when that spans
-    // the grid, every cell is visited once.
-    const double scaled = radius * g;
-    const int reach = scaled < g ? static_cast<int>(scaled) + 1 : g;
+    const int reach = walk_reach(radius);
     if (2 * reach + 1 > g) {
       for (const auto& cell : cells_)
         if (!visit_cell(cell)) return;
@@ -115,6 +139,13 @@ class TorusGrid {
       for (int dx = -x_reach; dx <= x_reach; ++dx)
         if (!visit_cell(cells_[row + static_cast<std::size_t>(wrap(cx + dx))])) return;
     }
+  }
+
+  // Members within radius lie at most floor(radius * g) + 1 cells away; when
+  // 2 * that + 1 exceeds g, the walk visits every cell once, in storage order.
+  int walk_reach(double radius) const {
+    const double scaled = radius * cells_per_side_;
+    return scaled < cells_per_side_ ? static_cast<int>(scaled) + 1 : cells_per_side_;
   }
 
   // Calls visit(cell, unseen2) for the cells in rings of growing distance
