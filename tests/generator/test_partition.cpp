@@ -173,7 +173,7 @@ TEST(SubsetLabelling, NeighbourListsGiveBitIdenticalAnswers) {
   const PointList& points = optimized_set(256, 1);
   for (const std::uint32_t k : {2u, 4u, 8u}) {
     const double spacing = fpo_d_max(256 / k);
-    for (const double list_radius : {0.5 * spacing, 1.5 * spacing}) {
+    for (const double list_radius : {0.5 * spacing, 1.0 * spacing, 1.5 * spacing}) {
       const NeighbourLists near(points, list_radius);
       const Permutation greedy = partition_points(points, k, PartitionMethod::Greedy);
       std::vector<std::uint32_t> labels(points.size());

@@ -14,7 +14,8 @@ SubsetLabelling::SubsetLabelling(const PointList& points, std::uint32_t k, std::
       nearest2_(points.size()),
       partners_(points.size()),
       closest_(points.size()),
-      widest_(points.size()) {
+      widest_(points.size()),
+      lonely_at_(points.size(), kNoPoint) {
   for (std::uint32_t j = 0; j < k; ++j) members_.emplace_back(points, points.size() / k);
   for (std::uint32_t i = 0; i < points.size(); ++i) members_[label_[i]].insert(i);
   for (std::uint32_t i = 0; i < points.size(); ++i) find_nearest(i);
@@ -129,6 +130,19 @@ void SubsetLabelling::set_nearest(std::uint32_t x, double d2, std::uint32_t part
   closest_.set(x, -d2);
   widest_.set(x, d2);
   partners_.assign(x, partner);
+  if (near_ == nullptr) return;
+  const bool lonely = d2 > near_->radius2();
+  if (lonely == (lonely_at_[x] != kNoPoint)) return;
+  if (lonely) {
+    lonely_at_[x] = static_cast<std::uint32_t>(lonely_.size());
+    lonely_.push_back(x);
+  } else {
+    const std::uint32_t last = lonely_.back();
+    lonely_[lonely_at_[x]] = last;
+    lonely_at_[last] = lonely_at_[x];
+    lonely_.pop_back();
+    lonely_at_[x] = kNoPoint;
+  }
 }
 
 }  // namespace fpo::gen

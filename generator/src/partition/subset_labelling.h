@@ -58,15 +58,18 @@ class SubsetLabelling {
   void find_nearest(std::uint32_t x);
   // Calls act(x, d2) for the members x of subset j other than e within
   // `reach` of point e for which takes(x, d2), in the order the subset's grid
-  // walk visits them (sums and owner lists depend on it). When e's list
-  // reaches that far it names them, and the grid only orders them: by cell
-  // rank, and within a cell by its storage order. act may change what takes
-  // reads of x only.
+  // walk visits them (sums and owner lists depend on it). Only points nearer
+  // to e than to their own nearest point qualify (takes must imply d2 <=
+  // nearest2_[x]), so they are in e's list, or beyond it and lonely: the
+  // lists and the lonely points name them, when those are few, and the grid
+  // only orders them: by cell rank, and within a cell by its storage order.
+  // act may change what takes reads of x only.
   template <class Takes, class Act>
   void for_each_taker(std::uint32_t j, std::uint32_t e, double reach, Takes&& takes, Act&& act) const {
     const TorusGrid& grid = members_[j];
     const double reach2 = reach * reach;
-    if (near_ == nullptr || reach2 > near_->radius2()) {
+    const bool beyond = near_ != nullptr && reach2 > near_->radius2();
+    if (near_ == nullptr || (beyond && lonely_.size() > kLonelyScan)) {
       grid.for_each_near(points_[e], reach, [&](std::uint32_t x, double d2) {
         if (x != e && takes(x, d2)) act(x, d2);
       });
@@ -78,6 +81,12 @@ class SubsetLabelling {
       if (label_[neighbour.index] == j && takes(neighbour.index, neighbour.distance2))
         takers_.push_back({0, neighbour.index, neighbour.distance2});
     }
+    if (beyond)
+      for (const std::uint32_t x : lonely_) {
+        if (label_[x] != j || x == e) continue;
+        const double d2 = torus_distance2(points_[e], points_[x]);
+        if (d2 > near_->radius2() && d2 <= reach2 && takes(x, d2)) takers_.push_back({0, x, d2});
+      }
     if (takers_.size() == 1) act(takers_[0].index, takers_[0].distance2);
     if (takers_.size() < 2) return;
     for (Taker& taker : takers_) taker.rank = grid.visit_rank(points_[e], reach, points_[taker.index]);
@@ -113,6 +122,10 @@ class SubsetLabelling {
   };
   mutable std::vector<Taker> takers_;  // scratch of for_each_taker
   mutable std::vector<double> again_;  // scratch of swap_gain
+  // With lists: the points whose nearest point lies beyond them (a superset
+  // if the lists grow), and where each is in lonely_ (kNoPoint: absent).
+  static constexpr std::size_t kLonelyScan = 48;  // more: walk the grid
+  std::vector<std::uint32_t> lonely_, lonely_at_;
 };
 
 }  // namespace fpo::gen
