@@ -26,6 +26,9 @@ target_compile_definitions(bench_runtime PRIVATE
 if(FPO_BUILD_GENERATOR)
   add_executable(bench_small_n bench_small_n.cpp)
   target_link_libraries(bench_small_n PRIVATE fpo_generator_core fpo::warnings)
+  # FPO passes for instruction counts per move under valgrind (bench/move_loop.cpp).
+  add_executable(bench_move_loop move_loop.cpp)
+  target_link_libraries(bench_move_loop PRIVATE fpo_generator_core fpo::warnings)
 endif()
 
 # The sampler benchmarks' loops for a fixed count, for instruction counts

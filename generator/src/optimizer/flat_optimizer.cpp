@@ -158,15 +158,18 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
       throw LeavesOneSheet();  // nothing changed
   }
   MoveReport report;
-  bool star_too_big = false;
-  const double before2 = triangulation_.squared_mindist(index, star_too_big);
-  report.mindist_before = std::sqrt(before2);
   const Point2 old_position = triangulation_.points()[index];
   TorusOffset old_offset;
-  if (!triangulation_.remove(index, hole_, old_offset)) throw LeavesOneSheet();  // nothing changed
+  TorusTriangulation::StarGeometry star;
+  if (!triangulation_.remove(index, hole_, old_offset, &star)) throw LeavesOneSheet();  // nothing changed
+  const double before2 = star.mindist2;
+  const bool star_too_big = star.star_too_big;
+  report.mindist_before = std::sqrt(before2);
 
   std::uint32_t best = hole_.front();
   double best_radius2 = -1;
+  TorusCircle best_circle;  // best's circle, when the search computed it
+  bool best_circle_known = false;
   if (scope_ == SearchScope::Global) {
     for (const std::uint32_t f : hole_) stamp_and_queue(f);
     if (bound_mode_) {
@@ -207,10 +210,12 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     }
   } else {
     for (const std::uint32_t f : hole_) {
-      const double r2 = triangulation_.circle(f).radius2;
-      if (r2 > best_radius2) {
-        best_radius2 = r2;
+      const TorusCircle circle = triangulation_.circle(f);
+      if (circle.radius2 > best_radius2) {
+        best_radius2 = circle.radius2;
         best = f;
+        best_circle = circle;
+        best_circle_known = true;
       }
     }
   }
@@ -220,7 +225,7 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   std::uint32_t face = hole_.front();
   TorusOffset offset = old_offset;
   if (improves) {
-    const TorusCircle circle = triangulation_.circle(best);
+    const TorusCircle circle = best_circle_known ? best_circle : triangulation_.circle(best);
     target = {wrap01(circle.center.x), wrap01(circle.center.y)};
     // The centre's copy near the face: its wrapped point plus whole periods.
     offset = {static_cast<std::int8_t>(circle.frame_x + static_cast<int>(std::floor(circle.center.x))),

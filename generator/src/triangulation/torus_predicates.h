@@ -46,7 +46,7 @@ int torus_side_of_circle_exact(const Point2& p, const Point2& q, const Point2& r
 // call (both roundings are to nearest). A product of j such coordinates is
 // then off by at most j E (m + E)^(j-1), E = u (1 + m); the evaluation's own
 // rounding is bounded as in Shewchuk's orient2d / incircle (errboundA times
-// the permanent). The bound is computed with a safety factor for its own
+// the permanent, or a bound of it). The bound is computed with a safety factor for its own
 // rounding; tiny coordinates (underflow) go to the exact predicate.
 
 namespace torus_filter {
@@ -57,10 +57,10 @@ inline constexpr double kIncircleErrA = (10 + 96 * kUnit) * kUnit;
 inline constexpr double kBoundSafety = 1 + 1e-10;
 inline constexpr double kTinyCoordinate = 1e-60;
 
-inline double relative(double a, double b, int k) {
-  const double t = a - b;
-  return k == 0 ? t : t + static_cast<double>(k);
-}
+// Adding k = 0 changes no bit of a nonzero t (only the sign of a zero, which
+// no decision reads: the filter decides only when |det| exceeds a positive
+// bound), so no branch.
+inline double relative(double a, double b, int k) { return (a - b) + static_cast<double>(k); }
 
 // +1 / -1 when the filter decides, 0 when the exact predicate must.
 inline int orientation(const Point2& p, const Point2& q, const Point2& r, TorusOffset op, TorusOffset oq,
@@ -90,15 +90,17 @@ inline int side_of_circle(const Point2& p, const Point2& q, const Point2& r, con
   const double blift = bdx * bdx + bdy * bdy;
   const double clift = cdx * cdx + cdy * cdy;
   const double det = alift * (bc_l - bc_r) + blift * (ca_l - ca_r) + clift * (ab_l - ab_r);
-  const double permanent = (std::fabs(bc_l) + std::fabs(bc_r)) * alift + (std::fabs(ca_l) + std::fabs(ca_r)) * blift +
-                           (std::fabs(ab_l) + std::fabs(ab_r)) * clift;
   const double m =
       std::max({std::fabs(adx), std::fabs(ady), std::fabs(bdx), std::fabs(bdy), std::fabs(cdx), std::fabs(cdy)});
   if (m < kTinyCoordinate) return 0;
   const double e = kUnit * (1 + m);
   const double me = m + e;
-  // 12 monomials of degree 4.
-  const double bound = (kIncircleErrA * permanent + 48 * e * me * me * me) * kBoundSafety;
+  // The permanent (|bc_l| + |bc_r|) alift + ... is at most 12 m^4 (each
+  // product at most m^2, each lift at most 2 m^2): a bound from m alone, no
+  // larger where it matters (the second term, 12 monomials of degree 4 with
+  // inexact coordinates, is ~1/m times the first).
+  const double m2 = m * m;
+  const double bound = (kIncircleErrA * 12 * m2 * m2 + 48 * e * me * me * me) * kBoundSafety;
   if (det > bound) return 1;
   if (det < -bound) return -1;
   return 0;

@@ -113,58 +113,73 @@ std::uint32_t TorusTriangulation::new_face() {
   return f;
 }
 
-void TorusTriangulation::set_face(std::uint32_t f, const std::uint32_t v[3], const TorusOffset o[3]) {
-  TorusOffset normal[3] = {o[0], o[1], o[2]};
-  normalize(normal);
-  for (int i = 0; i < 3; ++i) {
-    vertex_[3 * f + i] = v[i];
-    offset_[3 * f + i] = normal[i];
-    corner_of_[v[i]] = 3 * f + static_cast<std::uint32_t>(i);
-  }
-}
-
-bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset) {
+bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
+                                StarGeometry* geometry) {
   // The star, counterclockwise: link vertex k and the polygon edge k -> k+1,
-  // in v's frame (v at offset 0).
+  // in v's frame (v at offset 0). The walk also reads v's star geometry
+  // (squared_mindist's numbers, in the same order: the same bits).
   star_faces_.clear();
   link_.clear();
+  link_points_.clear();
+  const Point2 pv = points_[v];
+  double best = std::numeric_limits<double>::infinity();
+  double xmin = pv.x, xmax = pv.x, ymin = pv.y, ymax = pv.y;
   {
     const std::uint32_t start = corner_of_[v];
     std::uint32_t f = start / 3;
     int i = static_cast<int>(start % 3);
     const std::uint32_t first = f;
     do {
+      const std::uint32_t base = 3 * f;
+      const int j = ccw(i);
+      const std::uint32_t w = vertex_[base + j];
+      if (w == v) return false;  // v next to its own copy: nothing changed yet
+      const TorusOffset o = offset_[base + j] - offset_[base + i];
+      const Point2 pw = points_[w];
       star_faces_.push_back(f);
-      const TorusOffset ov = offset_[3 * f + i];
-      if (vertex_[3 * f + ccw(i)] == v) return false;  // v next to its own copy: nothing changed yet
-      link_.push_back({vertex_[3 * f + ccw(i)], offset_[3 * f + ccw(i)] - ov, adj_[3 * f + i]});
-      const std::uint32_t half = adj_[3 * f + static_cast<std::uint32_t>(ccw(i))];
+      link_.push_back({w, o, adj_[base + i]});
+      link_points_.push_back(pw);
+      const double dx = (pw.x - pv.x) + static_cast<double>(o.x), dy = (pw.y - pv.y) + static_cast<double>(o.y);
+      best = std::min(best, dx * dx + dy * dy);
+      const double bx = pw.x + static_cast<double>(o.x), by = pw.y + static_cast<double>(o.y);
+      xmin = std::min(xmin, bx);
+      xmax = std::max(xmax, bx);
+      ymin = std::min(ymin, by);
+      ymax = std::max(ymax, by);
+      const std::uint32_t half = adj_[base + j];
       f = half / 3;
       i = ccw(static_cast<int>(half % 3));
     } while (f != first);
   }
   const int d = static_cast<int>(link_.size());
   if (d < 3) throw std::logic_error("a vertex of degree below 3");
+  if (geometry) {
+    const double dx = xmax - xmin, dy = ymax - ymin;
+    geometry->mindist2 = best;
+    geometry->star_too_big = dx * dx + dy * dy > kOneSheetEdge2;
+  }
 
   // Ear clipping by empty circles: an ear (prev, mid, next) that turns left
   // and whose circle holds no other polygon vertex strictly inside is a face
   // of the hole's Delaunay triangulation (the polygon is star-shaped from v).
   ears_.clear();
   next_in_polygon_.resize(static_cast<std::size_t>(d));
-  for (int k = 0; k < d; ++k) next_in_polygon_[static_cast<std::size_t>(k)] = (k + 1) % d;
-  auto P = [&](int k) -> const Point2& { return points_[link_[static_cast<std::size_t>(k)].v]; };
-  auto O = [&](int k) { return link_[static_cast<std::size_t>(k)].o; };
-  auto next = [&](int k) { return next_in_polygon_[static_cast<std::size_t>(k)]; };
+  int* const next = next_in_polygon_.data();
+  const Point2* const P = link_points_.data();
+  const LinkVertex* const L = link_.data();
+  for (int k = 0; k + 1 < d; ++k) next[k] = k + 1;
+  next[d - 1] = 0;
   int remaining = d, prev = d - 1, failures = 0;
   while (remaining > 3) {
-    const int mid = next(prev), nx = next(mid);
-    bool ear = torus_orientation(P(prev), P(mid), P(nx), O(prev), O(mid), O(nx)) > 0;
-    for (int q = next(nx); ear && q != prev; q = next(q))
-      ear = torus_side_of_circle(P(prev), P(mid), P(nx), P(q), O(prev), O(mid), O(nx), O(q)) <= 0;
+    const int mid = next[prev], nx = next[mid];
+    bool ear = torus_orientation(P[prev], P[mid], P[nx], L[prev].o, L[mid].o, L[nx].o) > 0;
+    for (int q = next[nx]; ear && q != prev; q = next[q])
+      ear = torus_side_of_circle(P[prev], P[mid], P[nx], P[q], L[prev].o, L[mid].o, L[nx].o, L[q].o) <= 0;
     if (ear) {
-      if (validity_ == Validity::OneSheet && edge_too_long_for_one_sheet(P(prev), O(prev), P(nx), O(nx))) return false;
+      if (validity_ == Validity::OneSheet && edge_too_long_for_one_sheet(P[prev], L[prev].o, P[nx], L[nx].o))
+        return false;
       ears_.push_back({prev, mid, nx});
-      next_in_polygon_[static_cast<std::size_t>(prev)] = nx;
+      next[prev] = nx;
       --remaining;
       failures = 0;
     } else {
@@ -173,32 +188,33 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
     }
   }
   {
-    const int mid = next(prev);
-    ears_.push_back({prev, mid, next(mid)});
+    const int mid = next[prev];
+    ears_.push_back({prev, mid, next[mid]});
   }
 
   // Commit: the ears reuse the first d-2 star faces; two faces are freed.
   hole.clear();
-  for (std::size_t k = 0; k < ears_.size(); ++k) {
+  const std::size_t ears = ears_.size();
+  for (std::size_t k = 0; k < ears; ++k) {
     const Ear& e = ears_[k];
     const std::uint32_t f = star_faces_[k];
-    const std::uint32_t vs[3] = {link_[static_cast<std::size_t>(e.prev)].v, link_[static_cast<std::size_t>(e.mid)].v,
-                                 link_[static_cast<std::size_t>(e.next)].v};
-    const TorusOffset os[3] = {O(e.prev), O(e.mid), O(e.next)};
-    set_face(f, vs, os);
-    if (k == 0) v_offset = offset_[3 * f] - os[0];
+    LinkVertex& a = link_[static_cast<std::size_t>(e.prev)];
+    const LinkVertex& b = link_[static_cast<std::size_t>(e.mid)];
+    const LinkVertex& c = link_[static_cast<std::size_t>(e.next)];
+    const TorusOffset shift = set_face(f, a.v, b.v, c.v, a.o, b.o, c.o);
+    if (k == 0) v_offset = TorusOffset{} - shift;
     // Edges: prev->mid (opposite corner 2), mid->next (opposite 0); the
     // diagonal next->prev (opposite 1) becomes the polygon edge prev->next.
-    link(3 * f + 2, link_[static_cast<std::size_t>(e.prev)].outer);
-    link(3 * f + 0, link_[static_cast<std::size_t>(e.mid)].outer);
-    if (k + 1 < ears_.size()) {
-      link_[static_cast<std::size_t>(e.prev)].outer = 3 * f + 1;
+    link(3 * f + 2, a.outer);
+    link(3 * f + 0, b.outer);
+    if (k + 1 < ears) {
+      a.outer = 3 * f + 1;
     } else {
-      link(3 * f + 1, link_[static_cast<std::size_t>(e.next)].outer);  // the last ear closes the polygon
+      link(3 * f + 1, c.outer);  // the last ear closes the polygon
     }
     hole.push_back(f);
   }
-  for (std::size_t k = ears_.size(); k < star_faces_.size(); ++k) {
+  for (std::size_t k = ears; k < star_faces_.size(); ++k) {
     const std::uint32_t f = star_faces_[k];
     for (int i = 0; i < 3; ++i) vertex_[3 * f + i] = kNone;
     free_.push_back(f);
@@ -218,65 +234,76 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
   if (!face_alive(f)) throw std::logic_error("the insertion face is not a face");
   if (side_of_circle(f, p, po) <= 0) locate(p, f, po);  // cocircular points: start from p's own face
 
-  // Bowyer-Watson: flood the faces whose circle holds the point strictly.
+  // Bowyer-Watson: flood the faces whose circle holds the point strictly,
+  // depth first and counterclockwise (each face's edges after the one it was
+  // entered by), so the boundary edges come out in counterclockwise order
+  // around the region: edge k's successor is edge k+1. The region's faces
+  // form a tree across their shared edges (no vertex inside the region).
   conflicts_.clear();
   boundary_.clear();
+  flood_.clear();
   mark_[f] = in;
   mark_po_[f] = po;
   conflicts_.push_back({f, po});
-  for (std::size_t k = 0; k < conflicts_.size(); ++k) {
-    const Conflict c = conflicts_[k];
-    for (int e = 0; e < 3; ++e) {
-      const std::uint32_t half = adj_[3 * c.f + e];
-      const std::uint32_t h = half / 3;
-      const std::uint32_t ca = 3 * c.f + static_cast<std::uint32_t>(ccw(e)),
-                          cb = 3 * c.f + static_cast<std::uint32_t>(cw(e));
-      // The shared vertex a sits at corner cw(j) of h: move the point's offset into h's frame.
-      const std::uint32_t ha = 3 * h + static_cast<std::uint32_t>(cw(static_cast<int>(half % 3)));
-      const TorusOffset poh = c.po + (offset_[ha] - offset_[ca]);
-      if (mark_[h] == in || mark_[h] == out) {
-        // A face met again in another periodic copy: the region and its
-        // neighbours wrap around the torus, which the plane's operation below
-        // cannot express. Nothing has changed yet.
-        if (mark_po_[h] != poh) return false;
-        if (mark_[h] == in) continue;
-      } else {
-        mark_po_[h] = poh;
-        if (side_of_circle(h, p, poh) > 0) {
-          mark_[h] = in;
-          conflicts_.push_back({h, poh});
-          continue;
-        }
-        mark_[h] = out;
-      }
-      boundary_.push_back({vertex_[ca], vertex_[cb], offset_[ca], offset_[cb], c.po, half});
+  flood_.push_back({f, po, 0, 3});
+  while (!flood_.empty()) {
+    FloodStep& step = flood_.back();
+    if (step.left == 0) {
+      flood_.pop_back();
+      continue;
     }
+    const int e = step.edge;
+    step.edge = static_cast<std::uint8_t>(ccw(e));
+    --step.left;
+    const std::uint32_t cf = step.f;
+    const TorusOffset cpo = step.po;
+    const std::uint32_t half = adj_[3 * cf + static_cast<std::uint32_t>(e)];
+    const std::uint32_t h = half / 3;
+    const int j = static_cast<int>(half % 3);
+    const std::uint32_t ca = 3 * cf + static_cast<std::uint32_t>(ccw(e)),
+                        cb = 3 * cf + static_cast<std::uint32_t>(cw(e));
+    // The shared vertex a sits at corner cw(j) of h: move the point's offset into h's frame.
+    const TorusOffset poh = cpo + (offset_[3 * h + static_cast<std::uint32_t>(cw(j))] - offset_[ca]);
+    if (mark_[h] == in || mark_[h] == out) {
+      // A face met again in another periodic copy: the region and its
+      // neighbours wrap around the torus, which the plane's operation below
+      // cannot express; a conflict face met again closes a cycle, which a
+      // planar conflict region has not. Nothing has changed yet.
+      if (mark_po_[h] != poh || mark_[h] == in) return false;
+    } else {
+      mark_po_[h] = poh;
+      if (side_of_circle(h, p, poh) > 0) {
+        mark_[h] = in;
+        conflicts_.push_back({h, poh});
+        flood_.push_back({h, poh, static_cast<std::uint8_t>(ccw(j)), 2});
+        continue;
+      }
+      mark_[h] = out;
+    }
+    boundary_.push_back({vertex_[ca], vertex_[cb], offset_[ca], offset_[cb], cpo, half});
   }
+  const std::size_t b = boundary_.size();
   if (validity_ == Validity::OneSheet)
-    for (const BoundaryEdge& b : boundary_)
-      if (edge_too_long_for_one_sheet(p, b.op, points_[b.a], b.oa)) return false;
+    for (const BoundaryEdge& edge : boundary_)
+      if (edge_too_long_for_one_sheet(p, edge.op, points_[edge.a], edge.oa)) return false;
 
   // Commit: one face (a, b, v) per boundary edge a->b.
   points_[v] = p;
-  star.clear();
-  for (std::size_t k = 0; k < boundary_.size(); ++k)
-    star.push_back(k < conflicts_.size() ? conflicts_[k].f : new_face());
-  for (std::size_t k = 0; k < boundary_.size(); ++k) {
-    const BoundaryEdge& b = boundary_[k];
+  star.resize(b);
+  for (std::size_t k = 0; k < b; ++k) star[k] = k < conflicts_.size() ? conflicts_[k].f : new_face();
+  for (std::size_t k = 0; k < b; ++k) {
+    const BoundaryEdge& edge = boundary_[k];
     const std::uint32_t t = star[k];
-    const std::uint32_t vs[3] = {b.a, b.b, v};
-    const TorusOffset os[3] = {b.oa, b.ob, b.op};
-    set_face(t, vs, os);
-    link(3 * t + 2, b.outer);
+    set_face(t, edge.a, edge.b, v, edge.oa, edge.ob, edge.op);
+    link(3 * t + 2, edge.outer);
   }
-  for (std::size_t k = 0; k < boundary_.size(); ++k) {
-    // The edge b->v of face k pairs with v->b of the face whose edge starts at b.
-    const BoundaryEdge& b = boundary_[k];
-    const TorusOffset rel = b.ob - b.op;
-    std::size_t succ = 0;
-    while (succ < boundary_.size() && !(boundary_[succ].a == b.b && boundary_[succ].oa - boundary_[succ].op == rel))
-      ++succ;
-    if (succ == boundary_.size()) throw std::logic_error("the conflict region is not a disc");
+  for (std::size_t k = 0; k < b; ++k) {
+    // The edge b->v of face k pairs with v->b of the next face, whose edge starts at b.
+    const BoundaryEdge& edge = boundary_[k];
+    const std::size_t succ = k + 1 == b ? 0 : k + 1;
+    const BoundaryEdge& next = boundary_[succ];
+    if (next.a != edge.b || next.oa - next.op != edge.ob - edge.op)
+      throw std::logic_error("the conflict region is not a disc");
     link(3 * star[k] + 0, 3 * star[succ] + 1);
   }
   return true;

@@ -33,6 +33,7 @@
 // CGAL, which perturbs symbolically.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -89,12 +90,21 @@ class TorusTriangulation {
   // turns global; the flat optimizer copies that rule to make the same moves.
   double squared_mindist(std::uint32_t v, bool& star_too_big) const;
 
+  // squared_mindist()'s two answers, as remove() reads them off the star it
+  // walks anyway (the same numbers).
+  struct StarGeometry {
+    double mindist2 = 0;
+    bool star_too_big = false;
+  };
+
   // Removes vertex v and fills its hole with Delaunay faces, whose indices
   // go to `hole`. Returns false (and changes nothing) if a new edge would
   // leave the 1-sheeted covering (OneSheet), or v is its own neighbour.
   // `v_offset` receives the offset of v's old position in the frame of
-  // hole.front() (where re-inserting it restores the star).
-  bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset);
+  // hole.front() (where re-inserting it restores the star), and `geometry`
+  // (if given) v's squared_mindist() answers before the removal.
+  bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
+              StarGeometry* geometry = nullptr);
 
   // Inserts point index v (not a vertex now) at position p in [0,1)^2, whose
   // copy p + po in the frame of face f lies strictly inside f's circle. The
@@ -151,7 +161,30 @@ class TorusTriangulation {
   std::uint32_t new_face();
   // Walks from face f (p's offset po in its frame) to the face holding p.
   void locate(const Point2& p, std::uint32_t& f, TorusOffset& po) const;
-  void set_face(std::uint32_t f, const std::uint32_t v[3], const TorusOffset o[3]);
+  // Writes face f's corners, normalized (the smallest offset 0 on each axis:
+  // one stored copy per triangle, small offsets), and their vertices'
+  // corners; returns the offset subtracted. Offsets by reference and in ints:
+  // small structs passed in registers cost more to unpack than the work.
+  TorusOffset set_face(std::uint32_t f, std::uint32_t v0, std::uint32_t v1, std::uint32_t v2, const TorusOffset& o0,
+                       const TorusOffset& o1, const TorusOffset& o2) {
+    const int x0 = o0.x, x1 = o1.x, x2 = o2.x, y0 = o0.y, y1 = o1.y, y2 = o2.y;
+    const int mx = std::min(x0, std::min(x1, x2)), my = std::min(y0, std::min(y1, y2));
+    std::uint32_t* const fv = &vertex_[3 * f];
+    TorusOffset* const fo = &offset_[3 * f];
+    fv[0] = v0;
+    fv[1] = v1;
+    fv[2] = v2;
+    fo[0].x = static_cast<std::int8_t>(x0 - mx);
+    fo[0].y = static_cast<std::int8_t>(y0 - my);
+    fo[1].x = static_cast<std::int8_t>(x1 - mx);
+    fo[1].y = static_cast<std::int8_t>(y1 - my);
+    fo[2].x = static_cast<std::int8_t>(x2 - mx);
+    fo[2].y = static_cast<std::int8_t>(y2 - my);
+    corner_of_[v0] = 3 * f;
+    corner_of_[v1] = 3 * f + 1;
+    corner_of_[v2] = 3 * f + 2;
+    return {static_cast<std::int8_t>(mx), static_cast<std::int8_t>(my)};
+  }
   int side_of_circle(std::uint32_t f, const Point2& p, TorusOffset po) const {
     const std::uint32_t* v = &vertex_[3 * f];
     const TorusOffset* o = &offset_[3 * f];
@@ -176,6 +209,7 @@ class TorusTriangulation {
     std::uint32_t outer;  // half-edge across the polygon edge from here to the next vertex
   };
   std::vector<LinkVertex> link_;
+  std::vector<Point2> link_points_;  // link_[k]'s point
   std::vector<std::uint32_t> star_faces_;
   struct Ear {
     int prev, mid, next;
@@ -187,6 +221,13 @@ class TorusTriangulation {
     TorusOffset po;  // the point's offset in f's frame
   };
   std::vector<Conflict> conflicts_;
+  struct FloodStep {
+    std::uint32_t f;
+    TorusOffset po;     // the point's offset in f's frame
+    std::uint8_t edge;  // f's next edge to cross
+    std::uint8_t left;  // edges of f still to cross
+  };
+  std::vector<FloodStep> flood_;
   struct BoundaryEdge {
     std::uint32_t a, b;
     TorusOffset oa, ob, op;  // in the frame of the conflict face it came from
