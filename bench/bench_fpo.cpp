@@ -5,9 +5,11 @@
 #include <sys/resource.h>
 
 #include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/optimize.h"
 #include "optimizer/small_n_engine.h"
+#include "optimizer/strip_pass.h"
 #include "optimizer/tiled_optimizer.h"
 #include "torus/random_points.h"
 #include "torus/spatial_order.h"
@@ -72,6 +74,40 @@ BENCHMARK(BM_PassGlobalHilbert) FPO_PASS_SIZES;
 BENCHMARK(BM_PassLocal) FPO_PASS_SIZES;
 BENCHMARK(BM_PassLocalHilbert) FPO_PASS_SIZES;
 
+// Local strip passes (optimizer/strip_pass.h; --order strips) on 1 or 2
+// threads (second argument), wall time: the same moves on both. Counters:
+// the shares of points phase 1 and phase 2 left for later.
+void BM_PassStrips(benchmark::State& state) {
+  const auto n = static_cast<std::uint32_t>(state.range(0));
+  const auto threads = static_cast<unsigned>(state.range(1));
+  FpoEngine optimizer(uniform_random_points(n, 0), SearchScope::Local);
+  for (int i = 0; i < kWarmupPasses; ++i) optimizer.run_pass();
+  FlatOptimizer* flat = const_cast<FlatOptimizer*>(optimizer.flat());
+  if (!flat) {
+    state.SkipWithError("the flat triangulation handed over");
+    return;
+  }
+  StripPass strips(*flat, threads);
+  std::size_t moved = 0;
+  double first = 0, second = 0;
+  for (auto _ : state) {
+    for (const std::uint32_t i : strips.run(*flat, moved)) moved += flat->move_point(i).moved ? 1 : 0;
+    first += static_cast<double>(strips.deferred_after_first());
+    second += static_cast<double>(strips.deferred_after_second());
+  }
+  const double passes = static_cast<double>(state.iterations());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * n);
+  state.counters["moved_per_pass"] = static_cast<double>(moved) / passes;
+  state.counters["after_phase1"] = first / passes / n;
+  state.counters["after_phase2"] = second / passes / n;
+  state.counters["strips"] = strip_count(n);
+}
+BENCHMARK(BM_PassStrips)
+    ->ArgsProduct({{4096, 16384, 65536}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
 // The tiled engine that optimize() uses below kTiledEngineBelowN points.
 void BM_PassTiled(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
@@ -107,11 +143,16 @@ void BM_PassSmallN(benchmark::State& state) {
 }
 BENCHMARK(BM_PassSmallN)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecond);
 
-void to_target(benchmark::State& state, Variant variant) {
+void to_target(benchmark::State& state, Variant variant, unsigned strip_threads = 0) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
   OptimizeOptions options;
   options.variant = variant;
-  options.triangulation = kind_arg(state);
+  if (strip_threads > 0) {
+    options.order = VisitOrder::Strips;
+    options.threads = strip_threads;
+  } else {
+    options.triangulation = kind_arg(state);
+  }
   double passes = 0, reached = 0;
   std::uint64_t seed = 0;
   for (auto _ : state) {
@@ -128,6 +169,8 @@ void to_target(benchmark::State& state, Variant variant) {
 void BM_ToTargetGlobal(benchmark::State& s) { to_target(s, Variant::Global); }
 void BM_ToTargetLocal(benchmark::State& s) { to_target(s, Variant::Local); }
 void BM_ToTargetHybrid(benchmark::State& s) { to_target(s, Variant::Hybrid); }
+// --order strips, second argument the threads (wall time).
+void BM_ToTargetHybridStrips(benchmark::State& s) { to_target(s, Variant::Hybrid, static_cast<unsigned>(s.range(1))); }
 
 #define FPO_TARGET_SIZES \
   ->ArgsProduct({{1024, 4096}, {0, 1}})->ArgNames({"n", "flat"})->Iterations(4)->Unit(benchmark::kMillisecond)
@@ -137,6 +180,18 @@ BENCHMARK(BM_ToTargetHybrid) FPO_TARGET_SIZES;
 // n = 65536 on the flat triangulation only (CGAL: ~25 s a set).
 BENCHMARK(BM_ToTargetGlobal)->Args({65536, 1})->ArgNames({"n", "flat"})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ToTargetHybrid)->Args({65536, 1})->ArgNames({"n", "flat"})->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ToTargetHybridStrips)
+    ->ArgsProduct({{4096}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->Iterations(4)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ToTargetHybridStrips)
+    ->ArgsProduct({{65536}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -86,6 +86,7 @@ add_library(fpo_generator_core STATIC
   src/optimizer/small_n_engine.cpp
   src/optimizer/flat_optimizer.cpp
   src/optimizer/fpo_engine.cpp
+  src/optimizer/strip_pass.cpp
   src/triangulation/torus_predicates.cpp
   src/triangulation/torus_triangulation.cpp
   src/optimizer/optimize.cpp

@@ -112,6 +112,7 @@ if(FPO_BUILD_GENERATOR)
       generator/test_flat_triangulation.cpp
       generator/test_small_n.cpp
       generator/test_small_n_engine.cpp
+      generator/test_strip_pass.cpp
       generator/test_store.cpp
       generator/test_batch_jobs.cpp
       generator/test_batch_progress.cpp

@@ -155,14 +155,30 @@ TEST_F(CliStore, QualityTableAndViewsAnswerFromSql) {
 TEST_F(CliStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) {
   const std::string before = read_file(store_);
   const std::string s = " --store " + store_;
-  for (const std::string& args : std::vector<std::string>{
-           "generate" + s + " --n 1", "generate" + s + " --n 12x",
-           "generate" + s + " --n 100..102:", "generate" + s + " --n 5-2", "generate" + s + " --n 64 --seeds a",
-           "generate" + s + " --n 64 --jobs 0", "generate" + s + " --n 64 --bogus",
-           "generate" + s + " --n 64 --variant nope", "generate" + s + " --n 64 --method fpo-anything",
-           "generate" + s + " --n 64 --method fpo-local --variant hybrid", "generate" + s + " --n 64 --stop-mindist -1",
-           "generate" + s, "generate --n 64", "export" + s + " --n 1 --seed 0", "export" + s + " --n 300 --seed 0",
-           "export" + s + " --n 256 --seed 0 --format xml", "stats", "stats" + s + " --points x", "frobnicate"}) {
+  for (const std::string& args :
+       std::vector<std::string>{"generate" + s + " --n 1",
+                                "generate" + s + " --n 12x",
+                                "generate" + s + " --n 100..102:",
+                                "generate" + s + " --n 5-2",
+                                "generate" + s + " --n 64 --seeds a",
+                                "generate" + s + " --n 64 --jobs 0",
+                                "generate" + s + " --n 64 --bogus",
+                                "generate" + s + " --n 64 --variant nope",
+                                "generate" + s + " --n 64 --method fpo-anything",
+                                "generate" + s + " --n 64 --method fpo-local --variant hybrid",
+                                "generate" + s + " --n 64 --stop-mindist -1",
+                                "generate" + s + " --n 256 --threads 2",
+                                "generate" + s + " --n 256 --order strips --threads 0",
+                                "generate" + s + " --n 256 --order strips --triangulation cgal",
+                                "generate" + s + " --n 256 --order zigzag",
+                                "generate" + s,
+                                "generate --n 64",
+                                "export" + s + " --n 1 --seed 0",
+                                "export" + s + " --n 300 --seed 0",
+                                "export" + s + " --n 256 --seed 0 --format xml",
+                                "stats",
+                                "stats" + s + " --points x",
+                                "frobnicate"}) {
     const CliRun run = fpo_cli(args, *dir_);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
     EXPECT_EQ(count_lines(run.err), "1") << args << "\n" << run.err;

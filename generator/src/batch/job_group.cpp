@@ -34,6 +34,7 @@ const std::vector<OptionSpec>& job_group_option_specs() {
                                                 {"partitions", true},
                                                 {"partition-method", true},
                                                 {"triangulation", true},
+                                                {"threads", true},
                                                 {"progressive", false},
                                                 {"prefix-target", true},
                                                 {"full-target", true},
@@ -81,11 +82,18 @@ JobGroup parse_job_group(const Options& options) {
     throw UsageError(e.what());
   }
   const bool is_fpo = method_options.has_fpo_stage();
-  for (const char* fpo_only : {"variant", "order", "triangulation", "hybrid-switch", "stop-mindist", "stop-converged",
-                               "max-passes", "restarts", "stall-passes", "restart-shake"})
+  for (const char* fpo_only : {"variant", "order", "triangulation", "threads", "hybrid-switch", "stop-mindist",
+                               "stop-converged", "max-passes", "restarts", "stall-passes", "restart-shake"})
     if (!is_fpo && options.has(fpo_only))
       throw UsageError(std::string("--") + fpo_only +
                        " applies to --method fpo only (and its stratified forms fpo-nrooks, fpo-clamped)");
+  const std::uint64_t threads = options.get_uint("threads", 1);
+  if (threads < 1 || threads > 32) throw UsageError("--threads must be between 1 and 32");
+  if (threads > 1 && method_options.fpo.order != VisitOrder::Strips)
+    throw UsageError("--threads applies to --order strips only");
+  method_options.fpo.threads = static_cast<unsigned>(threads);
+  if (method_options.fpo.order == VisitOrder::Strips && method_options.fpo.triangulation == TriangulationKind::Cgal)
+    throw UsageError("--order strips needs --triangulation flat (its zones are the flat triangulation's)");
   if (const auto hybrid_switch = options.get_double("hybrid-switch")) {
     if (method_options.fpo.variant != Variant::Hybrid)
       throw UsageError("--hybrid-switch applies to --variant hybrid only");
@@ -163,7 +171,7 @@ JobGroup parse_job_group(const Options& options) {
     }
     if (relax.start == ProgressiveStart::Lattice) {
       // No FPO stage: its options would change nothing.
-      for (const char* fpo_only : {"variant", "order", "triangulation", "hybrid-switch", "stop-mindist",
+      for (const char* fpo_only : {"variant", "order", "triangulation", "threads", "hybrid-switch", "stop-mindist",
                                    "stop-converged", "max-passes", "restarts", "stall-passes", "restart-shake"})
         if (options.has(fpo_only))
           throw UsageError(std::string("--") + fpo_only +

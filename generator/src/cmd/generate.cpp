@@ -52,7 +52,10 @@ options:
                         local (the point's own hole), hybrid (global until the
                         average mindist reaches --hybrid-switch, then local)
   --hybrid-switch X     delta_avg at which hybrid turns local (default 0.93)
-  --order O             FPO visit order: index (default) or hilbert
+  --order O             FPO visit order: index (default), hilbert, or strips
+                        (local passes strip by strip, on --threads threads)
+  --threads T           --order strips: threads of one set's local passes
+                        (default 1); any T gives the same sets
   --triangulation T     FPO triangulation: flat (default; flat arrays, CGAL
                         where the 1-sheeted covering fails) or cgal; same sets
   --candidates K        best-candidate: k*i candidates for point i (default 10)

@@ -264,6 +264,57 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   return report;
 }
 
+FlatOptimizer::ZoneMove FlatOptimizer::move_point_in_zone(std::uint32_t index, const TorusTriangulation::Zone& zone,
+                                                          ZoneScratch& z) {
+  // move_point()'s steps for the Local scope, in the zone, with z's scratch.
+  if (scope_ != SearchScope::Local) throw std::logic_error("zone moves are local moves");
+  if (broken_) throw std::logic_error("FlatOptimizer used after it left its validity condition");
+  const Point2 old_position = triangulation_.points()[index];
+  TorusOffset old_offset;
+  TorusTriangulation::StarGeometry star;
+  // Refuses a star too big for the local search too: nothing changed.
+  if (!triangulation_.remove(index, z.hole, old_offset, &star, z.workspace, &zone)) return ZoneMove::Deferred;
+  std::uint32_t best = z.hole.front();
+  double best_radius2 = -1;
+  TorusCircle best_circle;
+  for (const std::uint32_t f : z.hole) {
+    const TorusCircle circle = triangulation_.circle(f);
+    if (circle.radius2 > best_radius2) {
+      best_radius2 = circle.radius2;
+      best = f;
+      best_circle = circle;
+    }
+  }
+  auto put_back = [&] {
+    // The old star's faces and their neighbours are the zone's (remove
+    // checked them), and re-inserting the point restores that star.
+    if (!triangulation_.insert(index, old_position, z.hole.front(), old_offset, z.star, z.workspace, &zone))
+      throw std::logic_error("a zone move could not put its point back");
+  };
+  if (!move_gains(best_radius2, star.mindist2)) {
+    put_back();
+    ++z.tried;
+    return ZoneMove::Stayed;
+  }
+  const Point2 target{wrap01(best_circle.center.x), wrap01(best_circle.center.y)};
+  const TorusOffset offset{
+      static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
+      static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
+  if (!triangulation_.insert(index, target, best, offset, z.star, z.workspace, &zone)) {
+    put_back();
+    return ZoneMove::Deferred;
+  }
+  ++z.tried;
+  ++z.made;
+  return ZoneMove::Moved;
+}
+
+void FlatOptimizer::add_zone_counts(ZoneScratch& z) {
+  counters_.moves_tried += z.tried;
+  counters_.moves_made += z.made;
+  z.tried = z.made = 0;
+}
+
 EdgeMindists FlatOptimizer::edge_mindists() const {
   std::vector<double> local2(size(), std::numeric_limits<double>::infinity());
   for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {

@@ -45,6 +45,25 @@ class FlatOptimizer {
   // point's star).
   MoveReport move_point(std::uint32_t index);
 
+  // ---- Zone moves (strip passes, optimizer/strip_pass.h) ----
+  // One thread's scratch: its triangulation workspace, hole and star lists,
+  // and its counts, added to counters() by add_zone_counts().
+  struct ZoneScratch {
+    TorusTriangulation::Workspace workspace;
+    std::vector<std::uint32_t> hole, star;
+    std::uint64_t tried = 0, made = 0;
+  };
+  ZoneScratch make_zone_scratch() { return {triangulation_.make_workspace(), {}, {}, 0, 0}; }
+  enum class ZoneMove { Moved, Stayed, Deferred };
+  // A Local move of point `index` that reads and writes only faces of
+  // `zone` (TorusTriangulation::Zone), so moves in different zones may run
+  // at once. Deferred: the move would reach outside the zone, need the
+  // global search (star_too_big) or leave the validity condition; the
+  // points and the triangulation are then as before (the point went back
+  // where it was). Local scope only.
+  ZoneMove move_point_in_zone(std::uint32_t index, const TorusTriangulation::Zone& zone, ZoneScratch& scratch);
+  void add_zone_counts(ZoneScratch& scratch);
+
   // A hint before moving point `index` soon (fpo_engine.cpp: two moves
   // ahead); changes nothing.
   void prefetch(std::uint32_t index) const { triangulation_.prefetch_star(index); }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "optimizer/flat_optimizer.h"
+#include "optimizer/strip_pass.h"
 #include "optimizer/tiled_optimizer.h"
 #include "triangulation/torus_triangulation.h"
 
@@ -94,6 +95,7 @@ MoveReport FpoEngine::move_point(std::uint32_t index) {
       carried_.bound_scans += c.bound_scans;
       cgal_ = std::make_unique<FarthestPointOptimizer>(flat_->points(), scope_);
       flat_.reset();
+      strips_.reset();
       ++handovers_;
     }
   }
@@ -121,6 +123,19 @@ std::size_t FpoEngine::run_pass(const std::vector<std::uint32_t>& order) {
       flat_->prefetch(order[k + kPrefetchAhead]);
     moved += move_point(order[k]).moved ? 1 : 0;
   }
+  return moved;
+}
+
+std::size_t FpoEngine::run_strip_pass(unsigned threads) {
+  if (!flat_ || scope_ != SearchScope::Local) return run_pass();
+  if (!strips_ || strip_threads_ != threads) {
+    strips_ = std::make_unique<StripPass>(*flat_, threads);
+    strip_threads_ = threads;
+  }
+  std::size_t moved = 0;
+  const std::vector<std::uint32_t> left = strips_->run(*flat_, moved);
+  // Phase 3, one by one (a move may hand over to CGAL).
+  for (const std::uint32_t i : left) moved += move_point(i).moved ? 1 : 0;
   return moved;
 }
 

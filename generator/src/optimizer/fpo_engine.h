@@ -17,6 +17,7 @@
 namespace fpo::gen {
 
 class FlatOptimizer;
+class StripPass;
 
 enum class TriangulationKind {
   Flat,  // flat arrays while in the 1-sheeted covering, CGAL otherwise
@@ -43,6 +44,10 @@ class FpoEngine {
 
   std::size_t run_pass();
   std::size_t run_pass(const std::vector<std::uint32_t>& order);
+  // A strip pass (optimizer/strip_pass.h) on `threads` threads, the same
+  // bits for any count: while the flat triangulation serves a Local scope;
+  // otherwise (Global scope, or CGAL after a hand-over) run_pass().
+  std::size_t run_strip_pass(unsigned threads);
   MoveReport move_point(std::uint32_t index);
 
   std::size_t size() const;
@@ -65,6 +70,8 @@ class FpoEngine {
   SearchScope scope_;
   std::unique_ptr<FlatOptimizer> flat_;
   std::unique_ptr<FarthestPointOptimizer> cgal_;
+  std::unique_ptr<StripPass> strips_;  // made with flat_, for its thread count
+  unsigned strip_threads_ = 0;
   OptimizerCounters carried_;  // counters of a flat triangulation that handed over
   std::uint32_t handovers_ = 0;
 };

@@ -40,7 +40,7 @@ std::string OptimizeOptions::params_json(const StopRule& rule, const RestartPoli
   JsonObject json;
   if (variant == Variant::Hybrid) json.add("hybrid_switch", hybrid_switch);
   json.add("max_passes", static_cast<std::uint64_t>(rule.max_passes));
-  json.add("order", std::string_view(order == VisitOrder::Index ? "index" : "hilbert"));
+  json.add("order", std::string_view(visit_order_name(order)));
   if (with_restarts) {
     json.add("restart_shake", restarts.shake);
     json.add("restarts", static_cast<std::uint64_t>(restarts.max_restarts));
@@ -61,7 +61,20 @@ Variant parse_variant(const std::string& name) {
 VisitOrder parse_visit_order(const std::string& name) {
   if (name == "index") return VisitOrder::Index;
   if (name == "hilbert") return VisitOrder::Hilbert;
-  throw std::invalid_argument("unknown visit order '" + name + "' (known: index, hilbert)");
+  if (name == "strips") return VisitOrder::Strips;
+  throw std::invalid_argument("unknown visit order '" + name + "' (known: index, hilbert, strips)");
+}
+
+const char* visit_order_name(VisitOrder order) {
+  switch (order) {
+    case VisitOrder::Index:
+      return "index";
+    case VisitOrder::Hilbert:
+      return "hilbert";
+    case VisitOrder::Strips:
+      return "strips";
+  }
+  return "unknown";
 }
 
 const char* stop_reason_name(StopReason reason) {
@@ -93,6 +106,23 @@ namespace {
 // searches globally.
 void set_scope_for(FpoEngine& optimizer, SearchScope scope) { optimizer.set_scope(scope); }
 void set_scope_for(SmallNEngine&, SearchScope) {}
+
+std::size_t run_one_pass(FpoEngine& optimizer, const OptimizeOptions& options) {
+  switch (options.order) {
+    case VisitOrder::Index:
+      return optimizer.run_pass();
+    case VisitOrder::Hilbert:
+      return optimizer.run_pass(hilbert_order(optimizer.points()));
+    case VisitOrder::Strips:
+      return optimizer.run_strip_pass(options.threads);
+  }
+  return optimizer.run_pass();
+}
+// The small-n engine's passes are global: strips visit in index order.
+std::size_t run_one_pass(SmallNEngine& optimizer, const OptimizeOptions& options) {
+  return options.order == VisitOrder::Hilbert ? optimizer.run_pass(hilbert_order(optimizer.points()))
+                                              : optimizer.run_pass();
+}
 
 // A run creeping towards a limit below the target: over the last three
 // windows of K passes the gains of delta_X shrink geometrically (g1 < g2 / 2),
@@ -145,8 +175,7 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
       const double previous_avg = progress.quality.delta_avg;
       if (options.variant == Variant::Hybrid && previous_avg >= options.hybrid_switch)
         set_scope_for(optimizer, SearchScope::Local);
-      progress.moved = options.order == VisitOrder::Index ? optimizer.run_pass()
-                                                          : optimizer.run_pass(hilbert_order(optimizer.points()));
+      progress.moved = run_one_pass(optimizer, options);
       ++progress.pass;
       read_quality();
       if (on_pass) on_pass(progress);

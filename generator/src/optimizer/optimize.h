@@ -52,6 +52,9 @@ enum class VisitOrder {
   Index,    // 0, 1, ..., n-1
   Hilbert,  // along a Hilbert curve through the current positions, recomputed
             // each pass: neighbouring moves touch neighbouring memory
+  Strips,   // local passes strip by strip, on OptimizeOptions::threads threads
+            // with the same bits for any count (optimizer/strip_pass.h); global
+            // passes and n < kTiledEngineBelowN in index order
 };
 
 struct RestartPolicy;  // optimizer/restarts.h
@@ -63,6 +66,9 @@ struct OptimizeOptions {
   // Which triangulation runs the moves. Not part of params_json: both make
   // the same moves, so it changes speed only.
   TriangulationKind triangulation = TriangulationKind::Flat;
+  // Threads of a Strips pass. Not part of params_json: any count gives the
+  // same sets.
+  unsigned threads = 1;
 
   // "fpo-global", "fpo-local", "fpo-hybrid": the stored method.
   std::string method() const;
@@ -76,8 +82,9 @@ struct OptimizeOptions {
 // "global" -> Variant::Global, ...; throws std::invalid_argument naming the
 // known variants otherwise.
 Variant parse_variant(const std::string& name);
-// "index" or "hilbert"; throws std::invalid_argument otherwise.
+// "index", "hilbert" or "strips"; throws std::invalid_argument otherwise.
 VisitOrder parse_visit_order(const std::string& name);
+const char* visit_order_name(VisitOrder order);
 
 // "mindist", "converged", "fixed-point", "max-passes", "stalled": the stored names.
 const char* stop_reason_name(StopReason reason);

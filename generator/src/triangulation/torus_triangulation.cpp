@@ -98,12 +98,20 @@ double TorusTriangulation::squared_mindist(std::uint32_t v, bool& star_too_big) 
   return best;
 }
 
-std::uint32_t TorusTriangulation::new_face() {
-  if (!free_.empty()) {
-    const std::uint32_t f = free_.back();
-    free_.pop_back();
+TorusTriangulation::Workspace TorusTriangulation::make_workspace() {
+  if (lanes_used_ >= kEpochLanes) throw std::logic_error("too many workspaces for one triangulation");
+  Workspace workspace;
+  workspace.lane = lanes_used_++;
+  return workspace;
+}
+
+std::uint32_t TorusTriangulation::new_face(Workspace& workspace, const Zone* zone) {
+  if (!workspace.free.empty()) {
+    const std::uint32_t f = workspace.free.back();
+    workspace.free.pop_back();
     return f;
   }
+  if (zone) throw std::logic_error("a zone's insertion found no face its removal freed");
   const auto f = static_cast<std::uint32_t>(vertex_.size() / 3);
   vertex_.insert(vertex_.end(), 3, kNone);
   offset_.insert(offset_.end(), 3, TorusOffset{});
@@ -114,13 +122,13 @@ std::uint32_t TorusTriangulation::new_face() {
 }
 
 bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
-                                StarGeometry* geometry) {
+                                StarGeometry* geometry, Workspace& ws, const Zone* zone) {
   // The star, counterclockwise: link vertex k and the polygon edge k -> k+1,
   // in v's frame (v at offset 0). The walk also reads v's star geometry
   // (squared_mindist's numbers, in the same order: the same bits).
-  star_faces_.clear();
-  link_.clear();
-  link_points_.clear();
+  ws.star_faces.clear();
+  ws.link.clear();
+  ws.link_points.clear();
   const Point2 pv = points_[v];
   double best = std::numeric_limits<double>::infinity();
   double xmin = pv.x, xmax = pv.x, ymin = pv.y, ymax = pv.y;
@@ -134,11 +142,13 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
       const int j = ccw(i);
       const std::uint32_t w = vertex_[base + j];
       if (w == v) return false;  // v next to its own copy: nothing changed yet
+      // The star's faces and those across its link (their adjacency changes).
+      if (outside(zone, f) || outside(zone, adj_[base + i] / 3)) return false;
       const TorusOffset o = offset_[base + j] - offset_[base + i];
       const Point2 pw = points_[w];
-      star_faces_.push_back(f);
-      link_.push_back({w, o, adj_[base + i]});
-      link_points_.push_back(pw);
+      ws.star_faces.push_back(f);
+      ws.link.push_back({w, o, adj_[base + i]});
+      ws.link_points.push_back(pw);
       const double dx = (pw.x - pv.x) + static_cast<double>(o.x), dy = (pw.y - pv.y) + static_cast<double>(o.y);
       best = std::min(best, dx * dx + dy * dy);
       const double bx = pw.x + static_cast<double>(o.x), by = pw.y + static_cast<double>(o.y);
@@ -151,22 +161,26 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
       i = ccw(static_cast<int>(half % 3));
     } while (f != first);
   }
-  const int d = static_cast<int>(link_.size());
+  const int d = static_cast<int>(ws.link.size());
   if (d < 3) throw std::logic_error("a vertex of degree below 3");
-  if (geometry) {
+  {
     const double dx = xmax - xmin, dy = ymax - ymin;
-    geometry->mindist2 = best;
-    geometry->star_too_big = dx * dx + dy * dy > kOneSheetEdge2;
+    const bool star_too_big = dx * dx + dy * dy > kOneSheetEdge2;
+    if (zone && star_too_big) return false;
+    if (geometry) {
+      geometry->mindist2 = best;
+      geometry->star_too_big = star_too_big;
+    }
   }
 
   // Ear clipping by empty circles: an ear (prev, mid, next) that turns left
   // and whose circle holds no other polygon vertex strictly inside is a face
   // of the hole's Delaunay triangulation (the polygon is star-shaped from v).
-  ears_.clear();
-  next_in_polygon_.resize(static_cast<std::size_t>(d));
-  int* const next = next_in_polygon_.data();
-  const Point2* const P = link_points_.data();
-  const LinkVertex* const L = link_.data();
+  ws.ears.clear();
+  ws.next_in_polygon.resize(static_cast<std::size_t>(d));
+  int* const next = ws.next_in_polygon.data();
+  const Point2* const P = ws.link_points.data();
+  const Workspace::LinkVertex* const L = ws.link.data();
   for (int k = 0; k + 1 < d; ++k) next[k] = k + 1;
   next[d - 1] = 0;
   int remaining = d, prev = d - 1, failures = 0;
@@ -178,7 +192,7 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
     if (ear) {
       if (validity_ == Validity::OneSheet && edge_too_long_for_one_sheet(P[prev], L[prev].o, P[nx], L[nx].o))
         return false;
-      ears_.push_back({prev, mid, nx});
+      ws.ears.push_back({prev, mid, nx});
       next[prev] = nx;
       --remaining;
       failures = 0;
@@ -189,18 +203,18 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
   }
   {
     const int mid = next[prev];
-    ears_.push_back({prev, mid, next[mid]});
+    ws.ears.push_back({prev, mid, next[mid]});
   }
 
   // Commit: the ears reuse the first d-2 star faces; two faces are freed.
   hole.clear();
-  const std::size_t ears = ears_.size();
+  const std::size_t ears = ws.ears.size();
   for (std::size_t k = 0; k < ears; ++k) {
-    const Ear& e = ears_[k];
-    const std::uint32_t f = star_faces_[k];
-    LinkVertex& a = link_[static_cast<std::size_t>(e.prev)];
-    const LinkVertex& b = link_[static_cast<std::size_t>(e.mid)];
-    const LinkVertex& c = link_[static_cast<std::size_t>(e.next)];
+    const Workspace::Ear& e = ws.ears[k];
+    const std::uint32_t f = ws.star_faces[k];
+    Workspace::LinkVertex& a = ws.link[static_cast<std::size_t>(e.prev)];
+    const Workspace::LinkVertex& b = ws.link[static_cast<std::size_t>(e.mid)];
+    const Workspace::LinkVertex& c = ws.link[static_cast<std::size_t>(e.next)];
     const TorusOffset shift = set_face(f, a.v, b.v, c.v, a.o, b.o, c.o);
     if (k == 0) v_offset = TorusOffset{} - shift;
     // Edges: prev->mid (opposite corner 2), mid->next (opposite 0); the
@@ -214,42 +228,42 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
     }
     hole.push_back(f);
   }
-  for (std::size_t k = ears; k < star_faces_.size(); ++k) {
-    const std::uint32_t f = star_faces_[k];
+  for (std::size_t k = ears; k < ws.star_faces.size(); ++k) {
+    const std::uint32_t f = ws.star_faces[k];
     for (int i = 0; i < 3; ++i) vertex_[3 * f + i] = kNone;
-    free_.push_back(f);
+    ws.free.push_back(f);
   }
   corner_of_[v] = kNone;
   return true;
 }
 
 bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po,
-                                std::vector<std::uint32_t>& star) {
-  if (epoch_ >= std::numeric_limits<std::uint32_t>::max() / 2 - 1) {
-    std::fill(mark_.begin(), mark_.end(), 0);
-    epoch_ = 0;
-  }
-  ++epoch_;
-  const std::uint32_t in = 2 * epoch_, out = 2 * epoch_ + 1;
+                                std::vector<std::uint32_t>& star, Workspace& ws, const Zone* zone) {
+  // Epochs of 64 bits, in the workspace's lane: they never run out and no
+  // two workspaces' marks are equal.
+  const std::uint64_t epoch = ++ws.epoch * kEpochLanes + ws.lane;
+  const std::uint64_t in = 2 * epoch, out = 2 * epoch + 1;
   if (!face_alive(f)) throw std::logic_error("the insertion face is not a face");
-  if (side_of_circle(f, p, po) <= 0) locate(p, f, po);  // cocircular points: start from p's own face
+  if (outside(zone, f)) return false;
+  // Cocircular points: start from p's own face.
+  if (side_of_circle(f, p, po) <= 0 && !locate(p, f, po, zone)) return false;
 
   // Bowyer-Watson: flood the faces whose circle holds the point strictly,
   // depth first and counterclockwise (each face's edges after the one it was
   // entered by), so the boundary edges come out in counterclockwise order
   // around the region: edge k's successor is edge k+1. The region's faces
   // form a tree across their shared edges (no vertex inside the region).
-  conflicts_.clear();
-  boundary_.clear();
-  flood_.clear();
+  ws.conflicts.clear();
+  ws.boundary.clear();
+  ws.flood.clear();
   mark_[f] = in;
   mark_po_[f] = po;
-  conflicts_.push_back({f, po});
-  flood_.push_back({f, po, 0, 3});
-  while (!flood_.empty()) {
-    FloodStep& step = flood_.back();
+  ws.conflicts.push_back({f, po});
+  ws.flood.push_back({f, po, 0, 3});
+  while (!ws.flood.empty()) {
+    Workspace::FloodStep& step = ws.flood.back();
     if (step.left == 0) {
-      flood_.pop_back();
+      ws.flood.pop_back();
       continue;
     }
     const int e = step.edge;
@@ -259,6 +273,7 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
     const TorusOffset cpo = step.po;
     const std::uint32_t half = adj_[3 * cf + static_cast<std::uint32_t>(e)];
     const std::uint32_t h = half / 3;
+    if (outside(zone, h)) return false;  // nothing has changed yet
     const int j = static_cast<int>(half % 3);
     const std::uint32_t ca = 3 * cf + static_cast<std::uint32_t>(ccw(e)),
                         cb = 3 * cf + static_cast<std::uint32_t>(cw(e));
@@ -274,34 +289,34 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
       mark_po_[h] = poh;
       if (side_of_circle(h, p, poh) > 0) {
         mark_[h] = in;
-        conflicts_.push_back({h, poh});
-        flood_.push_back({h, poh, static_cast<std::uint8_t>(ccw(j)), 2});
+        ws.conflicts.push_back({h, poh});
+        ws.flood.push_back({h, poh, static_cast<std::uint8_t>(ccw(j)), 2});
         continue;
       }
       mark_[h] = out;
     }
-    boundary_.push_back({vertex_[ca], vertex_[cb], offset_[ca], offset_[cb], cpo, half});
+    ws.boundary.push_back({vertex_[ca], vertex_[cb], offset_[ca], offset_[cb], cpo, half});
   }
-  const std::size_t b = boundary_.size();
+  const std::size_t b = ws.boundary.size();
   if (validity_ == Validity::OneSheet)
-    for (const BoundaryEdge& edge : boundary_)
+    for (const Workspace::BoundaryEdge& edge : ws.boundary)
       if (edge_too_long_for_one_sheet(p, edge.op, points_[edge.a], edge.oa)) return false;
 
   // Commit: one face (a, b, v) per boundary edge a->b.
   points_[v] = p;
   star.resize(b);
-  for (std::size_t k = 0; k < b; ++k) star[k] = k < conflicts_.size() ? conflicts_[k].f : new_face();
+  for (std::size_t k = 0; k < b; ++k) star[k] = k < ws.conflicts.size() ? ws.conflicts[k].f : new_face(ws, zone);
   for (std::size_t k = 0; k < b; ++k) {
-    const BoundaryEdge& edge = boundary_[k];
+    const Workspace::BoundaryEdge& edge = ws.boundary[k];
     const std::uint32_t t = star[k];
     set_face(t, edge.a, edge.b, v, edge.oa, edge.ob, edge.op);
     link(3 * t + 2, edge.outer);
   }
   for (std::size_t k = 0; k < b; ++k) {
     // The edge b->v of face k pairs with v->b of the next face, whose edge starts at b.
-    const BoundaryEdge& edge = boundary_[k];
+    const Workspace::BoundaryEdge& edge = ws.boundary[k];
     const std::size_t succ = k + 1 == b ? 0 : k + 1;
-    const BoundaryEdge& next = boundary_[succ];
+    const Workspace::BoundaryEdge& next = ws.boundary[succ];
     if (next.a != edge.b || next.oa - next.op != edge.ob - edge.op)
       throw std::logic_error("the conflict region is not a disc");
     link(3 * star[k] + 0, 3 * star[succ] + 1);
@@ -309,7 +324,7 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
   return true;
 }
 
-void TorusTriangulation::locate(const Point2& p, std::uint32_t& f, TorusOffset& po) const {
+bool TorusTriangulation::locate(const Point2& p, std::uint32_t& f, TorusOffset& po, const Zone* zone) const {
   // Visibility walk: cross an edge that has p strictly on its far side. It
   // ends in a Delaunay triangulation, at the face that holds p (a point
   // inside a triangle or on an edge is strictly inside its circle).
@@ -322,11 +337,12 @@ void TorusTriangulation::locate(const Point2& p, std::uint32_t& f, TorusOffset& 
     }
     if (exit < 0) {
       if (side_of_circle(f, p, po) <= 0) break;
-      return;
+      return true;
     }
     const std::uint32_t half = adj_[3 * f + static_cast<std::uint32_t>(exit)];
     const std::uint32_t ca = 3 * f + static_cast<std::uint32_t>(ccw(exit));
     const std::uint32_t h = half / 3;
+    if (outside(zone, h)) return false;
     const std::uint32_t ha = 3 * h + static_cast<std::uint32_t>(cw(static_cast<int>(half % 3)));
     po = po + (offset_[ha] - offset_[ca]);
     f = h;

@@ -104,7 +104,9 @@ class TorusTriangulation {
   // hole.front() (where re-inserting it restores the star), and `geometry`
   // (if given) v's squared_mindist() answers before the removal.
   bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
-              StarGeometry* geometry = nullptr);
+              StarGeometry* geometry = nullptr) {
+    return remove(v, hole, v_offset, geometry, own_, nullptr);
+  }
 
   // Inserts point index v (not a vertex now) at position p in [0,1)^2, whose
   // copy p + po in the frame of face f lies strictly inside f's circle. The
@@ -112,7 +114,77 @@ class TorusTriangulation {
   // nothing) if a new edge would leave the 1-sheeted covering (OneSheet), or
   // the conflict region meets itself in two periodic copies. If p lies only
   // on f's circle (cocircular points), it starts from the face holding p.
-  bool insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star);
+  bool insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star) {
+    return insert(v, p, f, po, star, own_, nullptr);
+  }
+
+  // ---- Zones: moves on several threads at once ----
+  // A zone is a set of faces that one thread owns for a while: the caller
+  // labels every face (zone_of[f]) with faces whose vertices are all points
+  // that only this zone's moves move. With a Zone, remove() and insert() read
+  // and write only faces of zone `own`, their vertices and the caller's
+  // Workspace, and refuse (false, nothing changed) a move that would reach
+  // any other face, or (remove) a star too big for the 1-sheeted covering's
+  // removal (the optimizer's search would be global). So operations on
+  // different zones touch disjoint data and may run at once, and each zone's
+  // result does not depend on the others'. A removal frees two faces and an
+  // insertion needs two: a zone's moves reuse their own faces and never grow
+  // the arrays (each move must insert its point again before the next).
+  // The labels must not change while zone operations run.
+  struct Zone {
+    const std::uint32_t* zone_of = nullptr;  // face_capacity() labels
+    std::uint32_t own = 0;
+  };
+
+  // Scratch of one caller's operations (kept to avoid allocation), its
+  // conflict-flood epochs (a lane of its own, so no two workspaces' marks
+  // meet) and the faces its removals freed.
+  class Workspace {
+   private:
+    friend class TorusTriangulation;
+    struct LinkVertex {
+      std::uint32_t v;
+      TorusOffset o;        // in the removed vertex's frame
+      std::uint32_t outer;  // half-edge across the polygon edge from here to the next vertex
+    };
+    struct Ear {
+      int prev, mid, next;
+    };
+    struct Conflict {
+      std::uint32_t f;
+      TorusOffset po;  // the point's offset in f's frame
+    };
+    struct FloodStep {
+      std::uint32_t f;
+      TorusOffset po;     // the point's offset in f's frame
+      std::uint8_t edge;  // f's next edge to cross
+      std::uint8_t left;  // edges of f still to cross
+    };
+    struct BoundaryEdge {
+      std::uint32_t a, b;
+      TorusOffset oa, ob, op;  // in the frame of the conflict face it came from
+      std::uint32_t outer;     // half-edge outside the conflict region
+    };
+    std::vector<LinkVertex> link;
+    std::vector<Point2> link_points;  // link[k]'s point
+    std::vector<std::uint32_t> star_faces;
+    std::vector<Ear> ears;
+    std::vector<int> next_in_polygon;
+    std::vector<Conflict> conflicts;
+    std::vector<FloodStep> flood;
+    std::vector<BoundaryEdge> boundary;
+    std::vector<std::uint32_t> free;  // free face indices
+    std::uint64_t lane = 0;
+    std::uint64_t epoch = 0;
+  };
+  static constexpr std::uint32_t kEpochLanes = 64;
+  // A workspace with a lane of its own; at most kEpochLanes - 1 per triangulation.
+  Workspace make_workspace();
+
+  bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset, StarGeometry* geometry,
+              Workspace& workspace, const Zone* zone);
+  bool insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star,
+              Workspace& workspace, const Zone* zone);
 
   // Checks the structure (adjacency symmetric and consistent in vertices and
   // frames, faces counterclockwise, every vertex's corner right, 2n faces),
@@ -158,9 +230,11 @@ class TorusTriangulation {
     adj_[half_a] = half_b;
     adj_[half_b] = half_a;
   }
-  std::uint32_t new_face();
-  // Walks from face f (p's offset po in its frame) to the face holding p.
-  void locate(const Point2& p, std::uint32_t& f, TorusOffset& po) const;
+  std::uint32_t new_face(Workspace& workspace, const Zone* zone);
+  // Walks from face f (p's offset po in its frame) to the face holding p;
+  // false if it would leave the zone.
+  bool locate(const Point2& p, std::uint32_t& f, TorusOffset& po, const Zone* zone) const;
+  static bool outside(const Zone* zone, std::uint32_t f) { return zone && zone->zone_of[f] != zone->own; }
   // Writes face f's corners, normalized (the smallest offset 0 on each axis:
   // one stored copy per triangle, small offsets), and their vertices'
   // corners; returns the offset subtracted. Offsets by reference and in ints:
@@ -197,43 +271,11 @@ class TorusTriangulation {
   std::vector<TorusOffset> offset_;       // 3 per face
   std::vector<std::uint32_t> adj_;        // 3 per face: opposite half-edge
   std::vector<std::uint32_t> corner_of_;  // per vertex: one corner 3f+i, kNone if removed
-  std::vector<std::uint32_t> free_;       // free face indices
-  std::vector<std::uint32_t> mark_;       // per face: conflict flood epochs
+  std::vector<std::uint64_t> mark_;       // per face: conflict flood epochs
   std::vector<TorusOffset> mark_po_;      // per face: the point's offset in its frame when marked
-  std::uint32_t epoch_ = 0;
+  std::uint32_t lanes_used_ = 1;          // epoch lanes given to workspaces (0: own_)
 
-  // Scratch, kept to avoid allocation per operation.
-  struct LinkVertex {
-    std::uint32_t v;
-    TorusOffset o;        // in the removed vertex's frame
-    std::uint32_t outer;  // half-edge across the polygon edge from here to the next vertex
-  };
-  std::vector<LinkVertex> link_;
-  std::vector<Point2> link_points_;  // link_[k]'s point
-  std::vector<std::uint32_t> star_faces_;
-  struct Ear {
-    int prev, mid, next;
-  };
-  std::vector<Ear> ears_;
-  std::vector<int> next_in_polygon_;
-  struct Conflict {
-    std::uint32_t f;
-    TorusOffset po;  // the point's offset in f's frame
-  };
-  std::vector<Conflict> conflicts_;
-  struct FloodStep {
-    std::uint32_t f;
-    TorusOffset po;     // the point's offset in f's frame
-    std::uint8_t edge;  // f's next edge to cross
-    std::uint8_t left;  // edges of f still to cross
-  };
-  std::vector<FloodStep> flood_;
-  struct BoundaryEdge {
-    std::uint32_t a, b;
-    TorusOffset oa, ob, op;  // in the frame of the conflict face it came from
-    std::uint32_t outer;     // half-edge outside the conflict region
-  };
-  std::vector<BoundaryEdge> boundary_;
+  Workspace own_;  // the serial operations' (its free list is the shared one)
 };
 
 }  // namespace fpo::gen
