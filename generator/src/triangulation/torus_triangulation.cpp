@@ -123,6 +123,13 @@ std::uint32_t TorusTriangulation::new_face(Workspace& workspace, const Zone* zon
 
 bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
                                 StarGeometry* geometry, Workspace& ws, const Zone* zone) {
+  return zone ? remove_in<true>(v, hole, v_offset, geometry, ws, zone)
+              : remove_in<false>(v, hole, v_offset, geometry, ws, nullptr);
+}
+
+template <bool kZoned>
+bool TorusTriangulation::remove_in(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
+                                   StarGeometry* geometry, Workspace& ws, const Zone* zone) {
   // The star, counterclockwise: link vertex k and the polygon edge k -> k+1,
   // in v's frame (v at offset 0). The walk also reads v's star geometry
   // (squared_mindist's numbers, in the same order: the same bits).
@@ -143,7 +150,7 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
       const std::uint32_t w = vertex_[base + j];
       if (w == v) return false;  // v next to its own copy: nothing changed yet
       // The star's faces and those across its link (their adjacency changes).
-      if (outside(zone, f) || outside(zone, adj_[base + i] / 3)) return false;
+      if (outside<kZoned>(zone, f) || outside<kZoned>(zone, adj_[base + i] / 3)) return false;
       const TorusOffset o = offset_[base + j] - offset_[base + i];
       const Point2 pw = points_[w];
       ws.star_faces.push_back(f);
@@ -163,14 +170,12 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
   }
   const int d = static_cast<int>(ws.link.size());
   if (d < 3) throw std::logic_error("a vertex of degree below 3");
-  {
-    const double dx = xmax - xmin, dy = ymax - ymin;
-    const bool star_too_big = dx * dx + dy * dy > kOneSheetEdge2;
-    if (zone && star_too_big) return false;
-    if (geometry) {
-      geometry->mindist2 = best;
-      geometry->star_too_big = star_too_big;
-    }
+  const double box_x = xmax - xmin, box_y = ymax - ymin;
+  const bool star_too_big = box_x * box_x + box_y * box_y > kOneSheetEdge2;
+  if (kZoned && star_too_big) return false;
+  if (geometry) {
+    geometry->mindist2 = best;
+    geometry->star_too_big = star_too_big;
   }
 
   // Ear clipping by empty circles: an ear (prev, mid, next) that turns left
@@ -190,7 +195,10 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
     for (int q = next[nx]; ear && q != prev; q = next[q])
       ear = torus_side_of_circle(P[prev], P[mid], P[nx], P[q], L[prev].o, L[mid].o, L[nx].o, L[q].o) <= 0;
     if (ear) {
-      if (validity_ == Validity::OneSheet && edge_too_long_for_one_sheet(P[prev], L[prev].o, P[nx], L[nx].o))
+      // A new edge joins two link vertices, inside the star's box (the same
+      // translated coordinates, rounded alike): only a big box can hold a long one.
+      if (validity_ == Validity::OneSheet && star_too_big &&
+          edge_too_long_for_one_sheet(P[prev], L[prev].o, P[nx], L[nx].o))
         return false;
       ws.ears.push_back({prev, mid, nx});
       next[prev] = nx;
@@ -239,12 +247,18 @@ bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hol
 
 bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po,
                                 std::vector<std::uint32_t>& star, Workspace& ws, const Zone* zone) {
+  return zone ? insert_in<true>(v, p, f, po, star, ws, zone) : insert_in<false>(v, p, f, po, star, ws, nullptr);
+}
+
+template <bool kZoned>
+bool TorusTriangulation::insert_in(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po,
+                                   std::vector<std::uint32_t>& star, Workspace& ws, const Zone* zone) {
   // Epochs of 64 bits, in the workspace's lane: they never run out and no
   // two workspaces' marks are equal.
   const std::uint64_t epoch = ++ws.epoch * kEpochLanes + ws.lane;
   const std::uint64_t in = 2 * epoch, out = 2 * epoch + 1;
   if (!face_alive(f)) throw std::logic_error("the insertion face is not a face");
-  if (outside(zone, f)) return false;
+  if (outside<kZoned>(zone, f)) return false;
   // Cocircular points: start from p's own face.
   if (side_of_circle(f, p, po) <= 0 && !locate(p, f, po, zone)) return false;
 
@@ -273,7 +287,7 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
     const TorusOffset cpo = step.po;
     const std::uint32_t half = adj_[3 * cf + static_cast<std::uint32_t>(e)];
     const std::uint32_t h = half / 3;
-    if (outside(zone, h)) return false;  // nothing has changed yet
+    if (outside<kZoned>(zone, h)) return false;  // nothing has changed yet
     const int j = static_cast<int>(half % 3);
     const std::uint32_t ca = 3 * cf + static_cast<std::uint32_t>(ccw(e)),
                         cb = 3 * cf + static_cast<std::uint32_t>(cw(e));

@@ -234,6 +234,17 @@ class TorusTriangulation {
   // Walks from face f (p's offset po in its frame) to the face holding p;
   // false if it would leave the zone.
   bool locate(const Point2& p, std::uint32_t& f, TorusOffset& po, const Zone* zone) const;
+  // The operations, compiled once without zone checks (serial) and once with.
+  template <bool kZoned>
+  bool remove_in(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset, StarGeometry* geometry,
+                 Workspace& workspace, const Zone* zone);
+  template <bool kZoned>
+  bool insert_in(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star,
+                 Workspace& workspace, const Zone* zone);
+  template <bool kZoned>
+  static bool outside(const Zone* zone, std::uint32_t f) {
+    return kZoned && zone->zone_of[f] != zone->own;
+  }
   static bool outside(const Zone* zone, std::uint32_t f) { return zone && zone->zone_of[f] != zone->own; }
   // Writes face f's corners, normalized (the smallest offset 0 on each axis:
   // one stored copy per triangle, small offsets), and their vertices'
