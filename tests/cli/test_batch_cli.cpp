@@ -22,9 +22,9 @@ using fpo_test::TempDir;
 namespace {
 
 // Small, bounded sets with partitions: each is quick, and a batch takes long
-// enough to be killed in the middle.
+// enough to be killed in the middle (the kills are timed from its duration).
 constexpr const char* kJobs = R"({"groups": [
-  {"n": "256..1536:256", "seeds": "0-1", "max-passes": 25, "partitions": [2, 4]},
+  {"n": "256..1536:256", "seeds": "0-1", "max-passes": 80, "partitions": [2, 4]},
   {"n": [36, 64], "seeds": [3], "method": "jittered"}
 ]})";
 constexpr std::size_t kJobsSets = 14;
@@ -41,10 +41,13 @@ class BatchCli : public ::testing::Test {
   static void SetUpTestSuite() {
     shared_dir_ = new TempDir;
     fpo_test::write_file(shared_dir_->file("jobs.json"), kJobs);
+    const auto t0 = std::chrono::steady_clock::now();
     const auto run = run_fpo("generate --store " + shared_dir_->file("reference.sqlite") + " --jobs-file " +
                                  shared_dir_->file("jobs.json") + " --jobs 2",
                              *shared_dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
+    reference_ms_ = static_cast<int>(
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count());
     reference_snapshot_ = snapshot_store(shared_dir_->file("reference.sqlite"));
   }
   static void TearDownTestSuite() { delete shared_dir_; }
@@ -55,17 +58,19 @@ class BatchCli : public ::testing::Test {
 
   static TempDir* shared_dir_;
   static fpo_test::StoreSnapshot reference_snapshot_;
+  static int reference_ms_;  // the uninterrupted batch's wall time
   TempDir dir_;
   const std::string jobs_ = shared_dir_->file("jobs.json");
   const std::string reference_ = shared_dir_->file("reference.sqlite");
 };
 TempDir* BatchCli::shared_dir_ = nullptr;
 fpo_test::StoreSnapshot BatchCli::reference_snapshot_;
+int BatchCli::reference_ms_ = 0;
 
 TEST_F(BatchCli, JobsFileEqualsTheCommandLineAndResumes) {
   const std::string store = dir_.file("cli.sqlite");
   auto run =
-      run_fpo("generate --store " + store + " --n 256..1536:256 --seeds 0-1 --max-passes 25 --partitions 2,4", dir_);
+      run_fpo("generate --store " + store + " --n 256..1536:256 --seeds 0-1 --max-passes 80 --partitions 2,4", dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   run = run_fpo("generate --store " + store + " --method jittered --n 36,64 --seeds 3", dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -115,8 +120,10 @@ TEST_F(BatchCli, KilledAtRandomMomentsThenRerunGivesTheUninterruptedStore) {
   const std::string store = dir_.file("killed.sqlite");
   const std::string log = dir_.file("killed.log");
   std::mt19937 random(20261215);
-  // Most kills land while the batch is running; a few hit start-up.
-  std::uniform_int_distribution<int> delay_ms(5, 400);
+  // Most kills land while the batch is running; a few hit start-up. Each
+  // rerun resumes, so the 12 kills together must come before the whole
+  // batch could have finished: each within a sixth of its duration.
+  std::uniform_int_distribution<int> delay_ms(5, std::max(20, reference_ms_ / 6));
   int interrupted = 0;
   for (int attempt = 0; attempt < 12; ++attempt) {
     const pid_t pid = fpo_test::start_fpo({"generate", "--store", store, "--jobs-file", jobs_, "--jobs", "2"}, log);
