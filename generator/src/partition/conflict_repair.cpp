@@ -127,38 +127,35 @@ class ConflictRepair {
   const std::vector<std::pair<std::uint32_t, std::uint32_t>>& swaps() const { return swaps_; }
 
  private:
-  // Moves point e from subset `from` to `to` in its neighbours' counts.
-  void move_counts(std::uint32_t e, std::uint32_t from, std::uint32_t to) {
-    for (const auto& neighbour : near_.of(e)) {
-      if (!(neighbour.distance2 < threshold2_)) break;
-      std::uint32_t* counts = &closer_[neighbour.index * subsets_];
-      --counts[from];
-      ++counts[to];
-    }
-  }
-
   // Swaps p and r, updating the conflict counts of both and of the points
   // they leave and join.
   void exchange(std::uint32_t p, std::uint32_t r) {
     const std::uint32_t a = label_[p], b = label_[r];
-    adjust_near(a, p, -1);
-    adjust_near(b, r, -1);
     label_[p] = b;
     label_[r] = a;
     swaps_.emplace_back(p, r);
-    move_counts(p, a, b);
-    move_counts(r, b, a);
-    adjust_near(b, p, +1);
-    adjust_near(a, r, +1);
+    leave_and_join(p, r, a, b);
+    leave_and_join(r, p, b, a);
     set_conflicts(p, closer_[p * subsets_ + b]);
     set_conflicts(r, closer_[r * subsets_ + a]);
   }
 
-  void adjust_near(std::uint32_t j, std::uint32_t e, int change) {
+  // Point e moves from subset `from` to `to` (and `other`, its partner in
+  // the swap, the other way): e's neighbours count it in `to` now, and those
+  // of `from` lose a conflict, those of `to` gain one. (The labelling's own
+  // radius query, which the conflict updates reproduce, also drops points
+  // beyond sqrt(threshold2)^2; the lists are sorted, so those come last.)
+  void leave_and_join(std::uint32_t e, std::uint32_t other, std::uint32_t from, std::uint32_t to) {
     for (const auto& neighbour : near_.of(e)) {
-      if (!(neighbour.distance2 < threshold2_ && neighbour.distance2 <= listed2_)) break;
+      if (!(neighbour.distance2 < threshold2_)) break;
       const std::uint32_t x = neighbour.index;
-      if (label_[x] != j) continue;
+      std::uint32_t* counts = &closer_[x * subsets_];
+      --counts[from];
+      ++counts[to];
+      if (x == other || !(neighbour.distance2 <= listed2_)) continue;
+      const std::uint32_t l = label_[x];  // not a swapped point: as before the swap
+      const int change = l == from ? -1 : l == to ? +1 : 0;
+      if (change == 0) continue;
       set_conflicts(x, static_cast<std::uint32_t>(static_cast<int>(conflicts_of_[x]) + change));
       total_ += change;
     }
