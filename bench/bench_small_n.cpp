@@ -4,7 +4,8 @@
 // shared machine's waiting does not count (the store's seconds are wall
 // time). The same calls as fpo generate (methods/set_method.cpp), so the same
 // sets. Prints per n: sets, CPU ms mean / max (and the seed of the max),
-// restarts and passes of the slowest set; then the summary.
+// restarts and passes of the slowest set; then the mean per n range and the
+// summary.
 // Usage: bench_small_n [N_FIRST N_LAST [SEEDS]]   (default 2 256 16)
 #include <time.h>
 
@@ -41,6 +42,11 @@ int main(int argc, char** argv) {
   if (const char* v = std::getenv("FPO_BENCH_SHAKE")) policy.shake = std::atof(v);
   const std::uint32_t step =
       std::getenv("FPO_BENCH_STEP") ? static_cast<std::uint32_t>(std::atoi(std::getenv("FPO_BENCH_STEP"))) : 1;
+  // CPU time per set by n range (the default store's groups: n < 16, where
+  // the target is reported, not promised; 16..127; 128..256).
+  const char* range_names[3] = {"2..15", "16..127", "128..256"};
+  double range_ms[3] = {0, 0, 0};
+  std::uint32_t range_sets[3] = {0, 0, 0};
   double total = 0, worst = 0;
   double dmin = 1, dbar = 0;
   std::uint32_t worst_n = 0, worst_seed = 0, over = 0, sets = 0;
@@ -56,6 +62,9 @@ int main(int argc, char** argv) {
       dbar += r.best.quality.delta_avg;
       const double ms = thread_cpu_ms() - t0;
       sum += ms;
+      const int range = n < 16 ? 0 : n < 128 ? 1 : 2;
+      range_ms[range] += ms;
+      ++range_sets[range];
       over += ms > 50 ? 1 : 0;
       if (ms > max) {
         max = ms;
@@ -73,6 +82,11 @@ int main(int argc, char** argv) {
       worst_seed = max_seed;
     }
   }
+  std::printf("CPU per set by n range:");
+  for (int r = 0; r < 3; ++r)
+    if (range_sets[r] > 0)
+      std::printf(" %s %.2f ms (%u sets)", range_names[r], range_ms[r] / range_sets[r], range_sets[r]);
+  std::printf("\n");
   std::printf("delta_X min (n >= 16) %.4f, mean delta-bar_X %.4f\n", dmin, dbar / sets);
   std::printf("CPU per set: mean %.2f ms, max %.2f ms (n = %u seed %u), sets over 50 ms: %u of %u\n", total / sets,
               worst, worst_n, worst_seed, over, sets);
