@@ -68,6 +68,7 @@ Permutation partition_refined(const PointList& points, std::uint32_t k) {
   std::vector<std::uint32_t> best = state.labels();
 
   std::vector<std::uint32_t> before, changed;
+  std::vector<char> woken(n);
   while (true) {
     const double worst2 = state.worst2();
     before = state.labels();
@@ -76,17 +77,19 @@ Permutation partition_refined(const PointList& points, std::uint32_t k) {
     if (!repair_conflicts(state, near, asked * asked, kSwapRadius * spacing, kRepairSwapsPerPoint * n)) break;
     // Coincident points (worst 0) could otherwise loop forever.
     if (!(state.worst2() > worst2)) break;
-    changed.clear();
+    // The moved points and those within the wake radius, ascending.
+    std::fill(woken.begin(), woken.end(), 0);
     for (std::uint32_t i = 0; i < n; ++i)
       if (state.label(i) != before[i]) {
-        changed.push_back(i);
+        woken[i] = 1;
         for (const auto& neighbour : near.of(i)) {
           if (!(neighbour.distance2 <= wake2)) break;
-          changed.push_back(neighbour.index);
+          woken[neighbour.index] = 1;
         }
       }
-    std::sort(changed.begin(), changed.end());
-    changed.erase(std::unique(changed.begin(), changed.end()), changed.end());
+    changed.clear();
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (woken[i]) changed.push_back(i);
     polish_spacing(state, near, changed, state.worst2(), wake);
     const double sum = state.sum_nearest();
     if (sum >= bar) best = state.labels();
