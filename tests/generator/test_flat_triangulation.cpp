@@ -118,6 +118,7 @@ TEST(TorusPredicates, FilterAgreesWithExactIntegerSigns) {
     const I det = lift(0) * cross(1, 2) + lift(1) * cross(2, 0) + lift(2) * cross(0, 1);
     const int side = det > 0 ? 1 : det < 0 ? -1 : 0;
     ASSERT_EQ(torus_side_of_circle(p[0], p[1], p[2], p[3], o[0], o[1], o[2], o[3]), side) << "trial " << trial;
+    ASSERT_EQ(TorusCircleTest(p[0], p[1], p[2], o[0], o[1], o[2]).side(p[3], o[3]), side) << "trial " << trial;
     ++decided[side + 1];
   }
   // The grid makes every kind of answer occur, exact ties included.

@@ -106,6 +106,52 @@ inline int side_of_circle(const Point2& p, const Point2& q, const Point2& r, con
   return 0;
 }
 
+// One triangle's circle against many points (the ear clipping's test):
+// side_of_circle's filter with the triangle's first corner as the origin,
+// (b, c, s) in the roles of (p, q, r), so the triangle's half is computed
+// once. The determinant is the same polynomial in coordinates of the same
+// kind, so the same bound holds; its sign is the opposite of
+// side_of_circle(a, b, c, s) (moving a from the first row of the 4x4
+// determinant to the last is a cyclic shift of four rows: odd).
+class CircleAgainstPoints {
+ public:
+  CircleAgainstPoints(const Point2& a, const Point2& b, const Point2& c, TorusOffset oa, TorusOffset ob, TorusOffset oc)
+      : ax_(a.x),
+        ay_(a.y),
+        oax_(oa.x),
+        oay_(oa.y),
+        bx_(relative(b.x, a.x, ob.x - oa.x)),
+        by_(relative(b.y, a.y, ob.y - oa.y)),
+        cx_(relative(c.x, a.x, oc.x - oa.x)),
+        cy_(relative(c.y, a.y, oc.y - oa.y)),
+        blift_(bx_ * bx_ + by_ * by_),
+        clift_(cx_ * cx_ + cy_ * cy_),
+        bc_(bx_ * cy_ - cx_ * by_),
+        m_(std::max(std::max(std::fabs(bx_), std::fabs(by_)), std::max(std::fabs(cx_), std::fabs(cy_)))) {}
+
+  // +1 / -1 as side_of_circle(a, b, c, s) when the filter decides, 0 when
+  // the exact predicate must.
+  int side(const Point2& s, TorusOffset os) const {
+    const double sx = relative(s.x, ax_, os.x - oax_), sy = relative(s.y, ay_, os.y - oay_);
+    const double slift = sx * sx + sy * sy;
+    const double det = blift_ * (cx_ * sy - sx * cy_) + clift_ * (sx * by_ - bx_ * sy) + slift * bc_;
+    const double m = std::max(m_, std::max(std::fabs(sx), std::fabs(sy)));
+    if (m < kTinyCoordinate) return 0;
+    const double e = kUnit * (1 + m);
+    const double me = m + e;
+    const double m2 = m * m;
+    const double bound = (kIncircleErrA * 12 * m2 * m2 + 48 * e * me * me * me) * kBoundSafety;
+    if (det > bound) return -1;
+    if (det < -bound) return 1;
+    return 0;
+  }
+
+ private:
+  double ax_, ay_;
+  int oax_, oay_;
+  double bx_, by_, cx_, cy_, blift_, clift_, bc_, m_;
+};
+
 }  // namespace torus_filter
 
 // Sign of the orientation of (p+op, q+oq, r+or), exactly (the translations
@@ -123,5 +169,24 @@ inline int torus_side_of_circle(const Point2& p, const Point2& q, const Point2& 
   if (const int sign = torus_filter::side_of_circle(p, q, r, s, op, oq, orr, os)) return sign;
   return torus_side_of_circle_exact(p, q, r, s, op, oq, orr, os);
 }
+
+// torus_side_of_circle(a, b, c, s, ...) for one counterclockwise triangle
+// (a, b, c) and many points s, exactly.
+// The corners are referenced, not copied: they must outlive the test.
+class TorusCircleTest {
+ public:
+  TorusCircleTest(const Point2& a, const Point2& b, const Point2& c, const TorusOffset& oa, const TorusOffset& ob,
+                  const TorusOffset& oc)
+      : filter_(a, b, c, oa, ob, oc), a_(a), b_(b), c_(c), oa_(oa), ob_(ob), oc_(oc) {}
+  int side(const Point2& s, TorusOffset os) const {
+    if (const int sign = filter_.side(s, os)) return sign;
+    return torus_side_of_circle_exact(a_, b_, c_, s, oa_, ob_, oc_, os);
+  }
+
+ private:
+  torus_filter::CircleAgainstPoints filter_;
+  const Point2 &a_, &b_, &c_;
+  const TorusOffset &oa_, &ob_, &oc_;
+};
 
 }  // namespace fpo::gen

@@ -192,8 +192,10 @@ bool TorusTriangulation::remove_in(std::uint32_t v, std::vector<std::uint32_t>& 
   while (remaining > 3) {
     const int mid = next[prev], nx = next[mid];
     bool ear = torus_orientation(P[prev], P[mid], P[nx], L[prev].o, L[mid].o, L[nx].o) > 0;
-    for (int q = next[nx]; ear && q != prev; q = next[q])
-      ear = torus_side_of_circle(P[prev], P[mid], P[nx], P[q], L[prev].o, L[mid].o, L[nx].o, L[q].o) <= 0;
+    if (ear) {
+      const TorusCircleTest circle(P[prev], P[mid], P[nx], L[prev].o, L[mid].o, L[nx].o);
+      for (int q = next[nx]; ear && q != prev; q = next[q]) ear = circle.side(P[q], L[q].o) <= 0;
+    }
     if (ear) {
       // A new edge joins two link vertices, inside the star's box (the same
       // translated coordinates, rounded alike): only a big box can hold a long one.
