@@ -161,10 +161,27 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   const Point2 old_position = triangulation_.points()[index];
   TorusOffset old_offset;
   TorusTriangulation::StarGeometry star;
-  if (!triangulation_.remove(index, hole_, old_offset, &star)) throw LeavesOneSheet();  // nothing changed
+  TorusTriangulation::Workspace& workspace = triangulation_.own_workspace();
+  if (!triangulation_.plan_removal(index, &star, workspace, nullptr)) throw LeavesOneSheet();  // nothing changed
   const double before2 = star.mindist2;
   const bool star_too_big = star.star_too_big;
   report.mindist_before = std::sqrt(before2);
+  if (scope_ == SearchScope::Local && !star_too_big) {
+    // Local: the planned hole's circles decide, and most moves keep the star.
+    const LocalMove local = local_move(index, star.mindist2, workspace, nullptr, hole_, star_);
+    ++counters_.moves_tried;
+    if (local.moved) ++counters_.moves_made;
+    if (!local.inserted) {
+      broken_ = true;
+      throw LeavesOneSheet();  // the points are still as before the move
+    }
+    report.moved = local.moved;
+    report.mindist_after = local.moved ? std::sqrt(local.radius2) : report.mindist_before;
+    return report;
+  }
+  if (scope_ == SearchScope::Global && bound_mode_ && bound_move_keeping_star(index, star.mindist2, workspace, report))
+    return report;
+  triangulation_.commit_removal(index, hole_, old_offset, workspace);
 
   std::uint32_t best = hole_.front();
   double best_radius2 = -1;
@@ -264,47 +281,113 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   return report;
 }
 
+TorusCircle FlatOptimizer::largest_planned_circle(const TorusTriangulation::Workspace& workspace,
+                                                  std::size_t& index) const {
+  // remove()'s hole order; the first of equal radii (the hole search's).
+  TorusCircle best;
+  best.radius2 = -1;
+  for (std::size_t k = 0; k < triangulation_.planned_hole_size(workspace); ++k) {
+    const TorusCircle circle = triangulation_.planned_hole_circle(workspace, k);
+    if (circle.radius2 > best.radius2) {
+      best = circle;
+      index = k;
+    }
+  }
+  return best;
+}
+
+bool FlatOptimizer::bound_move_keeping_star(std::uint32_t index, double mindist2,
+                                            TorusTriangulation::Workspace& workspace, MoveReport& report) {
+  // Bound mode after plan_removal(): when the planned hole's largest circle
+  // beats the bound of every other face it is the top, as after a removal
+  // (on ties the first in the hole, the heap's older stamp). Then a move
+  // without gain changes nothing, and one that keeps the star restamps the
+  // star's faces (their circles changed). Otherwise false, nothing changed:
+  // the caller removes the point and searches as always.
+  std::size_t best = 0;
+  const TorusCircle best_circle = largest_planned_circle(workspace, best);
+  const double best_radius2 = best_circle.radius2;
+  if (!(best_radius2 > bound2_)) return false;
+  const bool improves = move_gains(best_radius2, mindist2);
+  if (improves) {
+    const Point2 target{wrap01(best_circle.center.x), wrap01(best_circle.center.y)};
+    const TorusOffset in_star{
+        static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
+        static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
+    if (!triangulation_.move_within_star(index, target, in_star, workspace)) return false;
+    for (const std::uint32_t f : triangulation_.planned_star_faces(workspace)) {
+      stamp_and_queue(f);
+      bound2_ = std::max(bound2_, radius2_[f]);
+    }
+  }
+  ++bound_moves_;
+  ++counters_.bound_moves;
+  ++counters_.hole_choices;
+  largest_radius2_bound_ = best_radius2;
+  if (bound_moves_ >= kMinBoundMoves &&
+      bound_scans_ * triangulation_.face_capacity() > bound_moves_ * kScanFacesPerMove)
+    leave_bound_mode();
+  ++counters_.moves_tried;
+  report.moved = improves;
+  report.mindist_after = improves ? std::sqrt(best_radius2) : report.mindist_before;
+  if (improves) ++counters_.moves_made;
+  return true;
+}
+
+FlatOptimizer::LocalMove FlatOptimizer::local_move(std::uint32_t index, double mindist2,
+                                                   TorusTriangulation::Workspace& workspace,
+                                                   const TorusTriangulation::Zone* zone,
+                                                   std::vector<std::uint32_t>& hole, std::vector<std::uint32_t>& star) {
+  // The largest circle of the planned hole.
+  LocalMove result;
+  std::size_t best = 0;
+  const TorusCircle best_circle = largest_planned_circle(workspace, best);
+  const double best_radius2 = best_circle.radius2;
+  result.radius2 = best_radius2;
+  // No gain: the point stays, and so does the triangulation (removing and
+  // re-inserting it would make the same faces).
+  if (!move_gains(best_radius2, mindist2)) return result;
+  const Point2 target{wrap01(best_circle.center.x), wrap01(best_circle.center.y)};
+  // The centre's copy in the point's frame (the planned circles' frame).
+  const TorusOffset in_star{
+      static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
+      static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
+  result.moved = true;
+  if (triangulation_.move_within_star(index, target, in_star, workspace)) return result;
+  // The star changes: remove, and insert into that hole face (its frame).
+  TorusOffset old_offset;
+  triangulation_.commit_removal(index, hole, old_offset, workspace);
+  const std::uint32_t face = hole[best];
+  const TorusCircle circle = triangulation_.circle(face);
+  const TorusOffset offset{static_cast<std::int8_t>(circle.frame_x + static_cast<int>(std::floor(circle.center.x))),
+                           static_cast<std::int8_t>(circle.frame_y + static_cast<int>(std::floor(circle.center.y)))};
+  if (triangulation_.insert(index, target, face, offset, star, workspace, zone)) return result;
+  result.moved = false;
+  result.inserted = false;
+  result.old_offset = old_offset;
+  return result;
+}
+
 FlatOptimizer::ZoneMove FlatOptimizer::move_point_in_zone(std::uint32_t index, const TorusTriangulation::Zone& zone,
                                                           ZoneScratch& z) {
   // move_point()'s steps for the Local scope, in the zone, with z's scratch.
   if (scope_ != SearchScope::Local) throw std::logic_error("zone moves are local moves");
   if (broken_) throw std::logic_error("FlatOptimizer used after it left its validity condition");
   const Point2 old_position = triangulation_.points()[index];
-  TorusOffset old_offset;
   TorusTriangulation::StarGeometry star;
   // Refuses a star too big for the local search too: nothing changed.
-  if (!triangulation_.remove(index, z.hole, old_offset, &star, z.workspace, &zone)) return ZoneMove::Deferred;
-  std::uint32_t best = z.hole.front();
-  double best_radius2 = -1;
-  TorusCircle best_circle;
-  for (const std::uint32_t f : z.hole) {
-    const TorusCircle circle = triangulation_.circle(f);
-    if (circle.radius2 > best_radius2) {
-      best_radius2 = circle.radius2;
-      best = f;
-      best_circle = circle;
-    }
-  }
-  auto put_back = [&] {
-    // The old star's faces and their neighbours are the zone's (remove
-    // checked them), and re-inserting the point restores that star.
-    if (!triangulation_.insert(index, old_position, z.hole.front(), old_offset, z.star, z.workspace, &zone))
+  if (!triangulation_.plan_removal(index, &star, z.workspace, &zone)) return ZoneMove::Deferred;
+  const LocalMove local = local_move(index, star.mindist2, z.workspace, &zone, z.hole, z.star);
+  if (!local.inserted) {
+    // Outside the zone (or the validity condition): put the point back. Its
+    // old star's faces and their neighbours are the zone's (checked by the
+    // plan), and re-inserting it restores that star.
+    if (!triangulation_.insert(index, old_position, z.hole.front(), local.old_offset, z.star, z.workspace, &zone))
       throw std::logic_error("a zone move could not put its point back");
-  };
-  if (!move_gains(best_radius2, star.mindist2)) {
-    put_back();
-    ++z.tried;
-    return ZoneMove::Stayed;
-  }
-  const Point2 target{wrap01(best_circle.center.x), wrap01(best_circle.center.y)};
-  const TorusOffset offset{
-      static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
-      static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
-  if (!triangulation_.insert(index, target, best, offset, z.star, z.workspace, &zone)) {
-    put_back();
     return ZoneMove::Deferred;
   }
   ++z.tried;
+  if (!local.moved) return ZoneMove::Stayed;
   ++z.made;
   return ZoneMove::Moved;
 }

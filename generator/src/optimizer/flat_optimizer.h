@@ -91,6 +91,24 @@ class FlatOptimizer {
     std::uint32_t face;
   };
   bool is_live(const QueueEntry& e) const { return triangulation_.face_alive(e.face) && stamps_[e.face] == e.stamp; }
+  // A Local move after plan_removal() (TorusTriangulation): the planned
+  // hole's largest circle; no gain: nothing changes; else the move keeps the
+  // star (move_within_star) or removes and inserts. inserted = false: the
+  // insertion was refused after the removal (the point is out, old_offset
+  // its offset in the frame of hole.front()).
+  struct LocalMove {
+    bool moved = false;
+    bool inserted = true;
+    double radius2 = 0;
+    TorusOffset old_offset;
+  };
+  LocalMove local_move(std::uint32_t index, double mindist2, TorusTriangulation::Workspace& workspace,
+                       const TorusTriangulation::Zone* zone, std::vector<std::uint32_t>& hole,
+                       std::vector<std::uint32_t>& star);
+  // The largest circle of a planned hole and its index k.
+  TorusCircle largest_planned_circle(const TorusTriangulation::Workspace& workspace, std::size_t& index) const;
+  bool bound_move_keeping_star(std::uint32_t index, double mindist2, TorusTriangulation::Workspace& workspace,
+                               MoveReport& report);
   void stamp_and_queue(std::uint32_t f);
   QueueEntry scan_largest_circle() const;
   void enter_bound_mode();

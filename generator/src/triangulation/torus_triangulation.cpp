@@ -123,13 +123,17 @@ std::uint32_t TorusTriangulation::new_face(Workspace& workspace, const Zone* zon
 
 bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
                                 StarGeometry* geometry, Workspace& ws, const Zone* zone) {
-  return zone ? remove_in<true>(v, hole, v_offset, geometry, ws, zone)
-              : remove_in<false>(v, hole, v_offset, geometry, ws, nullptr);
+  if (!plan_removal(v, geometry, ws, zone)) return false;
+  commit_removal(v, hole, v_offset, ws);
+  return true;
+}
+
+bool TorusTriangulation::plan_removal(std::uint32_t v, StarGeometry* geometry, Workspace& ws, const Zone* zone) {
+  return zone ? plan_in<true>(v, geometry, ws, zone) : plan_in<false>(v, geometry, ws, nullptr);
 }
 
 template <bool kZoned>
-bool TorusTriangulation::remove_in(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
-                                   StarGeometry* geometry, Workspace& ws, const Zone* zone) {
+bool TorusTriangulation::plan_in(std::uint32_t v, StarGeometry* geometry, Workspace& ws, const Zone* zone) {
   // The star, counterclockwise: link vertex k and the polygon edge k -> k+1,
   // in v's frame (v at offset 0). The walk also reads v's star geometry
   // (squared_mindist's numbers, in the same order: the same bits).
@@ -216,7 +220,62 @@ bool TorusTriangulation::remove_in(std::uint32_t v, std::vector<std::uint32_t>& 
     ws.ears.push_back({prev, mid, next[mid]});
   }
 
-  // Commit: the ears reuse the first d-2 star faces; two faces are freed.
+  return true;
+}
+
+TorusCircle TorusTriangulation::planned_hole_circle(const Workspace& ws, std::size_t k) const {
+  const Workspace::Ear& e = ws.ears[k];
+  auto corner = [&](int q) {
+    const Workspace::LinkVertex& l = ws.link[static_cast<std::size_t>(q)];
+    return TorusCorner{ws.link_points[static_cast<std::size_t>(q)], l.o.x, l.o.y, l.v};
+  };
+  return torus_circumcircle(corner(e.prev), corner(e.mid), corner(e.next));
+}
+
+bool TorusTriangulation::move_within_star(std::uint32_t v, const Point2& p, TorusOffset po, const Workspace& ws) {
+  // The planned star (plan_removal), in v's frame: link vertex k at offset
+  // L[k].o, the link edge k -> k+1 with the face across it at L[k].outer.
+  // With v at p + po, the old faces are the new Delaunay faces if the fan is
+  // counterclockwise (p sees every link edge from inside: the same star, a
+  // valid triangulation) and every edge of the fan is locally Delaunay: the
+  // spokes against the fan's next vertex, the link edges against the far
+  // vertex across them. A triangulation whose every edge is locally Delaunay
+  // is Delaunay, and it is unique up to exact ties (as remove + insert's).
+  const std::size_t d = ws.link.size();
+  const Point2* const P = ws.link_points.data();
+  const Workspace::LinkVertex* const L = ws.link.data();
+  for (std::size_t k = 0; k < d; ++k) {
+    const std::size_t k1 = k + 1 == d ? 0 : k + 1, k0 = k == 0 ? d - 1 : k - 1;
+    if (torus_orientation(p, P[k], P[k1], po, L[k].o, L[k1].o) <= 0) return false;
+    if (validity_ == Validity::OneSheet && edge_too_long_for_one_sheet(p, po, P[k], L[k].o)) return false;
+    // The spoke p -> k: the fan's faces (p, k-1, k) and (p, k, k+1).
+    if (torus_side_of_circle(p, P[k], P[k1], P[k0], po, L[k].o, L[k1].o, L[k0].o) > 0) return false;
+    // The link edge k -> k+1 against the far vertex of the face across it:
+    // vertex k sits at corner cw(j) there; its offset there maps the frames.
+    const std::uint32_t outer = L[k].outer;
+    const std::uint32_t g = outer / 3;
+    const int j = static_cast<int>(outer % 3);
+    const TorusOffset far = offset_[outer] + (L[k].o - offset_[3 * g + static_cast<std::uint32_t>(cw(j))]);
+    if (torus_side_of_circle(p, P[k], P[k1], points_[vertex_[outer]], po, L[k].o, L[k1].o, far) > 0) return false;
+  }
+  // Commit: v's point; v's offset in its faces moves by po (v's old offset in
+  // v's frame is 0), each face normalized again.
+  points_[v] = p;
+  if (po.x != 0 || po.y != 0) {
+    for (const std::uint32_t f : ws.star_faces) {
+      const std::uint32_t* fv = &vertex_[3 * f];
+      TorusOffset o[3] = {offset_[3 * f], offset_[3 * f + 1], offset_[3 * f + 2]};
+      for (int i = 0; i < 3; ++i)
+        if (fv[i] == v) o[i] = o[i] + po;
+      set_face(f, fv[0], fv[1], fv[2], o[0], o[1], o[2]);
+    }
+  }
+  return true;
+}
+
+void TorusTriangulation::commit_removal(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
+                                        Workspace& ws) {
+  // The ears reuse the first d-2 star faces; two faces are freed.
   hole.clear();
   const std::size_t ears = ws.ears.size();
   for (std::size_t k = 0; k < ears; ++k) {
@@ -244,7 +303,6 @@ bool TorusTriangulation::remove_in(std::uint32_t v, std::vector<std::uint32_t>& 
     ws.free.push_back(f);
   }
   corner_of_[v] = kNone;
-  return true;
 }
 
 bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po,

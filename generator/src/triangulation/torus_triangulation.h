@@ -180,9 +180,33 @@ class TorusTriangulation {
   static constexpr std::uint32_t kEpochLanes = 64;
   // A workspace with a lane of its own; at most kEpochLanes - 1 per triangulation.
   Workspace make_workspace();
+  // The workspace of the serial remove() and insert().
+  Workspace& own_workspace() { return own_; }
 
   bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset, StarGeometry* geometry,
               Workspace& workspace, const Zone* zone);
+
+  // ---- A move that keeps the star ----
+  // Late in a run most moves leave a point's neighbours as they were. So
+  // remove() comes in two steps: plan_removal() makes its checks and finds
+  // the hole's Delaunay faces into the workspace, changing nothing (false:
+  // remove() would refuse); planned_hole_size() / planned_hole_circle(k) give
+  // those faces' circles in remove()'s hole order, in v's frame (the same
+  // numbers as circle() of the faces remove() would make). Then either
+  // move_within_star() moves v to p (its copy p + po in v's frame) if its old
+  // neighbours stay its Delaunay neighbours, changing only v's point and its
+  // faces' offsets (false: nothing changed), or commit_removal() makes the
+  // removal (remove() = plan_removal() + commit_removal()). The workspace
+  // must not be used in between.
+  bool plan_removal(std::uint32_t v, StarGeometry* geometry, Workspace& workspace, const Zone* zone);
+  std::size_t planned_hole_size(const Workspace& workspace) const { return workspace.ears.size(); }
+  // The planned star's faces (v's faces now; move_within_star keeps them).
+  const std::vector<std::uint32_t>& planned_star_faces(const Workspace& workspace) const {
+    return workspace.star_faces;
+  }
+  TorusCircle planned_hole_circle(const Workspace& workspace, std::size_t k) const;
+  bool move_within_star(std::uint32_t v, const Point2& p, TorusOffset po, const Workspace& workspace);
+  void commit_removal(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset, Workspace& workspace);
   bool insert(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star,
               Workspace& workspace, const Zone* zone);
 
@@ -236,8 +260,7 @@ class TorusTriangulation {
   bool locate(const Point2& p, std::uint32_t& f, TorusOffset& po, const Zone* zone) const;
   // The operations, compiled once without zone checks (serial) and once with.
   template <bool kZoned>
-  bool remove_in(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset, StarGeometry* geometry,
-                 Workspace& workspace, const Zone* zone);
+  bool plan_in(std::uint32_t v, StarGeometry* geometry, Workspace& workspace, const Zone* zone);
   template <bool kZoned>
   bool insert_in(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star,
                  Workspace& workspace, const Zone* zone);
