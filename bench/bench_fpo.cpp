@@ -60,6 +60,8 @@ void pass(benchmark::State& state, SearchScope scope, VisitOrder order) {
   state.counters["hole_share"] = tried == 0 ? 0.0 : static_cast<double>(counters.hole_choices) / tried;
   state.counters["bound_share"] = tried == 0 ? 0.0 : static_cast<double>(counters.bound_moves) / tried;
   state.counters["scans_per_pass"] = static_cast<double>(counters.bound_scans) / passes;
+  // Moves that kept the point's neighbours (no removal; warm-up included).
+  state.counters["kept_share"] = tried == 0 ? 0.0 : static_cast<double>(counters.stars_kept) / tried;
 }
 
 void BM_PassGlobal(benchmark::State& s) { pass(s, SearchScope::Global, VisitOrder::Index); }

@@ -162,6 +162,38 @@ TEST(FlatOptimizer, EveryMoveMatchesCgalEdgesAndPoints) {
   }
 }
 
+// Late in a run most moves keep the point's neighbours and skip the removal
+// (move_within_star); move by move they are still CGAL's moves, Delaunay by
+// brute force, with CGAL's edges. Both scopes, the global one in bound mode.
+TEST(FlatOptimizer, MovesThatKeepTheStarAreCgalsMoves) {
+  for (const SearchScope scope : {SearchScope::Local, SearchScope::Global}) {
+    const std::uint32_t n = 200;
+    FarthestPointOptimizer cgal(uniform_random_points(n, 4), scope);
+    for (int pass = 0; pass < 8; ++pass) cgal.run_pass();
+    std::vector<TorusFace> faces;
+    ASSERT_TRUE(cgal.export_faces(faces));
+    FlatOptimizer flat(cgal.points(), faces, scope);
+    for (int pass = 0; pass < 2; ++pass)
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const MoveReport a = cgal.move_point(i), b = flat.move_point(i);
+        ASSERT_EQ(a.moved, b.moved) << "pass " << pass << " point " << i;
+        ASSERT_EQ(a.mindist_after, b.mindist_after);
+        ASSERT_EQ(cgal.points()[i], flat.points()[i]);
+        ASSERT_EQ(flat.check_invariants(), "") << "pass " << pass << " point " << i;
+        ASSERT_EQ(flat.triangulation().edges(), cgal_edges(cgal)) << "pass " << pass << " point " << i;
+        if (i % 25 == 0) {
+          ASSERT_EQ(brute_force_empty_circles(flat.triangulation()), "");
+        }
+      }
+    const OptimizerCounters& c = flat.counters();
+    EXPECT_GT(c.stars_kept, c.moves_made * 8 / 10) << "most moves keep the star";
+    EXPECT_LT(c.stars_kept, c.moves_made) << "and some do not: both paths run";
+    if (scope == SearchScope::Global) {
+      EXPECT_GT(c.bound_moves, c.moves_tried / 2) << "in bound mode";
+    }
+  }
+}
+
 // n = 256 and 512 here; scripts/compare-triangulations runs n = 256..4096.
 class SameSets : public ::testing::TestWithParam<std::tuple<std::string, std::uint32_t>> {};
 

@@ -46,6 +46,7 @@ struct OptimizerCounters {
   std::uint64_t hole_choices = 0;      // flat, Global: moves whose circle was in the point's own hole
   std::uint64_t bound_moves = 0;       // flat, Global: moves made in bound mode
   std::uint64_t bound_scans = 0;       // ... and of these, the ones that scanned every face
+  std::uint64_t stars_kept = 0;        // flat: moves that kept the point's neighbours (no removal)
 };
 
 // Where a removed point may go.

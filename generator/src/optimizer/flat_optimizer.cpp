@@ -171,6 +171,7 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     const LocalMove local = local_move(index, star.mindist2, workspace, nullptr, hole_, star_);
     ++counters_.moves_tried;
     if (local.moved) ++counters_.moves_made;
+    if (local.kept_star) ++counters_.stars_kept;
     if (!local.inserted) {
       broken_ = true;
       throw LeavesOneSheet();  // the points are still as before the move
@@ -315,6 +316,7 @@ bool FlatOptimizer::bound_move_keeping_star(std::uint32_t index, double mindist2
         static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
         static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
     if (!triangulation_.move_within_star(index, target, in_star, workspace)) return false;
+    ++counters_.stars_kept;
     for (const std::uint32_t f : triangulation_.planned_star_faces(workspace)) {
       stamp_and_queue(f);
       bound2_ = std::max(bound2_, radius2_[f]);
@@ -353,7 +355,10 @@ FlatOptimizer::LocalMove FlatOptimizer::local_move(std::uint32_t index, double m
       static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
       static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
   result.moved = true;
-  if (triangulation_.move_within_star(index, target, in_star, workspace)) return result;
+  if (triangulation_.move_within_star(index, target, in_star, workspace)) {
+    result.kept_star = true;
+    return result;
+  }
   // The star changes: remove, and insert into that hole face (its frame).
   TorusOffset old_offset;
   triangulation_.commit_removal(index, hole, old_offset, workspace);
@@ -387,6 +392,7 @@ FlatOptimizer::ZoneMove FlatOptimizer::move_point_in_zone(std::uint32_t index, c
     return ZoneMove::Deferred;
   }
   ++z.tried;
+  if (local.kept_star) ++z.kept;
   if (!local.moved) return ZoneMove::Stayed;
   ++z.made;
   return ZoneMove::Moved;
@@ -395,7 +401,8 @@ FlatOptimizer::ZoneMove FlatOptimizer::move_point_in_zone(std::uint32_t index, c
 void FlatOptimizer::add_zone_counts(ZoneScratch& z) {
   counters_.moves_tried += z.tried;
   counters_.moves_made += z.made;
-  z.tried = z.made = 0;
+  counters_.stars_kept += z.kept;
+  z.tried = z.made = z.kept = 0;
 }
 
 EdgeMindists FlatOptimizer::edge_mindists() const {

@@ -51,9 +51,9 @@ class FlatOptimizer {
   struct ZoneScratch {
     TorusTriangulation::Workspace workspace;
     std::vector<std::uint32_t> hole, star;
-    std::uint64_t tried = 0, made = 0;
+    std::uint64_t tried = 0, made = 0, kept = 0;
   };
-  ZoneScratch make_zone_scratch() { return {triangulation_.make_workspace(), {}, {}, 0, 0}; }
+  ZoneScratch make_zone_scratch() { return {triangulation_.make_workspace(), {}, {}, 0, 0, 0}; }
   enum class ZoneMove { Moved, Stayed, Deferred };
   // A Local move of point `index` that reads and writes only faces of
   // `zone` (TorusTriangulation::Zone), so moves in different zones may run
@@ -98,6 +98,7 @@ class FlatOptimizer {
   // its offset in the frame of hole.front()).
   struct LocalMove {
     bool moved = false;
+    bool kept_star = false;  // moved without a removal (move_within_star)
     bool inserted = true;
     double radius2 = 0;
     TorusOffset old_offset;

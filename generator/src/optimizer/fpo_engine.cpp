@@ -93,6 +93,7 @@ MoveReport FpoEngine::move_point(std::uint32_t index) {
       carried_.hole_choices += c.hole_choices;
       carried_.bound_moves += c.bound_moves;
       carried_.bound_scans += c.bound_scans;
+      carried_.stars_kept += c.stars_kept;
       cgal_ = std::make_unique<FarthestPointOptimizer>(flat_->points(), scope_);
       flat_.reset();
       strips_.reset();
@@ -153,6 +154,7 @@ OptimizerCounters FpoEngine::counters() const {
   sum.hole_choices += carried_.hole_choices;
   sum.bound_moves += carried_.bound_moves;
   sum.bound_scans += carried_.bound_scans;
+  sum.stars_kept += carried_.stars_kept;
   return sum;
 }
 

@@ -21,7 +21,7 @@ std::uint32_t strip_count(std::size_t n) {
 }
 
 StripPass::StripPass(FlatOptimizer& flat, unsigned threads) : threads_(std::max(1u, threads)) {
-  for (unsigned t = 0; t < threads_; ++t) scratch_.push_back(flat.make_zone_scratch());
+  for (unsigned t = 0; t < threads_; ++t) scratch_.push_back({flat.make_zone_scratch()});
 }
 
 std::vector<std::uint32_t> StripPass::run(FlatOptimizer& flat, std::size_t& moved) {
@@ -31,7 +31,7 @@ std::vector<std::uint32_t> StripPass::run(FlatOptimizer& flat, std::size_t& move
   deferred_first_ = waiting.size();
   std::vector<std::uint32_t> left = phase(flat, waiting, 0.5, moved);
   deferred_second_ = left.size();
-  for (FlatOptimizer::ZoneScratch& z : scratch_) flat.add_zone_counts(z);
+  for (ThreadScratch& z : scratch_) flat.add_zone_counts(z.scratch);
   return left;
 }
 
@@ -67,16 +67,20 @@ std::vector<std::uint32_t> StripPass::phase(FlatOptimizer& flat, const std::vect
   std::vector<std::exception_ptr> failure(threads_);
   auto work = [&](unsigned t) {
     try {
+      // Counts on the stack: threads writing neighbouring words would
+      // share a cache line on every move.
+      std::size_t moved_here = 0;
       for (std::uint32_t s = next_strip++; s < strips; s = next_strip++) {
         const TorusTriangulation::Zone zone{zone_of_.data(), s};
         const std::vector<std::uint32_t>& list = members_[s];
         for (std::size_t k = 0; k < list.size(); ++k) {
           if (k + 2 < list.size()) flat.prefetch(list[k + 2]);
-          const FlatOptimizer::ZoneMove result = flat.move_point_in_zone(list[k], zone, scratch_[t]);
-          if (result == FlatOptimizer::ZoneMove::Moved) ++moved_by[t];
+          const FlatOptimizer::ZoneMove result = flat.move_point_in_zone(list[k], zone, scratch_[t].scratch);
+          if (result == FlatOptimizer::ZoneMove::Moved) ++moved_here;
           if (result == FlatOptimizer::ZoneMove::Deferred) deferred_[s].push_back(list[k]);
         }
       }
+      moved_by[t] = moved_here;
     } catch (...) {
       failure[t] = std::current_exception();
       next_strip = strips;  // the others stop after their strip

@@ -47,9 +47,14 @@ class StripPass {
                                    std::size_t& moved);
 
   unsigned threads_;
-  std::vector<FlatOptimizer::ZoneScratch> scratch_;  // one per thread
-  std::vector<std::uint32_t> zone_of_;               // per face
-  std::vector<std::uint32_t> strip_of_;              // per point
+  // One per thread, each on cache lines of its own (its counters and vector
+  // ends change on every move).
+  struct alignas(128) ThreadScratch {
+    FlatOptimizer::ZoneScratch scratch;
+  };
+  std::vector<ThreadScratch> scratch_;
+  std::vector<std::uint32_t> zone_of_;   // per face
+  std::vector<std::uint32_t> strip_of_;  // per point
   std::vector<std::vector<std::uint32_t>> members_, deferred_;
   std::size_t deferred_first_ = 0, deferred_second_ = 0;
 };
