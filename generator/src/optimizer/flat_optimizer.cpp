@@ -26,6 +26,14 @@ constexpr std::uint64_t kEnterBoundRun = 64;
 constexpr std::uint64_t kScanFacesPerMove = 64;
 constexpr std::uint64_t kMinBoundMoves = 256;
 
+// A circle's centre wrapped into [0,1)^2, and its copy's offset in the frame
+// of the circle (its wrapped point plus whole periods).
+Point2 wrapped_centre(const TorusCircle& circle) { return {wrap01(circle.center.x), wrap01(circle.center.y)}; }
+TorusOffset centre_offset(const TorusCircle& circle) {
+  return {static_cast<std::int8_t>(circle.frame_x + static_cast<int>(std::floor(circle.center.x))),
+          static_cast<std::int8_t>(circle.frame_y + static_cast<int>(std::floor(circle.center.y)))};
+}
+
 }  // namespace
 
 FlatOptimizer::FlatOptimizer(const PointList& points, const std::vector<TorusFace>& faces, SearchScope scope,
@@ -169,15 +177,12 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   if (scope_ == SearchScope::Local && !star_too_big) {
     // Local: the planned hole's circles decide, and most moves keep the star.
     const LocalMove local = local_move(index, star.mindist2, workspace, nullptr, hole_, star_);
-    ++counters_.moves_tried;
-    if (local.moved) ++counters_.moves_made;
-    if (local.kept_star) ++counters_.stars_kept;
     if (!local.inserted) {
       broken_ = true;
       throw LeavesOneSheet();  // the points are still as before the move
     }
-    report.moved = local.moved;
-    report.mindist_after = local.moved ? std::sqrt(local.radius2) : report.mindist_before;
+    if (local.kept_star) ++counters_.stars_kept;
+    finish_move(report, local.moved, local.radius2);
     return report;
   }
   if (scope_ == SearchScope::Global && bound_mode_ && bound_move_keeping_star(index, star.mindist2, workspace, report))
@@ -244,10 +249,8 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   TorusOffset offset = old_offset;
   if (improves) {
     const TorusCircle circle = best_circle_known ? best_circle : triangulation_.circle(best);
-    target = {wrap01(circle.center.x), wrap01(circle.center.y)};
-    // The centre's copy near the face: its wrapped point plus whole periods.
-    offset = {static_cast<std::int8_t>(circle.frame_x + static_cast<int>(std::floor(circle.center.x))),
-              static_cast<std::int8_t>(circle.frame_y + static_cast<int>(std::floor(circle.center.y)))};
+    target = wrapped_centre(circle);
+    offset = centre_offset(circle);
     face = best;
   }
   if (!triangulation_.insert(index, target, face, offset, star_)) {
@@ -267,19 +270,27 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
       for (const std::uint32_t f : star_) bound2_ = std::max(bound2_, radius2_[f]);
       for (const std::uint32_t f : hole_)
         if (triangulation_.face_alive(f) && stamps_[f] < first_star_stamp) bound2_ = std::max(bound2_, radius2_[f]);
-      if (bound_moves_ >= kMinBoundMoves &&
-          bound_scans_ * triangulation_.face_capacity() > bound_moves_ * kScanFacesPerMove)
-        leave_bound_mode();
+      leave_bound_mode_if_scans_cost();
     } else if (hole_run_ >= kEnterBoundRun) {
       enter_bound_mode();
     }
   }
 
-  ++counters_.moves_tried;
-  report.moved = improves;
-  report.mindist_after = improves ? std::sqrt(best_radius2) : report.mindist_before;
-  if (improves) ++counters_.moves_made;
+  finish_move(report, improves, best_radius2);
   return report;
+}
+
+void FlatOptimizer::finish_move(MoveReport& report, bool moved, double radius2) {
+  ++counters_.moves_tried;
+  if (moved) ++counters_.moves_made;
+  report.moved = moved;
+  report.mindist_after = moved ? std::sqrt(radius2) : report.mindist_before;
+}
+
+void FlatOptimizer::leave_bound_mode_if_scans_cost() {
+  if (bound_moves_ >= kMinBoundMoves &&
+      bound_scans_ * triangulation_.face_capacity() > bound_moves_ * kScanFacesPerMove)
+    leave_bound_mode();
 }
 
 TorusCircle FlatOptimizer::largest_planned_circle(const TorusTriangulation::Workspace& workspace,
@@ -311,11 +322,9 @@ bool FlatOptimizer::bound_move_keeping_star(std::uint32_t index, double mindist2
   if (!(best_radius2 > bound2_)) return false;
   const bool improves = move_gains(best_radius2, mindist2);
   if (improves) {
-    const Point2 target{wrap01(best_circle.center.x), wrap01(best_circle.center.y)};
-    const TorusOffset in_star{
-        static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
-        static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
-    if (!triangulation_.move_within_star(index, target, in_star, workspace)) return false;
+    // The planned circles' frame is the point's.
+    if (!triangulation_.move_within_star(index, wrapped_centre(best_circle), centre_offset(best_circle), workspace))
+      return false;
     ++counters_.stars_kept;
     for (const std::uint32_t f : triangulation_.planned_star_faces(workspace)) {
       stamp_and_queue(f);
@@ -326,13 +335,8 @@ bool FlatOptimizer::bound_move_keeping_star(std::uint32_t index, double mindist2
   ++counters_.bound_moves;
   ++counters_.hole_choices;
   largest_radius2_bound_ = best_radius2;
-  if (bound_moves_ >= kMinBoundMoves &&
-      bound_scans_ * triangulation_.face_capacity() > bound_moves_ * kScanFacesPerMove)
-    leave_bound_mode();
-  ++counters_.moves_tried;
-  report.moved = improves;
-  report.mindist_after = improves ? std::sqrt(best_radius2) : report.mindist_before;
-  if (improves) ++counters_.moves_made;
+  leave_bound_mode_if_scans_cost();
+  finish_move(report, improves, best_radius2);
   return true;
 }
 
@@ -349,13 +353,10 @@ FlatOptimizer::LocalMove FlatOptimizer::local_move(std::uint32_t index, double m
   // No gain: the point stays, and so does the triangulation (removing and
   // re-inserting it would make the same faces).
   if (!move_gains(best_radius2, mindist2)) return result;
-  const Point2 target{wrap01(best_circle.center.x), wrap01(best_circle.center.y)};
-  // The centre's copy in the point's frame (the planned circles' frame).
-  const TorusOffset in_star{
-      static_cast<std::int8_t>(best_circle.frame_x + static_cast<int>(std::floor(best_circle.center.x))),
-      static_cast<std::int8_t>(best_circle.frame_y + static_cast<int>(std::floor(best_circle.center.y)))};
+  const Point2 target = wrapped_centre(best_circle);
   result.moved = true;
-  if (triangulation_.move_within_star(index, target, in_star, workspace)) {
+  // The planned circles' frame is the point's.
+  if (triangulation_.move_within_star(index, target, centre_offset(best_circle), workspace)) {
     result.kept_star = true;
     return result;
   }
@@ -363,10 +364,8 @@ FlatOptimizer::LocalMove FlatOptimizer::local_move(std::uint32_t index, double m
   TorusOffset old_offset;
   triangulation_.commit_removal(index, hole, old_offset, workspace);
   const std::uint32_t face = hole[best];
-  const TorusCircle circle = triangulation_.circle(face);
-  const TorusOffset offset{static_cast<std::int8_t>(circle.frame_x + static_cast<int>(std::floor(circle.center.x))),
-                           static_cast<std::int8_t>(circle.frame_y + static_cast<int>(std::floor(circle.center.y)))};
-  if (triangulation_.insert(index, target, face, offset, star, workspace, zone)) return result;
+  if (triangulation_.insert(index, target, face, centre_offset(triangulation_.circle(face)), star, workspace, zone))
+    return result;
   result.moved = false;
   result.inserted = false;
   result.old_offset = old_offset;

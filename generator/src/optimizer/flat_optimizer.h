@@ -110,6 +110,10 @@ class FlatOptimizer {
   TorusCircle largest_planned_circle(const TorusTriangulation::Workspace& workspace, std::size_t& index) const;
   bool bound_move_keeping_star(std::uint32_t index, double mindist2, TorusTriangulation::Workspace& workspace,
                                MoveReport& report);
+  // A move's last step: the counters and the report's result.
+  void finish_move(MoveReport& report, bool moved, double radius2);
+  // Bound mode: back to the heap once its scans cost more than the heap.
+  void leave_bound_mode_if_scans_cost();
   void stamp_and_queue(std::uint32_t f);
   QueueEntry scan_largest_circle() const;
   void enter_bound_mode();
