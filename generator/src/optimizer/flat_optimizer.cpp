@@ -148,13 +148,17 @@ const FlatOptimizer::QueueEntry& FlatOptimizer::largest_queued_circle() {
 
 MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   // The paper's step for one point:
-  //  1. Read the point's mindist off its star; remove it (the hole is
-  //     retriangulated, its faces go to hole_).
-  //  2. Find the largest empty circle in scope: Global, the circle queue's
-  //     top after queueing the hole's faces; Local, the largest of the hole's
-  //     faces (global where CGAL would search globally, see star_too_big).
-  //  3. Re-insert at that circle's centre if it gains (move_rule.h), else put
-  //     the point back where it was (into a hole face, at its old offset).
+  //  1. Read the point's mindist off its star and plan its removal (the
+  //     hole's Delaunay faces, TorusTriangulation::plan_removal).
+  //  2. Find the largest empty circle in scope: Local, the largest of the
+  //     hole's faces (local_move; global where CGAL would search globally,
+  //     see star_too_big); Global, the circle queue's top after queueing the
+  //     hole's faces (in bound mode first the planned hole's circles,
+  //     bound_move_keeping_star).
+  //  3. Move the point to that circle's centre if it gains (move_rule.h):
+  //     within its star when its neighbours stay, else by removing and
+  //     re-inserting it; without gain it stays (Global: removed and put back
+  //     where it was, into a hole face at its old offset).
   //  4. Queue the faces of the new star (Global).
   // A step that would leave the 1-sheeted covering throws LeavesOneSheet
   // before any point changed.
@@ -191,8 +195,6 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
 
   std::uint32_t best = hole_.front();
   double best_radius2 = -1;
-  TorusCircle best_circle;  // best's circle, when the search computed it
-  bool best_circle_known = false;
   if (scope_ == SearchScope::Global) {
     for (const std::uint32_t f : hole_) stamp_and_queue(f);
     if (bound_mode_) {
@@ -220,25 +222,16 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
     const bool in_hole = std::find(hole_.begin(), hole_.end(), best) != hole_.end();
     counters_.hole_choices += in_hole ? 1 : 0;
     hole_run_ = in_hole ? hole_run_ + 1 : 0;
-  } else if (star_too_big) {
-    // CGAL removes such a star in its 9-sheeted covering, where the CGAL
-    // optimizer's hole search is global: do the same.
+  } else {
+    // Local with a star too big (the rest went to local_move): CGAL removes
+    // such a star in its 9-sheeted covering, where the CGAL optimizer's hole
+    // search is global: do the same.
     for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
       if (!triangulation_.face_alive(f)) continue;
       const double r2 = triangulation_.circle(f).radius2;
       if (r2 > best_radius2) {
         best_radius2 = r2;
         best = f;
-      }
-    }
-  } else {
-    for (const std::uint32_t f : hole_) {
-      const TorusCircle circle = triangulation_.circle(f);
-      if (circle.radius2 > best_radius2) {
-        best_radius2 = circle.radius2;
-        best = f;
-        best_circle = circle;
-        best_circle_known = true;
       }
     }
   }
@@ -248,7 +241,7 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   std::uint32_t face = hole_.front();
   TorusOffset offset = old_offset;
   if (improves) {
-    const TorusCircle circle = best_circle_known ? best_circle : triangulation_.circle(best);
+    const TorusCircle circle = triangulation_.circle(best);
     target = wrapped_centre(circle);
     offset = centre_offset(circle);
     face = best;
@@ -295,7 +288,7 @@ void FlatOptimizer::leave_bound_mode_if_scans_cost() {
 
 TorusCircle FlatOptimizer::largest_planned_circle(const TorusTriangulation::Workspace& workspace,
                                                   std::size_t& index) const {
-  // remove()'s hole order; the first of equal radii (the hole search's).
+  // The hole's order; the first of equal radii (the hole search's).
   TorusCircle best;
   best.radius2 = -1;
   for (std::size_t k = 0; k < triangulation_.planned_hole_size(workspace); ++k) {

@@ -7,19 +7,6 @@
 #include <stdexcept>
 
 namespace fpo::gen {
-namespace {
-
-// Shifts a face's offsets so that the smallest is 0 on each axis: one stored
-// copy per triangle, and offsets stay small.
-void normalize(TorusOffset o[3]) {
-  const std::int8_t mx = std::min(o[0].x, std::min(o[1].x, o[2].x));
-  const std::int8_t my = std::min(o[0].y, std::min(o[1].y, o[2].y));
-  if ((mx | my) == 0) return;
-  for (int i = 0; i < 3; ++i) o[i] = o[i] - TorusOffset{mx, my};
-}
-
-}  // namespace
-
 TorusTriangulation::TorusTriangulation(const PointList& points, const std::vector<TorusFace>& faces, Validity validity)
     : validity_(validity), points_(points), corner_of_(points.size(), kNone) {
   const std::size_t n = points.size();
@@ -30,14 +17,10 @@ TorusTriangulation::TorusTriangulation(const PointList& points, const std::vecto
   mark_.assign(faces.size(), 0);
   mark_po_.assign(faces.size(), TorusOffset{});
   for (std::uint32_t f = 0; f < faces.size(); ++f) {
-    TorusOffset o[3] = {faces[f].offset[0], faces[f].offset[1], faces[f].offset[2]};
-    normalize(o);
-    for (int i = 0; i < 3; ++i) {
-      if (faces[f].vertex[i] >= n) throw std::invalid_argument("face vertex out of range");
-      vertex_[3 * f + i] = faces[f].vertex[i];
-      offset_[3 * f + i] = o[i];
-      corner_of_[faces[f].vertex[i]] = 3 * f + static_cast<std::uint32_t>(i);
-    }
+    const TorusFace& face = faces[f];
+    for (int i = 0; i < 3; ++i)
+      if (face.vertex[i] >= n) throw std::invalid_argument("face vertex out of range");
+    set_face(f, face.vertex[0], face.vertex[1], face.vertex[2], face.offset[0], face.offset[1], face.offset[2]);
   }
   // Pair each half-edge a->b (b's offset relative to a's) with its twin b->a.
   struct Half {
@@ -72,32 +55,6 @@ TorusTriangulation::TorusTriangulation(const PointList& points, const std::vecto
     if (corner_of_[v] == kNone) throw std::invalid_argument("a point is no vertex");
 }
 
-double TorusTriangulation::squared_mindist(std::uint32_t v, bool& star_too_big) const {
-  const std::uint32_t start = corner_of_[v];
-  std::uint32_t f = start / 3;
-  int i = static_cast<int>(start % 3);
-  double best = std::numeric_limits<double>::infinity();
-  const Point2& pv = points_[v];
-  double xmin = pv.x, xmax = pv.x, ymin = pv.y, ymax = pv.y;
-  const std::uint32_t first = f;
-  do {
-    const TorusCorner a = corner(f, i), b = corner(f, ccw(i));
-    best = std::min(best, torus_distance2(a, b));
-    // As CGAL translates: the point plus its offset relative to v, in doubles.
-    const double bx = b.p.x + (b.ox - a.ox), by = b.p.y + (b.oy - a.oy);
-    xmin = std::min(xmin, bx);
-    xmax = std::max(xmax, bx);
-    ymin = std::min(ymin, by);
-    ymax = std::max(ymax, by);
-    const std::uint32_t half = adj_[3 * f + static_cast<std::uint32_t>(ccw(i))];
-    f = half / 3;
-    i = ccw(static_cast<int>(half % 3));
-  } while (f != first);
-  const double dx = xmax - xmin, dy = ymax - ymin;
-  star_too_big = dx * dx + dy * dy > kOneSheetEdge2;
-  return best;
-}
-
 TorusTriangulation::Workspace TorusTriangulation::make_workspace() {
   if (lanes_used_ >= kEpochLanes) throw std::logic_error("too many workspaces for one triangulation");
   Workspace workspace;
@@ -121,13 +78,6 @@ std::uint32_t TorusTriangulation::new_face(Workspace& workspace, const Zone* zon
   return f;
 }
 
-bool TorusTriangulation::remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
-                                StarGeometry* geometry, Workspace& ws, const Zone* zone) {
-  if (!plan_removal(v, geometry, ws, zone)) return false;
-  commit_removal(v, hole, v_offset, ws);
-  return true;
-}
-
 bool TorusTriangulation::plan_removal(std::uint32_t v, StarGeometry* geometry, Workspace& ws, const Zone* zone) {
   return zone ? plan_in<true>(v, geometry, ws, zone) : plan_in<false>(v, geometry, ws, nullptr);
 }
@@ -135,8 +85,7 @@ bool TorusTriangulation::plan_removal(std::uint32_t v, StarGeometry* geometry, W
 template <bool kZoned>
 bool TorusTriangulation::plan_in(std::uint32_t v, StarGeometry* geometry, Workspace& ws, const Zone* zone) {
   // The star, counterclockwise: link vertex k and the polygon edge k -> k+1,
-  // in v's frame (v at offset 0). The walk also reads v's star geometry
-  // (squared_mindist's numbers, in the same order: the same bits).
+  // in v's frame (v at offset 0). The walk also reads v's StarGeometry.
   ws.star_faces.clear();
   ws.link.clear();
   ws.link_points.clear();

@@ -82,31 +82,17 @@ class TorusTriangulation {
   }
   TorusCircle circle(std::uint32_t f) const { return torus_circumcircle(corner(f, 0), corner(f, 1), corner(f, 2)); }
 
-  // Squared distance from v to its nearest neighbour (a Delaunay neighbour).
-  // `star_too_big` receives CGAL's test before it removes v (remove_degree_init
-  // in Periodic_2_triangulation_2): whether the bounding box of v and its
+  // What the removal of v reads off its star first (plan_removal): the
+  // squared distance from v to its nearest neighbour (a Delaunay neighbour),
+  // and CGAL's test before it removes v (remove_degree_init in
+  // Periodic_2_triangulation_2): whether the bounding box of v and its
   // translated neighbours has a diagonal longer than the covering criterion.
   // CGAL then removes v in its 9-sheeted covering, where FPO's hole search
   // turns global; the flat optimizer copies that rule to make the same moves.
-  double squared_mindist(std::uint32_t v, bool& star_too_big) const;
-
-  // squared_mindist()'s two answers, as remove() reads them off the star it
-  // walks anyway (the same numbers).
   struct StarGeometry {
     double mindist2 = 0;
     bool star_too_big = false;
   };
-
-  // Removes vertex v and fills its hole with Delaunay faces, whose indices
-  // go to `hole`. Returns false (and changes nothing) if a new edge would
-  // leave the 1-sheeted covering (OneSheet), or v is its own neighbour.
-  // `v_offset` receives the offset of v's old position in the frame of
-  // hole.front() (where re-inserting it restores the star), and `geometry`
-  // (if given) v's squared_mindist() answers before the removal.
-  bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset,
-              StarGeometry* geometry = nullptr) {
-    return remove(v, hole, v_offset, geometry, own_, nullptr);
-  }
 
   // Inserts point index v (not a vertex now) at position p in [0,1)^2, whose
   // copy p + po in the frame of face f lies strictly inside f's circle. The
@@ -121,10 +107,10 @@ class TorusTriangulation {
   // ---- Zones: moves on several threads at once ----
   // A zone is a set of faces that one thread owns for a while: the caller
   // labels every face (zone_of[f]) with faces whose vertices are all points
-  // that only this zone's moves move. With a Zone, remove() and insert() read
-  // and write only faces of zone `own`, their vertices and the caller's
+  // that only this zone's moves move. With a Zone, a removal and insert()
+  // read and write only faces of zone `own`, their vertices and the caller's
   // Workspace, and refuse (false, nothing changed) a move that would reach
-  // any other face, or (remove) a star too big for the 1-sheeted covering's
+  // any other face, or (removal) a star too big for the 1-sheeted covering's
   // removal (the optimizer's search would be global). So operations on
   // different zones touch disjoint data and may run at once, and each zone's
   // result does not depend on the others'. A removal frees two faces and an
@@ -180,24 +166,24 @@ class TorusTriangulation {
   static constexpr std::uint32_t kEpochLanes = 64;
   // A workspace with a lane of its own; at most kEpochLanes - 1 per triangulation.
   Workspace make_workspace();
-  // The workspace of the serial remove() and insert().
+  // The workspace of the serial operations.
   Workspace& own_workspace() { return own_; }
 
-  bool remove(std::uint32_t v, std::vector<std::uint32_t>& hole, TorusOffset& v_offset, StarGeometry* geometry,
-              Workspace& workspace, const Zone* zone);
-
-  // ---- A move that keeps the star ----
-  // Late in a run most moves leave a point's neighbours as they were. So
-  // remove() comes in two steps: plan_removal() makes its checks and finds
-  // the hole's Delaunay faces into the workspace, changing nothing (false:
-  // remove() would refuse); planned_hole_size() / planned_hole_circle(k) give
-  // those faces' circles in remove()'s hole order, in v's frame (the same
-  // numbers as circle() of the faces remove() would make). Then either
-  // move_within_star() moves v to p (its copy p + po in v's frame) if its old
-  // neighbours stay its Delaunay neighbours, changing only v's point and its
-  // faces' offsets (false: nothing changed), or commit_removal() makes the
-  // removal (remove() = plan_removal() + commit_removal()). The workspace
-  // must not be used in between.
+  // ---- Removing a vertex, or moving it within its star ----
+  // Late in a run most moves leave a point's neighbours as they were, so a
+  // removal comes in two steps. plan_removal() reads v's StarGeometry and
+  // finds the Delaunay faces of v's hole into the workspace, changing
+  // nothing; false: the removal is refused (a new edge would leave the
+  // 1-sheeted covering (OneSheet), v is its own neighbour, or the zone's
+  // conditions). planned_hole_size() / planned_hole_circle(k) give those
+  // faces' circles in the hole's order, in v's frame (the same numbers as
+  // circle() of the faces the removal makes). Then either move_within_star()
+  // moves v to p (its copy p + po in v's frame) if its old neighbours stay
+  // its Delaunay neighbours, changing only v's point and its faces' offsets
+  // (false: nothing changed), or commit_removal() removes v: the hole's
+  // faces go to `hole` in that order, and `v_offset` receives the offset of
+  // v's old position in the frame of hole.front() (where re-inserting it
+  // restores the star). The workspace must not be used in between.
   bool plan_removal(std::uint32_t v, StarGeometry* geometry, Workspace& workspace, const Zone* zone);
   std::size_t planned_hole_size(const Workspace& workspace) const { return workspace.ears.size(); }
   // The planned star's faces (v's faces now; move_within_star keeps them).
@@ -268,7 +254,7 @@ class TorusTriangulation {
   static bool outside(const Zone* zone, std::uint32_t f) {
     return kZoned && zone->zone_of[f] != zone->own;
   }
-  static bool outside(const Zone* zone, std::uint32_t f) { return zone && zone->zone_of[f] != zone->own; }
+  static bool outside(const Zone* zone, std::uint32_t f) { return zone && outside<true>(zone, f); }
   // Writes face f's corners, normalized (the smallest offset 0 on each axis:
   // one stored copy per triangle, small offsets), and their vertices'
   // corners; returns the offset subtracted. Offsets by reference and in ints:
