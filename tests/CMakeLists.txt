@@ -165,7 +165,6 @@ endif()
 # The Python package's test helpers (pytest runs from scripts/test-python).
 add_subdirectory(python)
 
-# Every README example, run against the default store (label readme).
-if(FPO_BUILD_GENERATOR)
-  add_subdirectory(readme)
-endif()
+# Every README example (label readme): the programs against the installed package, the
+# generator's examples against the default store.
+add_subdirectory(readme)

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
-"""Runs README.md's examples, taken from README.md itself, so the two cannot drift.
+"""Runs the examples of README.md (and of the guides that opt in), taken from the text itself, so
+the two cannot drift.
 
-Every fenced block in the README carries a marker comment on the line before it
+Every fenced block of such a file carries a marker comment on the line before it
 (blank lines between are allowed):
 
   <!-- readme-test: sh -->          run it: every command in order, in one work dir
@@ -10,6 +11,10 @@ Every fenced block in the README carries a marker comment on the line before it
   <!-- readme-test: c -->           compile it as main()'s body (C99) against fpo::runtime, run it
   <!-- readme-test: c++ -->         the same in C++17
   <!-- readme-test: jobs-file -->   validate it with `fpo generate --jobs-file` (an empty shard)
+  <!-- readme-test: program NAME --> a whole program, file NAME (.c or .cpp): built by the cmake
+                                    block against the installed package and run with no store path
+  <!-- readme-test: cmake -->       the CMakeLists.txt those programs are built with
+  <!-- readme-test: python -->      run it with the venv's python (skipped where fpotiles is missing)
   <!-- readme-test: skip (why) -->  not run; the reason is required
 
 A fenced block without a marker, a marker without a block, an unknown kind, a
@@ -27,11 +32,20 @@ a sample index i, a subset j and a buffer `out` of 2 x 65536 floats. They run in
 a dir holding the default store as fpo-tiles.sqlite and must exit 0 with nothing
 on stderr.
 
+How the programs run (`installed-programs`): the build is installed into a fresh
+prefix (cmake --install), the cmake block, with an add_executable for each program it
+does not name, is configured against that prefix alone (find_package) with warnings as
+errors, and each program runs in an empty dir with FPO_STORE unset, so it opens the
+shipped store. Each must exit 0 with a silent stderr and write a PGM image whose total
+brightness is the area of the disc the program draws (its `radius`, within 2 %); all
+programs write the same image (the C and C++ samplers give the same bits).
+
 Inline code spans that start with `sqlite3 ` are queries too: `inline-sqlite`
 runs each in such a work dir (the placeholder store S is a copy of the default
 store) and wants output from each.
 """
 import argparse
+import math
 import os
 import re
 import shutil
@@ -39,7 +53,8 @@ import subprocess
 import sys
 import time
 
-KINDS = ("sh", "c", "c++", "jobs-file", "skip")
+KINDS = ("sh", "c", "c++", "jobs-file", "program", "cmake", "python", "skip")
+PROGRAM_NAME = re.compile(r"^[\w-]+\.(c|cpp)$")
 MARKER = re.compile(r"^<!--\s*readme-test:\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^(```+|~~~+)\s*([^`\s]*)")
 STORE_NAME = re.compile(r"(?<![\w./-])([\w-]+\.sqlite)\b")
@@ -56,6 +71,7 @@ class Block:
         self.kind = None
         self.reason = None
         self.skip_lines = []  # (text, reason)
+        self.program = None  # a program block's file name
 
     @property
     def name(self):
@@ -98,7 +114,23 @@ def parse_readme(path):
         errors.append("%s:%d: marker without a fenced block after it" % (path, pending[1]))
     for b in blocks:
         errors.extend(parse_marker(path, b))
+    errors.extend(check_programs(path, blocks))
     return blocks, text, errors
+
+
+def check_programs(path, blocks):
+    """Programs have distinct names and exactly one cmake block to build them, and it has programs."""
+    programs = [b for b in blocks if b.kind == "program" and b.program]
+    cmakes = [b for b in blocks if b.kind == "cmake"]
+    names = [b.program for b in programs]
+    errors = ["%s:%d: a second program named %s" % (path, b.line, b.program)
+              for n, b in enumerate(programs) if b.program in names[:n]]
+    if programs and len(cmakes) != 1:
+        errors.append("%s: %d program blocks need exactly one cmake block (found %d)" %
+                      (path, len(programs), len(cmakes)))
+    if cmakes and not programs:
+        errors.append("%s:%d: a cmake block without a program block to build" % (path, cmakes[0].line))
+    return errors
 
 
 def parse_marker(path, b):
@@ -108,7 +140,7 @@ def parse_marker(path, b):
                 "(KIND: %s; skip needs a reason)" % (where, ", ".join(KINDS))]
     parts = [p.strip() for p in re.split(r";\s*(?=skip-line\b)", b.marker)]
     head = parts[0]
-    m = re.match(r"^(sh|c\+\+|c|jobs-file|skip)(?![\w+-])\s*(.*)$", head)
+    m = re.match(r"^(sh|c\+\+|c|jobs-file|program|cmake|python|skip)(?![\w+-])\s*(.*)$", head)
     if not m:
         return ["%s: unknown readme-test kind '%s' (one of %s)" % (where, head, ", ".join(KINDS))]
     b.kind, rest = m.group(1), m.group(2)
@@ -119,6 +151,10 @@ def parse_marker(path, b):
             errors.append("%s: skip needs a reason: <!-- readme-test: skip (why) -->" % where)
         else:
             b.reason = r.group(1)
+    elif b.kind == "program":
+        if not PROGRAM_NAME.match(rest):
+            errors.append("%s: a program needs a file name: <!-- readme-test: program NAME.cpp -->" % where)
+        b.program = rest
     elif rest:
         errors.append("%s: unexpected text after '%s': %s" % (where, b.kind, rest))
     for opt in parts[1:]:
@@ -231,7 +267,10 @@ def block_and_work_dir(args):
 
 
 def cmd_check(args):
-    blocks, _, errors = parse_readme(args.readme)
+    blocks, text, errors = parse_readme(args.readme)
+    lines = len(text) - 1 if text and text[-1] == "" else len(text)
+    if args.max_lines and lines > args.max_lines:
+        errors.append("%s: %d lines, more than the %d allowed" % (args.readme, lines, args.max_lines))
     for e in errors:
         print(e, file=sys.stderr)
     if errors:
@@ -243,12 +282,19 @@ def cmd_check(args):
 
 
 def cmd_list(args):
-    """For CMake: one `name:kind` line per block that runs (a broken README lists nothing)."""
-    blocks, _, errors = parse_readme(args.readme)
-    if not errors:
-        for b in blocks:
-            if b.kind != "skip":
-                print("%s:%s" % (b.name, b.kind))
+    """For CMake: one `name:kind` line per test (a broken file lists nothing): a block that runs
+    alone, `installed_programs:programs` for the program blocks, `inline_sqlite:inline` when the
+    text has inline sqlite3 queries."""
+    blocks, text, errors = parse_readme(args.readme)
+    if errors:
+        return 0
+    for b in blocks:
+        if b.kind not in ("skip", "program", "cmake"):
+            print("%s:%s" % (b.name, b.kind))
+    if any(b.kind == "program" for b in blocks):
+        print("installed_programs:programs")
+    if inline_sqlite_spans("\n".join(text)):
+        print("inline_sqlite:inline")
     return 0
 
 
@@ -350,10 +396,14 @@ def cmd_run_program(args):
     return 0
 
 
+def inline_sqlite_spans(text):
+    return [s for s in re.findall(r"`([^`\n]+)`", text) if s.startswith("sqlite3 ")]
+
+
 def cmd_inline_sqlite(args):
     with open(args.readme, encoding="utf-8") as f:
         text = f.read()
-    spans = [s for s in re.findall(r"`([^`\n]+)`", text) if s.startswith("sqlite3 ")]
+    spans = inline_sqlite_spans(text)
     if not spans:
         print("no inline sqlite3 commands in %s" % args.readme, file=sys.stderr)
         return 1
@@ -364,6 +414,146 @@ def cmd_inline_sqlite(args):
     for f in failures:
         print("README.md: %s" % f, file=sys.stderr)
     return 1 if failures else 0
+
+
+WARNINGS = "-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror"
+
+
+def run_checked(command, **kwargs):
+    print("+ " + " ".join(command), flush=True)
+    p = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kwargs)
+    sys.stdout.write(p.stdout[-6000:])
+    if p.returncode != 0:
+        sys.exit("readme_examples: exit %d: %s" % (p.returncode, " ".join(command)))
+
+
+def read_pgm(path):
+    """(width, height, pixels) of a binary 8-bit PGM (P5, maxval 255), or an error message."""
+    with open(path, "rb") as f:
+        data = f.read()
+    m = re.match(rb"P5\s+(\d+)\s+(\d+)\s+255\s", data)
+    if not m:
+        return "%s: not a binary 8-bit PGM" % path
+    width, height = int(m.group(1)), int(m.group(2))
+    pixels = data[m.end():]
+    if len(pixels) != width * height:
+        return "%s: %d pixel bytes, %d x %d expected" % (path, len(pixels), width, height)
+    return width, height, pixels
+
+
+def check_disc_image(path, source):
+    """The image's brightness adds up to the disc's area (pi r^2 pixels) and it has an edge."""
+    image = read_pgm(path)
+    if isinstance(image, str):
+        return image
+    _, _, pixels = image
+    r = re.search(r"\bradius = ([0-9.]+)", source)
+    if not r:
+        return "%s: no `radius = R` in the program" % path
+    exact = math.pi * float(r.group(1)) ** 2
+    area = sum(pixels) / 255.0
+    print("%s: disc area %.2f pixels, exact %.2f" % (os.path.basename(path), area, exact), flush=True)
+    if abs(area - exact) > 0.02 * exact:
+        return "%s: the disc covers %.2f pixels, not %.2f" % (path, area, exact)
+    if not (0 in pixels and 255 in pixels and any(0 < v < 255 for v in pixels)):
+        return "%s: no inside, outside and edge pixels" % path
+    return None
+
+
+def cmd_installed_programs(args):
+    """The program blocks, built by the cmake block against the installed package, run with no store path."""
+    blocks, _, errors = parse_readme(args.readme)
+    if errors:
+        sys.exit("\n".join(errors))
+    programs = [b for b in blocks if b.kind == "program"]
+    cmake = next(b for b in blocks if b.kind == "cmake")
+    work = fresh_dir(args.work)
+    prefix = os.path.join(work, "prefix")
+    run_checked(["cmake", "--install", args.build_dir, "--prefix", prefix, "--config", args.config])
+    project = fresh_dir(os.path.join(work, "project"))
+    lists = "\n".join(cmake.lines) + "\n"
+    targets = dict((src, exe) for exe, src in re.findall(r"add_executable\((\w+)\s+([\w.-]+)\)", lists))
+    for b in programs:
+        with open(os.path.join(project, b.program), "w") as f:
+            f.write("\n".join(b.lines) + "\n")
+        if b.program not in targets:  # the README names one; the others are built the same way
+            exe = re.sub(r"\W", "_", b.program)
+            lists += "add_executable(%s %s)\ntarget_link_libraries(%s PRIVATE fpo::runtime)\n" % (
+                exe, b.program, exe)
+            targets[b.program] = exe
+    with open(os.path.join(project, "CMakeLists.txt"), "w") as f:
+        f.write(lists)
+    flags = (WARNINGS + " " + args.sanitize_flags).strip()
+    build = os.path.join(project, "build")
+    run_checked(["cmake", "-S", project, "-B", build, "-G", args.generator, "-DCMAKE_BUILD_TYPE=" + args.config,
+                 "-DCMAKE_PREFIX_PATH=" + prefix, "-DCMAKE_C_COMPILER=" + args.c_compiler,
+                 "-DCMAKE_CXX_COMPILER=" + args.cxx_compiler, "-DCMAKE_C_FLAGS=" + flags,
+                 "-DCMAKE_CXX_FLAGS=" + flags, "-DCMAKE_EXE_LINKER_FLAGS=" + args.sanitize_flags])
+    run_checked(["cmake", "--build", build, "--config", args.config])
+    env = dict(os.environ)
+    env.pop("FPO_STORE", None)  # no store path of any kind: the shipped store
+    failures, images = [], []
+    for b in programs:
+        exe = os.path.join(build, targets[b.program])
+        run = fresh_dir(os.path.join(work, "run-" + targets[b.program]))
+        print("+ %s (in %s)" % (exe, run), flush=True)
+        p = subprocess.run([exe], cwd=run, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        sys.stdout.write(p.stdout + p.stderr)
+        if p.returncode != 0 or p.stderr.strip():
+            failures.append("%s:%d: %s exit %d%s" % (args.readme, b.line, b.program, p.returncode,
+                                                     ", wrote to stderr" if p.stderr.strip() else ""))
+            continue
+        written = sorted(f for f in os.listdir(run) if f.endswith(".pgm"))
+        if len(written) != 1:
+            failures.append("%s:%d: %s wrote %d PGM images, not one" % (args.readme, b.line, b.program,
+                                                                       len(written)))
+            continue
+        problem = check_disc_image(os.path.join(run, written[0]), "\n".join(b.lines))
+        if problem:
+            failures.append(problem)
+        with open(os.path.join(run, written[0]), "rb") as f:
+            images.append((b.program, f.read()))
+    if len(set(i for _, i in images)) > 1:
+        failures.append("the programs %s wrote different images" % ", ".join(n for n, _ in images))
+    for f in failures:
+        print(f, file=sys.stderr)
+    return 1 if failures else 0
+
+
+def find_python(candidates):
+    """The first candidate interpreter that imports fpotiles, or None."""
+    for python in candidates:
+        if python and os.path.exists(python):
+            p = subprocess.run([python, "-c", "import fpotiles, numpy"], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.DEVNULL)
+            if p.returncode == 0:
+                return python
+    return None
+
+
+def cmd_run_python(args):
+    """A python block, run with no store path; exit 77 (skipped) where no venv has fpotiles."""
+    b, work = block_and_work_dir(args)
+    venv = os.environ.get("FPO_VENV", "")
+    python = find_python([os.path.join(venv, "bin", "python") if venv else "",
+                          os.path.join(args.build_dir, "venv", "bin", "python")])
+    if python is None:
+        print("skipped: no venv with fpotiles and numpy ($FPO_VENV or %s/venv; scripts/python-venv makes it)" %
+              args.build_dir)
+        return 77
+    script = os.path.join(work, b.name + ".py")
+    with open(script, "w") as f:
+        f.write("\n".join(b.lines) + "\n")
+    env = dict(os.environ)
+    env.pop("FPO_STORE", None)
+    print("+ %s %s" % (python, script), flush=True)
+    p = subprocess.run([python, script], cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       text=True)
+    sys.stdout.write(p.stdout + p.stderr)
+    if p.returncode != 0:
+        print("%s:%d: the python block exits %d" % (args.readme, b.line, p.returncode), file=sys.stderr)
+        return 1
+    return 0
 
 
 def cmd_build_store(args):
@@ -389,13 +579,18 @@ def main():
         s.set_defaults(func=func)
         return s
 
-    add("check", cmd_check)
+    s = add("check", cmd_check)
+    s.add_argument("--max-lines", type=int, default=0)
     add("list", cmd_list)
     add("write-snippets", cmd_write_snippets, "out-dir")
     add("run-sh", cmd_run_sh, "block", "fpo", "store", "work", "source")
     add("run-jobs-file", cmd_run_jobs_file, "block", "fpo", "work")
     add("run-program", cmd_run_program, "name", "program", "store", "work")
     add("inline-sqlite", cmd_inline_sqlite, "fpo", "store", "work", "source")
+    s = add("installed-programs", cmd_installed_programs, "build-dir", "config", "work", "generator",
+            "c-compiler", "cxx-compiler")
+    s.add_argument("--sanitize-flags", default="")
+    add("run-python", cmd_run_python, "block", "work", "build-dir")
     s = add("build-store", cmd_build_store, "fpo", "store", "make-script")
     s.add_argument("--jobs", type=int, default=2)
     args = p.parse_args()
