@@ -61,6 +61,7 @@ function(fpo_readme_examples file name)
         COMMAND ${Python3_EXECUTABLE} ${harness} installed-programs ${path} --build-dir ${PROJECT_BINARY_DIR}
                 --config $<CONFIG> --work ${work}/installed --generator ${CMAKE_GENERATOR}
                 --c-compiler ${CMAKE_C_COMPILER} --cxx-compiler ${CMAKE_CXX_COMPILER}
+                --datadir ${CMAKE_INSTALL_DATADIR}
                 "--sanitize-flags=${FPO_SANITIZE_FLAGS}")
       set_tests_properties(${test} PROPERTIES LABELS readme TIMEOUT 300)
       if(NOT FPO_INSTALL)

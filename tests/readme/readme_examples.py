@@ -38,7 +38,8 @@ does not name, is configured against that prefix alone (find_package) with warni
 errors, and each program runs in an empty dir with FPO_STORE unset, so it opens the
 shipped store. Each must exit 0 with a silent stderr and write a PGM image whose total
 brightness is the area of the disc the program draws (its `radius`, within 2 %); all
-programs write the same image (the C and C++ samplers give the same bits).
+programs write the same image (the C and C++ samplers give the same bits), and so does each
+program run again with FPO_STORE naming the store the package installed.
 
 Inline code spans that start with `sqlite3 ` are queries too: `inline-sqlite`
 runs each in such a work dir (the placeholder store S is a copy of the default
@@ -470,6 +471,9 @@ def cmd_installed_programs(args):
     work = fresh_dir(args.work)
     prefix = os.path.join(work, "prefix")
     run_checked(["cmake", "--install", args.build_dir, "--prefix", prefix, "--config", args.config])
+    installed_store = os.path.join(prefix, args.datadir, "fpotiles", "default-store.fpo")
+    if not os.path.isfile(installed_store) or os.path.getsize(installed_store) == 0:
+        sys.exit("readme_examples: the package installs no default store (%s)" % installed_store)
     project = fresh_dir(os.path.join(work, "project"))
     lists = "\n".join(cmake.lines) + "\n"
     targets = dict((src, exe) for exe, src in re.findall(r"add_executable\((\w+)\s+([\w.-]+)\)", lists))
@@ -492,12 +496,16 @@ def cmd_installed_programs(args):
     run_checked(["cmake", "--build", build, "--config", args.config])
     env = dict(os.environ)
     env.pop("FPO_STORE", None)  # no store path of any kind: the shipped store
+    # Then once more on the installed copy ($FPO_STORE): the same store, so the same image.
+    installed_env = dict(env, FPO_STORE=installed_store)
     failures, images = [], []
-    for b in programs:
+    runs = [(b, "", env) for b in programs] + [(b, "-installed", installed_env) for b in programs]
+    for b, suffix, run_env in runs:
         exe = os.path.join(build, targets[b.program])
-        run = fresh_dir(os.path.join(work, "run-" + targets[b.program]))
-        print("+ %s (in %s)" % (exe, run), flush=True)
-        p = subprocess.run([exe], cwd=run, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        run = fresh_dir(os.path.join(work, "run-" + targets[b.program] + suffix))
+        print("+ %s%s (in %s)" % ("FPO_STORE=%s " % installed_store if suffix else "", exe, run), flush=True)
+        p = subprocess.run([exe], cwd=run, env=run_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                           text=True)
         sys.stdout.write(p.stdout + p.stderr)
         if p.returncode != 0 or p.stderr.strip():
             failures.append("%s:%d: %s exit %d%s" % (args.readme, b.line, b.program, p.returncode,
@@ -512,7 +520,7 @@ def cmd_installed_programs(args):
         if problem:
             failures.append(problem)
         with open(os.path.join(run, written[0]), "rb") as f:
-            images.append((b.program, f.read()))
+            images.append((b.program + suffix, f.read()))
     if len(set(i for _, i in images)) > 1:
         failures.append("the programs %s wrote different images" % ", ".join(n for n, _ in images))
     for f in failures:
@@ -588,7 +596,7 @@ def main():
     add("run-program", cmd_run_program, "name", "program", "store", "work")
     add("inline-sqlite", cmd_inline_sqlite, "fpo", "store", "work", "source")
     s = add("installed-programs", cmd_installed_programs, "build-dir", "config", "work", "generator",
-            "c-compiler", "cxx-compiler")
+            "c-compiler", "cxx-compiler", "datadir")
     s.add_argument("--sanitize-flags", default="")
     add("run-python", cmd_run_python, "block", "work", "build-dir")
     s = add("build-store", cmd_build_store, "fpo", "store", "make-script")
