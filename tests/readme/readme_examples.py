@@ -14,7 +14,8 @@ Every fenced block of such a file carries a marker comment on the line before it
   <!-- readme-test: program NAME --> a whole program, file NAME (.c or .cpp): built by the cmake
                                     block against the installed package and run with no store path
   <!-- readme-test: cmake -->       the CMakeLists.txt those programs are built with
-  <!-- readme-test: python -->      run it with the venv's python (skipped where fpotiles is missing)
+  <!-- readme-test: python -->      run it with the venv's python (skipped where fpotiles is missing);
+                                    every float32 array it makes must hold values in [0, 1)
   <!-- readme-test: skip (why) -->  not run; the reason is required
 
 A fenced block without a marker, a marker without a block, an unknown kind, a
@@ -539,6 +540,16 @@ def find_python(candidates):
     return None
 
 
+# Appended to a python block: every float32 array it made holds samples, in [0, 1).
+PYTHON_CHECK = """
+import numpy as _np
+_arrays = [(_k, _v) for _k, _v in list(globals().items()) if isinstance(_v, _np.ndarray) and _v.dtype == _np.float32]
+assert _arrays, "the block made no float32 samples"
+for _k, _v in _arrays:
+    assert _v.size and ((_v >= 0) & (_v < 1)).all(), "%s: values outside [0, 1)" % _k
+"""
+
+
 def cmd_run_python(args):
     """A python block, run with no store path; exit 77 (skipped) where no venv has fpotiles."""
     b, work = block_and_work_dir(args)
@@ -551,7 +562,7 @@ def cmd_run_python(args):
         return 77
     script = os.path.join(work, b.name + ".py")
     with open(script, "w") as f:
-        f.write("\n".join(b.lines) + "\n")
+        f.write("\n".join(b.lines) + "\n" + PYTHON_CHECK)
     env = dict(os.environ)
     env.pop("FPO_STORE", None)
     print("+ %s %s" % (python, script), flush=True)
