@@ -17,7 +17,7 @@ set(store_dir ${CMAKE_CURRENT_BINARY_DIR}/default-store)
 set(store ${store_dir}/fpo-tiles.sqlite)
 # The files whose examples run, and the name each one's tests carry (readme.NAME.block...).
 set(example_files README.md readme docs/generator.md generator docs/partitions.md partitions
-                  docs/low-level.md low_level docs/store.md store)
+                  docs/low-level.md low_level docs/store.md store docs/sampler.md sampler)
 
 # The README stays a guide: at most 200 lines, every fenced block marked.
 add_test(NAME readme.markers
