@@ -15,6 +15,9 @@
 #include <nanobind/stl/vector.h>
 
 #include <cstdint>
+#include <exception>
+#include <memory>
+#include <new>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -61,82 +64,92 @@ class PointSet {
   }
   size_t size() const { return fpo_set_size(set_); }
   uint64_t seed() const { return fpo_set_seed(set_); }
-  std::string method() const { return fpo_set_method(set_); }
+  nb::str method() const { return fpotiles::store_text(fpo_set_method(set_)); }
   int64_t set_id() const { return fpo_set_id(set_); }
   uint32_t subsets() const { return fpo_set_subset_count(set_); }
-  std::string partition_method() const { return fpo_set_partition_method(set_); }
+  nb::str partition_method() const { return fpotiles::store_text(fpo_set_partition_method(set_)); }
+  nb::str order_method() const { return fpotiles::store_text(fpo_set_order_method(set_)); }
 
  private:
   fpo_set* set_;
+};
+
+// What find() and lookup() ask for (fpo_query's fields).
+struct LookupArgs {
+  uint32_t n, seed_index, k;
+  std::optional<std::string> method, partition_method, order_method;
+  bool nearest_above, nested;
 };
 
 class Store : public fpotiles::StoreHandle {
  public:
   using StoreHandle::StoreHandle;
 
-  fpo_set* lookup_raw(uint32_t n, uint32_t seed_index, uint32_t k, const std::optional<std::string>& method,
-                      const std::optional<std::string>& partition_method, bool nearest_above) {
+  fpo_set* lookup_raw(const LookupArgs& a) {
     fpo_query query;
-    fpo_query_init(&query, n);
-    query.seed_index = seed_index;
-    query.k = k;
-    query.method = method ? method->c_str() : nullptr;
-    query.partition_method = partition_method ? partition_method->c_str() : nullptr;
-    query.missing_n = nearest_above ? FPO_MISSING_N_NEAREST_ABOVE : FPO_MISSING_N_FAIL;
+    fpo_query_init(&query, a.n);
+    query.seed_index = a.seed_index;
+    query.k = a.k;
+    query.method = a.method ? a.method->c_str() : nullptr;
+    query.partition_method = a.partition_method ? a.partition_method->c_str() : nullptr;
+    query.missing_n = a.nearest_above ? FPO_MISSING_N_NEAREST_ABOVE : FPO_MISSING_N_FAIL;
+    query.nested = a.nested ? 1 : 0;
+    query.order_method = a.order_method ? a.order_method->c_str() : nullptr;
     fpo_set* set = nullptr;
+    const Use store(*this);
     int rc;
     {
       nb::gil_scoped_release unlocked;
-      rc = fpo_store_lookup(live(), &query, &set);
+      rc = fpo_store_lookup(store.get(), &query, &set);
     }
-    check(rc, fpo_store_errmsg(live()));
+    store.check(rc);
     return set;
   }
 
-  PointsView find(uint32_t n, uint32_t seed_index, uint32_t k, const std::optional<std::string>& method,
-                  const std::optional<std::string>& partition_method, bool nearest_above) {
-    fpo_set* set = lookup_raw(n, seed_index, k, method, partition_method, nearest_above);
+  PointsView find(const LookupArgs& a) {
+    fpo_set* set = lookup_raw(a);
     PointsView view = points_view(set);  // the capsule took its own reference
     fpo_set_release(set);
     return view;
   }
 
-  PointSet* lookup(uint32_t n, uint32_t seed_index, uint32_t k, const std::optional<std::string>& method,
-                   const std::optional<std::string>& partition_method, bool nearest_above) {
-    return new PointSet(lookup_raw(n, seed_index, k, method, partition_method, nearest_above));
-  }
+  PointSet* lookup(const LookupArgs& a) { return new PointSet(lookup_raw(a)); }
 
   uint32_t count(uint32_t n, const std::optional<std::string>& method) {
     uint32_t out = 0;
-    const int rc = fpo_store_count(live(), method ? method->c_str() : nullptr, n, &out);
-    check(rc, fpo_store_errmsg(live()));  // read after the call: its message
+    const Use store(*this);
+    store.check(fpo_store_count(store.get(), method ? method->c_str() : nullptr, n, &out));
     return out;
   }
 
   std::tuple<uint32_t, uint32_t> nearest(uint32_t n, const std::optional<std::string>& method) {
     uint32_t below = 0, above = 0;
-    const int rc = fpo_store_nearest(live(), method ? method->c_str() : nullptr, n, &below, &above);
-    check(rc, fpo_store_errmsg(live()));
+    const Use store(*this);
+    store.check(fpo_store_nearest(store.get(), method ? method->c_str() : nullptr, n, &below, &above));
     return {below, above};
   }
 
-  std::vector<std::tuple<std::string, uint32_t, uint32_t, uint32_t, std::string>> catalog() {
-    fpo_catalog* catalog = nullptr;
-    const int rc = fpo_store_catalog(live(), &catalog);
-    check(rc, fpo_store_errmsg(live()));
-    std::vector<std::tuple<std::string, uint32_t, uint32_t, uint32_t, std::string>> rows;
-    for (size_t i = 0; i < fpo_catalog_size(catalog); ++i) {
-      const fpo_catalog_entry* e = fpo_catalog_entry_at(catalog, i);
-      rows.emplace_back(e->method, e->n, e->k, e->seeds, e->partition_methods);
+  // (method, n, k, seeds, partition methods) per entry.
+  nb::list catalog() {
+    fpo_catalog* raw = nullptr;
+    {
+      const Use store(*this);
+      store.check(fpo_store_catalog(store.get(), &raw));
     }
-    fpo_catalog_destroy(catalog);
+    const std::unique_ptr<fpo_catalog, void (*)(fpo_catalog*)> catalog(raw, fpo_catalog_destroy);
+    nb::list rows;
+    for (size_t i = 0; i < fpo_catalog_size(catalog.get()); ++i) {
+      const fpo_catalog_entry* e = fpo_catalog_entry_at(catalog.get(), i);
+      rows.append(nb::make_tuple(fpotiles::store_text(e->method), e->n, e->k, e->seeds,
+                                 fpotiles::store_text(e->partition_methods)));
+    }
     return rows;
   }
 
   int schema_version() {
     int version = 0;
-    const int rc = fpo_store_schema_version(live(), &version);
-    check(rc, fpo_store_errmsg(live()));
+    const Use store(*this);
+    store.check(fpo_store_schema_version(store.get(), &version));
     return version;
   }
 };
@@ -154,29 +167,43 @@ std::tuple<double, double, double, double, double> measure(PointsIn points) {
   return {q.d_min, q.d_avg, q.d_max, q.delta_min, q.delta_avg};
 }
 
-}  // namespace
+// The exception for a failed call: fpotiles.Error's subclass for the code.
+// The message may carry bytes from a damaged store that are not UTF-8.
+void raise_call_error(const CallError& e) {
+  PyObject* text =
+      PyUnicode_DecodeUTF8(e.message.data(), static_cast<Py_ssize_t>(e.message.size()), "backslashreplace");
+  if (text == nullptr) return;  // MemoryError is set
+  nb::object error = nb::module_::import_("fpotiles._errors").attr("error_for")(e.code, nb::steal(text));
+  PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
+}
 
-NB_MODULE(_core, m) {
-  m.doc() = "fpo-tiles runtime bindings (internal; use the fpotiles package)";
+void translate_exception(const std::exception_ptr& p, void*) {
+  try {
+    std::rethrow_exception(p);
+  } catch (const CallError& e) {
+    raise_call_error(e);
+  } catch (const std::bad_alloc&) {
+    raise_call_error(CallError{FPO_OUT_OF_MEMORY, "out of memory"});
+  }
+}
 
-  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
-    try {
-      std::rethrow_exception(p);
-    } catch (const CallError& e) {
-      nb::object error = nb::module_::import_("fpotiles._errors").attr("error_for")(e.code, e.message);
-      PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
-    }
-  });
+LookupArgs lookup_args(uint32_t n, uint32_t seed_index, uint32_t k, std::optional<std::string> method,
+                       std::optional<std::string> partition_method, bool nearest_above, bool nested,
+                       std::optional<std::string> order_method) {
+  return LookupArgs{
+      n, seed_index, k, std::move(method), std::move(partition_method), std::move(order_method), nearest_above, nested};
+}
 
-  m.attr("VERSION") = fpo_version();
-  m.attr("STORE_SCHEMA_VERSION") = FPO_STORE_SCHEMA_VERSION;
-  m.def("errstr", &fpo_errstr, nb::arg("code"));
-  m.def(
-      "d_max", [](size_t n) { return fpo_d_max(n); }, nb::arg("n"));
-  m.def("measure", &measure, nb::arg("points"));
-  bind_sample(m);
-  bind_sampler_api(m);
+// The path the C runtime's default-store rule gives, None when there is none.
+std::optional<std::string> c_default_store_path() {
+#if FPOTILES_HAVE_DEFAULT_STORE
+  const char* path = fpo_default_store_path();
+  if (path != nullptr) return std::string(path);
+#endif
+  return std::nullopt;
+}
 
+void bind_store(nb::module_& m) {
   nb::class_<PointSet>(m, "PointSet")
       .def_prop_ro("points", &PointSet::points, nb::rv_policy::automatic)
       .def_prop_ro("permutation", &PointSet::permutation, nb::rv_policy::automatic)
@@ -185,20 +212,50 @@ NB_MODULE(_core, m) {
       .def_prop_ro("set_id", &PointSet::set_id)
       .def_prop_ro("subsets", &PointSet::subsets)
       .def_prop_ro("partition_method", &PointSet::partition_method)
+      .def_prop_ro("order_method", &PointSet::order_method)
       .def("__len__", &PointSet::size);
 
+  const auto find = [](Store& s, uint32_t n, uint32_t seed_index, uint32_t k, std::optional<std::string> method,
+                       std::optional<std::string> partition_method, bool nearest_above, bool nested,
+                       std::optional<std::string> order_method) {
+    return s.find(lookup_args(n, seed_index, k, method, partition_method, nearest_above, nested, order_method));
+  };
+  const auto lookup = [](Store& s, uint32_t n, uint32_t seed_index, uint32_t k, std::optional<std::string> method,
+                         std::optional<std::string> partition_method, bool nearest_above, bool nested,
+                         std::optional<std::string> order_method) {
+    return s.lookup(lookup_args(n, seed_index, k, method, partition_method, nearest_above, nested, order_method));
+  };
   nb::class_<fpotiles::StoreHandle>(m, "StoreHandle");
   nb::class_<Store, fpotiles::StoreHandle>(m, "Store")
       .def(nb::init<const std::string&, bool, std::optional<size_t>>(), nb::arg("path"), nb::arg("immutable"),
            nb::arg("cache_bytes").none())
       .def("close", &Store::close)
       .def_prop_ro("closed", &Store::closed)
-      .def("find", &Store::find, nb::arg("n"), nb::arg("seed_index"), nb::arg("k"), nb::arg("method").none(),
-           nb::arg("partition_method").none(), nb::arg("nearest_above"))
-      .def("lookup", &Store::lookup, nb::arg("n"), nb::arg("seed_index"), nb::arg("k"), nb::arg("method").none(),
-           nb::arg("partition_method").none(), nb::arg("nearest_above"), nb::rv_policy::take_ownership)
+      .def("find", find, nb::arg("n"), nb::arg("seed_index"), nb::arg("k"), nb::arg("method").none(),
+           nb::arg("partition_method").none(), nb::arg("nearest_above"), nb::arg("nested"),
+           nb::arg("order_method").none())
+      .def("lookup", lookup, nb::arg("n"), nb::arg("seed_index"), nb::arg("k"), nb::arg("method").none(),
+           nb::arg("partition_method").none(), nb::arg("nearest_above"), nb::arg("nested"),
+           nb::arg("order_method").none(), nb::rv_policy::take_ownership)
       .def("count", &Store::count, nb::arg("n"), nb::arg("method").none())
       .def("nearest", &Store::nearest, nb::arg("n"), nb::arg("method").none())
       .def("catalog", &Store::catalog)
       .def("schema_version", &Store::schema_version);
+}
+
+}  // namespace
+
+NB_MODULE(_core, m) {
+  m.doc() = "fpo-tiles runtime bindings (internal; use the fpotiles package)";
+  nb::register_exception_translator(&translate_exception);
+  m.attr("VERSION") = fpo_version();
+  m.attr("STORE_SCHEMA_VERSION") = FPO_STORE_SCHEMA_VERSION;
+  m.def("errstr", &fpo_errstr, nb::arg("code"));
+  m.def(
+      "d_max", [](size_t n) { return fpo_d_max(n); }, nb::arg("n"));
+  m.def("measure", &measure, nb::arg("points"));
+  m.def("c_default_store_path", &c_default_store_path);
+  bind_sample(m);
+  bind_sampler_api(m);
+  bind_store(m);
 }

@@ -22,33 +22,88 @@ namespace nb = nanobind;
 
 namespace {
 
-using TableView = nb::ndarray<nb::numpy, const float, nb::ndim<1>, nb::c_contig>;
 using TableOut = nb::ndarray<nb::numpy, float, nb::ndim<1>, nb::c_contig>;
 
-fpo_sampler_options make_options(uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
-                                 const std::optional<std::string>& method, bool fail_on_missing, int strata) {
+// The names Python and Mitsuba use for missing_spp and strata, beside the C
+// values. The defaults are never spelled here: fpo_sampler_options_init's.
+struct Named {
+  const char* name;
+  int value;
+};
+constexpr Named kMissingSpp[] = {
+#ifdef FPO_MISSING_SPP_ROUND_UP
+    {"round-up", FPO_MISSING_SPP_ROUND_UP},
+#endif
+    {"prefix", FPO_MISSING_SPP_PREFIX},
+    {"fail", FPO_MISSING_SPP_FAIL}};
+constexpr Named kStrata[] = {{"none", FPO_STRATA_NONE}, {"pixel", FPO_STRATA_PIXEL}, {"all", FPO_STRATA_ALL}};
+
+template <size_t N>
+int value_of(const Named (&names)[N], const char* what, const std::string& name) {
+  std::string known;
+  for (const Named& n : names) {
+    if (name == n.name) return n.value;
+    known += std::string(known.empty() ? "'" : ", '") + n.name + "'";
+  }
+  fpotiles::invalid_argument(std::string(what) + " must be one of " + known + ", not '" + name + "'");
+}
+
+template <size_t N>
+std::string name_of(const Named (&names)[N], int value) {
+  for (const Named& n : names)
+    if (n.value == value) return n.name;
+  return std::to_string(value);
+}
+
+// The sampler options Python gives; an absent one keeps the C default.
+struct SamplerArgs {
+  std::optional<uint32_t> k, seeds, seed;
+  std::optional<std::string> method, missing_spp, strata;
+};
+
+// options refers to args.method: keep args alive while options is used.
+fpo_sampler_options make_options(uint32_t spp, const SamplerArgs& args) {
   fpo_sampler_options options;
   fpo_sampler_options_init(&options, spp);
-  options.k = k;
-  options.seeds = seeds;
-  options.seed = seed;
-  options.method = method ? method->c_str() : nullptr;
-  options.missing_spp = fail_on_missing ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX;
-  options.strata = strata;
+  if (args.k) options.k = *args.k;
+  if (args.seeds) options.seeds = *args.seeds;
+  if (args.seed) options.seed = *args.seed;
+  if (args.method) options.method = args.method->c_str();
+  if (args.missing_spp) options.missing_spp = value_of(kMissingSpp, "missing", *args.missing_spp);
+  if (args.strata) options.strata = value_of(kStrata, "strata", *args.strata);
   return options;
+}
+
+// fpo_sampler_options_init's defaults, by the names above.
+nb::dict sampler_defaults() {
+  fpo_sampler_options options;
+  fpo_sampler_options_init(&options, 1);
+  nb::dict d;
+  d["k"] = options.k;
+  d["seeds"] = options.seeds;
+  d["seed"] = options.seed;
+  d["method"] = options.method ? nb::cast(std::string(options.method)) : nb::none();
+  d["missing"] = name_of(kMissingSpp, options.missing_spp);
+  d["strata"] = name_of(kStrata, options.strata);
+  nb::list missing, strata;
+  for (const Named& n : kMissingSpp) missing.append(n.name);
+  for (const Named& n : kStrata) strata.append(n.name);
+  d["missing_names"] = missing;
+  d["strata_names"] = strata;
+  return d;
 }
 
 class CSampler {
  public:
-  CSampler(fpotiles::StoreHandle& store, uint32_t spp, uint32_t k, uint32_t seeds, uint32_t seed,
-           const std::optional<std::string>& method, bool fail_on_missing, int strata) {
-    const fpo_sampler_options options = make_options(spp, k, seeds, seed, method, fail_on_missing, strata);
+  CSampler(fpotiles::StoreHandle& handle, uint32_t spp, const SamplerArgs& args) {
+    const fpo_sampler_options options = make_options(spp, args);
+    const fpotiles::StoreHandle::Use store(handle);
     int rc;
     {
       nb::gil_scoped_release unlocked;
-      rc = fpo_sampler_create(store.live(), &options, &sampler_);
+      rc = fpo_sampler_create(store.get(), &options, &sampler_);
     }
-    fpotiles::check(rc, fpo_store_errmsg(store.live()));
+    store.check(rc);
   }
   CSampler(const CSampler&) = delete;
   CSampler& operator=(const CSampler&) = delete;
@@ -90,39 +145,56 @@ class CSampler {
   fpo_sampler* sampler_ = nullptr;
 };
 
-TableOut store_sample_table(fpotiles::StoreHandle& store, const std::vector<uint32_t>& spp_list, uint32_t k,
-                            uint32_t seeds, const std::optional<std::string>& method, bool fail_on_missing,
-                            int strata) {
-  const fpo_sampler_options options = make_options(1, k, seeds, 0, method, fail_on_missing, strata);
+TableOut store_sample_table(fpotiles::StoreHandle& handle, const std::vector<uint32_t>& spp_list,
+                            const SamplerArgs& args) {
+  const fpo_sampler_options options = make_options(1, args);
+  const fpotiles::StoreHandle::Use store(handle);
   size_t words = 0;
   int rc;
   {
     nb::gil_scoped_release unlocked;
-    rc = fpo_store_sample_table(store.live(), &options, spp_list.data(), spp_list.size(), nullptr, 0, &words);
+    rc = fpo_store_sample_table(store.get(), &options, spp_list.data(), spp_list.size(), nullptr, 0, &words);
   }
-  if (rc != FPO_BUFFER_TOO_SMALL) fpotiles::check(rc, fpo_store_errmsg(store.live()));
+  if (rc != FPO_BUFFER_TOO_SMALL) store.check(rc);
   auto* table = new std::vector<float>(words);
   nb::capsule owner(table, [](void* p) noexcept { delete static_cast<std::vector<float>*>(p); });
   {
     nb::gil_scoped_release unlocked;
-    rc = fpo_store_sample_table(store.live(), &options, spp_list.data(), spp_list.size(), table->data(), words, &words);
+    rc = fpo_store_sample_table(store.get(), &options, spp_list.data(), spp_list.size(), table->data(), words, &words);
   }
-  fpotiles::check(rc, fpo_store_errmsg(store.live()));
+  store.check(rc);
   return TableOut(table->data(), {table->size()}, owner);
+}
+
+SamplerArgs sampler_args(std::optional<uint32_t> k, std::optional<uint32_t> seeds, std::optional<uint32_t> seed,
+                         std::optional<std::string> method, std::optional<std::string> missing,
+                         std::optional<std::string> strata) {
+  return SamplerArgs{k, seeds, seed, std::move(method), std::move(missing), std::move(strata)};
 }
 
 }  // namespace
 
 void bind_sampler_api(nb::module_& m) {
+  using U = std::optional<uint32_t>;
+  using S = std::optional<std::string>;
   nb::class_<CSampler>(m, "CSampler")
-      .def(nb::init<fpotiles::StoreHandle&, uint32_t, uint32_t, uint32_t, uint32_t, const std::optional<std::string>&,
-                    bool, int>(),
-           nb::arg("store"), nb::arg("spp"), nb::arg("k"), nb::arg("seeds"), nb::arg("seed"), nb::arg("method").none(),
-           nb::arg("fail_on_missing"), nb::arg("strata") = 0)
+      .def(
+          "__init__",
+          [](CSampler* self, fpotiles::StoreHandle& store, uint32_t spp, U k, U seeds, U seed, S method, S missing,
+             S strata) { new (self) CSampler(store, spp, sampler_args(k, seeds, seed, method, missing, strata)); },
+          nb::arg("store"), nb::arg("spp"), nb::arg("k").none() = nb::none(), nb::arg("seeds").none() = nb::none(),
+          nb::arg("seed").none() = nb::none(), nb::arg("method").none() = nb::none(),
+          nb::arg("missing").none() = nb::none(), nb::arg("strata").none() = nb::none())
       .def("sample_2d", &CSampler::sample_2d)
       .def("sample_1d", &CSampler::sample_1d)
       .def("info", &CSampler::info)
       .def("table", &CSampler::table);
-  m.def("store_sample_table", &store_sample_table, nb::arg("store"), nb::arg("spp_list"), nb::arg("k"),
-        nb::arg("seeds"), nb::arg("method").none(), nb::arg("fail_on_missing"), nb::arg("strata") = 0);
+  m.def(
+      "store_sample_table",
+      [](fpotiles::StoreHandle& store, const std::vector<uint32_t>& spp_list, U k, U seeds, S method, S missing,
+         S strata) { return store_sample_table(store, spp_list, sampler_args(k, seeds, 0, method, missing, strata)); },
+      nb::arg("store"), nb::arg("spp_list"), nb::arg("k").none() = nb::none(), nb::arg("seeds").none() = nb::none(),
+      nb::arg("method").none() = nb::none(), nb::arg("missing").none() = nb::none(),
+      nb::arg("strata").none() = nb::none());
+  m.def("sampler_defaults", &sampler_defaults);
 }

@@ -30,6 +30,10 @@ def use_variant(name: str) -> None:
     fm.register()
 
 
+# The options these tests pin (the runtime's defaults may serve other sets).
+PLAIN = {"strata": "none", "missing_spp": "prefix"}
+
+
 def make_sampler(props_dict: dict):
     """An `fpo` sampler of the current variant, as mi.load_dict would make it."""
     return mi.load_dict({"type": "fpo", **props_dict})
@@ -47,7 +51,8 @@ def scalar():
 
 def test_llvm_lanes_are_the_library_samples(llvm, store_path):
     spp, width, height, seed, render_seed = 24, 5, 3, 4, 2  # 24: a prefix entry, cycle walking
-    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "seed": seed, "width": width})
+    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "seed": seed, "width": width,
+                            "samples_per_pass": spp, **PLAIN})
     lanes = width * height * spp
     sampler.seed(render_seed, lanes)
     calls = [sampler.next_2d(), sampler.next_1d(), sampler.next_2d(), sampler.next_1d()]
@@ -56,7 +61,7 @@ def test_llvm_lanes_are_the_library_samples(llvm, store_path):
     lane = np.arange(lanes)
     pixel, j = lane // spp, lane % spp
     with fpotiles.Store(store_path) as store:
-        ref = store.sampler(spp, seed=seed + render_seed)
+        ref = store.sampler(spp, seed=seed + render_seed, strata="none", missing="prefix")
     for dim, got in enumerate(calls):
         if dim % 2 == 0:
             want = ref.sample_2d(pixel % width, pixel // width, j, dim)
@@ -68,12 +73,12 @@ def test_llvm_lanes_are_the_library_samples(llvm, store_path):
 
 def test_llvm_passes(llvm, store_path):
     spp, per_pass = 16, 4
-    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "samples_per_pass": per_pass})
+    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "samples_per_pass": per_pass, **PLAIN})
     pixels = 6
     sampler.seed(0, pixels * per_pass)
     lane = np.arange(pixels * per_pass)
     with fpotiles.Store(store_path) as store:
-        ref = store.sampler(spp)
+        ref = store.sampler(spp, strata="none", missing="prefix")
     for p in range(spp // per_pass):
         got = sampler.next_2d()
         want = ref.sample_2d(lane // per_pass, 0, p * per_pass + lane % per_pass, 0)
@@ -83,9 +88,9 @@ def test_llvm_passes(llvm, store_path):
 
 def test_scalar_calls_are_the_library_samples(scalar, store_path):
     spp = 16
-    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "seed": 3})
+    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "seed": 3, **PLAIN})
     with fpotiles.Store(store_path) as store:
-        ref = store.sampler(spp, seed=3)
+        ref = store.sampler(spp, seed=3, strata="none", missing="prefix")
     for pixel_seed in (0, 7, 123456):
         sampler.seed(pixel_seed)
         for j in range(spp):
@@ -101,7 +106,7 @@ def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, stra
     from fpotiles.sampler import PIXEL_DIM
     spp, width, height, seed, render_seed = 24, 5, 3, 4, 2  # 24: cycle walking
     sampler = make_sampler({"store": str(strata_store_path), "sample_count": spp, "seed": seed, "width": width,
-                            "strata": strata})
+                            "strata": strata, "samples_per_pass": spp})
     lanes = width * height * spp
     sampler.seed(render_seed, lanes)
     calls = [sampler.next_2d(), sampler.next_1d(), sampler.next_2d(), sampler.next_2d()]
@@ -151,7 +156,8 @@ def test_llvm_cornell_box_unbiased_and_better_than_independent(llvm, store_path,
     size, spp, seeds = 64, 16, range(8)
     ref = np.array(mi.render(cornell({"type": "independent", "sample_count": 256}, size), seed=1000))
     store = store_path if strata == "none" else strata_store_path
-    samplers = {"fpo": {"type": "fpo", "store": str(store), "sample_count": spp, "width": size, "strata": strata},
+    samplers = {"fpo": {"type": "fpo", "store": str(store), "sample_count": spp, "width": size, "strata": strata,
+                        "missing_spp": "prefix"},
                 "independent": {"type": "independent", "sample_count": spp}}
     mean, se, mse = {}, {}, {}
     for name, props in samplers.items():
@@ -170,7 +176,7 @@ def test_llvm_cornell_box_unbiased_and_better_than_independent(llvm, store_path,
 
 def test_scalar_cornell_box_renders(scalar, store_path):
     size, spp = 12, 4
-    img = np.array(mi.render(cornell({"type": "fpo", "store": str(store_path), "sample_count": spp}, size)))
+    img = np.array(mi.render(cornell({"type": "fpo", "store": str(store_path), "sample_count": spp, **PLAIN}, size)))
     ind = np.array(mi.render(cornell({"type": "independent", "sample_count": 64}, size)))
     assert img.shape == ind.shape and np.all(np.isfinite(img))
     se = np.sqrt(((img - ind) ** 2).sum()) / img.size

@@ -12,8 +12,12 @@ from fpotiles import _core
 from conftest import run
 
 
+# The options these tests pin (the runtime's defaults may serve other sets).
+PLAIN = dict(strata="none", missing="prefix")
+
+
 def c_sampler(store: fpotiles.Store, spp: int, k: int = 1, seed: int = 0):
-    return _core.CSampler(store._store, spp, k, 0, seed, None, False)
+    return _core.CSampler(store._store, spp, k=k, seed=seed, **PLAIN)
 
 
 def random_lanes(rng, spp: int, n: int = 4000):
@@ -25,7 +29,7 @@ def random_lanes(rng, spp: int, n: int = 4000):
 @pytest.mark.parametrize("spp,k,seed", [(16, 1, 0), (64, 1, 3), (24, 1, 7), (5, 1, 1), (16, 4, 9), (1, 1, 2)])
 def test_equals_library_sampler_bit_for_bit(store_path, spp, k, seed):
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(spp, seed=seed, k=k)
+        sampler = store.sampler(spp, seed=seed, k=k, **PLAIN)
         c = c_sampler(store, spp, k, seed)
     assert sampler.info == c.info() and sampler.info["spp"] == spp
     px, py, j, d = random_lanes(np.random.default_rng(spp * 31 + k), spp)
@@ -41,7 +45,7 @@ def test_small_coordinates_and_header_calls_agree(store_path):
     """Pixels, indices and dimensions as renderers use them (small, dense),
     against the header's one-sample functions."""
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(24, seed=5)
+        sampler = store.sampler(24, seed=5, **PLAIN)
     px, py, j, d = np.meshgrid(np.arange(8), np.arange(5), np.arange(24), np.arange(6), indexing="ij")
     xy = sampler.sample_2d(px, py, j, d)
     x = sampler.sample_1d(px, py, j, d)
@@ -54,7 +58,7 @@ def test_small_coordinates_and_header_calls_agree(store_path):
 
 def test_broadcasting(store_path):
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(16)
+        sampler = store.sampler(16, **PLAIN)
     px = np.arange(7)[:, None, None]
     j = np.arange(16)[None, :, None]
     d = np.arange(3)[None, None, :]
@@ -69,7 +73,7 @@ def test_broadcasting(store_path):
 
 def test_pixel_pattern_is_a_shifted_stored_set_and_1d_is_stratified(store_path):
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(64)
+        sampler = store.sampler(64, **PLAIN)
         stored = [fpotiles.measure(store.find(64, s)).d_min for s in range(store.count(64))]
     for pixel in range(5):
         points = sampler.sample_2d(pixel, 3, np.arange(64), 2).astype(np.float64)
@@ -83,7 +87,7 @@ def test_pixel_pattern_is_a_shifted_stored_set_and_1d_is_stratified(store_path):
 def test_dimensions_and_pixels_are_decorrelated_and_uniform(store_path):
     """Mean and cross-dimension product over many pixels: within 4 standard errors."""
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(16, seed=11)
+        sampler = store.sampler(16, seed=11, **PLAIN)
     px = np.arange(4096)[:, None]
     a = sampler.sample_2d(px, 0, np.arange(16), 0).reshape(-1, 2).astype(np.float64)
     b = sampler.sample_2d(px, 0, np.arange(16), 1).reshape(-1, 2).astype(np.float64)
@@ -95,23 +99,21 @@ def test_dimensions_and_pixels_are_decorrelated_and_uniform(store_path):
 
 def test_errors(store_path, tmp_path):
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(16)
-        with pytest.raises(fpotiles.InvalidArgumentError, match="not below spp"):
-            sampler.sample_2d(0, 0, np.array([3, 16]), 0)
+        sampler = store.sampler(16, **PLAIN)
         with pytest.raises(fpotiles.InvalidArgumentError):
             sampler.sample_1d(0, 0, -1, 0)
         with pytest.raises(TypeError):
             sampler.sample_2d(0.5, 0, 0, 0)
         with pytest.raises(fpotiles.NotFoundError) as missing:
-            store.sampler(24, missing="fail")
+            store.sampler(24, missing="fail", strata="none")
         assert missing.value.code == 1
         with pytest.raises(fpotiles.NotFoundError):
-            store.sampler(300)  # nothing stored above 256
+            store.sampler(300, **PLAIN)  # nothing stored above 256
         with pytest.raises(fpotiles.InvalidArgumentError):
-            store.sampler(0)
+            store.sampler(0, **PLAIN)
         with pytest.raises(fpotiles.PartitionNotFoundError):
-            store.sampler(8, k=8)
-        table = store.sample_table([16, 64])
+            store.sampler(8, k=8, **PLAIN)
+        table = store.sample_table([16, 64], **PLAIN)
     assert not table.flags.writeable
     with pytest.raises(fpotiles.InvalidArgumentError, match="no entry for spp = 32"):
         fpotiles.Sampler(table, 32)
@@ -129,17 +131,18 @@ def test_errors(store_path, tmp_path):
     from_file = fpotiles.Sampler(path, 64, seed=2)
     with fpotiles.Store(store_path) as store:
         assert np.array_equal(from_file.sample_2d(np.arange(9), 1, 5, 3),
-                              store.sampler(64, seed=2).sample_2d(np.arange(9), 1, 5, 3))
+                              store.sampler(64, seed=2, **PLAIN).sample_2d(np.arange(9), 1, 5, 3))
 
 
 def test_fpo_export_table_is_store_sample_table(store_path, fpo_exe, tmp_path):
     out = tmp_path / "table.bin"
-    run(fpo_exe, "export", "--store", store_path, "--format", "table", "--spp", "5,16,24,64", "--out", out)
+    run(fpo_exe, "export", "--store", store_path, "--format", "table", "--spp", "5,16,24,64", "--out", out,
+        "--strata", "none")
     with fpotiles.Store(store_path) as store:
-        table = store.sample_table([64, 5, 24, 16, 16])  # any order, duplicates ignored
+        table = store.sample_table([64, 5, 24, 16, 16], **PLAIN)  # any order, duplicates ignored
         assert fpotiles.read_table(out).tobytes() == table.tobytes()
         for spp in (5, 16, 24, 64):
             from_file = fpotiles.Sampler(out, spp, seed=8)
-            lib = store.sampler(spp, seed=8)
+            lib = store.sampler(spp, seed=8, **PLAIN)
             px, j = np.arange(20)[:, None], np.arange(spp)
             assert np.array_equal(from_file.sample_2d(px, 3, j, 1), lib.sample_2d(px, 3, j, 1))

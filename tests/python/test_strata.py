@@ -13,15 +13,12 @@ from fpotiles import _core
 from fpotiles.sampler import PIXEL_DIM
 from conftest import run
 
-STRATA = {"pixel": 1, "all": 2}
-
-
 @pytest.mark.parametrize("strata", ["pixel", "all"])
 @pytest.mark.parametrize("spp,seed", [(16, 0), (24, 5), (64, 3)])
 def test_equals_library_sampler_bit_for_bit(strata_store_path, strata, spp, seed):
     with fpotiles.Store(strata_store_path) as store:
         sampler = store.sampler(spp, seed=seed, strata=strata)
-        c = _core.CSampler(store._store, spp, 1, 0, seed, None, False, STRATA[strata])
+        c = _core.CSampler(store._store, spp, seed=seed, missing="prefix", strata=strata)
     assert sampler.info == c.info() and sampler.info["n"] == spp
     assert sampler.flags == (8 if strata == "pixel" else 16)
     rng = np.random.default_rng(spp + seed)
@@ -63,7 +60,7 @@ def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
         assert np.array_equal(from_file.sample_2d(px, 3, j, PIXEL_DIM),
                               store.sampler(24, seed=4, strata="all").sample_2d(px, 3, j, PIXEL_DIM))
         # Without strata the same store serves toroidal shifts of any FPO set (version 1).
-        assert store.sample_table([16])[0] == 1
+        assert store.sample_table([16], strata="none")[0] == 1
         with pytest.raises(fpotiles.NotFoundError, match="prefix of a larger n-rooks set") as e:
             store.sampler(32, strata="pixel")  # only n = 64 above: a prefix is not n-rooks
         assert e.value.code == 1
@@ -72,7 +69,7 @@ def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
         with pytest.raises(fpotiles.InvalidArgumentError):
             store.sampler(16, strata="rows")
         with pytest.raises(fpotiles.InvalidArgumentError, match="k >= 2"):
-            store.sampler(16, strata="all", k=2)
+            store.sampler(16, strata="all", k=2, missing="prefix")
     broken = table.copy()
     broken[0] = 1  # a version-1 reader would serve the toroidal shift
     with pytest.raises(fpotiles.InvalidArgumentError, match="rule 2"):

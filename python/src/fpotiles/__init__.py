@@ -7,7 +7,7 @@ fpo-tiles sampler over numpy arrays. ``fpotiles.mitsuba`` registers the
 sampler with Mitsuba 3.
 
     >>> import fpotiles
-    >>> with fpotiles.Store("fpo-tiles.sqlite") as store:
+    >>> with fpotiles.Store() as store:              # the default store, or Store("my-store.fpo")
     ...     points = store.find(1024)            # (1024, 2) float64, read-only
     ...     q = fpotiles.measure(points)          # q.delta_min, q.delta_avg, ...
 
@@ -17,23 +17,24 @@ carrying the library's ``code`` and ``message``.
 from __future__ import annotations
 
 import os
+import pathlib
 from typing import List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
-from . import _core
+from . import _args, _core
 from ._errors import (BufferTooSmallError, BusyError, CannotOpenError, CorruptError, Error, InternalError,
                       InvalidArgumentError, InvalidHandleError, NotAStoreError, NotFoundError,
-                      OutOfMemoryError, PartitionNotFoundError, UnsupportedVersionError)
-from .sampler import Sampler, check_table, read_table
+                      OrderNotFoundError, OutOfMemoryError, PartitionNotFoundError, UnsupportedVersionError)
+from .sampler import SAMPLER_DEFAULTS, Sampler, check_table, read_table
 
 __all__ = [
-    "Store", "PointSet", "CatalogEntry", "Quality", "measure", "d_max", "version",
-    "Sampler", "check_table", "read_table",
+    "Store", "PointSet", "CatalogEntry", "Quality", "measure", "d_max", "version", "default_store_path",
+    "Sampler", "check_table", "read_table", "SAMPLER_DEFAULTS",
     "Error", "NotFoundError", "InvalidArgumentError", "InvalidHandleError", "CannotOpenError",
     "NotAStoreError", "UnsupportedVersionError", "CorruptError", "OutOfMemoryError", "InternalError",
-    "PartitionNotFoundError", "BufferTooSmallError", "BusyError",
+    "PartitionNotFoundError", "BufferTooSmallError", "OrderNotFoundError", "BusyError",
 ]
 
 __version__ = "0.1.0"
@@ -90,40 +91,28 @@ Attributes (read-only):
 """
 
 
-def _method_arg(method: Optional[str]) -> Optional[str]:
-    if method is not None and not isinstance(method, str):
-        raise TypeError(f"method must be a str or None, not {type(method).__name__}")
-    return method
+_BUNDLED_STORE = pathlib.Path(__file__).resolve().parent / "data" / "default-store.fpo"
 
 
-def _missing_arg(missing: str) -> bool:
-    if missing not in ("prefix", "fail"):
-        raise InvalidArgumentError(2, f"missing must be 'prefix' or 'fail', not {missing!r}")
-    return missing == "fail"
-
-
-_STRATA = {"none": 0, "pixel": 1, "all": 2}
-
-
-def _strata_arg(strata: str) -> int:
-    if strata not in _STRATA:
-        raise InvalidArgumentError(2, f"strata must be 'none', 'pixel' or 'all', not {strata!r}")
-    return _STRATA[strata]
-
-
-def _uint32(name: str, value: int, low: int = 0) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be an int, not {type(value).__name__}")
-    if not low <= int(value) <= 0xFFFFFFFF:
-        raise InvalidArgumentError(2, f"{name} must be in {low} .. 4294967295 (got {value})")
-    return int(value)
+def default_store_path() -> Optional[str]:
+    """The store :class:`Store` opens without a path: ``$FPO_STORE`` when set
+    and not empty (that path alone, whether it exists or not), else the store
+    bundled in this package (``fpotiles/data/default-store.fpo``), else the
+    runtime library's default store (``fpo_default_store_path()``); None when
+    there is none."""
+    env = os.environ.get("FPO_STORE")
+    if env:
+        return env
+    if _BUNDLED_STORE.is_file():
+        return str(_BUNDLED_STORE)
+    return _core.c_default_store_path()
 
 
 class Store:
     """An fpo-tiles store (the SQLite file ``fpo generate`` writes), opened read-only.
 
     Args:
-        path: the store file.
+        path: the store file; None: the default store (:func:`default_store_path`).
         immutable: the file is on read-only media and nobody changes it while
             it is open (SQLite ``immutable=1``, no locking).
         cache_bytes: bound of the decoded-set cache (default 4 MiB; 0 disables it).
@@ -131,25 +120,41 @@ class Store:
     Raises:
         CannotOpenError, NotAStoreError, UnsupportedVersionError, CorruptError:
             as ``fpo_store_open()`` reports them.
+        NotFoundError: no path given and no default store exists.
+        InvalidArgumentError: an empty path, or one with a NUL character.
 
     A store is a context manager; :meth:`close` (or leaving the ``with``) frees
     the connection. Arrays returned earlier stay valid after closing.
-    Lookups release the GIL, so threads may share a store.
+    Lookups release the GIL, so threads may share a store; :meth:`close`
+    while another thread is in a call takes effect for every later call, and
+    the connection is freed when the calls in flight have ended.
     """
 
-    def __init__(self, path: Union[str, "os.PathLike[str]"], *, immutable: bool = False,
+    def __init__(self, path: Union[str, "os.PathLike[str]", None] = None, *, immutable: bool = False,
                  cache_bytes: Optional[int] = None) -> None:
-        self._path = os.fspath(path)
-        self._store = _core.Store(self._path, bool(immutable), cache_bytes)
+        if path is None:
+            path = default_store_path()
+            if path is None:
+                raise NotFoundError(1, "no default store: pass a path, set $FPO_STORE, or make one with "
+                                       "scripts/make-default-store")
+        self._path = _args.path("store", path)
+        cache = None if cache_bytes is None else _args.uint64("cache_bytes", cache_bytes)
+        self._store = _core.Store(self._path, bool(immutable), cache)
 
     @property
     def path(self) -> str:
         """The path the store was opened from."""
         return self._path
 
+    def _query(self, n: int, seed_index: int, k: int, method: Optional[str], partition_method: Optional[str],
+               nearest_above: bool, nested: bool, order_method: Optional[str]) -> tuple:
+        return (_args.uint32("n", n), _args.uint32("seed_index", seed_index), _args.uint32("k", k),
+                _args.text("method", method), _args.text("partition_method", partition_method),
+                bool(nearest_above), bool(nested), _args.text("order_method", order_method))
+
     def find(self, n: int, seed_index: int = 0, k: int = 1, method: Optional[str] = None, *,
-             partition_method: Optional[str] = None,
-             nearest_above: bool = False) -> npt.NDArray[np.float64]:
+             partition_method: Optional[str] = None, nearest_above: bool = False, nested: bool = False,
+             order_method: Optional[str] = None) -> npt.NDArray[np.float64]:
         """The set of ``n`` points at ``seed_index`` as an (n, 2) float64 array.
 
         The array is a read-only view of the runtime's decoded set (no copy);
@@ -165,22 +170,31 @@ class Store:
             partition_method: ``"greedy"`` or ``"refined"``; None: the best present.
             nearest_above: when n is not stored use the smallest stored n' > n
                 (the array then has n' rows) instead of raising.
+            nested: the points in a stored nested order (``fpo order``,
+                ``fpo generate --progressive``): every power-of-two prefix is a
+                well-spaced set; only sets with such an order count (k = 1).
+            order_method: with nested, ``"greedy"``, ``"halving"`` or
+                ``"progressive"``; None: the best present.
 
         Raises:
             NotFoundError: no set of n points (the message names the nearest
                 stored n below and above), or no such seed index.
             PartitionNotFoundError: the set has no partition into k subsets.
+            OrderNotFoundError: nested, and no set of n (or above, with
+                nearest_above) has a nested order.
             CorruptError: the set's stored data break the format.
         """
-        return self._store.find(_uint32("n", n), _uint32("seed_index", seed_index), _uint32("k", k),
-                                _method_arg(method), _method_arg(partition_method), bool(nearest_above))
+        return self._store.find(*self._query(n, seed_index, k, method, partition_method, nearest_above, nested,
+                                             order_method))
 
     def lookup(self, n: int, seed_index: int = 0, k: int = 1, method: Optional[str] = None, *,
-               partition_method: Optional[str] = None, nearest_above: bool = False) -> PointSet:
+               partition_method: Optional[str] = None, nearest_above: bool = False, nested: bool = False,
+               order_method: Optional[str] = None) -> PointSet:
         """Like :meth:`find`, but returns a :class:`PointSet` with the set's
-        metadata (seed, method, set_id, subsets, permutation) beside its points."""
-        return self._store.lookup(_uint32("n", n), _uint32("seed_index", seed_index), _uint32("k", k),
-                                  _method_arg(method), _method_arg(partition_method), bool(nearest_above))
+        metadata (seed, method, set_id, subsets, permutation, order_method)
+        beside its points."""
+        return self._store.lookup(*self._query(n, seed_index, k, method, partition_method, nearest_above, nested,
+                                               order_method))
 
     def catalog(self) -> List[CatalogEntry]:
         """What the store holds: one entry per (method, n, k), ordered by
@@ -192,52 +206,58 @@ class Store:
         """The number of distinct seeds stored for n (and method; None = any
         FPO method): the valid seed indices are 0 .. count - 1; 0 when n is
         not stored."""
-        return self._store.count(_uint32("n", n), _method_arg(method))
+        return self._store.count(_args.uint32("n", n), _args.text("method", method))
 
     def nearest(self, n: int, method: Optional[str] = None) -> Tuple[int, int]:
         """The nearest stored n strictly below and above n (and method), 0
         where there is none, as (below, above)."""
-        return self._store.nearest(_uint32("n", n), _method_arg(method))
+        return self._store.nearest(_args.uint32("n", n), _args.text("method", method))
 
-    def sample_table(self, spp: Union[int, Sequence[int]], *, k: int = 1, seeds: int = 0,
-                     method: Optional[str] = None, missing: str = "prefix",
-                     strata: str = "none") -> npt.NDArray[np.float32]:
+    def sample_table(self, spp: Union[int, Sequence[int]], *, k: Optional[int] = None,
+                     seeds: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
+                     strata: Optional[str] = None) -> npt.NDArray[np.float32]:
         """A sampler table (the float32 layout of ``fpo/sample.h``) serving
         every spp given, from ``fpo_store_sample_table()``: the bytes of
         ``fpo export --format table``. Read-only.
 
+        Every option left at None takes the runtime's default
+        (``fpo_sampler_options_init()``, listed in :data:`SAMPLER_DEFAULTS`).
+
         Args:
-            spp: one spp or several (1 .. 65536 each).
+            spp: one spp or a sequence of them (ints, 1 .. 65536 each).
             k: 1: whole stored sets of n = spp points; >= 2: the k subsets of
                 stored sets of n = spp * k split into k.
             seeds: use at most this many stored seeds (0: all).
-            method: set method; None: any FPO method.
-            missing: ``"prefix"``: a spp the store lacks is served by the first
-                spp points of the next larger stored sets (flag
-                FPO_SAMPLE_FLAG_PREFIX); ``"fail"``: raise NotFoundError.
+            method: set method; None: the default for the strata setting
+                (``"fpo-nrooks"`` with strata, plain FPO without).
+            missing: what a spp the store lacks gets: ``"round-up"``: the
+                whole sets of the smallest stored n > spp (the entry serves
+                that n); ``"prefix"``: the first spp points of the next larger
+                stored sets (flag FPO_SAMPLE_FLAG_PREFIX); ``"fail"``: raise
+                NotFoundError.
             strata: ``"none"``; ``"pixel"`` or ``"all"``: serve n-rooks sets
-                (method ``"fpo-nrooks"`` unless ``method`` names another) with
-                the stratum-keeping shift on the pixel dimension
+                with the stratum-keeping shift on the pixel dimension
                 (0xffffffff) or on every 2D dimension, so that a pixel's
                 samples of such a dimension are exactly n-rooks (fpo.h,
-                "Strata"). Every spp needs n-rooks sets of exactly spp
-                points (else NotFoundError: a prefix is not n-rooks).
+                "Strata"). A prefix of a larger n-rooks set is not n-rooks.
         """
-        spp_list = [int(spp)] if isinstance(spp, (int, np.integer)) else [int(s) for s in spp]
-        table = _core.store_sample_table(self._store, [_uint32("spp", s) for s in spp_list], _uint32("k", k),
-                                         _uint32("seeds", seeds), _method_arg(method), _missing_arg(missing),
-                                         _strata_arg(strata))
+        table = _core.store_sample_table(self._store, _args.uint32_list("spp", spp, 1), **_options(
+            k=k, seeds=seeds, method=method, missing=missing, strata=strata))
         return check_table(table)
 
-    def sampler(self, spp: int, *, seed: int = 0, k: int = 1, seeds: int = 0, method: Optional[str] = None,
-                missing: str = "prefix", strata: str = "none") -> "Sampler":
+    def sampler(self, spp: int, *, seed: Optional[int] = None, k: Optional[int] = None,
+                seeds: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
+                strata: Optional[str] = None) -> "Sampler":
         """The library's sampler (``fpo_sampler_create()``) for ``spp`` as a
         vectorized :class:`Sampler` over its table: the same samples as the
         C call ``fpo_sampler_sample_2d()``, for numpy arrays of pixels.
-        Arguments as for :meth:`sample_table`; ``seed`` is the sampler seed."""
-        c = _core.CSampler(self._store, _uint32("spp", spp), _uint32("k", k), _uint32("seeds", seeds),
-                           _uint32("seed", seed), _method_arg(method), _missing_arg(missing), _strata_arg(strata))
-        return Sampler(c.table(), spp, seed, info=c.info())
+        Arguments as for :meth:`sample_table` (None: the runtime's default);
+        ``seed`` is the sampler seed. ``sampler.spp`` is the spp served: with
+        ``missing="round-up"`` the stored n that served a missing spp."""
+        c = _core.CSampler(self._store, _args.uint32("spp", spp, 1), seed=_args.optional_uint32("seed", seed),
+                           **_options(k=k, seeds=seeds, method=method, missing=missing, strata=strata))
+        info = c.info()
+        return Sampler._trusted(c.table(), info["spp"], info["seed"], info)
 
     def schema_version(self) -> int:
         """The store's schema version (``PRAGMA user_version``)."""
@@ -285,4 +305,12 @@ def measure(points: npt.ArrayLike) -> Quality:
 
 def d_max(n: int) -> float:
     """sqrt(2 / (sqrt(3) n)), the mindist of the hexagonal packing of n points."""
-    return _core.d_max(_uint32("n", n))
+    return _core.d_max(_args.uint32("n", n))
+
+
+def _options(*, k: object, seeds: object, method: object, missing: object, strata: object) -> dict:
+    """The sampler options as _core takes them, checked; None keeps the default."""
+    return dict(k=_args.optional_uint32("k", k), seeds=_args.optional_uint32("seeds", seeds),
+                method=_args.text("method", method),
+                missing=_args.choice("missing", missing, SAMPLER_DEFAULTS["missing_names"]),
+                strata=_args.choice("strata", strata, SAMPLER_DEFAULTS["strata_names"]))

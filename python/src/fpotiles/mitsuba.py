@@ -5,320 +5,428 @@
     mi.set_variant("llvm_ad_rgb")           # or scalar_rgb, or another variant
     import fpotiles.mitsuba
     fpotiles.mitsuba.register()             # for the variant set now
-    scene = mi.load_dict({..., "sampler": {"type": "fpo", "store": "fpo-tiles.sqlite",
-                                           "sample_count": 16}})
+    scene = mi.load_dict({..., "sampler": {"type": "fpo", "sample_count": 16}})
 
-Properties:
-    store (str): an fpo-tiles store; the sample table is built from it for
-        each spp rendered (``Store.sample_table``). Or ``table`` (str): a table
-        file written by ``fpo export --format table``.
-    sample_count (int, default 4): spp, as for every Mitsuba sampler.
-    k (int, default 1): with a store, >= 2 serves the k subsets of stored
-        sets of spp * k points split into k (``Store.sample_table(k=...)``).
-    method (str, default: any FPO method; "fpo-nrooks" with strata): with a
-        store, serve the sets of this method.
-    strata (str, default "none"): with a store, "pixel" or "all" serves
-        n-rooks sets with the stratum-keeping shift (sample.h, "2D with
-        strata") on the film position or on every 2D dimension, so that a
-        pixel's spp film positions (and, with "all", every 2D dimension's
-        samples) are exactly n-rooks. With a table file, the table's entry
-        flags decide.
+Properties (each checked when the plugin is created: a bad value, a store
+that does not open or cannot serve the spp raises there, not at render):
+    store (str): an fpo-tiles store; or ``table`` (str): a table file written
+        by ``fpo export --format table``. Neither: the default store
+        (:func:`fpotiles.default_store_path`).
+    sample_count (int, default 4): spp requested. With a store and
+        ``missing_spp`` "round-up" a spp the store lacks is served by the
+        smallest stored n above, and ``sample_count()`` reports that n (as
+        Mitsuba's own samplers round their counts).
+    k, method, strata, missing_spp (with a store; default: the runtime's,
+        :data:`fpotiles.SAMPLER_DEFAULTS`): as for ``Store.sampler`` (k >= 2:
+        subsets of partitioned sets; strata "none", "pixel", "all";
+        missing_spp "round-up", "prefix", "fail"). With a table file its
+        entry flags decide.
     seed (int, default 0): the sampler seed, added (mod 2^32) to the seed that
         ``mi.render(seed=...)`` passes.
-    samples_per_pass (int, default sample_count): must equal the integrator's
-        ``samples_per_pass`` when that is set (Python samplers cannot read it).
+    samples_per_pass (int): the samples per pixel and pass to assume before
+        an integrator says (``set_samples_per_wavefront``); the integrator's
+        value always wins, so rendering in passes (the integrator's
+        ``samples_per_pass``) gives the same samples as one pass.
     width (int, default 0): the film width in pixels. With it, lane pixel p is
         pixel (p mod width, p div width) of the C sampler (relative to the
         crop window); without it, pixel (p, 0).
 
 What each call returns. JIT variants (``llvm_*``, ``cuda_*``) run one
 wavefront: lane l of ``seed(s, W)`` is pixel p = l div P and sample
-j = pass * P + (l mod P), P = samples_per_pass, pass the number of
-``advance()`` calls since ``seed``. Scalar variants seed once per pixel with
-Mitsuba's per-pixel seed value q: pixel (q, 0), and sample j counts the
-``advance()`` calls since that seed. The d-th ``next_1d``/``next_2d`` call
-since the last ``seed``/``advance`` is dimension d (1D and 2D calls share
-the counter). With a strata entry (``strata`` "pixel" or "all") the counter
-starts at the pixel dimension 0xffffffff instead of 0: the first call, which
-is Mitsuba's film position, is PixelSampler's ``get_pixel_2d()`` and the
-d-th call after it is dimension d - 1, as in pbrt-v4's flow. Each call returns
-exactly ``fpo_sample_2d`` / ``fpo_sample_1d``
-of sample.h for (table entry of spp, px, py, j, d, seed) - the C sampler's
-samples - computed in JIT variants by Dr.Jit array operations (a gather from
-the table, uint32 hashes, selects; traced loops keep the dimension counter as
-loop state) and in scalar variants by the compiled header.
+j = pass * P + (l mod P), P the samples per wavefront that the integrator set
+(``set_samples_per_wavefront``, 1 by default as for every Mitsuba sampler),
+pass the number of ``advance()`` calls since ``seed``. Scalar variants seed
+once per pixel with Mitsuba's per-pixel seed value q: pixel (q, 0), and
+sample j counts the ``advance()`` calls since that seed. The d-th
+``next_1d``/``next_2d`` call since the last ``seed``/``advance`` is dimension
+d (1D and 2D calls share the counter). With a strata entry the counter starts
+at the pixel dimension 0xffffffff instead of 0: the first call, Mitsuba's
+film position, is PixelSampler's ``get_pixel_2d()`` and the d-th call after it
+is dimension d - 1. Each call returns exactly ``fpo_sample_2d`` /
+``fpo_sample_1d`` of sample.h for (table entry of spp, px, py, j, d, seed),
+computed in JIT variants by Dr.Jit array operations (the header's formulas
+from the constants below, which a test compares with the header) and in
+scalar variants by the compiled header.
 """
 from __future__ import annotations
 
+import ctypes
 import os
-from typing import Any, Dict, Optional
+import types
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
-from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, PIXEL_DIM, Sampler as _NumpySampler, check_table,
+from . import _args
+from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, PIXEL_DIM, SAMPLER_DEFAULTS, Sampler as _NumpySampler,
                       read_table, table_entries)
 
-# sample.h constants (the specification; tests compare with the C functions).
-_G = 0x9E3779B9
+# ---- sample.h's constants, as data (tests/python/test_sample_spec.py parses
+# the header and compares) -----------------------------------------------------
+
+_GOLDEN = 0x9E3779B9
+#: pixel_key and dim_key add (px, py, dim) + multiple * GOLDEN.
+_KEY_MULTIPLES = (2, 3, 4)
 _SALT_U = 0x68E31DA4
 _SALT_V = 0xB5297A4D
 _BELOW_ONE = 1.0 - 2.0 ** -24
 _M32 = 0xFFFFFFFF
 
+#: mix(x), step by step: ("xorshr", s) is x ^= x >> s; ("mul", c) is x *= c.
+_MIX_STEPS = (("xorshr", 17), ("mul", 0xED5AD4BB), ("xorshr", 11), ("mul", 0xAC4C1B51),
+              ("xorshr", 15), ("mul", 0x31848BAB), ("xorshr", 14))
 
-class _Shared:
-    """Tables per spp, kept outside the sampler's attributes so that Dr.Jit
-    never treats them as loop state (only the per-lane keys and counters are)."""
+#: One round of permute on i with key p and mask m: ("xorkey", s) is
+#: i ^= p >> s; ("mul", c) is i *= c; ("mulodd", s) is i *= 1 | (p >> s);
+#: ("xormasked", s) is i ^= (i & m) >> s; ("and",) is i &= m; ("xorshr", s)
+#: is i ^= i >> s.
+_PERMUTE_ROUND = (("xorkey", 0), ("mul", 0xE170893D), ("xorkey", 16), ("xormasked", 4), ("xorkey", 8),
+                  ("mul", 0x0929EB3F), ("xorkey", 23), ("xormasked", 1), ("mulodd", 27), ("mul", 0x6935FA69),
+                  ("xormasked", 11), ("mul", 0x74DCB303), ("xormasked", 2), ("mul", 0x9E501CC3),
+                  ("xormasked", 2), ("mul", 0xC860A3DF), ("and",), ("xorshr", 5))
 
-    def __init__(self, store: Optional[str], table_path: Optional[str], k: int, method: Optional[str],
-                 strata: str = "none") -> None:
-        self.store = store
-        self.k = k
-        self.method = method
-        self.strata = strata
-        self.table_path = table_path
-        self.numpy_tables: Dict[int, np.ndarray] = {}
-        self.jit_tables: Dict[int, Any] = {}
-
-    def table(self, spp: int) -> np.ndarray:
-        if spp not in self.numpy_tables:
-            if self.table_path is not None:
-                table = read_table(self.table_path)
-            else:
-                from . import Store
-                with Store(self.store) as store:
-                    table = store.sample_table([spp], k=self.k, method=self.method, strata=self.strata)
-            self.numpy_tables[spp] = table
-        return self.numpy_tables[spp]
+#: permute's rotation r = ((p >> 16) * l) >> 16.
+_ROTATION_SHIFT = 16
+#: The set: s = ((((a & 0xff) << 8) | (b & 0xff)) * S) >> 16.
+_SET_BITS = 8
+#: A hash word's 24 high bits as a float in [0, 1): (w >> 8) * 2^-24.
+_UNIT_SHIFT = 8
 
 
 def _dr_mix(x):
-    x = x ^ (x >> 17)
-    x = x * 0xED5AD4BB
-    x = x ^ (x >> 11)
-    x = x * 0xAC4C1B51
-    x = x ^ (x >> 15)
-    x = x * 0x31848BAB
-    return x ^ (x >> 14)
+    for op, v in _MIX_STEPS:
+        x = x ^ (x >> v) if op == "xorshr" else x * v
+    return x
 
 
-def _dr_permute(dr, UInt32, i, l: int, p, power_of_two: bool):
-    """sample.h's permute(i, l, p) on Dr.Jit arrays; the cycle walk is a
-    symbolic while loop (skipped when l is a power of two: one round suffices)."""
+def _dr_round(i, p, m: int):
+    for step in _PERMUTE_ROUND:
+        op = step[0]
+        if op == "xorkey":
+            i = i ^ (p >> step[1])
+        elif op == "mul":
+            i = i * step[1]
+        elif op == "mulodd":
+            i = i * (1 | (p >> step[1]))
+        elif op == "xormasked":
+            i = i ^ ((i & m) >> step[1])
+        elif op == "and":
+            i = i & m
+        else:
+            i = i ^ (i >> step[1])
+    return i
+
+
+def _permute_mask(l: int) -> int:
     m = l - 1
     for s in (1, 2, 4, 8, 16):
         m |= m >> s
+    return m
 
-    def round_(i):
-        i = i ^ p
-        i = i * 0xE170893D
-        i = i ^ (p >> 16)
-        i = i ^ ((i & m) >> 4)
-        i = i ^ (p >> 8)
-        i = i * 0x0929EB3F
-        i = i ^ (p >> 23)
-        i = i ^ ((i & m) >> 1)
-        i = i * (1 | (p >> 27))
-        i = i * 0x6935FA69
-        i = i ^ ((i & m) >> 11)
-        i = i * 0x74DCB303
-        i = i ^ ((i & m) >> 2)
-        i = i * 0x9E501CC3
-        i = i ^ ((i & m) >> 2)
-        i = i * 0xC860A3DF
-        i = i & m
-        return i ^ (i >> 5)
 
-    i = round_(UInt32(i))
-    if not power_of_two:
-        i = dr.while_loop(state=(i,), cond=lambda i: i >= l, body=lambda i: (round_(i),),
+def _dr_permute(dr, UInt32, i, l: int, p):
+    """sample.h's permute(i, l, p) on Dr.Jit arrays: the index folded into
+    [0, l), then the cycle walk as a symbolic while loop (no loop when l is a
+    power of two: one round lands below l), then the rotation."""
+    m = _permute_mask(l)
+    i = UInt32(i) & m
+    i = dr.select(i >= l, i - l, i)
+    i = _dr_round(i, p, m)
+    if l & (l - 1):
+        i = dr.while_loop(state=(i,), cond=lambda i: i >= l, body=lambda i: (_dr_round(i, p, m),),
                           labels=("i",), label="fpo_permute")[0]
-    i = i + (((p >> 16) * l) >> 16)
+    i = i + (((p >> _ROTATION_SHIFT) * l) >> _ROTATION_SHIFT)
     return dr.select(i >= l, i - l, i)
 
 
-def _make_class(mi, dr):
-    UInt32 = mi.UInt32
-    Float = mi.Float
-    jit = dr.is_jit_v(Float)
+# ---- the plugin's properties and tables ---------------------------------------
 
-    class FpoSampler(mi.Sampler):
-        """fpo-tiles sampler (see fpotiles.mitsuba)."""
 
-        def __init__(self, props: "mi.Properties", shared: Optional[_Shared] = None) -> None:
-            mi.Sampler.__init__(self, props)
-            # props lives only as long as this call (keep none of it).
-            store, table = props.get("store", ""), props.get("table", "")
-            if shared is None:
-                if bool(store) == bool(table):
-                    raise ValueError("fpo sampler: give exactly one of the properties 'store' and 'table'")
-                shared = _Shared(os.fspath(store) if store else None, os.fspath(table) if table else None,
-                                 int(props.get("k", 1)), props.get("method", "") or None,
-                                 str(props.get("strata", "none")))
-            self.shared = shared
-            self.base_seed = int(props.get("seed", 0)) & _M32
-            self.width = int(props.get("width", 0))
-            self.spp_per_pass = int(props.get("samples_per_pass", 0))
-            self.entry_spp = 0
-            self.dim0 = 0
-            # Per-lane state (loop state in traced loops): the pixel key, the
-            # sample index and the dimension counter.
-            self.key = UInt32(0)
-            self.index = UInt32(0)
-            self.dim = UInt32(0)
+class _Options:
+    """The plugin's properties, checked (Mitsuba's Properties lives only as
+    long as the constructor call, so nothing of it is kept)."""
 
-        # -- set-up ---------------------------------------------------------
+    def __init__(self, props: Any) -> None:
+        store, table = props.get("store", ""), props.get("table", "")
+        if store and table:
+            raise ValueError("fpo sampler: give at most one of the properties 'store' and 'table'")
+        self.table = _args.path("table", table) if table else None
+        self.store = _args.path("store", store) if store else None
+        self.spp = _prop_uint32(props, "sample_count", 4, low=1)
+        self.seed = _prop_uint32(props, "seed", 0)
+        self.width = _prop_uint32(props, "width", 0)
+        self.per_pass = _prop_uint32(props, "samples_per_pass", 0)
+        self.sampler = dict(k=_prop_uint32(props, "k", None), method=_prop_text(props, "method"),
+                            strata=_prop_text(props, "strata"), missing=_prop_text(props, "missing_spp"))
+        if self.table is not None and any(v is not None for v in self.sampler.values()):
+            raise ValueError("fpo sampler: k, method, strata and missing_spp need a 'store', not a 'table' file")
 
-        def _entry(self):
-            spp = mi.Sampler.sample_count(self)
-            table = self.shared.table(spp)
-            entry = _NumpySampler(table, spp)  # checks the table has spp
-            rows = table_entries(table)[entry.entry]
-            return table, entry, rows
 
-        def seed(self, seed, wavefront_size: int = _M32) -> None:
-            table, entry, rows = self._entry()
-            self.table_np, self.numpy_sampler, self.row = table, entry, rows
-            spp = rows["spp"]
-            # With strata the first call (the film position) is the pixel dimension.
-            self.dim0 = PIXEL_DIM if rows["flags"] & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL) else 0
-            if jit:
-                if spp not in self.shared.jit_tables:
-                    self.shared.jit_tables[spp] = Float(table)
-                if wavefront_size == _M32:
-                    wavefront_size = 1
-                per_pass = self.spp_per_pass or spp
-                if spp % per_pass:
-                    raise ValueError(f"fpo sampler: sample_count {spp} is not a multiple of samples_per_pass {per_pass}")
-                lane = dr.arange(UInt32, wavefront_size)
-                pixel = lane // per_pass
-                if self.width > 0:
-                    px, py = pixel % self.width, pixel // self.width
-                else:
-                    px, py = pixel, dr.zeros(UInt32, wavefront_size)
-                # Opaque, so that another seed reuses the compiled kernel.
-                s = UInt32(seed) + self.base_seed
-                dr.make_opaque(s)
-                self.key = _dr_mix(_dr_mix(_dr_mix(s + _G) ^ (px + ((2 * _G) & _M32))) ^ (py + ((3 * _G) & _M32)))
-                self.index = lane % per_pass
-                self.per_pass = per_pass
+def _prop_uint32(props: Any, name: str, default: Optional[int], low: int = 0) -> Optional[int]:
+    if name not in props:
+        return default
+    try:
+        return _args.uint32(name, props.get(name), low)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"fpo sampler: property {name}: {e}") from None
+
+
+def _prop_text(props: Any, name: str) -> Optional[str]:
+    value = props.get(name, "") if name in props else ""
+    return _args.text(name, str(value)) if value != "" else None
+
+
+class _Tables:
+    """The numpy sampler (its table and entry) for each spp served, built
+    from the store or table file; kept outside the sampler's attributes so
+    that Dr.Jit never treats them as loop state."""
+
+    def __init__(self, options: _Options) -> None:
+        self.options = options
+        self.by_spp: Dict[int, _NumpySampler] = {}  # requested spp -> sampler
+        self.jit: Dict[int, Any] = {}  # served spp -> the table as a Dr.Jit Float array
+
+    def sampler(self, spp: int) -> _NumpySampler:
+        """The sampler serving ``spp`` (its .spp may be larger: round-up)."""
+        if spp not in self.by_spp:
+            self.by_spp[spp] = self._build(spp)
+        return self.by_spp[spp]
+
+    def _build(self, spp: int) -> _NumpySampler:
+        from . import Store
+        if self.options.table is not None:
+            return _NumpySampler(read_table(self.options.table), spp)
+        with Store(self.options.store) as store:
+            return store.sampler(spp, seed=0, **self.options.sampler)
+
+    def jit_table(self, Float, sampler: _NumpySampler):
+        if sampler.spp not in self.jit:
+            self.jit[sampler.spp] = Float(sampler.table)
+        return self.jit[sampler.spp]
+
+
+# ---- reading the integrator's samples per wavefront ---------------------------
+
+# Mitsuba keeps the count that set_samples_per_wavefront() sets in the C++
+# object, with no getter and no virtual call a Python sampler could see. Its
+# word is found once per variant by setting distinct values on a probe
+# sampler, and read from there; where it cannot be found, a render in
+# several passes is refused.
+_PROBE_COUNT = 720720  # divisible by every probe value
+_PROBE_VALUES = (7, 11, 13, 16)
+_PROBE_WORDS = 64
+
+
+def _find_per_wavefront_word(mi) -> Optional[int]:
+    probe = mi.load_dict({"type": "independent", "sample_count": _PROBE_COUNT})
+    found = None
+    for v in _PROBE_VALUES:
+        probe.set_samples_per_wavefront(v)
+        words = (ctypes.c_uint32 * _PROBE_WORDS).from_address(probe.ptr)
+        hits = {w for w in range(1, _PROBE_WORDS) if words[w] == v and words[w - 1] == _PROBE_COUNT}
+        found = hits if found is None else found & hits
+    return next(iter(found)) if found and len(found) == 1 else None
+
+
+def _per_wavefront(sampler: Any, word: Optional[int]) -> Optional[int]:
+    if word is None:
+        return None
+    return int(ctypes.c_uint32.from_address(sampler.ptr + 4 * word).value)
+
+
+# ---- the plugin ---------------------------------------------------------------
+
+
+class _FpoSampler:
+    """fpo-tiles sampler (see fpotiles.mitsuba). ``register`` makes a subclass
+    of the variant's ``mi.Sampler`` with these methods; ``_v`` holds that
+    variant's types."""
+
+    _v: Any = None
+
+    def __init__(self, props: Any, tables: Optional[_Tables] = None) -> None:
+        if tables is None:
+            tables = _Tables(_Options(props))
+        served = tables.sampler(tables.options.spp)  # opens the store, builds the sampler: errors here
+        props["sample_count"] = served.spp
+        self._v.Sampler.__init__(self, props)
+        if tables.options.per_pass:
+            self._v.Sampler.set_samples_per_wavefront(self, tables.options.per_pass)
+        self.tables = tables
+        self._use(served)
+        # Per-lane state (loop state in traced loops): the pixel key, the
+        # sample index and the dimension counter.
+        self.key, self.index, self.dim = self._v.UInt32(0), self._v.UInt32(0), self._v.UInt32(0)
+        self.per_pass = 1
+
+    def _use(self, sampler: _NumpySampler) -> None:
+        self.numpy_sampler = sampler
+        self.row = table_entries(sampler.table)[sampler.entry]
+        # With strata the first call (the film position) is the pixel dimension.
+        self.dim0 = PIXEL_DIM if self.row["flags"] & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL) else 0
+
+    def set_sample_count(self, spp: int) -> None:
+        served = self.tables.sampler(_args.uint32("sample_count", spp, 1))
+        self._v.Sampler.set_sample_count(self, served.spp)
+        self._use(served)
+
+    # -- seeding ------------------------------------------------------------
+
+    def seed(self, seed, wavefront_size: int = _M32) -> None:
+        if self._v.jit:
+            self._seed_lanes(seed, 1 if wavefront_size == _M32 else int(wavefront_size))
+        else:
+            self.px = int(seed) & _M32
+            self.index = 0
+            self.dim = self.dim0
+
+    def _seed_lanes(self, seed, lanes: int) -> None:
+        dr, UInt32 = self._v.dr, self._v.UInt32
+        self.per_pass = self._passes_check()
+        lane = dr.arange(UInt32, lanes)
+        pixel = lane // self.per_pass
+        width = self.tables.options.width
+        px, py = (pixel % width, pixel // width) if width > 0 else (pixel, dr.zeros(UInt32, lanes))
+        s = UInt32(seed) + self.tables.options.seed
+        dr.make_opaque(s)  # so that another seed reuses the compiled kernel
+        g = [(m * _GOLDEN) & _M32 for m in _KEY_MULTIPLES]
+        self.key = _dr_mix(_dr_mix(_dr_mix(s + _GOLDEN) ^ (px + g[0])) ^ (py + g[1]))
+        self.index = lane % self.per_pass
+        self.dim = dr.full(UInt32, self.dim0, lanes)
+
+    def _passes_check(self) -> int:
+        """The integrator's samples per wavefront (1 unless it set one)."""
+        spp = self.numpy_sampler.spp
+        per_pass = _per_wavefront(self, self._v.per_wavefront_word)
+        if not per_pass or spp % per_pass:
+            raise ValueError(f"fpo sampler: sample_count {spp} is not a multiple of the samples per pass "
+                             f"({per_pass})")
+        return per_pass
+
+    def advance(self) -> None:
+        # No super() call: in Mitsuba 3.9 it would run this override again.
+        if self._v.jit:
+            self.index = self.index + self.per_pass
+            self.dim = self._v.dr.full(self._v.UInt32, self.dim0, self._v.dr.width(self.index))
+        else:
+            self.index += 1
+            self.dim = self.dim0
+
+    def schedule_state(self) -> None:
+        if self._v.jit:
+            self._v.dr.schedule(self.key, self.index, self.dim)
+
+    # -- samples ------------------------------------------------------------
+
+    def next_1d(self, active=True):
+        if not self._v.jit:
+            return self._scalar_call(_scalar_1d)
+        dr = self._v.dr
+        h, j = self._jit_key()
+        x = (self._v.Float(j) + self._jit_unit(_dr_mix(h ^ _SALT_U))) * self.row["inv_spp"]
+        return dr.minimum(x, _BELOW_ONE)
+
+    def next_2d(self, active=True):
+        if not self._v.jit:
+            x, y = self._scalar_call(_scalar_2d)
+            return self._v.Point2f(x, y)
+        dim = self.dim
+        h, j = self._jit_key()
+        a, b = _dr_mix(h ^ _SALT_U), _dr_mix(h ^ _SALT_V)
+        x0, y0 = self._jit_point(a, b, j)
+        x, y = self._jit_wrap(x0 + self._jit_unit(a)), self._jit_wrap(y0 + self._jit_unit(b))
+        flags = self.row["flags"]
+        if flags & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL):
+            xs, ys = self._jit_strata(x0, a), self._jit_strata(y0, b)
+            if flags & FLAG_STRATA_ALL:
+                x, y = xs, ys
             else:
-                self.px = int(seed) & _M32
-                self.index = 0
-            self.dim = dr.full(UInt32, self.dim0, wavefront_size) if jit else self.dim0
+                pixel = dim == PIXEL_DIM
+                x, y = self._v.dr.select(pixel, xs, x), self._v.dr.select(pixel, ys, y)
+        return self._v.Point2f(x, y)
 
-        def advance(self) -> None:
-            # No super() call: in Mitsuba 3.9 it would run this override again.
-            if jit:
-                self.index = self.index + self.per_pass
-                self.dim = dr.full(UInt32, self.dim0, dr.width(self.index))
-            else:
-                self.index += 1
-                self.dim = self.dim0
+    def _jit_key(self):
+        h = _dr_mix(self.key ^ (self.dim + ((_KEY_MULTIPLES[2] * _GOLDEN) & _M32)))
+        self.dim = self.dim + 1
+        return h, _dr_permute(self._v.dr, self._v.UInt32, self.index, self.row["spp"], h)
 
-        def schedule_state(self) -> None:
-            if jit:
-                dr.schedule(self.key, self.index, self.dim)
+    def _jit_unit(self, word):
+        return self._v.Float(word >> _UNIT_SHIFT) * (2.0 ** -24)
 
-        # -- samples --------------------------------------------------------
+    def _jit_wrap(self, z):
+        dr = self._v.dr
+        return dr.minimum(dr.select(z >= 1, z - 1, z), _BELOW_ONE)
 
-        def _jit_key(self):
-            h = _dr_mix(self.key ^ (self.dim + ((4 * _G) & _M32)))
-            self.dim = self.dim + 1
-            spp = self.row["spp"]
-            j = _dr_permute(dr, UInt32, self.index, spp, h, spp & (spp - 1) == 0)
-            return h, j
+    def _jit_point(self, a, b, j) -> Tuple[Any, Any]:
+        """Point j of the set that a and b choose."""
+        row, mask = self.row, (1 << _SET_BITS) - 1
+        s = ((((a & mask) << _SET_BITS) | (b & mask)) * row["sets"]) >> (2 * _SET_BITS)
+        at = row["offset"] + 2 * (s * row["n"] + j)
+        table = self._table()
+        return self._v.dr.gather(self._v.Float, table, at), self._v.dr.gather(self._v.Float, table, at + 1)
 
-        @staticmethod
-        def _jit_unit(word):
-            return Float(word >> 8) * (2.0 ** -24)
+    def _table(self):
+        return self.tables.jit_table(self._v.Float, self.numpy_sampler)
 
-        def next_1d(self, active=True):
-            if not jit:
-                x = self.numpy_sampler_1d(self.dim)
-                self.dim = (self.dim + 1) & _M32
-                return x
-            h, j = self._jit_key()
-            x = (Float(j) + self._jit_unit(_dr_mix(h ^ _SALT_U))) * self.row["inv_spp"]
-            return dr.minimum(x, _BELOW_ONE)
+    def _jit_strata(self, z0, word):
+        """sample.h's fpo_sample_strata_shift on Dr.Jit arrays."""
+        dr, Float, UInt32 = self._v.dr, self._v.Float, self._v.UInt32
+        row = self.row
+        l = row["spp"]
 
-        def next_2d(self, active=True):
-            if not jit:
-                x, y = self.numpy_sampler_2d(self.dim)
-                self.dim = (self.dim + 1) & _M32
-                return mi.Point2f(x, y)
-            dim = self.dim
-            h, j = self._jit_key()
-            row = self.row
-            a, b = _dr_mix(h ^ _SALT_U), _dr_mix(h ^ _SALT_V)
-            s = ((((a & 0xFF) << 8) | (b & 0xFF)) * row["sets"]) >> 16
-            at = row["offset"] + 2 * (s * row["n"] + j)
-            table = self.shared.jit_tables[row["spp"]]
-            x = dr.gather(Float, table, at) + self._jit_unit(a)
-            y = dr.gather(Float, table, at + 1) + self._jit_unit(b)
-            x = dr.minimum(dr.select(x >= 1, x - 1, x), _BELOW_ONE)
-            y = dr.minimum(dr.select(y >= 1, y - 1, y), _BELOW_ONE)
-            flags = row["flags"]
-            if flags & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL):
-                xs = self._jit_strata(table, dr.gather(Float, table, at), a)
-                ys = self._jit_strata(table, dr.gather(Float, table, at + 1), b)
-                if flags & FLAG_STRATA_ALL:
-                    x, y = xs, ys
-                else:
-                    pixel = dim == PIXEL_DIM
-                    x, y = dr.select(pixel, xs, x), dr.select(pixel, ys, y)
-            return mi.Point2f(x, y)
+        def col(q):
+            return (((q >> 12) * l) + (((q & 0xFFF) * l) >> 12)) >> 12
 
-        def _jit_strata(self, table, z0, word):
-            """sample.h's fpo_sample_strata_shift on Dr.Jit arrays."""
-            row = self.row
-            l = row["spp"]
+        u = word >> _UNIT_SHIFT
+        z = UInt32(z0 * 16777216.0)
+        k = col(z) + col(u)
+        k = dr.select(k >= l, k - l, k)
+        r = ((z * l) + (u * l)) & 0xFFFFFF
+        x = (Float(k) + Float(r) * (2.0 ** -24)) * row["inv_spp"]
+        lo = dr.gather(Float, self._table(), row["bounds"] + 2 * k)
+        hi = dr.gather(Float, self._table(), row["bounds"] + 2 * k + 1)
+        return dr.minimum(dr.maximum(x, lo), hi)
 
-            def col(q):
-                return (((q >> 12) * l) + (((q & 0xFFF) * l) >> 12)) >> 12
+    def _scalar_call(self, call):
+        s = self.numpy_sampler
+        value = call(s.table, s.entry, self.px, 0, self.index, self.dim, self.tables.options.seed)
+        self.dim = (self.dim + 1) & _M32
+        return value
 
-            u = word >> 8
-            z = UInt32(z0 * 16777216.0)
-            k = col(z) + col(u)
-            k = dr.select(k >= l, k - l, k)
-            r = ((z * l) + (u * l)) & 0xFFFFFF
-            x = (Float(k) + Float(r) * (2.0 ** -24)) * row["inv_spp"]
-            lo = dr.gather(Float, table, row["bounds"] + 2 * k)
-            hi = dr.gather(Float, table, row["bounds"] + 2 * k + 1)
-            return dr.minimum(dr.maximum(x, lo), hi)
+    # -- copies -------------------------------------------------------------
 
-        # scalar variants: one compiled call per sample
-        def numpy_sampler_2d(self, dim: int):
-            from . import _core
-            s = self.numpy_sampler
-            return _core.sample_2d_one(s.table, s.entry, self.px, 0, self.index, dim, self.base_seed)
+    def _copy(self):
+        props = self._v.Properties("fpo")
+        props["sample_count"] = self._v.Sampler.sample_count(self)
+        copy = type(self)(props, self.tables)
+        if self._v.jit:
+            self._v.Sampler.set_samples_per_wavefront(copy, _per_wavefront(self, self._v.per_wavefront_word))
+        return copy
 
-        def numpy_sampler_1d(self, dim: int):
-            from . import _core
-            s = self.numpy_sampler
-            return _core.sample_1d_one(s.table, s.entry, self.px, 0, self.index, dim, self.base_seed)
+    def fork(self):
+        return self._copy()
 
-        # -- copies ---------------------------------------------------------
+    def clone(self):
+        """The same sampler in the same state: the same samples from here on."""
+        copy = self._copy()
+        copy.key, copy.index, copy.dim, copy.per_pass = self.key, self.index, self.dim, self.per_pass
+        copy.px = getattr(self, "px", 0)
+        return copy
 
-        def _copy(self):
-            props = mi.Properties("fpo")
-            props["sample_count"] = mi.Sampler.sample_count(self)
-            props["seed"] = self.base_seed
-            props["width"] = self.width
-            props["samples_per_pass"] = self.spp_per_pass
-            return FpoSampler(props, self.shared)
+    def to_string(self) -> str:
+        o = self.tables.options
+        return (f"FpoSampler[sample_count={self._v.Sampler.sample_count(self)}, seed={o.seed}, "
+                f"store={o.store or o.table or '(default)'!r}]")
 
-        def fork(self):
-            return self._copy()
 
-        def clone(self):
-            return self._copy()
+def _scalar_2d(*args):
+    from . import _core
+    return _core.sample_2d_one(*args)
 
-        def to_string(self) -> str:
-            return (f"FpoSampler[sample_count={mi.Sampler.sample_count(self)}, seed={self.base_seed}, "
-                    f"store={self.shared.store or self.shared.table_path!r}]")
 
-    return FpoSampler
+def _scalar_1d(*args):
+    from . import _core
+    return _core.sample_1d_one(*args)
 
 
 def register(name: str = "fpo") -> type:
@@ -330,6 +438,15 @@ def register(name: str = "fpo") -> type:
 
     if mi.variant() is None:
         raise RuntimeError("fpotiles.mitsuba.register(): call mitsuba.set_variant() first")
-    cls = _make_class(mi, dr)
+    jit = dr.is_jit_v(mi.Float)
+    word = _find_per_wavefront_word(mi) if jit else None
+    if jit and word is None:
+        raise RuntimeError(f"fpotiles.mitsuba.register(): mitsuba {mi.__version__} keeps the integrator's samples "
+                           "per pass where this plugin cannot read them; it needs a Mitsuba 3 release it knows")
+    v = types.SimpleNamespace(dr=dr, jit=jit, Sampler=mi.Sampler, UInt32=mi.UInt32, Float=mi.Float,
+                              Point2f=mi.Point2f, Properties=mi.Properties, per_wavefront_word=word)
+    # nanobind types take one base: the methods are copied onto the subclass.
+    methods = {k: f for k, f in vars(_FpoSampler).items() if k not in ("__dict__", "__weakref__")}
+    cls = type("FpoSampler", (mi.Sampler,), {**methods, "_v": v})
     mi.register_sampler(name, lambda props: cls(props))
     return cls

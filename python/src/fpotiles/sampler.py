@@ -5,7 +5,9 @@ A :class:`Sampler` holds a sample table (the flat float32 array specified in
 ``lib/include/fpo/sample.h``) and computes sample ``index`` of pixel
 ``(px, py)`` in dimension ``dim``, broadcasting over numpy arrays. The loop is
 the header's own functions compiled into the extension, so the samples equal
-the C library's ``fpo_sampler`` and any port of the header bit for bit.
+the C library's ``fpo_sampler`` and any port of the header bit for bit. Any
+index is a valid input: an index >= spp is folded into [0, spp) as the
+header's permutation specifies (the same bits as every other port).
 """
 from __future__ import annotations
 
@@ -15,8 +17,13 @@ from typing import Optional, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
-from . import _core
+from . import _args, _core
 from ._errors import InvalidArgumentError
+
+#: The runtime's sampler defaults (``fpo_sampler_options_init()``): k, seeds,
+#: seed, method (None: the default method for the strata setting), missing,
+#: strata; and the names accepted for missing and strata.
+SAMPLER_DEFAULTS: dict = _core.sampler_defaults()
 
 #: The newest table format version this build reads (``FPO_SAMPLE_TABLE_VERSION``;
 #: it reads 1 and 2, 2 being a table with strata entries).
@@ -52,7 +59,10 @@ def check_table(table: npt.ArrayLike) -> npt.NDArray[np.float32]:
         InvalidArgumentError: the table breaks a rule of sample.h (the message
             names the rule).
     """
-    array = np.ascontiguousarray(table, dtype=np.float32).reshape(-1)
+    array = np.asarray(table)
+    if array.dtype.kind not in "fiu":
+        raise TypeError(f"a sample table holds float32 words, not {array.dtype}")
+    array = np.ascontiguousarray(array, dtype=np.float32).reshape(-1)
     rule = _core.sample_table_check(array)
     if rule != 0:
         raise InvalidArgumentError(2, f"not a valid sample table: rule {rule}: {_CHECK_RULES.get(rule, '?')}")
@@ -64,7 +74,7 @@ def check_table(table: npt.ArrayLike) -> npt.NDArray[np.float32]:
 def read_table(path: Union[str, "os.PathLike[str]"]) -> npt.NDArray[np.float32]:
     """Reads a table file (``fpo export --format table``: little-endian
     float32 words) and checks it."""
-    return check_table(np.fromfile(os.fspath(path), dtype="<f4"))
+    return check_table(np.fromfile(_args.path("table", path), dtype="<f4"))
 
 
 def table_entries(table: npt.NDArray[np.float32]) -> list:
@@ -101,23 +111,41 @@ class Sampler:
 
     Args:
         table: a sample table (float32 array as specified in sample.h), e.g.
-            from :func:`read_table` or :meth:`Store.sample_table`.
-        spp: samples per pixel; the table must have an entry for it.
-        seed: the sampler seed (uint32), mixed into every pixel's key.
+            from :func:`read_table` or :meth:`Store.sample_table`, or a table
+            file's path. The sampler keeps its own read-only copy, so later
+            changes to the array cannot reach it.
+        spp: samples per pixel (an int); the table must have an entry for it.
+        seed: the sampler seed (an int in 0 .. 2^32 - 1; None: the runtime's
+            default), mixed into every pixel's key.
 
     ``sample_2d`` / ``sample_1d`` broadcast their four arguments against each
     other like numpy ufuncs: ``sampler.sample_2d(px[:, None], py, j, 0)``.
     """
 
-    def __init__(self, table: npt.ArrayLike, spp: int, seed: int = 0, *, info: Optional[dict] = None) -> None:
-        if isinstance(table, (str, os.PathLike)):
+    def __init__(self, table: npt.ArrayLike, spp: int, seed: Optional[int] = None, *,
+                 info: Optional[dict] = None) -> None:
+        if isinstance(table, (str, bytes, os.PathLike)):
             table = read_table(table)
-        self.table = check_table(table)
+        spp = _args.uint32("spp", spp, 1)
+        seed = SAMPLER_DEFAULTS["seed"] if seed is None else _args.uint32("seed", seed)
+        self._setup(check_table(np.array(table, dtype=np.float32, copy=True)), spp, seed, info)
+
+    @classmethod
+    def _trusted(cls, table: np.ndarray, spp: int, seed: int, info: Optional[dict]) -> "Sampler":
+        """A sampler over a table that nobody else holds (a fresh copy from the
+        runtime): no second copy."""
+        self = cls.__new__(cls)
+        self._setup(check_table(table), spp, seed, info)
+        return self
+
+    def _setup(self, table: np.ndarray, spp: int, seed: int, info: Optional[dict]) -> None:
+        self.table = table
         #: What the library's sampler reported (Store.sampler), else None:
         #: spp, n, k, sets, seed, flags.
         self.info = info
-        self.spp = int(spp)
-        self.seed = int(seed) & 0xFFFFFFFF
+        #: The spp served (with missing="round-up" the stored n that served a missing spp).
+        self.spp = spp
+        self.seed = seed
         self.entry = _core.sample_find(self.table, self.spp)
         if self.entry < 0:
             have = [e["spp"] for e in table_entries(self.table)]
@@ -148,35 +176,30 @@ class Sampler:
 
     def sample_2d(self, px: ArrayLikeU32, py: ArrayLikeU32, index: ArrayLikeU32,
                   dim: ArrayLikeU32) -> npt.NDArray[np.float32]:
-        """2D sample ``index`` (< spp) of pixel (px, py) in dimension ``dim``
+        """2D sample ``index`` of pixel (px, py) in dimension ``dim``
         (``PIXEL_DIM`` for the film position; with strata the samples of a
-        stratified dimension are n-rooks per pixel).
+        stratified dimension are n-rooks per pixel). The samples of a pixel's
+        pattern are indices 0 .. spp - 1; a larger index is folded into them.
 
         Returns:
             float32 array of the broadcast shape + (2,), each coordinate in [0, 1).
 
         Raises:
-            InvalidArgumentError: an index >= spp, or a value outside uint32.
+            InvalidArgumentError: a value outside uint32.
         """
         shape, flat = self._inputs(px, py, index, dim)
         out = np.empty((int(np.prod(shape, dtype=np.int64)), 2), dtype=np.float32)
-        try:
-            _core.sample_2d(self.table, self.entry, *flat, self.seed, out)
-        except ValueError as e:
-            raise InvalidArgumentError(2, str(e)) from None
+        _core.sample_2d(self.table, self.entry, *flat, self.seed, out)
         return out.reshape(shape + (2,))
 
     def sample_1d(self, px: ArrayLikeU32, py: ArrayLikeU32, index: ArrayLikeU32,
                   dim: ArrayLikeU32) -> npt.NDArray[np.float32]:
-        """1D sample ``index`` (< spp) of pixel (px, py) in dimension ``dim``:
+        """1D sample ``index`` of pixel (px, py) in dimension ``dim``:
         the spp samples of a pixel fall one per stratum [k/spp, (k+1)/spp),
         shifted together (sample.h). float32 array of the broadcast shape."""
         shape, flat = self._inputs(px, py, index, dim)
         out = np.empty(int(np.prod(shape, dtype=np.int64)), dtype=np.float32)
-        try:
-            _core.sample_1d(self.table, self.entry, *flat, self.seed, out)
-        except ValueError as e:
-            raise InvalidArgumentError(2, str(e)) from None
+        _core.sample_1d(self.table, self.entry, *flat, self.seed, out)
         return out.reshape(shape)
 
     def __repr__(self) -> str:
