@@ -141,11 +141,13 @@ def test_scalar_strata_calls_are_the_library_samples(scalar, strata_store_path):
             sampler.advance()
 
 
-def cornell(sampler: dict, size: int):
+def cornell(sampler: dict, size: int, samples_per_pass: int | None = None):
     scene = mi.cornell_box()
     scene["sensor"]["film"]["width"] = scene["sensor"]["film"]["height"] = size
     scene["sensor"]["film"]["rfilter"] = {"type": "box"}
     scene["integrator"] = {"type": "path", "max_depth": 6}
+    if samples_per_pass:
+        scene["integrator"]["samples_per_pass"] = samples_per_pass
     scene["sensor"]["sampler"] = sampler
     return mi.load_dict(scene)
 
@@ -181,3 +183,100 @@ def test_scalar_cornell_box_renders(scalar, store_path):
     assert img.shape == ind.shape and np.all(np.isfinite(img))
     se = np.sqrt(((img - ind) ** 2).sum()) / img.size
     assert abs(img.mean() - ind.mean()) <= 4 * se
+
+
+@pytest.mark.parametrize("spp", [3, 5, 16, 24])
+def test_llvm_indices_past_spp_fold_like_the_header(llvm, store_path, spp):
+    """Advancing past sample_count: index pass * spp + j is folded into
+    [0, spp) exactly as sample.h's permute folds it."""
+    from test_sample_spec import header_folds_the_index
+    if not header_folds_the_index():
+        pytest.skip("sample.h's permute does not fold an index >= spp yet")
+    sampler = make_sampler({"store": str(store_path), "sample_count": spp, "samples_per_pass": spp, "seed": 1,
+                            **PLAIN})
+    pixels = 7
+    sampler.seed(0, pixels * spp)
+    lane = np.arange(pixels * spp)
+    with fpotiles.Store(store_path) as store:
+        ref = store.sampler(spp, seed=1, strata="none", missing="prefix")
+    for p in range(4):
+        got_2d, got_1d = sampler.next_2d(), sampler.next_1d()
+        index = p * spp + lane % spp
+        want = ref.sample_2d(lane // spp, 0, index, 0)
+        assert np.array_equal(np.array(got_2d.x), want[:, 0]) and np.array_equal(np.array(got_2d.y), want[:, 1])
+        assert np.array_equal(np.array(got_1d), ref.sample_1d(lane // spp, 0, index, 1))
+        sampler.advance()
+
+
+@pytest.mark.parametrize("props,words", [
+    ({"sample_count": 0}, "sample_count"),
+    ({"sample_count": 16, "seed": -1}, "seed"),
+    ({"sample_count": 16, "strata": "rows"}, "strata"),
+    ({"sample_count": 16, "missing_spp": "nearest"}, "missing"),
+    ({"sample_count": 16, "method": "no-such-method", "strata": "none"}, "no-such-method"),
+    ({"sample_count": 24, "missing_spp": "fail", "strata": "none"}, "24"),
+    ({"sample_count": 16, "k": 3, "strata": "none"}, "3"),
+    ({"sample_count": 16, "width": -4}, "width"),
+])
+@pytest.mark.parametrize("variant", ["llvm_ad_rgb", "scalar_rgb"])
+def test_bad_properties_raise_when_the_plugin_is_created(store_path, props, words, variant):
+    use_variant(variant)
+    with pytest.raises(Exception, match=words):
+        make_sampler({"store": str(store_path), **props})
+
+
+def test_bad_store_or_table_raises_when_the_plugin_is_created(llvm, store_path, tmp_path):
+    with pytest.raises(Exception, match="missing.sqlite"):
+        make_sampler({"store": str(tmp_path / "missing.sqlite"), "sample_count": 16})
+    bad = tmp_path / "bad.bin"
+    bad.write_bytes(b"\0" * 100)
+    with pytest.raises(Exception, match="not a valid sample table"):
+        make_sampler({"table": str(bad), "sample_count": 16})
+    with pytest.raises(Exception, match="at most one"):
+        make_sampler({"table": str(bad), "store": str(store_path), "sample_count": 16})
+    with pytest.raises(Exception, match="need a 'store'"):
+        make_sampler({"table": str(bad), "strata": "all", "sample_count": 16})
+
+
+def test_without_store_or_table_the_default_store_serves(llvm, store_path, monkeypatch):
+    monkeypatch.setenv("FPO_STORE", str(store_path))
+    sampler = make_sampler({"sample_count": 16, "samples_per_pass": 16, **PLAIN})
+    sampler.seed(0, 3 * 16)
+    with fpotiles.Store(store_path) as store:
+        ref = store.sampler(16, strata="none", missing="prefix")
+    lane = np.arange(3 * 16)
+    assert np.array_equal(np.array(sampler.next_2d().x), ref.sample_2d(lane // 16, 0, lane % 16, 0)[:, 0])
+
+
+def test_round_up_reports_the_served_spp(llvm, store_path):
+    if "round-up" not in fpotiles.SAMPLER_DEFAULTS["missing_names"]:
+        pytest.skip("the runtime has no missing_spp round-up yet")
+    sampler = make_sampler({"store": str(store_path), "sample_count": 24, "missing_spp": "round-up",
+                            "strata": "none"})
+    assert sampler.sample_count() == 64
+    sampler.set_sample_count(100)
+    assert sampler.sample_count() == 256
+
+
+@pytest.mark.parametrize("strata", ["none", "all"])
+def test_llvm_integrator_passes_give_the_one_pass_samples(llvm, store_path, strata_store_path, strata):
+    """The integrator's samples_per_pass (set_samples_per_wavefront) is
+    followed: 4 passes render the image of one pass, far below independent."""
+    size, spp = 32, 16
+    store = store_path if strata == "none" else strata_store_path
+    fpo = {"type": "fpo", "store": str(store), "sample_count": spp, "width": size, "strata": strata,
+           "missing_spp": "prefix"}
+    ref = np.array(mi.render(cornell({"type": "independent", "sample_count": 256}, size), seed=1000))
+    mse = {}
+    for name, sampler, per_pass in (("one pass", fpo, None), ("4 passes", fpo, spp // 4),
+                                    ("independent", {"type": "independent", "sample_count": spp}, None)):
+        scene = cornell(sampler, size, per_pass)
+        images = [np.array(mi.render(scene, seed=s)) for s in range(4)]
+        mse[name] = float(np.mean([((img - ref) ** 2).mean() for img in images]))
+        if name == "one pass":
+            one = images
+        elif name == "4 passes":
+            for a, b in zip(one, images):
+                assert np.allclose(a, b, rtol=1e-4, atol=1e-6)
+    assert mse["4 passes"] < 0.7 * mse["independent"], mse
+    assert abs(mse["4 passes"] - mse["one pass"]) <= 0.01 * mse["one pass"], mse

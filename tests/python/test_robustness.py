@@ -58,17 +58,16 @@ def test_a_view_with_byte_ff_raises_the_librarys_error(store_path, tmp_path):
 
 
 def test_close_while_other_threads_look_up(store_path):
-    """Run in a child: the parent sees a crash as a signal, not as its own death."""
+    """Run in a child: the parent sees a crash as a signal, not as its own death.
+    Without the cache every lookup decodes its set with the GIL released."""
     script = textwrap.dedent(f"""
-        import threading, fpotiles
-        for round in range(20):
-            store = fpotiles.Store({str(store_path)!r})
-            start = threading.Barrier(5)
+        import threading, time, fpotiles
+        for round in range(10):
+            store = fpotiles.Store({str(store_path)!r}, cache_bytes=0)
             failures = []
             def reader():
-                start.wait()
                 try:
-                    for _ in range(200):
+                    while True:
                         store.find(256, 1)
                         store.lookup(64, 0, k=4)
                         store.sampler(16, strata="none", missing="prefix")
@@ -76,10 +75,10 @@ def test_close_while_other_threads_look_up(store_path):
                     pass
                 except BaseException as e:
                     failures.append(repr(e))
-            threads = [threading.Thread(target=reader) for _ in range(4)]
+            threads = [threading.Thread(target=reader) for _ in range(3)]
             for t in threads:
                 t.start()
-            start.wait()
+            time.sleep(0.02)
             store.close()
             for t in threads:
                 t.join()

@@ -1,0 +1,193 @@
+# SPDX-License-Identifier: MIT
+"""One sampler spec: lib/include/fpo/sample.h. The Dr.Jit port in
+fpotiles.mitsuba spells its formulas from constants; these are parsed out of
+the header and compared, so a change of the header that the port does not
+follow fails here (the lane-by-lane tests in test_mitsuba.py check the
+result). And every sample index returns: an index >= spp is folded into
+[0, spp), with the same bits in the array sampler, the header's one-sample
+call and the library's sampler."""
+from __future__ import annotations
+
+import pathlib
+import re
+
+import numpy as np
+import pytest
+
+import fpotiles
+from fpotiles import _core, sampler as numpy_sampler
+
+HEADER = pathlib.Path(__file__).resolve().parents[2] / "lib" / "include" / "fpo" / "sample.h"
+PLAIN = dict(strata="none", missing="prefix")
+
+
+def header() -> str:
+    return HEADER.read_text()
+
+
+def function_body(name: str) -> str:
+    match = re.search(r"\b" + name + r"\s*\([^)]*\)\s*\{(.*?)\n\}", header(), re.S)
+    assert match, f"{name} not found in {HEADER}"
+    return match.group(1)
+
+
+def defines() -> dict:
+    return {m.group(1): m.group(2) for m in re.finditer(r"#define (FPO_SAMPLE_\w+) ([^\s/]+)", header())}
+
+
+def c_int(text: str) -> int:
+    return int(text.rstrip("uU"), 0)
+
+
+def statements(body: str) -> list:
+    return [s.strip() for s in body.replace("\n", " ").split(";") if s.strip()]
+
+
+def test_constants_are_the_headers():
+    from fpotiles import mitsuba as port
+    d = defines()
+    assert port._GOLDEN == c_int(d["FPO_SAMPLE_GOLDEN"])
+    assert port._SALT_U == c_int(d["FPO_SAMPLE_SALT_U"]) and port._SALT_V == c_int(d["FPO_SAMPLE_SALT_V"])
+    assert port._BELOW_ONE == float(np.float32(d["FPO_SAMPLE_BELOW_ONE"].rstrip("f")))
+    assert numpy_sampler.PIXEL_DIM == c_int(d["FPO_SAMPLE_PIXEL_DIM"])
+    assert numpy_sampler.TABLE_VERSION == c_int(d["FPO_SAMPLE_TABLE_VERSION"])
+    flags = {name: c_int(d[f"FPO_SAMPLE_FLAG_{name}"]) for name in ("PREFIX", "SUBSETS", "NESTED", "STRATA_PIXEL",
+                                                                      "STRATA_ALL")}
+    assert flags == {"PREFIX": numpy_sampler.FLAG_PREFIX, "SUBSETS": numpy_sampler.FLAG_SUBSETS,
+                     "NESTED": numpy_sampler.FLAG_NESTED, "STRATA_PIXEL": numpy_sampler.FLAG_STRATA_PIXEL,
+                     "STRATA_ALL": numpy_sampler.FLAG_STRATA_ALL}
+
+
+def test_key_chain_is_the_headers():
+    from fpotiles import mitsuba as port
+    multiples = re.findall(r"\+ (\d+)u \* FPO_SAMPLE_GOLDEN", function_body("fpo_sample_pixel_key_seeded") +
+                           function_body("fpo_sample_dim_key"))
+    assert tuple(int(m) for m in multiples) == port._KEY_MULTIPLES
+    assert "seed + FPO_SAMPLE_GOLDEN" in function_body("fpo_sample_seed_key")
+
+
+def test_mix_is_the_headers():
+    from fpotiles import mitsuba as port
+    steps = []
+    for s in statements(function_body("fpo_sample_mix")):
+        if m := re.fullmatch(r"x \^= x >> (\d+)", s):
+            steps.append(("xorshr", int(m.group(1))))
+        elif m := re.fullmatch(r"x \*= (0x[0-9a-f]+u)", s):
+            steps.append(("mul", c_int(m.group(1))))
+        elif m := re.fullmatch(r"return x \^ \(x >> (\d+)\)", s):
+            steps.append(("xorshr", int(m.group(1))))
+        else:
+            pytest.fail(f"mix: statement the port does not know: {s!r}")
+    assert tuple(steps) == port._MIX_STEPS
+
+
+def permute_key_shifts() -> dict:
+    """fpo_sample_permute_key_of: field -> the shift of p it holds."""
+    shifts, odd = {}, None
+    for s in statements(function_body("fpo_sample_permute_key_of")):
+        if m := re.fullmatch(r"k\.(\w+) = p( >> (\d+))?", s):
+            shifts[m.group(1)] = int(m.group(3) or 0)
+        elif m := re.fullmatch(r"k\.odd = 1u \| \(p >> (\d+)\)", s):
+            odd = int(m.group(1))
+    return {**shifts, "odd": odd}
+
+
+def test_permute_round_is_the_headers():
+    from fpotiles import mitsuba as port
+    key = permute_key_shifts()
+    steps = []
+    for s in statements(function_body("fpo_sample_permute_round_keyed")):
+        if m := re.fullmatch(r"i \^= k->(\w+)", s):
+            steps.append(("xorkey", key[m.group(1)]))
+        elif m := re.fullmatch(r"i \*= (0x[0-9a-f]+u)", s):
+            steps.append(("mul", c_int(m.group(1))))
+        elif s == "i *= k->odd":
+            steps.append(("mulodd", key["odd"]))
+        elif m := re.fullmatch(r"i \^= \(i & m\) >> (\d+)", s):
+            steps.append(("xormasked", int(m.group(1))))
+        elif s == "i &= m":
+            steps.append(("and",))
+        elif m := re.fullmatch(r"return i \^ \(i >> (\d+)\)", s):
+            steps.append(("xorshr", int(m.group(1))))
+        else:
+            pytest.fail(f"permute round: statement the port does not know: {s!r}")
+    assert tuple(steps) == port._PERMUTE_ROUND
+
+
+def test_rotation_set_and_unit_are_the_headers():
+    from fpotiles import mitsuba as port
+    r = port._ROTATION_SHIFT
+    assert f"((p >> {r}) * l) >> {r}" in function_body("fpo_sample_permute_rotation")
+    b = port._SET_BITS
+    assert (f"s = ((((d.a & 0xffu) << {b}) | (d.b & 0xffu)) * ent.sets) >> {2 * b}"
+            in function_body("fpo_sample_dim_state_of"))
+    assert f"(float)(word >> {port._UNIT_SHIFT}) * (1.0f / 16777216.0f)" in function_body("fpo_sample_unit")
+    mask_steps = re.findall(r"m \|= m >> (\d+)|m \| \(m >> (\d+)\)", function_body("fpo_sample_permute_mask"))
+    assert [int(a or b) for a, b in mask_steps] == [1, 2, 4, 8, 16]
+
+
+def header_folds_the_index() -> bool:
+    return bool(re.search(r"i &= m;\s*if \(i >= l\) i -= l;", function_body("fpo_sample_permute_rotated")))
+
+
+needs_fold = pytest.mark.skipif(not header_folds_the_index(),
+                                reason="sample.h's permute does not fold an index >= spp yet")
+
+
+def all_indices_equal_the_header(sampler: fpotiles.Sampler, seed: int) -> None:
+    spp = sampler.spp
+    px, py, j, d = np.meshgrid(np.arange(6), np.array([0, 77]), np.arange(4 * spp + 1),
+                               np.array([0, 1, 5, numpy_sampler.PIXEL_DIM], np.uint32), indexing="ij")
+    xy, x = sampler.sample_2d(px, py, j, d), sampler.sample_1d(px, py, j, d)
+    for idx in np.ndindex(px.shape):
+        args = (int(px[idx]), int(py[idx]), int(j[idx]), int(d[idx]))
+        assert _core.sample_2d_one(sampler.table, sampler.entry, *args, seed) == tuple(xy[idx]), (spp, args)
+        assert _core.sample_1d_one(sampler.table, sampler.entry, *args, seed) == x[idx], (spp, args)
+    assert np.all((xy >= 0) & (xy < 1)) and np.all((x >= 0) & (x < 1))
+    # the contract's fold: i &= m; if (i >= spp) i -= spp (m: the bits of spp - 1)
+    m = (1 << int(spp - 1).bit_length()) - 1
+    folded = j & m
+    folded = np.where(folded >= spp, folded - spp, folded)
+    assert np.array_equal(sampler.sample_2d(px, py, folded, d), xy)
+    assert np.array_equal(sampler.sample_1d(px, py, folded, d), x)
+
+
+@pytest.fixture(scope="module")
+def every_spp_table(tmp_path_factory, fpo_exe):
+    """Entries for spp 1 .. 64: the sets of n = 64 and prefixes of them."""
+    from conftest import run
+    store = tmp_path_factory.mktemp("spec") / "all.sqlite"
+    run(fpo_exe, "generate", "--store", store, "--n", "64", "--seeds", "0-1", "--quiet")
+    with fpotiles.Store(store) as s:
+        return s.sample_table(list(range(1, 65)), **PLAIN)
+
+
+@needs_fold
+@pytest.mark.parametrize("first,last", [(1, 16), (17, 40), (41, 64)])
+def test_every_index_up_to_4_spp_returns_and_equals_the_header(every_spp_table, first, last):
+    for spp in range(first, last + 1):
+        all_indices_equal_the_header(fpotiles.Sampler(every_spp_table, spp, seed=spp), spp)
+
+
+@needs_fold
+@pytest.mark.parametrize("strata", ["pixel", "all"])
+def test_every_index_of_strata_entries_returns_and_equals_the_header(strata_store_path, strata):
+    with fpotiles.Store(strata_store_path) as store:
+        for spp in (16, 24, 64):
+            all_indices_equal_the_header(store.sampler(spp, seed=9, strata=strata, missing="prefix"), 9)
+
+
+@needs_fold
+def test_the_library_sampler_gives_the_same_bits_for_every_index(store_path):
+    with fpotiles.Store(store_path) as store:
+        for spp in (3, 5, 16, 24):
+            vec = store.sampler(spp, seed=4, **PLAIN)
+            c = _core.CSampler(store._store, spp, seed=4, **PLAIN)
+            for j in range(4 * spp):
+                for px, dim in ((0, 0), (3, 1), (11, 7)):
+                    try:
+                        got = c.sample_2d(px, 2, j, dim)
+                    except fpotiles.InvalidArgumentError:
+                        assert j >= spp  # a library that still refuses an index >= spp
+                        continue
+                    assert got == tuple(vec.sample_2d(px, 2, j, dim)), (spp, j)
