@@ -61,3 +61,12 @@ def strata_store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib
     run(fpo_exe, "generate", "--store", path, "--n", "24", "--seeds", "0", "--method", "fpo-nrooks", "--quiet")
     run(fpo_exe, "generate", "--store", path, "--n", "16", "--seeds", "0", "--quiet")
     return path
+
+
+@pytest.fixture(scope="session")
+def nested_store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib.Path) -> pathlib.Path:
+    """n = 64 and 256 (seeds 0-1), the 64-point sets with a greedy nested order."""
+    path = tmp_path_factory.mktemp("nested") / "nested.sqlite"
+    run(fpo_exe, "generate", "--store", path, "--n", "64,256", "--seeds", "0-1", "--quiet")
+    run(fpo_exe, "order", "--store", path, "--n", "64", "--quiet")
+    return path

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import fpotiles
+import fpotiles._errors
 from conftest import run
 
 
@@ -209,3 +210,75 @@ def test_fpo_export_npy_errors_leave_no_file(store_path, fpo_exe, tmp_path):
     done = subprocess.run([str(fpo_exe), "export", "--store", str(store_path), "--n", "64", "--seed", "0",
                            "--format", "npy"], capture_output=True, text=True)
     assert done.returncode == 2 and "--out" in done.stderr and done.stdout == ""
+
+
+def test_nested_orders(nested_store_path, fpo_exe):
+    with fpotiles.Store(nested_store_path) as store:
+        plain = store.lookup(64, 1)
+        nested = store.lookup(64, 1, nested=True)
+        assert nested.order_method == "greedy" and plain.order_method == ""
+        assert nested.seed == plain.seed and nested.set_id == plain.set_id
+        points = store.find(64, 1, nested=True, order_method="greedy")
+        assert points.tobytes() == np.asarray(nested.points).tobytes()
+        # the same points, reordered
+        assert sorted(map(tuple, points)) == sorted(map(tuple, plain.points))
+        assert not np.array_equal(points, plain.points)
+        # nearest_above serves a missing n by a larger nested set's prefix
+        assert store.find(40, nested=True, nearest_above=True).shape == (64, 2)
+        with pytest.raises(fpotiles.OrderNotFoundError) as none:
+            store.find(256, nested=True)
+        assert none.value.code == 12 and isinstance(none.value, LookupError)
+        with pytest.raises(fpotiles.OrderNotFoundError):
+            store.find(64, nested=True, order_method="halving")
+        with pytest.raises(fpotiles.InvalidArgumentError):
+            store.find(64, k=4, nested=True)
+    text = run(fpo_exe, "export", "--store", nested_store_path, "--n", 64, "--seed", plain.seed, "--progressive")
+    exported = np.array([[float(v) for v in line.split()] for line in text.splitlines()])
+    assert np.array_equal(points, exported)
+
+
+def test_order_not_found_error_is_exported():
+    assert "OrderNotFoundError" in fpotiles.__all__
+    assert issubclass(fpotiles.OrderNotFoundError, fpotiles.Error)
+    assert fpotiles._errors.error_for(12, "x").__class__ is fpotiles.OrderNotFoundError
+
+
+def test_default_store_path_order(store_path, tmp_path, monkeypatch):
+    """$FPO_STORE first (that path alone), then the store bundled in the
+    package, then the runtime's default."""
+    monkeypatch.setenv("FPO_STORE", str(store_path))
+    assert fpotiles.default_store_path() == str(store_path)
+    with fpotiles.Store() as store:
+        assert store.path == str(store_path) and store.count(64) == 2
+    monkeypatch.setenv("FPO_STORE", str(tmp_path / "missing.fpo"))
+    with pytest.raises(fpotiles.CannotOpenError):
+        fpotiles.Store()  # no fallback when $FPO_STORE is set
+    monkeypatch.delenv("FPO_STORE")
+    bundled = tmp_path / "data" / "default-store.fpo"
+    bundled.parent.mkdir()
+    shutil.copy(store_path, bundled)
+    monkeypatch.setattr(fpotiles, "_BUNDLED_STORE", bundled)
+    assert fpotiles.default_store_path() == str(bundled)
+    with fpotiles.Store(None) as store:
+        assert store.count(16) == 2
+    monkeypatch.setattr(fpotiles, "_BUNDLED_STORE", tmp_path / "none.fpo")
+    assert fpotiles.default_store_path() == fpotiles._core.c_default_store_path()
+    if fpotiles.default_store_path() is None:
+        with pytest.raises(fpotiles.NotFoundError, match="no default store"):
+            fpotiles.Store()
+
+
+def test_sampler_defaults_are_the_runtimes(store_path):
+    """Store.sampler() without options is fpo_sampler_options_init's sampler."""
+    d = fpotiles.SAMPLER_DEFAULTS
+    assert d["missing"] in d["missing_names"] and d["strata"] in d["strata_names"]
+    with fpotiles.Store(store_path) as store:
+        try:
+            default = store.sampler(16)
+        except fpotiles.NotFoundError:
+            pytest.skip("the runtime's default sets are not in this store")
+        c = fpotiles._core.CSampler(store._store, 16)
+        assert default.info == c.info() and default.spp == c.info()["spp"]
+        explicit = store.sampler(16, seed=d["seed"], k=d["k"], seeds=d["seeds"], method=d["method"],
+                                 missing=d["missing"], strata=d["strata"])
+        assert np.array_equal(explicit.table, default.table)
