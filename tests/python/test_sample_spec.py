@@ -8,8 +8,11 @@ result). And every sample index returns: an index >= spp is folded into
 call and the library's sampler."""
 from __future__ import annotations
 
+import functools
 import pathlib
 import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -126,8 +129,23 @@ def test_rotation_set_and_unit_are_the_headers():
     assert [int(a or b) for a, b in mask_steps] == [1, 2, 4, 8, 16]
 
 
+# spp 3, one set of 3 points: index 3 loops forever for about a quarter of
+# the keys in a permute that does not fold the index first.
+_SPP3_TABLE = [1, 16, 1, 6, 3, 3, 1, 10, float(np.float32(1) / np.float32(3)), 0, 0.1, 0.2, 0.4, 0.5, 0.7, 0.8]
+
+
+@functools.lru_cache(maxsize=None)
 def header_folds_the_index() -> bool:
-    return bool(re.search(r"i &= m;\s*if \(i >= l\) i -= l;", function_body("fpo_sample_permute_rotated")))
+    """Whether the built header returns for an index >= spp: asked in a child
+    with a time limit (an unfolded permute never returns for some keys)."""
+    script = ("import numpy as np; from fpotiles import _core\n"
+              f"t = np.array({_SPP3_TABLE!r}, np.float32)\n"
+              "for px in range(64):\n"
+              "    _core.sample_1d_one(t, 0, px, 0, 3, 0, 0)\n")
+    try:
+        return subprocess.run([sys.executable, "-c", script], timeout=10).returncode == 0
+    except subprocess.TimeoutExpired:
+        return False
 
 
 needs_fold = pytest.mark.skipif(not header_folds_the_index(),

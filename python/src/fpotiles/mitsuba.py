@@ -21,8 +21,8 @@ that does not open or cannot serve the spp raises there, not at render):
         subsets of partitioned sets; strata "none", "pixel", "all";
         missing_spp "round-up", "prefix", "fail"). With a table file its
         entry flags decide.
-    seed (int, default 0): the sampler seed, added (mod 2^32) to the seed that
-        ``mi.render(seed=...)`` passes.
+    seed (int, default: the runtime's, 0): the sampler seed, added (mod 2^32)
+        to the seed that ``mi.render(seed=...)`` passes.
     samples_per_pass (int): the samples per pixel and pass to assume before
         an integrator says (``set_samples_per_wavefront``); the integrator's
         value always wins, so rendering in passes (the integrator's
@@ -153,7 +153,7 @@ class _Options:
         self.table = _args.path("table", table) if table else None
         self.store = _args.path("store", store) if store else None
         self.spp = _prop_uint32(props, "sample_count", 4, low=1)
-        self.seed = _prop_uint32(props, "seed", 0)
+        self.seed = _prop_uint32(props, "seed", SAMPLER_DEFAULTS["seed"])
         self.width = _prop_uint32(props, "width", 0)
         self.per_pass = _prop_uint32(props, "samples_per_pass", 0)
         self.sampler = dict(k=_prop_uint32(props, "k", None), method=_prop_text(props, "method"),
@@ -197,7 +197,7 @@ class _Tables:
         if self.options.table is not None:
             return _NumpySampler(read_table(self.options.table), spp)
         with Store(self.options.store) as store:
-            return store.sampler(spp, seed=0, **self.options.sampler)
+            return store.sampler(spp, **self.options.sampler)  # a table serves every seed
 
     def jit_table(self, Float, sampler: _NumpySampler):
         if sampler.spp not in self.jit:
