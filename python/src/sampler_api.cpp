@@ -129,6 +129,9 @@ class CSampler {
     d["sets"] = i.sets;
     d["seed"] = i.seed;
     d["flags"] = i.flags;
+#ifdef FPO_MISSING_SPP_ROUND_UP  // the same runtime release added the field
+    d["requested_spp"] = i.requested_spp;
+#endif
     return d;
   }
   // A copy: the table outlives the sampler in Python.

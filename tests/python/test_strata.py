@@ -62,8 +62,10 @@ def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
         # Without strata the same store serves toroidal shifts of any FPO set (version 1).
         assert store.sample_table([16], strata="none")[0] == 1
         with pytest.raises(fpotiles.NotFoundError, match="prefix of a larger n-rooks set") as e:
-            store.sampler(32, strata="pixel")  # only n = 64 above: a prefix is not n-rooks
+            store.sampler(32, strata="pixel", missing="prefix")  # only n = 64 above: a prefix is not n-rooks
         assert e.value.code == 1
+        if "round-up" in fpotiles.SAMPLER_DEFAULTS["missing_names"]:  # whole n-rooks sets of the next n
+            assert store.sampler(32, strata="pixel", missing="round-up").spp == 64
         with pytest.raises(fpotiles.NotFoundError, match="not n-rooks"):
             store.sampler(16, strata="pixel", method="fpo-global")
         with pytest.raises(fpotiles.InvalidArgumentError):

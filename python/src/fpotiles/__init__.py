@@ -253,7 +253,8 @@ class Store:
         C call ``fpo_sampler_sample_2d()``, for numpy arrays of pixels.
         Arguments as for :meth:`sample_table` (None: the runtime's default);
         ``seed`` is the sampler seed. ``sampler.spp`` is the spp served: with
-        ``missing="round-up"`` the stored n that served a missing spp."""
+        ``missing="round-up"`` the stored n that served a missing spp
+        (``sampler.info["requested_spp"]`` keeps the spp asked for)."""
         c = _core.CSampler(self._store, _args.uint32("spp", spp, 1), seed=_args.optional_uint32("seed", seed),
                            **_options(k=k, seeds=seeds, method=method, missing=missing, strata=strata))
         info = c.info()
