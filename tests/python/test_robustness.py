@@ -150,6 +150,8 @@ def test_a_nul_in_a_path_or_name_raises(store_path, tmp_path):
         fpotiles._core.Store(truncated, False, None)  # the extension checks too
     with pytest.raises(fpotiles.InvalidArgumentError):
         fpotiles.Store("")
+    with pytest.raises(fpotiles.InvalidArgumentError, match="UTF-8"):
+        fpotiles.Store(b"/tmp/\xff.sqlite")
     with fpotiles.Store(store_path) as store:
         with pytest.raises(fpotiles.InvalidArgumentError, match="NUL"):
             store.find(64, method="fpo-global\0junk")

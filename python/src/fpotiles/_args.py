@@ -71,6 +71,10 @@ def path(name: str, value: Union[str, "os.PathLike[str]", bytes]) -> str:
         raise InvalidArgumentError(2, f"the {name} path contains a NUL character: {value!r}")
     if not value:
         raise InvalidArgumentError(2, f"the {name} path is empty")
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        raise InvalidArgumentError(2, f"the {name} path is not UTF-8 text: {value!r}") from None
     return value
 
 
