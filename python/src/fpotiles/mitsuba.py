@@ -37,7 +37,9 @@ j = pass * P + (l mod P), P the samples per wavefront that the integrator set
 (``set_samples_per_wavefront``, 1 by default as for every Mitsuba sampler),
 pass the number of ``advance()`` calls since ``seed``. Scalar variants seed
 once per pixel with Mitsuba's per-pixel seed value q: pixel (q, 0), and
-sample j counts the ``advance()`` calls since that seed. The d-th
+sample j counts the ``advance()`` calls since that seed (an integrator's
+passes seed each pixel once per pass, so there each pass is a pattern of its
+own). The d-th
 ``next_1d``/``next_2d`` call since the last ``seed``/``advance`` is dimension
 d (1D and 2D calls share the counter). With a strata entry the counter starts
 at the pixel dimension 0xffffffff instead of 0: the first call, Mitsuba's
