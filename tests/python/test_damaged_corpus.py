@@ -15,7 +15,7 @@ import sys
 
 import pytest
 
-CASES = int(os.environ.get("FPO_DAMAGED_CASES", "120"))
+CASES = int(os.environ.get("FPO_DAMAGED_CASES", "250"))
 
 # The child: runs every call on each case from argv[2] on, printing one JSON
 # line per case ("start" before it, so that a crash names its case).
