@@ -53,11 +53,8 @@ scalar variants by the compiled header.
 from __future__ import annotations
 
 import ctypes
-import os
 import types
 from typing import Any, Dict, Optional, Tuple
-
-import numpy as np
 
 from . import _args
 from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, PIXEL_DIM, SAMPLER_DEFAULTS, Sampler as _NumpySampler,
