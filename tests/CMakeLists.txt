@@ -136,6 +136,8 @@ if(FPO_BUILD_GENERATOR)
       cli/test_progressive_cli.cpp
       cli/test_export_table_cli.cpp
       cli/test_store_promises_cli.cpp
+      cli/test_cli_errors_cli.cpp
+      cli/test_cli_reference_cli.cpp
     LIBS fpo_generator_core fpo_analysis fpo::runtime SQLite::SQLite3)
   add_dependencies(fpo_cli_tests fpo)
 

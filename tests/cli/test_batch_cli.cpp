@@ -83,7 +83,9 @@ TEST_F(BatchCli, JobsFileEqualsTheCommandLineAndResumes) {
   // Not a terminal: one line per set, no bar; --quiet: none.
   EXPECT_EQ(run.err, "");
   run = run_fpo("generate --store " + dir_.file("fresh.sqlite") + " --jobs-file " + jobs_ + " --jobs 2", dir_);
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), static_cast<long>(kJobsSets));
+  // One line saying how many sets the batch makes, then one per set.
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), static_cast<long>(kJobsSets) + 1);
+  EXPECT_NE(run.err.find(std::to_string(kJobsSets) + " sets to make"), std::string::npos) << run.err;
   EXPECT_EQ(run.err.find('\r'), std::string::npos);
   EXPECT_NE(run.err.find("[14/14] "), std::string::npos);
 }

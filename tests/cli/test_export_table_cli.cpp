@@ -117,9 +117,10 @@ TEST_F(ExportTableCli, BadArgumentsFailWithOneLine) {
       {"--format table --spp 0 --out x.bin", 2, "--spp: 0 is outside"},
       {"--format table --spp 4", 2, "needs --out"},
       {"--format c-header --spp 4 --name 1abc", 2, "not a C identifier"},
-      {"--format table --spp 5 --fail-missing --out " + dir_->file("v.bin"), 1, "no sets of 5 points"},
-      {"--format table --spp 65 --out " + dir_->file("v.bin"), 1, "none larger"},
-      {"--format table --spp 16 --partitions 3 --out " + dir_->file("v.bin"), 1, "split into 3"},
+      // Sets the store lacks: the request cannot be served as given (exit 2).
+      {"--format table --spp 5 --fail-missing --out " + dir_->file("v.bin"), 2, "no sets of 5 points"},
+      {"--format table --spp 65 --out " + dir_->file("v.bin"), 2, "none larger"},
+      {"--format table --spp 16 --partitions 3 --out " + dir_->file("v.bin"), 2, "split into 3"},
   };
   for (const Case& c : cases) {
     const auto run = run_fpo(base + c.args, *dir_);
@@ -128,7 +129,7 @@ TEST_F(ExportTableCli, BadArgumentsFailWithOneLine) {
     EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << c.args << ": " << run.err;
   }
   const auto missing = run_fpo("export --store " + dir_->file("none.fpo") + " --format table --spp 4 --out x", *dir_);
-  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.exit_code, 2);  // no store there: unusable, as for every command
 }
 
 // --strata: n-rooks sets (fpo-nrooks) with the stratum-keeping shift.
@@ -192,9 +193,10 @@ TEST_F(ExportStrataCli, BadArgumentsFailWithOneLine) {
     std::string says;
   } cases[] = {
       {"--spp 16 --strata rows", 2, "--strata: 'rows' is not none, pixel or all"},
-      {"--spp 20 --strata pixel", 1, "a prefix of a larger n-rooks set is not n-rooks"},
-      {"--spp 16 --strata all --method fpo-global", 1, "not n-rooks"},
-      {"--spp 16 --strata all --partitions 2", 1, "k >= 2"},
+      // The store cannot serve these: exit 2, as a missing set.
+      {"--spp 20 --strata pixel", 2, "a prefix of a larger n-rooks set is not n-rooks"},
+      {"--spp 16 --strata all --method fpo-global", 2, "not n-rooks"},
+      {"--spp 16 --strata all --partitions 2", 2, "k >= 2"},
   };
   for (const Case& c : cases) {
     const auto run = run_fpo(base + c.args, *dir_);

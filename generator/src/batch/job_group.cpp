@@ -2,6 +2,7 @@
 #include "batch/job_group.h"
 
 #include <cstdint>
+#include <utility>
 
 #include "order/lattice_start.h"
 #include "partition/options.h"
@@ -100,6 +101,12 @@ JobGroup parse_job_group(const Options& options) {
     if (!(*hybrid_switch > 0 && *hybrid_switch < 1.5)) throw UsageError("--hybrid-switch must lie in (0, 1.5)");
     method_options.fpo.hybrid_switch = *hybrid_switch;
   }
+  // A baseline's own option with another method would be accepted and never used.
+  for (const auto& [option, method] : {std::pair<const char*, const char*>{"candidates", "best-candidate"},
+                                       {"dart-radius", "dart"},
+                                       {"lloyd-iterations", "lloyd"}})
+    if (options.has(option) && method_options.name() != method)
+      throw UsageError(std::string("--") + option + " applies to --method " + method + " only");
   const std::uint64_t candidates = options.get_uint("candidates", method_options.candidates);
   if (candidates < 1 || candidates > 1000) throw UsageError("--candidates must be between 1 and 1000");
   method_options.candidates = static_cast<std::uint32_t>(candidates);
@@ -189,6 +196,8 @@ JobGroup parse_job_group(const Options& options) {
   group.partition_counts = options.has("partitions")
                                ? parse_subset_counts("partitions", *options.get("partitions"), group.ns)
                                : std::vector<std::uint32_t>{};
+  if (options.has("partition-method") && !options.has("partitions"))
+    throw UsageError("--partition-method applies to --partitions only");
   group.partition_method = parse_partition_method_option(options.get("partition-method"));
   return group;
 }

@@ -1,33 +1,49 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "batch/jobs_file.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "util/json_reader.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
 namespace {
+
+// No option value holds a control byte; refused here, quoted escaped, so a
+// NUL or a newline from the file never reaches a message raw (or cut short).
+const std::string& plain_text(const std::string& key, const std::string& text) {
+  for (const unsigned char c : text)
+    if (c < 0x20 || c == 0x7f)
+      throw UsageError("\"" + printable(key) + "\" holds a control character: '" + printable(text) + "'");
+  return text;
+}
 
 // A value as the command line would spell it: arrays become comma lists.
 std::string option_text(const std::string& key, const JsonValue& value) {
   switch (value.type) {
     case JsonValue::Type::String:
     case JsonValue::Type::Number:
-      return value.text;
+      return plain_text(key, value.text);
     case JsonValue::Type::Array: {
-      if (value.items.empty()) throw UsageError("\"" + key + "\" is an empty array");
+      if (value.items.empty()) throw UsageError("\"" + printable(key) + "\" is an empty array");
       std::string list;
       for (const JsonValue& item : value.items) {
         if (item.type != JsonValue::Type::Number && item.type != JsonValue::Type::String)
-          throw UsageError("\"" + key + "\" holds " + json_type_name(item.type) + "; use numbers or strings");
-        list += (list.empty() ? "" : ",") + item.text;
+          throw UsageError("\"" + printable(key) + "\" holds " + json_type_name(item.type) +
+                           "; use numbers or strings");
+        list += (list.empty() ? "" : ",") + plain_text(key, item.text);
       }
       return list;
     }
     default:
-      throw UsageError("\"" + key + "\" is " + json_type_name(value.type) + "; use a string, number or array");
+      throw UsageError("\"" + printable(key) + "\" is " + json_type_name(value.type) +
+                       "; use a string, number or array");
   }
 }
 
@@ -40,7 +56,7 @@ JobGroup parse_group(const JsonValue& object) {
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& s : job_group_option_specs())
       if (s.name == key) spec = &s;
-    if (!spec) throw UsageError("unknown key \"" + key + "\"");
+    if (!spec) throw UsageError("unknown key \"" + printable(key) + "\"");
     if (!spec->takes_value) {
       // A command-line flag (--progressive) is a JSON boolean: true sets it, false leaves it out.
       if (value.type != JsonValue::Type::Bool)
@@ -56,7 +72,7 @@ JobGroup parse_group(const JsonValue& object) {
 }  // namespace
 
 std::vector<JobGroup> parse_jobs_text(const std::string& text, const std::string& path) {
-  const std::string where = "jobs file '" + path + "': ";
+  const std::string where = "jobs file '" + printable(path) + "': ";
   JsonValue root;
   try {
     root = parse_json(text);
@@ -69,7 +85,7 @@ std::vector<JobGroup> parse_jobs_text(const std::string& text, const std::string
     if (key == "groups")
       groups = &value;
     else
-      throw UsageError(where + "unknown top-level key \"" + key + "\"");
+      throw UsageError(where + "unknown top-level key \"" + printable(key) + "\"");
   }
   if (!groups || groups->type != JsonValue::Type::Array || groups->items.empty())
     throw UsageError(where + "\"groups\" must be a non-empty array");
@@ -85,11 +101,15 @@ std::vector<JobGroup> parse_jobs_text(const std::string& text, const std::string
 }
 
 std::vector<JobGroup> read_jobs_file(const std::string& path) {
+  const std::string where = "jobs file '" + printable(path) + "': ";
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) throw UsageError(where + "cannot be read (" + std::strerror(errno) + ")");
+  if (S_ISDIR(info.st_mode)) throw UsageError(where + "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("jobs file '" + path + "': cannot be read");
+  if (!in) throw UsageError(where + "cannot be read (" + std::strerror(errno) + ")");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw UsageError("jobs file '" + path + "': cannot be read");
+  if (in.bad()) throw UsageError(where + "cannot be read");
   return parse_jobs_text(text.str(), path);
 }
 

@@ -1,11 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cmd/cli.h"
 
+#include <fpo/fpo.h>
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
+#include "analysis/measures/exr_image.h"
 #include "store/store.h"
 #include "util/int_list.h"
+#include "util/output_file.h"
 
 namespace fpo::gen {
 
@@ -87,6 +93,47 @@ std::optional<double> Options::get_double(const std::string& name) const {
     return parse_double(*value);
   } catch (const std::invalid_argument& e) {
     throw UsageError("--" + name + " " + e.what());
+  }
+}
+
+void write_exr_file(OutputFile& file, const analysis::ExrImage& image) {
+  try {
+    analysis::write_exr(file.temp_path(), image);
+  } catch (const std::exception& e) {
+    file.discard();
+    throw std::runtime_error(file.named(e.what()));
+  }
+}
+
+int library_exit_code(int rc) {
+  switch (rc) {
+    case FPO_NOT_FOUND:
+    case FPO_INVALID_ARGUMENT:
+    case FPO_CANNOT_OPEN:
+    case FPO_NOT_A_STORE:
+    case FPO_UNSUPPORTED_VERSION:
+    case FPO_CORRUPT:
+    case FPO_PARTITION_NOT_FOUND:
+    case FPO_ORDER_NOT_FOUND:
+      return kExitUsage;
+    default:
+      return kExitFailure;
+  }
+}
+
+int sqlite_exit_code(int code) {
+  switch (code & 0xff) {
+    case SQLITE_ERROR:  // a missing table or column: not this schema
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+    case SQLITE_FORMAT:
+    case SQLITE_SCHEMA:
+    case SQLITE_MISMATCH:
+    case SQLITE_RANGE:
+    case SQLITE_CONSTRAINT:
+      return kExitUsage;
+    default:
+      return kExitFailure;
   }
 }
 

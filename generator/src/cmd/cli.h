@@ -46,10 +46,31 @@ class Options {
 // gives "a/b.csv", ("a/b.exr", "-error.exr") "a/b-error.exr".
 std::string replace_extension(const std::string& path, const std::string& suffix);
 
-// Exit codes.
+class OutputFile;
+namespace analysis {
+struct ExrImage;
+}
+// Writes `image` to the temporary name of `file` (OutputFile::Use::ByName);
+// a failure names the final path and leaves nothing behind.
+void write_exr_file(OutputFile& file, const analysis::ExrImage& image);
+
+// Exit codes, one rule for every command (fpo --help, docs/reference/cli.md):
+// 0 done; 1 the work failed (a write or read error of the machine: full disk,
+// file-size limit, I/O; a set that failed to generate; a merge conflict or a
+// damaged shard, of which nothing was merged); 2 the request cannot be
+// served as given (a bad argument or jobs file, a store path that is not a
+// usable store: missing, foreign, newer, malformed; or the store lacks the
+// set, partition, order or spp asked for). Nothing is written on exit 2.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitUsage = 2;
+
+// The exit code of a runtime library result code (fpo.h) other than FPO_OK.
+int library_exit_code(int rc);
+// The exit code of an SQLite result code met on a store: 2 for a store whose
+// contents or schema are unusable, 1 for the machine's trouble (I/O, a full
+// disk, a busy file, memory).
+int sqlite_exit_code(int code);
 
 // The stored sets fpo partition and fpo order work on: every set of each
 // --n, only those of --seeds when given.

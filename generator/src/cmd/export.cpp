@@ -11,6 +11,7 @@
 #include "store/store.h"
 #include "util/json_writer.h"
 #include "util/npy_writer.h"
+#include "util/output_file.h"
 
 namespace fpo::gen {
 
@@ -38,10 +39,11 @@ options:
   --partitions K        the set's stored split into K subsets of N / K points:
                         all points in subset order (subset j is points j*N/K to
                         (j+1)*N/K - 1; csv adds a column "subset"; json adds "k"
-                        and "partition_method"), or with --subset J only subset
-                        J (0-based; json adds "subset")
-  --partition-method M  greedy or refined (default: the stored split of K with
-                        the best worst subset)
+                        and "partition_method")
+  --subset J            with --partitions: only subset J (0-based; json adds
+                        "subset")
+  --partition-method M  with --partitions: greedy or refined (default: the
+                        stored split of K with the best worst subset)
   --progressive         the set in its stored nested order (fpo order, fpo
                         generate --progressive): the first m points are a
                         well-spaced m-set for every power of two m; without
@@ -59,35 +61,50 @@ struct Selection {
   std::string json_extra;                // fields after "seed"
 };
 
-void print_points(const SetRecord& set, const Selection& selection, const std::string& format) {
+void print_points(FILE* out, const SetRecord& set, const Selection& selection, const std::string& format) {
   const PointList& points = selection.points;
   if (format == "npy") {
     std::vector<double> values;
     values.reserve(2 * points.size());
     for (const Point2& p : points) values.insert(values.end(), {p.x, p.y});
     const std::string bytes = npy_float64_matrix(values, points.size(), 2);
-    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+    std::fwrite(bytes.data(), 1, bytes.size(), out);
   } else if (format == "txt") {
-    for (const Point2& p : points) std::printf("%.17g %.17g\n", p.x, p.y);
+    for (const Point2& p : points) std::fprintf(out, "%.17g %.17g\n", p.x, p.y);
   } else if (format == "csv") {
     const bool labelled = !selection.subset_of.empty();
-    std::puts(labelled ? "x,y,subset" : "x,y");
+    std::fputs(labelled ? "x,y,subset\n" : "x,y\n", out);
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (labelled)
-        std::printf("%.17g,%.17g,%u\n", points[i].x, points[i].y, selection.subset_of[i]);
+        std::fprintf(out, "%.17g,%.17g,%u\n", points[i].x, points[i].y, selection.subset_of[i]);
       else
-        std::printf("%.17g,%.17g\n", points[i].x, points[i].y);
+        std::fprintf(out, "%.17g,%.17g\n", points[i].x, points[i].y);
     }
   } else {
     std::string head;
     append_json_string(head, set.method);
-    std::printf("{\"set_id\":%lld,\"method\":%s,\"n\":%u,\"seed\":%llu%s,\"points\":[",
-                static_cast<long long>(set.set_id), head.c_str(), set.n, static_cast<unsigned long long>(set.seed),
-                selection.json_extra.c_str());
+    std::fprintf(out, "{\"set_id\":%lld,\"method\":%s,\"n\":%u,\"seed\":%llu%s,\"points\":[",
+                 static_cast<long long>(set.set_id), head.c_str(), set.n, static_cast<unsigned long long>(set.seed),
+                 selection.json_extra.c_str());
     for (std::size_t i = 0; i < points.size(); ++i)
-      std::printf("%s[%.17g,%.17g]", i ? "," : "", points[i].x, points[i].y);
-    std::puts("]}");
+      std::fprintf(out, "%s[%.17g,%.17g]", i ? "," : "", points[i].x, points[i].y);
+    std::fputs("]}\n", out);
   }
+}
+
+// Writes the selection to --out (whole or not at all) or to standard output;
+// any failed write is an error (exit 1).
+void write_selection(const std::optional<std::string>& out, const SetRecord& set, const Selection& selection,
+                     const std::string& format) {
+  if (out) {
+    OutputFile file(*out);
+    print_points(file.stream(), set, selection, format);
+    file.commit();
+    return;
+  }
+  print_points(stdout, set, selection, format);
+  if (std::fflush(stdout) != 0 || std::ferror(stdout))
+    throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
 }
 
 }  // namespace
@@ -218,14 +235,8 @@ int run_export(const std::vector<std::string>& args) {
     }
     if (options.has("subset")) selection.json_extra += ",\"subset\":" + std::to_string(subset);
   }
-  // Only now, with the set found: a failed export leaves no file behind.
-  if (const auto out = options.get("out")) {
-    if (std::freopen(out->c_str(), format == "npy" ? "wb" : "w", stdout) == nullptr)
-      throw std::runtime_error("cannot write '" + *out + "': " + std::strerror(errno));
-  }
-  print_points(*set, selection, format);
-  if (std::fflush(stdout) != 0)
-    throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
+  // Only now, with the set found: a refused export creates no file.
+  write_selection(options.get("out"), *set, selection, format);
   return kExitOk;
 }
 

@@ -4,14 +4,19 @@
 // file or as a C array to embed. Built by the runtime library itself
 // (fpo_store_sample_table), so the header-only sampler over the exported table
 // gives exactly the library sampler's samples.
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "cmd/cli.h"
 #include "fpo/fpo.h"
+#include "store/store.h"
+#include "util/output_file.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -48,13 +53,6 @@ options:
 
 A served prefix is reported on stderr, one line per spp.
 )";
-
-bool write_all(const std::string& path, const std::string& bytes) {
-  FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) return false;
-  const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  return std::fclose(f) == 0 && ok;
-}
 
 std::string little_endian(const std::vector<float>& table) {
   std::string bytes;
@@ -141,10 +139,11 @@ int run_export_table(const std::vector<std::string>& args) {
   if (strata != "none" && strata != "pixel" && strata != "all")
     throw UsageError("--strata: '" + strata + "' is not none, pixel or all");
 
+  check_store_path(path);
   fpo_store* store = nullptr;
-  if (fpo_store_open(path.c_str(), nullptr, &store) != FPO_OK) {
-    std::fprintf(stderr, "fpo export: %s\n", fpo_open_errmsg());
-    return kExitFailure;
+  if (const int rc = fpo_store_open(path.c_str(), nullptr, &store); rc != FPO_OK) {
+    std::fprintf(stderr, "fpo export: %s\n", printable(fpo_open_errmsg()).c_str());
+    return library_exit_code(rc);
   }
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 1);
@@ -159,9 +158,9 @@ int run_export_table(const std::vector<std::string>& args) {
   if (rc == FPO_BUFFER_TOO_SMALL)
     rc = fpo_store_sample_table(store, &o, spp.data(), spp.size(), table.data(), table.size(), &words);
   if (rc != FPO_OK) {
-    std::fprintf(stderr, "fpo export: %s\n", fpo_store_errmsg(store));
+    std::fprintf(stderr, "fpo export: %s\n", printable(fpo_store_errmsg(store)).c_str());
     fpo_store_close(store);
-    return kExitFailure;
+    return library_exit_code(rc);
   }
   fpo_store_close(store);
 
@@ -174,14 +173,13 @@ int run_export_table(const std::vector<std::string>& args) {
   }
   const std::string bytes = format == "table" ? little_endian(table) : c_header(table, name, spp_text);
   if (!options.has("out")) {
-    std::fwrite(bytes.data(), 1, bytes.size(), stdout);
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
+      throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
     return kExitOk;
   }
-  const std::string out = *options.get("out");
-  if (!write_all(out, bytes)) {
-    std::fprintf(stderr, "fpo export: cannot write '%s'\n", out.c_str());
-    return kExitFailure;
-  }
+  OutputFile out(*options.get("out"));
+  out.write(bytes);
+  out.commit();
   return kExitOk;
 }
 

@@ -34,7 +34,8 @@ Makes one point set per (n, seed), by farthest-point optimization or a
 baseline method, and writes each, with its exact quality statistics, to the
 store in its own transaction. A set already stored with the same method, n, seed and
 parameters is skipped, so an interrupted or repeated run only does what is
-missing.
+missing. Before it starts, it says how many sets it will make; one run names
+at most 1000000 sets (more is refused: split the batch).
 
 options:
   --store PATH          the store (created if missing, upgraded if older)
@@ -79,10 +80,9 @@ options:
   --jobs-file FILE      the groups of sets to make, as JSON (README.md, "Batch
                         generation"): {"groups": [{"n": "16..1024:pow2",
                         "seeds": "0-3", "variant": "local"}, ...]}; a
-                        group's keys are the options from --n to
-                        --max-passes plus partitions and partition-method,
-                        checked as on the command line (and not allowed
-                        beside --jobs-file)
+                        group's keys, checked as on the command line (and
+                        not allowed beside --jobs-file), are:
+@JOBS_FILE_KEYS@
   --shard I/N           make only shard I of N (0 <= I < N): the sets at
                         positions I, I+N, ... of the batch (largest n first)
   --jobs N              sets optimized in parallel (default 1)
@@ -91,7 +91,7 @@ options:
                         itself and stores nothing), stored with the set in the
                         same transaction; sets already stored are not touched
                         (use fpo partition)
-  --partition-method M  refined (default) or greedy
+  --partition-method M  refined (default) or greedy; needs --partitions
   --progressive         make each FPO set progressive (docs/progressive.md):
                         farthest-point order, then a relaxation that moves the
                         points until every power-of-two prefix and the whole
@@ -115,6 +115,9 @@ options:
 Each set also stops when a pass moves no point (stop reason fixed-point).
 )";
 
+// The most sets one fpo generate run makes (docs/reference/cli.md).
+constexpr std::uint64_t kMaxBatchSets = 1'000'000;
+
 struct Outcome {
   Job job;
   std::optional<GeneratedSet> result;
@@ -127,6 +130,17 @@ std::vector<OptionSpec> generate_option_specs() {
   std::vector<OptionSpec> specs = job_group_option_specs();
   specs.insert(specs.end(), {{"store", true}, {"jobs-file", true}, {"shard", true}, {"jobs", true}, {"quiet", false}});
   return specs;
+}
+
+// The sets a batch names (an upper bound: a set two groups name counts
+// twice), refused above kMaxBatchSets before any list of them is built, so
+// a typo like --seeds 0-999999 with many n is one line, not a run out of memory.
+void check_batch_size(const std::vector<JobGroup>& groups) {
+  std::uint64_t sets = 0;  // each list holds at most 10^6 values: no overflow
+  for (const JobGroup& group : groups) sets += static_cast<std::uint64_t>(group.ns.size()) * group.seeds.size();
+  if (sets > kMaxBatchSets)
+    throw UsageError("the batch names " + std::to_string(sets) + " sets, more than the " +
+                     std::to_string(kMaxBatchSets) + " one run makes; split it into several runs");
 }
 
 std::string describe_set(const Job& job, const SetRecord& record, const std::vector<PartitionRecord>& partitions) {
@@ -144,12 +158,31 @@ std::string describe_set(const Job& job, const SetRecord& record, const std::vec
   return line;
 }
 
+// The help text with the jobs-file keys filled in from the parser's own
+// table, so the two cannot disagree.
+std::string help_text() {
+  std::string keys, line;
+  for (const OptionSpec& spec : job_group_option_specs()) {
+    const std::string key = spec.name + (&spec == &job_group_option_specs().back() ? "" : ",");
+    if (!line.empty() && line.size() + 1 + key.size() > 54) {
+      keys += std::string(24, ' ') + line + "\n";
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + key;
+  }
+  keys += std::string(24, ' ') + line + "\n";
+  std::string help = kHelp;
+  const std::string marker = "@JOBS_FILE_KEYS@\n";
+  help.replace(help.find(marker), marker.size(), keys);
+  return help;
+}
+
 }  // namespace
 
 int run_generate(const std::vector<std::string>& args) {
   const Options options(args, generate_option_specs());
   if (options.help()) {
-    std::fputs(kHelp, stdout);
+    std::fputs(help_text().c_str(), stdout);
     return kExitOk;
   }
 
@@ -167,6 +200,7 @@ int run_generate(const std::vector<std::string>& args) {
   const Shard shard = options.has("shard") ? parse_shard(*options.get("shard")) : Shard{};
   const std::uint64_t jobs = options.get_uint("jobs", 1);
   if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be between 1 and 256");
+  check_batch_size(groups);
   const std::vector<Job> batch = shard_jobs(batch_jobs(groups), shard);
 
   Store store = Store::open(path, Store::Mode::CreateOrOpen);
@@ -183,6 +217,9 @@ int run_generate(const std::vector<std::string>& args) {
       todo.push_back(job);
   }
 
+  if (!options.has("quiet"))
+    std::fprintf(stderr, "fpo generate: %zu sets to make (%zu of this %s already stored)\n", todo.size(), skipped,
+                 options.has("shard") ? "shard" : "batch");
   double total_work = 0;
   for (const Job& job : todo) total_work += BatchProgress::work_of(job.n);
   BatchProgress progress(options.has("quiet"), isatty(STDERR_FILENO) != 0, todo.size(), total_work);

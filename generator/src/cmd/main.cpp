@@ -4,14 +4,19 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "cmd/cli.h"
+#include "store/sqlite_statement.h"
 #include "store/store.h"
 #include "store/version.h"
+#include "util/printable.h"
 
 namespace {
+
+using fpo::gen::printable;
 
 constexpr const char* kUsage = R"(usage: fpo <command> [options]
 
@@ -23,7 +28,8 @@ commands:
   order      add nested (progressive) orders to stored sets
   prefixes   measure every prefix of the stored nested orders
   merge      merge shard stores (fpo generate --shard) into one store
-  export     print one stored set or subset (txt, csv or json)
+  export     write one stored set or subset (txt, csv, json or npy), or the
+             sampler's table for a list of spp (table or c-header)
   stats      print the quality table of a store, or measure a point file
   spectrum   the periodogram of stored sets as an OpenEXR image, RAPS as CSV
   stratification  n-rooks / net flags and irregularity (psi6, spectrum peak) of stored sets
@@ -31,8 +37,19 @@ commands:
   render-bench  compare samplers on renderer-like integrals; MSE table to the store
   upgrade    upgrade a store to the current schema version
 
-Run 'fpo <command> --help' for a command's options. Exit codes: 0 success,
-1 failure while working, 2 bad arguments or an unusable store.
+Run 'fpo <command> --help' for a command's options (all of them, with the
+jobs-file keys: docs/reference/cli.md).
+
+exit codes (every command):
+  0  done
+  1  the work failed: a write or read error of the machine (full disk,
+     file-size limit, I/O), a set that failed to generate, a merge conflict
+     or a damaged shard (nothing of that shard is merged); no partial file
+     is left behind
+  2  the request cannot be served as given: a bad argument or jobs file, a
+     store path that is not a usable store (missing, not fpo-tiles', newer,
+     malformed), or a store without the set, partition, order or spp asked
+     for; nothing is written
 )";
 
 }  // namespace
@@ -65,16 +82,25 @@ int main(int argc, char** argv) {
     if (command == "upgrade") return fpo::gen::run_upgrade(args);
     if (command == "zoneplate") return fpo::gen::run_zoneplate(args);
     if (command == "render-bench") return fpo::gen::run_render_bench(args);
-    std::fprintf(stderr, "fpo: unknown command '%s' (see 'fpo --help')\n", command.c_str());
+    std::fprintf(stderr, "fpo: unknown command '%s' (see 'fpo --help')\n", printable(command).c_str());
     return fpo::gen::kExitUsage;
   } catch (const fpo::gen::UsageError& e) {
-    std::fprintf(stderr, "fpo %s: %s (see 'fpo %s --help')\n", command.c_str(), e.what(), command.c_str());
+    std::fprintf(stderr, "fpo %s: %s (see 'fpo %s --help')\n", command.c_str(), printable(e.what()).c_str(),
+                 command.c_str());
     return fpo::gen::kExitUsage;
   } catch (const fpo::gen::StoreError& e) {
-    std::fprintf(stderr, "fpo %s: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "fpo %s: %s\n", command.c_str(), printable(e.what()).c_str());
     return fpo::gen::kExitUsage;
+  } catch (const fpo::gen::SqliteError& e) {
+    const int code = fpo::gen::sqlite_exit_code(e.code());
+    std::fprintf(stderr, "fpo %s: %s%s\n", command.c_str(),
+                 code == fpo::gen::kExitUsage ? "unusable store: " : "error: ", printable(e.what()).c_str());
+    return code;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "fpo %s: error: out of memory\n", command.c_str());
+    return fpo::gen::kExitFailure;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fpo %s: error: %s\n", command.c_str(), e.what());
+    std::fprintf(stderr, "fpo %s: error: %s\n", command.c_str(), printable(e.what()).c_str());
     return fpo::gen::kExitFailure;
   }
 }

@@ -5,9 +5,11 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "cmd/cli.h"
 #include "store/store.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -57,22 +59,37 @@ int run_merge(const std::vector<std::string>& args) {
     return kExitOk;
   }
   const std::string target_path = options.required("into");
+  check_store_path(target_path);
   if (shards.empty()) throw UsageError("no shard stores given");
   for (const std::string& shard : shards) {
-    if (same_file(shard, target_path)) throw UsageError("shard '" + shard + "' is the target store itself");
+    if (same_file(shard, target_path)) throw UsageError("shard '" + printable(shard) + "' is the target store itself");
     const Store checked = Store::open(shard, Store::Mode::ReadOnly);  // all checked before any write
   }
 
-  Store target = Store::open(target_path, Store::Mode::CreateOrOpen);
+  // A damaged shard is refused before the target is opened: if no shard can
+  // be merged, the target is not even created or upgraded.
+  std::vector<std::string> mergeable;
   std::size_t added = 0, identical = 0, partitions = 0, conflicts = 0, refused = 0;
+  const auto refuse = [&](const std::string& shard, const std::vector<std::string>& problems) {
+    for (const std::string& problem : problems)
+      std::fprintf(stderr, "fpo merge: conflict in '%s': %s\n", printable(shard).c_str(), printable(problem).c_str());
+    ++refused;
+    conflicts += problems.size();
+    std::fprintf(stderr, "fpo merge: '%s' not merged (%zu conflicts)\n", printable(shard).c_str(), problems.size());
+  };
   for (const std::string& shard : shards) {
-    const MergeResult result = merge_store(target, shard);
-    for (const std::string& conflict : result.conflicts)
-      std::fprintf(stderr, "fpo merge: conflict in '%s': %s\n", shard.c_str(), conflict.c_str());
+    const std::vector<std::string> damage = damaged_shard_contents(shard);
+    if (damage.empty())
+      mergeable.push_back(shard);
+    else
+      refuse(shard, damage);
+  }
+  std::optional<Store> target;
+  if (!mergeable.empty()) target.emplace(Store::open(target_path, Store::Mode::CreateOrOpenDeferUpgrade));
+  for (const std::string& shard : mergeable) {
+    const MergeResult result = merge_store(*target, shard);
     if (!result.conflicts.empty()) {
-      ++refused;
-      conflicts += result.conflicts.size();
-      std::fprintf(stderr, "fpo merge: '%s' not merged (%zu conflicts)\n", shard.c_str(), result.conflicts.size());
+      refuse(shard, result.conflicts);
       continue;
     }
     added += result.sets_added;
@@ -82,12 +99,13 @@ int run_merge(const std::vector<std::string>& args) {
       std::fprintf(stderr,
                    "%s: %zu sets added, %zu identical skipped, %zu partitions, %zu orders and %zu stratification "
                    "measures added\n",
-                   shard.c_str(), result.sets_added, result.sets_identical, result.partitions_added,
+                   printable(shard).c_str(), result.sets_added, result.sets_identical, result.partitions_added,
                    result.orders_added, result.stratification_added);
   }
   std::printf("merged %zu sets and %zu partitions from %zu of %zu shards, skipped %zu identical, conflicts %zu\n",
               added, partitions, shards.size() - refused, shards.size(), identical, conflicts);
-  return finish_writing(target, "merge", conflicts == 0 ? kExitOk : kExitFailure);
+  const int code = conflicts == 0 ? kExitOk : kExitFailure;
+  return target ? finish_writing(*target, "merge", code) : code;
 }
 
 }  // namespace fpo::gen

@@ -353,6 +353,7 @@ int run_render_bench(const std::vector<std::string>& args) {
     return kExitOk;
   }
   const std::string path = options.required("store");
+  check_store_path(path);
 
   analysis::RenderBenchOptions bench;
   if (options.has("spp")) {

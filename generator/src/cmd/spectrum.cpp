@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "analysis/measures/exr_image.h"
 #include "cmd/cli.h"
 #include "store/analysis_records.h"
+#include "util/output_file.h"
 
 namespace fpo::gen {
 
@@ -73,12 +75,17 @@ int run_spectrum(const std::vector<std::string>& args) {
   const analysis::EffectiveNyquist nyquist = analysis::effective_nyquist(p);
   const analysis::Oscillation oscillation = analysis::oscillation_strength(rings);
 
-  analysis::write_exr(out, analysis::periodogram_image(p));
+  // Both files are written whole under temporary names first; only then are
+  // they put in place, so a failed write leaves neither.
   const std::string csv = replace_extension(out, ".csv");
-  std::ofstream csv_file(csv);
-  analysis::write_spectrum_csv(csv_file, rings);
-  csv_file.close();
-  if (!csv_file) throw std::runtime_error("cannot write '" + csv + "'");
+  OutputFile image(out, OutputFile::Use::ByName);
+  write_exr_file(image, analysis::periodogram_image(p));
+  OutputFile csv_file(csv);
+  std::ostringstream csv_text;
+  analysis::write_spectrum_csv(csv_text, rings);
+  csv_file.write(csv_text.str());
+  csv_file.commit();
+  image.commit();
 
   SpectrumSummary summary;
   summary.method = method;

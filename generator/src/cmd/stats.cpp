@@ -16,6 +16,7 @@
 #include "optimizer/optimize.h"
 #include "store/store.h"
 #include "util/int_list.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -34,6 +35,12 @@ lines starting with '#' and a first line "x,y" are skipped. A number too small
 for a double reads as the nearest double (1e-400 is 0). A bad line is an
 error naming its line number (exit 2).
 The metric is toroidal; d_max = sqrt(2 / (sqrt(3) n)).
+
+options:
+  --store PATH   the store (read only)
+  --sets         with --store: one row per set
+  --points FILE  measure the points of a text file instead
+  --help         this text
 )";
 
 void print_store_table(const Store& store, bool per_set) {
@@ -71,22 +78,6 @@ void print_store_table(const Store& store, bool per_set) {
                 row.sum_seconds / c);
   }
   if (rows.empty()) std::puts("(no sets stored)");
-}
-
-// `text` with control bytes (a NUL included) as \xNN, so that a message
-// quoting a file's bytes stays one readable line.
-std::string printable(std::string_view text) {
-  std::string out;
-  for (const unsigned char c : text) {
-    if (c < 0x20 || c == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
-      out += escaped;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
 }
 
 // One coordinate. A decimal too small for a double is the double nearest to

@@ -11,9 +11,12 @@ namespace fpo::gen {
 int run_upgrade(const std::vector<std::string>& args) {
   const Options options(args, {{"store", true}});
   if (options.help()) {
-    std::puts(
+    std::fputs(
         "usage: fpo upgrade --store PATH\n\nUpgrades an existing store to the current schema version in one\n"
-        "transaction. A store already current is left as it is.");
+        "transaction. A store already current is left as it is.\n\noptions:\n"
+        "  --store PATH   an existing store\n"
+        "  --help         this text\n",
+        stdout);
     return kExitOk;
   }
   const std::string path = options.required("store");

@@ -9,6 +9,7 @@
 #include "analysis/measures/exr_image.h"
 #include "cmd/cli.h"
 #include "store/analysis_records.h"
+#include "util/output_file.h"
 
 namespace fpo::gen {
 
@@ -32,7 +33,8 @@ and stores both MSEs (table zoneplate_result).
 options:
   --store PATH   an existing store (upgraded if older)
   --method M     stored method, e.g. fpo-global, random (fpo = fpo-global)
-  --spp S        samples per pixel: the sets' n (--n N is accepted and must equal S)
+  --spp S        samples per pixel: the sets' n
+  --n N          accepted for --spp; must equal S when both are given
   --seeds LIST   sets to draw from (default: every stored seed)
   --size W       image width and height in pixels (default 512)
   --out FILE     the EXR file to write
@@ -67,9 +69,14 @@ int run_zoneplate(const std::vector<std::string>& args) {
   const std::vector<PointList> sets = load_sets(Store::open(path, Store::Mode::Inspect), method, n, seeds, nullptr);
   const analysis::ZonePlate plate = analysis::ZonePlate::with_edge_frequency(static_cast<int>(width));
   const analysis::ZonePlateRender render = analysis::render_zoneplate(plate, sets);
-  analysis::write_exr(out, analysis::zoneplate_image(render));
+  // Both images are written whole under temporary names first; only then
+  // are they put in place, so a failed write leaves neither.
   const std::string errors = replace_extension(out, "-error.exr");
-  analysis::write_exr(errors, analysis::zoneplate_error_image(render));
+  OutputFile image(out, OutputFile::Use::ByName), error_image(errors, OutputFile::Use::ByName);
+  write_exr_file(image, analysis::zoneplate_image(render));
+  write_exr_file(error_image, analysis::zoneplate_error_image(render));
+  error_image.commit();
+  image.commit();
 
   std::vector<ZonePlateResult> results;
   for (const analysis::Reconstruction filter : {analysis::Reconstruction::Box, analysis::Reconstruction::Gaussian})

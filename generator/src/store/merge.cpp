@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fpo_file_uri.h"
 #include "store/sqlite_statement.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -42,66 +44,138 @@ constexpr const char* kSameSet =
     "shard.point_set AS s JOIN main.point_set AS t "
     "ON t.method = s.method AND t.n = s.n AND t.seed = s.seed AND t.params = s.params";
 
-// What the runtime's lookup would refuse in the shard: a set whose points
-// are not n pairs of coordinates in [0,1), an n outside 2..UINT32_MAX, a
-// permutation that is not one. Merging it would hand renderers a corrupt store.
-void check_shard_contents(sqlite3* db, std::vector<std::string>& problems) {
-  Statement sets(db, "SELECT method, n, seed, points FROM shard.point_set ORDER BY set_id");
+// Whether `text` is well-formed UTF-8 without a NUL: what a stored name must
+// be for every reader (C, Python) to take it as text.
+bool is_clean_utf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8_sequence_length(text, i);
+    if (length == 0 || text[i] == '\0') return false;
+    i += length;
+  }
+  return true;
+}
+
+// Why a stored name (a method) of SQLite type `type` cannot be one, or "".
+std::string name_problem(const std::string& type, const std::string& name, const char* what) {
+  if (type != "text") return std::string(what) + " that is not text";
+  if (name.empty()) return std::string("an empty ") + what;
+  if (!is_clean_utf8(name)) return std::string(what) + " that is not clean UTF-8 text";
+  return "";
+}
+
+void check_sets(sqlite3* db, const std::string& schema, std::vector<std::string>& problems) {
+  Statement sets(db, "SELECT method, n, seed, points, typeof(n), typeof(seed), typeof(params), typeof(method) FROM " +
+                         schema + ".point_set ORDER BY set_id");
   while (sets.step()) {
     const std::string what =
-        "set " + sets.text(0) + " n=" + std::to_string(sets.int64(1)) + " seed=" + std::to_string(sets.int64(2));
-    if (sets.int64(1) < 2 || sets.int64(1) > static_cast<std::int64_t>(UINT32_MAX)) {
-      problems.push_back(what + ": n outside 2..4294967295");
+        "set " + printable(sets.text(0)) + " n=" + printable(sets.text(1)) + " seed=" + printable(sets.text(2));
+    std::string problem = name_problem(sets.text(7), sets.text(0), "a method");
+    if (!problem.empty()) {
+      problems.push_back(what + ": " + problem);
       continue;
     }
+    if (sets.text(4) != "integer" || sets.int64(1) < 2 || sets.int64(1) > static_cast<std::int64_t>(UINT32_MAX)) {
+      problems.push_back(what + ": n is not an integer in 2..4294967295");
+      continue;
+    }
+    if (sets.text(5) != "integer" || sets.int64(2) < 0) problems.push_back(what + ": seed is not an integer >= 0");
+    if (sets.text(6) != "text") problems.push_back(what + ": params are not text");
     try {
       decode_points(sets.blob(3), static_cast<std::uint32_t>(sets.int64(1)));
     } catch (const StoreError& e) {
       problems.push_back(what + ": " + e.what());
     }
   }
+}
+
+// What the runtime checks before it serves a partition: k an integer with
+// 2 <= k <= n dividing n, the permutation one of the n points, and one
+// statistics row per subset 0..k-1.
+void check_partitions(sqlite3* db, const std::string& schema, std::vector<std::string>& problems) {
   Statement partitions(db,
-                       "SELECT s.method, s.n, s.seed, p.k, p.method, p.permutation FROM shard.point_partition AS p "
-                       "JOIN shard.point_set AS s USING (set_id) ORDER BY p.partition_id");
+                       "SELECT s.method, s.n, s.seed, p.k, p.method, p.permutation, typeof(p.k), typeof(p.method), "
+                       "(SELECT count(DISTINCT subset) FROM " +
+                           schema +
+                           ".partition_subset AS u WHERE u.partition_id = p.partition_id AND "
+                           "typeof(u.subset) = 'integer' AND u.subset >= 0 AND u.subset < p.k), "
+                           "(SELECT count(*) FROM " +
+                           schema + ".partition_subset AS u WHERE u.partition_id = p.partition_id) FROM " + schema +
+                           ".point_partition AS p JOIN " + schema +
+                           ".point_set AS s USING (set_id) WHERE typeof(s.n) = 'integer' AND s.n BETWEEN 2 AND "
+                           "4294967295 ORDER BY p.partition_id");
   while (partitions.step()) {
-    const std::int64_t n = partitions.int64(1);
-    if (n < 2 || n > static_cast<std::int64_t>(UINT32_MAX)) continue;  // reported with its set
-    try {
-      decode_permutation(partitions.blob(5), static_cast<std::uint32_t>(n));
-    } catch (const StoreError& e) {
-      problems.push_back("partition of set " + partitions.text(0) + " n=" + std::to_string(n) +
-                         " seed=" + std::to_string(partitions.int64(2)) + " k=" + std::to_string(partitions.int64(3)) +
-                         " " + partitions.text(4) + ": " + e.what());
+    const std::int64_t n = partitions.int64(1), k = partitions.int64(3);
+    const std::string what = "partition of set " + printable(partitions.text(0)) + " n=" + std::to_string(n) +
+                             " seed=" + printable(partitions.text(2)) + " k=" + printable(partitions.text(3)) + " " +
+                             printable(partitions.text(4));
+    std::string problem = name_problem(partitions.text(7), partitions.text(4), "a partition method");
+    if (problem.empty() && (partitions.text(6) != "integer" || k < 2 || k > n || n % k != 0))
+      problem = "k is not an integer with 2 <= k <= n that divides n";
+    if (problem.empty() && (partitions.int64(8) != k || partitions.int64(9) != k))
+      problem = "not one statistics row per subset 0..k-1";
+    if (problem.empty()) {
+      try {
+        decode_permutation(partitions.blob(5), static_cast<std::uint32_t>(n));
+      } catch (const StoreError& e) {
+        problem = e.what();
+      }
     }
+    if (!problem.empty()) problems.push_back(what + ": " + problem);
   }
-  Statement orders(db,
-                   "SELECT s.method, s.n, s.seed, o.method, o.permutation FROM shard.point_order AS o "
-                   "JOIN shard.point_set AS s USING (set_id) ORDER BY o.order_id");
+}
+
+void check_orders(sqlite3* db, const std::string& schema, std::vector<std::string>& problems) {
+  Statement orders(db, "SELECT s.method, s.n, s.seed, o.method, o.permutation, typeof(o.method) FROM " + schema +
+                           ".point_order AS o JOIN " + schema +
+                           ".point_set AS s USING (set_id) WHERE typeof(s.n) = 'integer' AND s.n BETWEEN 2 AND "
+                           "4294967295 ORDER BY o.order_id");
   while (orders.step()) {
     const std::int64_t n = orders.int64(1);
-    if (n < 2 || n > static_cast<std::int64_t>(UINT32_MAX)) continue;  // reported with its set
-    try {
-      decode_permutation(orders.blob(4), static_cast<std::uint32_t>(n));
-    } catch (const StoreError& e) {
-      problems.push_back("order of set " + orders.text(0) + " n=" + std::to_string(n) +
-                         " seed=" + std::to_string(orders.int64(2)) + " " + orders.text(3) + ": " + e.what());
+    const std::string what = "order of set " + printable(orders.text(0)) + " n=" + std::to_string(n) +
+                             " seed=" + printable(orders.text(2)) + " " + printable(orders.text(3));
+    std::string problem = name_problem(orders.text(5), orders.text(3), "an order method");
+    if (problem.empty()) {
+      try {
+        decode_permutation(orders.blob(4), static_cast<std::uint32_t>(n));
+      } catch (const StoreError& e) {
+        problem = e.what();
+      }
     }
+    if (!problem.empty()) problems.push_back(what + ": " + problem);
   }
 }
 
 }  // namespace
 
+std::vector<std::string> damaged_store_contents(sqlite3* db, const std::string& schema) {
+  std::vector<std::string> problems;
+  check_sets(db, schema, problems);
+  check_partitions(db, schema, problems);
+  check_orders(db, schema, problems);
+  return problems;
+}
+
+std::vector<std::string> damaged_shard_contents(const std::string& shard) {
+  const Store store = Store::open(shard, Store::Mode::ReadOnly);
+  return damaged_store_contents(store.db(), "main");
+}
+
 MergeResult merge_store(Store& target, const std::string& shard) {
-  // Checks the application id and that the schema version is the current one.
-  { const Store checked = Store::open(shard, Store::Mode::ReadOnly); }
+  MergeResult result;
+  // Checks the application id, that the schema version is the current one,
+  // and the contents, before the target is touched.
+  result.conflicts = damaged_shard_contents(shard);
+  if (!result.conflicts.empty()) return result;  // nothing of a damaged shard
 
   target.prepare_to_write();
   sqlite3* db = target.db();
   const Attached attached(db, shard);
   Transaction transaction(db);
-  MergeResult result;
-  check_shard_contents(db, result.conflicts);
-  if (!result.conflicts.empty()) return result;  // nothing of a damaged shard
+  // An older target is upgraded in the merge's own transaction: a refused
+  // shard leaves it at its version, byte for byte.
+  target.upgrade_in_transaction();
+  result.conflicts = damaged_store_contents(db, "shard");  // as attached, in this transaction
+  if (!result.conflicts.empty()) return result;
 
   Statement set_conflicts(db, std::string("SELECT s.method, s.n, s.seed, s.params FROM ") + kSameSet +
                                   " WHERE s.points IS NOT t.points ORDER BY s.method, s.n, s.seed");

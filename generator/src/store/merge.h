@@ -22,9 +22,20 @@ struct MergeResult {
   std::vector<std::string> conflicts;
 };
 
-// Merges `shard` (a store of the target's schema version, opened read-only
-// first to check it) into `target` in one transaction: all of the shard or,
-// on a conflict or error, none of it. Sets, partitions (with subset
+// What the runtime would refuse in the store of connection `db` under
+// `schema` ("main", or an attached name): a set whose n, seed, method or
+// points break the format, a partition whose k does not divide n (or
+// exceeds it), whose permutation is not one or whose subset rows are not
+// k, an order whose permutation is not one. One line per problem.
+std::vector<std::string> damaged_store_contents(sqlite3* db, const std::string& schema);
+// The same for the store at `shard`, opened read-only (throws StoreError if
+// it is not a store of the current version).
+std::vector<std::string> damaged_shard_contents(const std::string& shard);
+
+// Merges `shard` (a store of the current schema version, opened read-only
+// first to check it) into `target` in one transaction, which also upgrades
+// an older target (opened with Mode::CreateOrOpenDeferUpgrade): all of the
+// shard or, on a conflict, damage or error, none of it and the target as it was. Sets, partitions (with subset
 // statistics), nested orders (with prefix statistics) and stratification
 // measures are merged; the analysis tables (spectra, zone plates, render
 // benchmark results) are not: rerun those commands on the merged store.

@@ -6,9 +6,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
@@ -19,6 +21,7 @@
 #include "store/sqlite_statement.h"
 #include "store/utc_time.h"
 #include "store/version.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -147,68 +150,134 @@ std::string directory_write_problem(const std::string& path) {
 
 }  // namespace
 
-Store Store::open(const std::string& path, Mode mode) {
-  struct stat info {};
-  const bool exists = ::stat(path.c_str(), &info) == 0;
-  if (exists && !S_ISREG(info.st_mode)) throw StoreError(quoted(path) + " is not a regular file");
-  if (!exists && mode != Mode::CreateOrOpen) throw StoreError("no store at " + quoted(path));
+std::string store_path_problem(const std::string& path) {
+  if (path.empty()) return "an empty store path (a store is a file: give its path)";
+  if (path == ":memory:")
+    return "':memory:' names SQLite's in-memory database, not a file (for a file of that name write ./:memory:)";
+  if (path.find('\0') != std::string::npos) return "a store path with a NUL byte";
+  return "";
+}
 
-  const bool read_only = mode != Mode::CreateOrOpen;
-  if (!read_only) {
-    if (const std::string problem = directory_write_problem(path); !problem.empty())
-      throw StoreError("cannot write beside store " + quoted(path) + " (its directory: " + problem +
-                       "); fpo needs to create its journal there");
-  }
+void check_store_path(const std::string& path) {
+  if (const std::string problem = store_path_problem(path); !problem.empty()) throw StoreError(problem);
+}
+
+namespace {
+
+// What the store's messages call it: a user's path may hold any byte.
+std::string shown(const std::string& path) { return quoted(printable(path)); }
+
+sqlite3* open_connection(const std::string& path, int flags, const std::string& failure) {
   sqlite3* db = nullptr;
-  const int flags = (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) | SQLITE_OPEN_URI;
-  const int rc = sqlite3_open_v2(fpo::detail::file_uri(path).c_str(), &db, flags, nullptr);
+  const int rc = sqlite3_open_v2(fpo::detail::file_uri(path).c_str(), &db, flags | SQLITE_OPEN_URI, nullptr);
   if (rc != SQLITE_OK) {
     const std::string reason = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     sqlite3_close(db);
-    throw StoreError("cannot " + std::string(exists ? "open" : "create") + " store " + quoted(path) + ": " + reason);
+    throw StoreError(failure + ": " + reason);
   }
   sqlite3_busy_timeout(db, 10000);
   sqlite3_extended_result_codes(db, 1);
-  std::optional<Store> store(Store(db, path));
-  // A store this call created and could not initialise is removed: no empty
-  // file that later commands would take for a store. Only while still empty,
-  // so a concurrent creator's store is never touched.
-  auto drop_created = [&] {
-    store.reset();
-    struct stat now {};
-    if (!exists && ::stat(path.c_str(), &now) == 0 && now.st_size == 0) ::unlink(path.c_str());
-  };
+  return db;
+}
+
+// ".NAME.fpo-new-PID-COUNT" beside `path`: the same file system, so the
+// link into place is atomic.
+std::string creation_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  return dir + "." + base + ".fpo-new-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+}
+
+void remove_with_journal(const std::string& path) {
+  ::unlink(path.c_str());
+  ::unlink((path + "-journal").c_str());
+}
+
+// Puts the finished file `made` at `path` unless a file is there already
+// (another creator's store, which is then used): link() never replaces.
+void place_new_store(const std::string& made, const std::string& path) {
+  if (::link(made.c_str(), path.c_str()) == 0 || errno == EEXIST) {
+    ::unlink(made.c_str());
+    return;
+  }
+  // A file system without hard links: a rename that does not replace.
+  if (::renameat2(AT_FDCWD, made.c_str(), AT_FDCWD, path.c_str(), RENAME_NOREPLACE) == 0 || errno == EEXIST) {
+    ::unlink(made.c_str());
+    return;
+  }
+  const int error = errno;
+  ::unlink(made.c_str());
+  throw std::runtime_error("cannot create store " + shown(path) + ": " + std::strerror(error) +
+                           " (no store was left behind)");
+}
+
+}  // namespace
+
+// A new store is built whole under a temporary name (schema, application id
+// and version in one transaction) and only then put in place, so a reader
+// never finds a file at `path` that is not yet a store.
+void Store::create_file(const std::string& path) {
+  const std::string made = creation_name(path);
+  try {
+    Store store(open_connection(made, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "cannot create store " + shown(path)),
+                path);
+    store.initialize_or_upgrade(true);
+  } catch (const SqliteError& e) {
+    remove_with_journal(made);
+    if (is_write_failure(e.code()))
+      throw std::runtime_error("cannot create store " + shown(path) + ": " + e.what() + " (no store was left behind)");
+    throw StoreError("cannot create store " + shown(path) + ": " + e.what());
+  } catch (...) {
+    remove_with_journal(made);
+    throw;
+  }
+  place_new_store(made, path);
+}
+
+Store Store::open(const std::string& path, Mode mode) {
+  check_store_path(path);
+  const bool writing = mode == Mode::CreateOrOpen || mode == Mode::CreateOrOpenDeferUpgrade;
+  struct stat info {};
+  const bool exists = ::stat(path.c_str(), &info) == 0;
+  if (exists && !S_ISREG(info.st_mode)) throw StoreError(shown(path) + " is not a regular file");
+  if (!exists && !writing) throw StoreError("no store at " + shown(path));
+
+  if (writing) {
+    if (const std::string problem = directory_write_problem(path); !problem.empty())
+      throw StoreError("cannot write beside store " + shown(path) + " (its directory: " + problem +
+                       "); fpo needs to create its journal there");
+    if (!exists) create_file(path);
+  }
+  const int flags = writing ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
+  std::optional<Store> store(Store(open_connection(path, flags, "cannot open store " + shown(path)), path));
+  sqlite3* db = store->db();
   try {
     // Partitions belong to their set: the schema's cascades need this.
     exec_sql(db, "PRAGMA foreign_keys = ON", "enabling foreign keys");
-    if (read_only) {
+    if (!writing) {
       store->check_readable(mode == Mode::Inspect);
     } else {
       // SQLite quietly opens a write-protected file read-only; say so now,
       // not at the first commit.
       if (sqlite3_db_readonly(db, "main") == 1)
-        throw StoreError("store " + quoted(path) +
+        throw StoreError("store " + shown(path) +
                          " is read-only (write-protected file or file system); fpo needs to write to it");
       store->leave_wal(2000);
-      store->initialize_or_upgrade();
+      store->initialize_or_upgrade(mode == Mode::CreateOrOpen);
     }
   } catch (const SqliteError& e) {
-    drop_created();
     if ((e.code() & 0xff) == SQLITE_NOTADB)
-      throw StoreError(quoted(path) + " is not an fpo-tiles store (not an SQLite database)");
+      throw StoreError(shown(path) + " is not an fpo-tiles store (not an SQLite database)");
     if (e.code() == SQLITE_READONLY_ROLLBACK)
-      throw StoreError("store " + quoted(path) +
+      throw StoreError("store " + shown(path) +
                        " was left mid-write by a writer that stopped; any fpo command that "
                        "writes (e.g. fpo upgrade --store " +
-                       path + ") recovers it");
+                       printable(path) + ") recovers it");
     if (is_write_failure(e.code()))
-      throw std::runtime_error("cannot " + std::string(exists ? "write to" : "create") + " store " + quoted(path) +
-                               ": " + e.what() +
-                               (exists ? " (the store is as it was)" : " (no store was left behind)"));
-    throw StoreError("cannot use store " + quoted(path) + ": " + e.what());
-  } catch (...) {
-    drop_created();
-    throw;
+      throw std::runtime_error("cannot write to store " + shown(path) + ": " + e.what() + " (the store is as it was)");
+    throw StoreError("cannot use store " + shown(path) + ": " + e.what());
   }
   return std::move(*store);
 }
@@ -217,18 +286,29 @@ void Store::check_readable(bool any_version) const {
   const auto app_id = query_int(db_, "PRAGMA application_id");
   const auto version = query_int(db_, "PRAGMA user_version");
   if (app_id != FPO_STORE_APPLICATION_ID)
-    throw StoreError(quoted(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
+    throw StoreError(shown(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
                      ")");
   if (version > FPO_STORE_SCHEMA_VERSION)
-    throw StoreError(quoted(path_) + " has store schema version " + std::to_string(version) +
+    throw StoreError(shown(path_) + " has store schema version " + std::to_string(version) +
                      ", newer than this fpo supports (" + std::to_string(FPO_STORE_SCHEMA_VERSION) + ")");
-  if (version < 1) throw StoreError(quoted(path_) + " is a damaged fpo-tiles store (schema version 0)");
+  if (version < 1) throw StoreError(shown(path_) + " is a damaged fpo-tiles store (schema version 0)");
   if (version < FPO_STORE_SCHEMA_VERSION && !any_version)
-    throw StoreError(quoted(path_) + " has the older store schema version " + std::to_string(version) +
-                     "; upgrade it with: fpo upgrade --store " + path_);
+    throw StoreError(shown(path_) + " has the older store schema version " + std::to_string(version) +
+                     "; upgrade it with: fpo upgrade --store " + printable(path_));
 }
 
-void Store::initialize_or_upgrade() {
+void Store::check_writable(std::int64_t app_id, std::int64_t version) const {
+  if (app_id != FPO_STORE_APPLICATION_ID)
+    throw StoreError(shown(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
+                     "); refusing to write to it");
+  if (version > FPO_STORE_SCHEMA_VERSION)
+    throw StoreError(shown(path_) + " has store schema version " + std::to_string(version) +
+                     ", newer than this fpo supports (" + std::to_string(FPO_STORE_SCHEMA_VERSION) +
+                     "); use a newer fpo");
+  if (version < 1) throw StoreError(shown(path_) + " is a damaged fpo-tiles store (schema version 0)");
+}
+
+void Store::initialize_or_upgrade(bool upgrade) {
   // Decide inside a write transaction, so two processes cannot both create.
   Transaction transaction(db_);
   const auto app_id = query_int(db_, "PRAGMA application_id");
@@ -243,21 +323,21 @@ void Store::initialize_or_upgrade() {
     transaction.commit();
     return;
   }
-  if (app_id != FPO_STORE_APPLICATION_ID)
-    throw StoreError(quoted(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
-                     "); refusing to write to it");
-  if (version > FPO_STORE_SCHEMA_VERSION)
-    throw StoreError(quoted(path_) + " has store schema version " + std::to_string(version) +
-                     ", newer than this fpo supports (" + std::to_string(FPO_STORE_SCHEMA_VERSION) +
-                     "); use a newer fpo");
-  if (version < 1) throw StoreError(quoted(path_) + " is a damaged fpo-tiles store (schema version 0)");
+  check_writable(app_id, version);
+  if (!upgrade) return;  // read-only so far: the transaction ends without a write
+  upgrade_in_transaction();
+  transaction.commit();
+}
+
+void Store::upgrade_in_transaction() {
+  const auto version = query_int(db_, "PRAGMA user_version");
+  check_writable(query_int(db_, "PRAGMA application_id"), version);
   for (const Migration& migration : schema_migrations()) {
     if (migration.to_version <= version) continue;
     exec_sql(db_, migration.sql, "upgrading the store schema to version " + std::to_string(migration.to_version));
   }
   if (query_int(db_, "PRAGMA user_version") != FPO_STORE_SCHEMA_VERSION)
-    throw StoreError("internal error: migrations of " + quoted(path_) + " did not reach the current version");
-  transaction.commit();
+    throw StoreError("internal error: migrations of " + shown(path_) + " did not reach the current version");
 }
 
 bool Store::leave_wal(int wait_ms) {

@@ -27,6 +27,14 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A store argument is a file path, and SQLite never sees it as anything
+// else: throws StoreError for "" (SQLite's temporary database) and
+// ":memory:" (its in-memory one), which would write nothing.
+void check_store_path(const std::string& path);
+
+// The reason `path` cannot be a store path, or "" if it can.
+std::string store_path_problem(const std::string& path);
+
 struct SetRecord {
   std::int64_t set_id = 0;  // assigned by the store
   std::string method;
@@ -85,6 +93,11 @@ class Store {
     ReadOnly,      // an existing store of the current version, never written
     Inspect,       // an existing store of any version this fpo reads, never written
     CreateOrOpen,  // created if missing, upgraded if older
+    // Created if missing (at the current version), but an older store is
+    // left at its version: the caller upgrades it inside its own
+    // transaction (upgrade_in_transaction), so a refused write leaves it as
+    // it was (fpo merge).
+    CreateOrOpenDeferUpgrade,
   };
   static Store open(const std::string& path, Mode mode);
   ~Store();
@@ -96,6 +109,10 @@ class Store {
   // The connection, for modules that keep tables of their own (analysis_store.h).
   sqlite3* db() const { return db_; }
   const std::string& path() const { return path_; }
+
+  // Runs the migrations an older store needs inside the caller's open
+  // transaction (Mode::CreateOrOpenDeferUpgrade); nothing for a current one.
+  void upgrade_in_transaction();
 
   // Stores are written with a rollback journal, so each commit leaves one
   // self-contained file. The writers below call this: a store found in WAL
@@ -147,7 +164,11 @@ class Store {
 
  private:
   Store(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
-  void initialize_or_upgrade();
+  static void create_file(const std::string& path);
+  void initialize_or_upgrade(bool upgrade);
+  // Throws StoreError unless the store is fpo-tiles' at a version this fpo
+  // can write.
+  void check_writable(std::int64_t app_id, std::int64_t version) const;
   const char* set_columns() const;
   // Switches a WAL-mode store to a rollback journal, retrying up to wait_ms;
   // true when it is (or already was) out of WAL mode.

@@ -3,6 +3,8 @@
 
 #include <cstdint>
 
+#include "util/printable.h"
+
 namespace fpo::gen {
 
 namespace {
@@ -65,7 +67,7 @@ class Parser {
         if (pos_ >= text_.size() || text_[pos_] != '"') fail("expected a key in quotes");
         std::string key = parse_string();
         for (const auto& member : value.members)
-          if (member.first == key) fail("duplicate key \"" + key + "\"");
+          if (member.first == key) fail("duplicate key \"" + printable(key) + "\"");
         expect(':', "':' after a key");
         value.members.emplace_back(std::move(key), parse_value(depth + 1));
       } while (take(','));
@@ -89,7 +91,7 @@ class Parser {
       value.type = JsonValue::Type::Number;
       value.text = parse_number();
     } else {
-      fail(std::string("unexpected character '") + c + "'");
+      fail("unexpected character '" + printable(std::string(1, c)) + "'");
     }
     return value;
   }
@@ -187,7 +189,7 @@ class Parser {
           break;
         }
         default:
-          fail(std::string("unknown escape \\") + e);
+          fail("unknown escape \\" + printable(std::string(1, e)));
       }
     }
   }

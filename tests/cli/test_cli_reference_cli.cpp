@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: MIT
+// docs/reference/cli.md against the command itself: every subcommand of
+// `fpo --help` has a section, each section's options are exactly those its
+// --help lists, every option the page names is one the command accepts, and
+// the jobs-file keys are the parser's key table, in the page and in
+// `fpo generate --help`. So the reference cannot drift from the command.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "batch/job_group.h"
+#include "support/cli_runner.h"
+#include "support/test_helpers.h"
+
+using fpo_test::read_file;
+using fpo_test::run_fpo;
+using fpo_test::TempDir;
+
+namespace {
+
+std::string reference() { return read_file(std::string(FPO_TEST_DATA_DIR) + "/../../docs/reference/cli.md"); }
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The subcommands `fpo --help` lists under "commands:".
+std::vector<std::string> subcommands(const TempDir& dir) {
+  std::vector<std::string> names;
+  bool in_commands = false;
+  for (const std::string& line : lines_of(run_fpo("--help", dir).out)) {
+    if (line == "commands:") {
+      in_commands = true;
+    } else if (in_commands && line.empty()) {
+      break;
+    } else if (in_commands) {
+      static const std::regex command("^  ([a-z][a-z-]*)  ");
+      std::smatch m;
+      if (std::regex_search(line, m, command)) names.push_back(m[1]);
+    }
+  }
+  return names;
+}
+
+std::set<std::string> option_names(const std::string& text) {
+  std::set<std::string> names;
+  static const std::regex option("--([a-z][a-z0-9-]*)");
+  for (std::sregex_iterator it(text.begin(), text.end(), option), end; it != end; ++it) names.insert((*it)[1]);
+  return names;
+}
+
+// The options of a --help text: the "--name" words of each line that starts
+// with an option, before the gap that starts its description.
+std::set<std::string> help_options(const std::string& help) {
+  std::set<std::string> names;
+  for (const std::string& line : lines_of(help)) {
+    if (line.rfind("  --", 0) != 0) continue;
+    const std::size_t gap = line.find("  ", 2);
+    const std::set<std::string> here = option_names(line.substr(0, gap));
+    names.insert(here.begin(), here.end());
+  }
+  return names;
+}
+
+// The lines of the page's section "## `fpo NAME`" (to the next "## ").
+std::vector<std::string> section(const std::string& page, const std::string& name) {
+  std::vector<std::string> lines;
+  bool inside = false;
+  for (const std::string& line : lines_of(page)) {
+    if (line.rfind("## ", 0) == 0) {
+      if (inside) break;
+      inside = line == "## `fpo " + name + "`";
+      continue;
+    }
+    if (inside) lines.push_back(line);
+  }
+  return lines;
+}
+
+// The options of a section's table rows: "| `--name VALUE` ... |" (first cell).
+std::set<std::string> documented_options(const std::vector<std::string>& lines) {
+  std::set<std::string> names;
+  for (const std::string& line : lines) {
+    if (line.rfind("| `--", 0) != 0) continue;
+    const std::set<std::string> here = option_names(line.substr(0, line.find('|', 1)));
+    names.insert(here.begin(), here.end());
+  }
+  return names;
+}
+
+std::string joined(const std::set<std::string>& names) {
+  std::string text;
+  for (const std::string& n : names) text += " " + n;
+  return text;
+}
+
+}  // namespace
+
+TEST(CliReference, EverySubcommandHasASectionWithExactlyItsHelpsOptions) {
+  TempDir dir;
+  const std::string page = reference();
+  ASSERT_FALSE(page.empty()) << "docs/reference/cli.md is missing";
+  const std::vector<std::string> commands = subcommands(dir);
+  ASSERT_GE(commands.size(), 12u);
+  for (const std::string& command : commands) {
+    const std::vector<std::string> lines = section(page, command);
+    ASSERT_FALSE(lines.empty()) << "no section for fpo " << command;
+    const fpo_test::CliRun help = run_fpo(command + " --help", dir);
+    ASSERT_EQ(help.exit_code, 0) << command;
+    std::set<std::string> in_help = help_options(help.out);
+    if (command == "export") {  // the table formats have a help of their own
+      const std::set<std::string> table = help_options(run_fpo("export --format table --help", dir).out);
+      in_help.insert(table.begin(), table.end());
+    }
+    const std::set<std::string> in_page = documented_options(lines);
+    EXPECT_FALSE(in_help.empty()) << command;
+    EXPECT_EQ(in_page, in_help) << "fpo " << command << ": page" << joined(in_page) << "\nhelp" << joined(in_help);
+  }
+}
+
+// Every option the page lists is one the command accepts: never "unknown option".
+TEST(CliReference, EveryDocumentedOptionIsAccepted) {
+  TempDir dir;
+  const std::string page = reference();
+  for (const std::string& command : subcommands(dir)) {
+    for (const std::string& option : documented_options(section(page, command))) {
+      // A flag given a value says "takes no value", an unknown name "unknown option".
+      const fpo_test::CliRun run = run_fpo(command + " --" + option + "=1 --help", dir);
+      bool accepted = run.err.find("unknown option") == std::string::npos;
+      if (command == "export" && !accepted)  // an option of the table formats
+        accepted = run_fpo("export --format=table --" + option + "=1 --help", dir).err.find("unknown option") ==
+                   std::string::npos;
+      EXPECT_TRUE(accepted) << "fpo " << command << " --" << option << ": " << run.err;
+    }
+  }
+}
+
+TEST(CliReference, JobsFileKeysAreTheParsersTableInThePageAndInGenerateHelp) {
+  TempDir dir;
+  std::set<std::string> parser;
+  for (const fpo::gen::OptionSpec& spec : fpo::gen::job_group_option_specs()) parser.insert(spec.name);
+
+  std::set<std::string> in_page;
+  bool inside = false;
+  for (const std::string& line : lines_of(reference())) {
+    if (line.rfind("#", 0) == 0) inside = line == "### Jobs-file keys";
+    static const std::regex key("^\\| `([a-z][a-z0-9-]*)` \\|");
+    std::smatch m;
+    if (inside && std::regex_search(line, m, key)) in_page.insert(m[1]);
+  }
+  EXPECT_EQ(in_page, parser) << "page" << joined(in_page) << "\nparser" << joined(parser);
+
+  // generate --help lists the keys after "are:", up to the next option.
+  const std::string help = run_fpo("generate --help", dir).out;
+  const std::size_t from = help.find("are:");
+  ASSERT_NE(from, std::string::npos) << help;
+  const std::size_t to = help.find("\n  --", from);
+  std::set<std::string> in_help;
+  static const std::regex word("[a-z][a-z0-9-]*");
+  const std::string list = help.substr(from + 4, to - from - 4);
+  for (std::sregex_iterator it(list.begin(), list.end(), word), end; it != end; ++it) in_help.insert(it->str());
+  EXPECT_EQ(in_help, parser) << "generate --help" << joined(in_help) << "\nparser" << joined(parser);
+}
+
+// fpo --help names every format fpo export writes, and each is one export takes.
+TEST(CliReference, TopLevelHelpNamesEveryExportFormat) {
+  TempDir dir;
+  const std::string help = run_fpo("--help", dir).out;
+  std::string export_line;
+  for (const std::string& line : lines_of(help))
+    if (line.rfind("  export", 0) == 0 || (!export_line.empty() && line.rfind("             ", 0) == 0))
+      export_line += line;
+    else if (!export_line.empty())
+      break;
+  for (const char* format : {"txt", "csv", "json", "npy", "table", "c-header"}) {
+    EXPECT_NE(export_line.find(format), std::string::npos) << format << " missing from: " << export_line;
+    const bool table = format == std::string("table") || format == std::string("c-header");
+    const fpo_test::CliRun run = run_fpo(std::string("export --store /nonexistent --format ") + format +
+                                             (table ? " --spp 16" : " --n 16 --seed 0") + " --out " + dir.file("x"),
+                                         dir);
+    EXPECT_EQ(run.exit_code, 2) << format << ": " << run.err;
+    EXPECT_EQ(run.err.find("unknown format"), std::string::npos) << format << ": " << run.err;
+  }
+  // The exit-code rule is part of the top-level help.
+  for (const char* code : {"  0  done", "  1  the work failed", "  2  the request cannot be served"})
+    EXPECT_NE(help.find(code), std::string::npos) << code;
+}
