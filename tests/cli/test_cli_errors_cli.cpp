@@ -5,6 +5,7 @@
 // exit-code rule; no silently ignored option; control characters escaped in
 // messages; a bounded batch; a new store appears whole; merge refuses what
 // the runtime would refuse, before it touches the target.
+#include <dirent.h>
 #include <fpo/fpo.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -17,7 +18,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <dirent.h>
 #include <set>
 #include <string>
 #include <vector>
@@ -164,8 +164,8 @@ TEST(CliErrors, EveryFailedWriteExitsOneAndLeavesNoFile) {
     const CliRun run = run_fpo(args, dir);
     EXPECT_EQ(run.exit_code, 0) << args << ": " << run.err;
   }
-  EXPECT_EQ(listing(out.file("")), (std::set<std::string>{"p.npy", "p.txt", "p.csv", "p.json", "t.bin", "t.h",
-                                                           "sp.exr", "sp.csv", "zp.exr", "zp-error.exr"}));
+  EXPECT_EQ(listing(out.file("")), (std::set<std::string>{"p.npy", "p.txt", "p.csv", "p.json", "t.bin", "t.h", "sp.exr",
+                                                          "sp.csv", "zp.exr", "zp-error.exr"}));
   // A rewrite that fails leaves the previous file as it was.
   const std::string before = read_file(out.file("p.txt"));
   EXPECT_EQ(run_limited(writes[1], 4096, dir).exit_code, 1);
@@ -181,17 +181,19 @@ TEST(CliErrors, ExitCodesFollowOneRule) {
   TempDir dir;
   const std::string store = dir.file("s.fpo");
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16,64 --method random --quiet", dir).exit_code, 0);
-  for (const std::string& args : {
-           "export --store " + store + " --format table --spp 4096 --method random --out " + dir.file("t.bin"),
-           "export --store " + store + " --format table --spp 4096 --method random --fail-missing --out " +
-               dir.file("t.bin"),
-           "export --store " + store + " --format c-header --spp 16 --method nothing",
-           "export --store " + store + " --format table --spp 16 --method random --partitions 2 --fail-missing "
-           "--out " + dir.file("t.bin"),
-           "export --store " + store + " --n 32 --seed 0 --method random",
-           "export --store " + store + " --n 16 --seed 0 --method random --partitions 2",
-           "partition --store " + store + " --n 32 --k 2", "order --store " + store + " --n 32",
-           "export --store " + dir.file("missing.fpo") + " --format table --spp 16 --out " + dir.file("t.bin")}) {
+  for (const std::string& args :
+       {"export --store " + store + " --format table --spp 4096 --method random --out " + dir.file("t.bin"),
+        "export --store " + store + " --format table --spp 4096 --method random --fail-missing --out " +
+            dir.file("t.bin"),
+        "export --store " + store + " --format c-header --spp 16 --method nothing",
+        "export --store " + store +
+            " --format table --spp 16 --method random --partitions 2 --fail-missing "
+            "--out " +
+            dir.file("t.bin"),
+        "export --store " + store + " --n 32 --seed 0 --method random",
+        "export --store " + store + " --n 16 --seed 0 --method random --partitions 2",
+        "partition --store " + store + " --n 32 --k 2", "order --store " + store + " --n 32",
+        "export --store " + dir.file("missing.fpo") + " --format table --spp 16 --out " + dir.file("t.bin")}) {
     const CliRun run = run_fpo(args, dir);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
     EXPECT_EQ(lines(run.err), 1) << args << ": " << run.err;
@@ -238,8 +240,9 @@ TEST(CliErrors, OptionsThatWouldBeIgnoredAreRefused) {
   EXPECT_FALSE(exists(store));
   // With their own method they are taken.
   for (const char* options : {"--method best-candidate --candidates 5", "--method dart --dart-radius 0.5",
-                                     "--method lloyd --lloyd-iterations 5", "--method random --partitions 2 "
-                                                                            "--partition-method greedy"}) {
+                              "--method lloyd --lloyd-iterations 5",
+                              "--method random --partitions 2 "
+                              "--partition-method greedy"}) {
     const CliRun run = run_fpo("generate --store " + store + " --n 16 " + options + " --quiet", dir);
     EXPECT_EQ(run.exit_code, 0) << options << ": " << run.err;
   }
@@ -256,9 +259,9 @@ TEST(CliErrors, ControlCharactersInArgumentsAndJobsFilesAreEscaped) {
   EXPECT_NE(argument.err.find("a\\x0ab\\x1bc"), std::string::npos) << argument.err;
 
   const std::string jobs = dir.file("jobs.json");
-  for (const std::string& text : {std::string(R"({"groups": [{"n": 16, "method": "x\u0000y\nz"}]})"),
-                                  std::string(R"({"groups": [{"n\u0000": 16}]})"),
-                                  std::string(R"({"groups": [{"n": ["16", "3\u0000"]}]})")}) {
+  for (const std::string& text :
+       {std::string(R"({"groups": [{"n": 16, "method": "x\u0000y\nz"}]})"),
+        std::string(R"({"groups": [{"n\u0000": 16}]})"), std::string(R"({"groups": [{"n": ["16", "3\u0000"]}]})")}) {
     write_file(jobs, text);
     const CliRun run = run_fpo("generate --store " + store + " --jobs-file " + jobs, dir);
     EXPECT_EQ(run.exit_code, 2) << text;

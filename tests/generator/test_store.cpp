@@ -120,3 +120,54 @@ TEST(Store, RefusesANewerSchemaVersion) {
   }
   EXPECT_TRUE(read_file(path) == before);
 }
+
+// A store argument is a path: "" and ":memory:" (SQLite's temporary and
+// in-memory databases) are refused in every mode, before SQLite sees them.
+TEST(Store, EmptyAndMemoryPathsAreRefused) {
+  for (const std::string path : {"", ":memory:"}) {
+    EXPECT_NE(store_path_problem(path), "");
+    for (const Store::Mode mode : {Store::Mode::ReadOnly, Store::Mode::Inspect, Store::Mode::CreateOrOpen,
+                                   Store::Mode::CreateOrOpenDeferUpgrade})
+      EXPECT_THROW(Store::open(path, mode), StoreError) << "'" << path << "'";
+  }
+  EXPECT_EQ(store_path_problem("./:memory:"), "");
+  EXPECT_EQ(store_path_problem("file:x.fpo"), "");
+}
+
+// A new store appears whole: nothing but the store is left in its directory
+// (the temporary file it was built under is gone), and it is a current store.
+TEST(Store, ANewStoreIsCreatedWholeUnderItsName) {
+  TempDir dir;
+  const std::string path = dir.file("new.fpo");
+  { Store::open(path, Store::Mode::CreateOrOpen); }
+  EXPECT_EQ(Store::open(path, Store::Mode::ReadOnly).schema_version(), FPO_STORE_SCHEMA_VERSION);
+  const std::string listing = dir.file("listing.txt");
+  std::system(("ls -A " + dir.file("") + " > " + listing).c_str());
+  EXPECT_EQ(read_file(listing), "listing.txt\nnew.fpo\n");
+}
+
+// CreateOrOpenDeferUpgrade leaves an older store at its version until the
+// caller upgrades it in its own transaction; a rolled-back upgrade leaves
+// the file as it was.
+TEST(Store, ADeferredUpgradeHappensOnlyInTheCallersTransaction) {
+  TempDir dir;
+  const std::string path = dir.file("v1.fpo");
+  run_sql(path, read_file(std::string(FPO_TEST_DATA_DIR) + "/schema-v1.sql").c_str());
+  const std::string before = read_file(path);
+  {
+    Store store = Store::open(path, Store::Mode::CreateOrOpenDeferUpgrade);
+    EXPECT_EQ(store.schema_version(), 1);
+    sqlite3_exec(store.db(), "BEGIN IMMEDIATE", nullptr, nullptr, nullptr);
+    store.upgrade_in_transaction();
+    EXPECT_EQ(store.schema_version(), FPO_STORE_SCHEMA_VERSION);
+    sqlite3_exec(store.db(), "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  EXPECT_TRUE(read_file(path) == before);
+  {
+    Store store = Store::open(path, Store::Mode::CreateOrOpenDeferUpgrade);
+    sqlite3_exec(store.db(), "BEGIN IMMEDIATE", nullptr, nullptr, nullptr);
+    store.upgrade_in_transaction();
+    sqlite3_exec(store.db(), "COMMIT", nullptr, nullptr, nullptr);
+  }
+  EXPECT_EQ(Store::open(path, Store::Mode::ReadOnly).schema_version(), FPO_STORE_SCHEMA_VERSION);
+}
