@@ -107,28 +107,55 @@ void write_selection(const std::optional<std::string>& out, const SetRecord& set
     throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
 }
 
-}  // namespace
+constexpr const char* kExportOptions[] = {"store",       "n",           "seed",   "method",           "set-id",
+                                          "format",      "partitions",  "subset", "partition-method", "out",
+                                          "progressive", "order-method"};
 
-int run_export(const std::vector<std::string>& args) {
-  if (export_wants_sample_table(args)) return run_export_table(args);
-  const Options options(args, {{"store", true},
-                               {"n", true},
-                               {"seed", true},
-                               {"method", true},
-                               {"set-id", true},
-                               {"format", true},
-                               {"partitions", true},
-                               {"subset", true},
-                               {"partition-method", true},
-                               {"out", true},
-                               {"progressive", false},
-                               {"order-method", true}});
-  if (options.help()) {
-    std::fputs(kHelp, stdout);
-    return kExitOk;
+// What to export, checked before the store is opened.
+struct ExportRequest {
+  std::string path, format;
+  std::optional<std::string> out;
+  std::optional<std::uint64_t> set_id;
+  std::uint64_t n = 0, seed = 0;
+  std::string method;
+  bool progressive = false, partitioned = false;
+  std::string order_method;      // "" = the best stored order
+  std::uint64_t k = 1;           // --partitions
+  std::string partition_method;  // "" = the best stored split
+};
+
+std::string canonical_order_method(const Options& options) {
+  if (!options.has("order-method")) return "";
+  try {
+    return order_method_name(parse_order_method(*options.get("order-method")));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
-  const std::string path = options.required("store");
-  const std::string format = options.get("format").value_or("txt");
+}
+
+// The set to export: --set-id, or --n and --seed (and --method).
+void parse_set_choice(const Options& options, ExportRequest& request) {
+  if (options.has("set-id")) {
+    if (options.has("n") || options.has("seed")) throw UsageError("give either --set-id or --n and --seed");
+    request.set_id = options.get_uint("set-id", 0);
+    return;
+  }
+  request.n = options.get_uint("n", 0);
+  if (!options.has("n")) throw UsageError("missing required option '--n' (or --set-id)");
+  request.seed = options.get_uint("seed", 0);
+  if (!options.has("seed")) throw UsageError("missing required option '--seed'");
+  if (request.n < 2 || request.n > UINT32_MAX)
+    throw UsageError("n must be at least 2 (got " + std::to_string(request.n) + ")");
+  if (const std::string problem = partition_problem(request.n, request.k); request.partitioned && !problem.empty())
+    throw UsageError("--partitions: " + problem);
+  request.method = options.get("method").value_or("");
+}
+
+ExportRequest parse_export(const Options& options) {
+  ExportRequest request;
+  request.path = options.required("store");
+  request.format = options.get("format").value_or("txt");
+  const std::string& format = request.format;
   if (format != "txt" && format != "csv" && format != "json" && format != "npy")
     throw UsageError("unknown format '" + format + "' (txt, csv, json, npy, table or c-header)");
   if (format == "npy" && !options.has("out")) throw UsageError("--format npy needs --out FILE");
@@ -138,105 +165,122 @@ int run_export(const std::vector<std::string>& args) {
     throw UsageError("give either --progressive or --partitions");
   if (options.has("order-method") && !options.has("progressive"))
     throw UsageError("--order-method needs --progressive");
-  std::string order_method;
-  if (options.has("order-method")) {
-    try {
-      order_method = order_method_name(parse_order_method(*options.get("order-method")));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }
-  const std::uint64_t k = options.get_uint("partitions", 1);
-  const std::string partition_method =
-      options.has("partition-method")
-          ? partition_method_name(parse_partition_method_option(options.get("partition-method")))
-          : "";
+  request.out = options.get("out");
+  request.progressive = options.has("progressive");
+  request.partitioned = options.has("partitions");
+  request.order_method = canonical_order_method(options);
+  request.k = options.get_uint("partitions", 1);
+  if (options.has("partition-method"))
+    request.partition_method = partition_method_name(parse_partition_method_option(options.get("partition-method")));
+  parse_set_choice(options, request);
+  return request;
+}
 
-  std::optional<SetRecord> set;
-  std::string wanted;
-  std::optional<Store> store;
-  if (options.has("set-id")) {
-    if (options.has("n") || options.has("seed")) throw UsageError("give either --set-id or --n and --seed");
-    const auto id = options.get_uint("set-id", 0);
-    store.emplace(Store::open(path, Store::Mode::ReadOnly));
-    set = store->find(static_cast<std::int64_t>(id));
-    wanted = "set_id " + std::to_string(id);
-  } else {
-    const auto n = options.get_uint("n", 0);
-    if (!options.has("n")) throw UsageError("missing required option '--n' (or --set-id)");
-    const auto seed = options.get_uint("seed", 0);
-    if (!options.has("seed")) throw UsageError("missing required option '--seed'");
-    if (n < 2 || n > UINT32_MAX) throw UsageError("n must be at least 2 (got " + std::to_string(n) + ")");
-    if (const std::string problem = partition_problem(n, k); options.has("partitions") && !problem.empty())
-      throw UsageError("--partitions: " + problem);
-    const std::string method = options.get("method").value_or("");
-    store.emplace(Store::open(path, Store::Mode::ReadOnly));
-    if (options.has("progressive")) {
-      const std::int64_t id = store->find_ordered_set(static_cast<std::uint32_t>(n), seed, method, order_method);
-      if (id != 0) set = store->find(id);
-    } else {
-      set = store->find(method, static_cast<std::uint32_t>(n), seed);
-    }
-    wanted = "n = " + std::to_string(n) + ", seed = " + std::to_string(seed) +
-             (method.empty() ? std::string() : ", method " + method);
+// The chosen set (none if the store lacks it) and how messages name it.
+std::optional<SetRecord> find_set(const Store& store, const ExportRequest& request, std::string& wanted) {
+  if (request.set_id) {
+    wanted = "set_id " + std::to_string(*request.set_id);
+    return store.find(static_cast<std::int64_t>(*request.set_id));
   }
+  wanted = "n = " + std::to_string(request.n) + ", seed = " + std::to_string(request.seed) +
+           (request.method.empty() ? std::string() : ", method " + request.method);
+  const auto n = static_cast<std::uint32_t>(request.n);
+  if (!request.progressive) return store.find(request.method, n, request.seed);
+  const std::int64_t id = store.find_ordered_set(n, request.seed, request.method, request.order_method);
+  return id != 0 ? store.find(id) : std::nullopt;
+}
+
+// The set in its stored nested order; none (said on stderr) if it has none.
+std::optional<Selection> select_in_order(const Store& store, const ExportRequest& request, const SetRecord& set,
+                                         const std::string& wanted) {
+  const auto order = store.find_order(set.set_id, request.order_method);
+  if (!order) {
+    std::fprintf(stderr, "fpo export: set %lld (%s) has no %s%snested order in '%s'; make one with fpo order\n",
+                 static_cast<long long>(set.set_id), wanted.c_str(), request.order_method.c_str(),
+                 request.order_method.empty() ? "" : " ", request.path.c_str());
+    return std::nullopt;
+  }
+  Selection selection;
+  selection.points = in_order(set.points, order->permutation);
+  selection.json_extra = ",\"order_method\":";
+  append_json_string(selection.json_extra, order->method);
+  return selection;
+}
+
+// The set's points in the order of its stored split into k (all subsets, or
+// --subset J alone); none (said on stderr) if it has no such split.
+std::optional<Selection> select_partition(const Store& store, const ExportRequest& request, const Options& options,
+                                          const SetRecord& set, const std::string& wanted) {
+  const std::uint64_t k = request.k;
+  if (const std::string problem = partition_problem(set.n, k); !problem.empty())
+    throw UsageError("--partitions: " + problem);
+  const bool one_subset = options.has("subset");
+  const std::uint64_t subset = options.get_uint("subset", 0);
+  if (one_subset && subset >= k)
+    throw UsageError("--subset must be below k = " + std::to_string(k) + " (got " + std::to_string(subset) + ")");
+  Permutation permutation(set.n);
+  for (std::uint32_t i = 0; i < set.n; ++i) permutation[i] = i;
+  std::string used_method;
+  if (k > 1) {
+    const auto partition = store.find_partition(set.set_id, static_cast<std::uint32_t>(k), request.partition_method);
+    if (!partition) {
+      std::fprintf(stderr,
+                   "fpo export: set %lld (%s) has no %s%spartition into %llu subsets in '%s'; make one with fpo "
+                   "partition\n",
+                   static_cast<long long>(set.set_id), wanted.c_str(), request.partition_method.c_str(),
+                   request.partition_method.empty() ? "" : " ", static_cast<unsigned long long>(k),
+                   request.path.c_str());
+      return std::nullopt;
+    }
+    permutation = partition->permutation;
+    used_method = partition->method;
+  }
+  Selection selection;
+  const std::size_t m = set.n / k;
+  for (std::size_t position = 0; position < permutation.size(); ++position) {
+    const auto j = static_cast<std::uint32_t>(position / m);
+    if (one_subset && j != subset) continue;
+    selection.points.push_back(set.points[permutation[position]]);
+    if (!one_subset) selection.subset_of.push_back(j);
+  }
+  selection.json_extra = ",\"k\":" + std::to_string(k);
+  if (!used_method.empty()) {
+    selection.json_extra += ",\"partition_method\":";
+    append_json_string(selection.json_extra, used_method);
+  }
+  if (one_subset) selection.json_extra += ",\"subset\":" + std::to_string(subset);
+  return selection;
+}
+
+}  // namespace
+
+int run_export(const std::vector<std::string>& args) {
+  if (export_wants_sample_table(args)) return run_export_table(args);
+  std::vector<OptionSpec> specs;
+  for (const char* name : kExportOptions) specs.push_back({name, std::string(name) != "progressive"});
+  const Options options(args, specs);
+  if (options.help()) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  const ExportRequest request = parse_export(options);
+  const Store store = Store::open(request.path, Store::Mode::ReadOnly);
+  std::string wanted;
+  const std::optional<SetRecord> set = find_set(store, request, wanted);
   if (!set) {
-    std::fprintf(stderr, "fpo export: no set with %s in '%s'\n", wanted.c_str(), path.c_str());
+    std::fprintf(stderr, "fpo export: no set with %s in '%s'\n", wanted.c_str(), request.path.c_str());
     return kExitUsage;
   }
-
-  Selection selection;
-  if (options.has("progressive")) {
-    const auto order = store->find_order(set->set_id, order_method);
-    if (!order) {
-      std::fprintf(stderr, "fpo export: set %lld (%s) has no %s%snested order in '%s'; make one with fpo order\n",
-                   static_cast<long long>(set->set_id), wanted.c_str(), order_method.c_str(),
-                   order_method.empty() ? "" : " ", path.c_str());
-      return kExitUsage;
-    }
-    selection.points = in_order(set->points, order->permutation);
-    selection.json_extra = ",\"order_method\":";
-    append_json_string(selection.json_extra, order->method);
-  } else if (!options.has("partitions")) {
-    selection.points = set->points;
-  } else {
-    if (const std::string problem = partition_problem(set->n, k); !problem.empty())
-      throw UsageError("--partitions: " + problem);
-    const std::uint64_t subset = options.get_uint("subset", 0);
-    if (options.has("subset") && subset >= k)
-      throw UsageError("--subset must be below k = " + std::to_string(k) + " (got " + std::to_string(subset) + ")");
-    Permutation permutation(set->n);
-    for (std::uint32_t i = 0; i < set->n; ++i) permutation[i] = i;
-    std::string used_method;
-    if (k > 1) {
-      const auto partition = store->find_partition(set->set_id, static_cast<std::uint32_t>(k), partition_method);
-      if (!partition) {
-        std::fprintf(
-            stderr,
-            "fpo export: set %lld (%s) has no %s%spartition into %llu subsets in '%s'; make one with fpo partition\n",
-            static_cast<long long>(set->set_id), wanted.c_str(), partition_method.c_str(),
-            partition_method.empty() ? "" : " ", static_cast<unsigned long long>(k), path.c_str());
-        return kExitUsage;
-      }
-      permutation = partition->permutation;
-      used_method = partition->method;
-    }
-    const std::size_t m = set->n / k;
-    for (std::size_t position = 0; position < permutation.size(); ++position) {
-      const auto j = static_cast<std::uint32_t>(position / m);
-      if (options.has("subset") && j != subset) continue;
-      selection.points.push_back(set->points[permutation[position]]);
-      if (!options.has("subset")) selection.subset_of.push_back(j);
-    }
-    selection.json_extra = ",\"k\":" + std::to_string(k);
-    if (!used_method.empty()) {
-      selection.json_extra += ",\"partition_method\":";
-      append_json_string(selection.json_extra, used_method);
-    }
-    if (options.has("subset")) selection.json_extra += ",\"subset\":" + std::to_string(subset);
-  }
+  std::optional<Selection> selection;
+  if (request.progressive)
+    selection = select_in_order(store, request, *set, wanted);
+  else if (request.partitioned)
+    selection = select_partition(store, request, options, *set, wanted);
+  else
+    selection = Selection{set->points, {}, ""};
+  if (!selection) return kExitUsage;
   // Only now, with the set found: a refused export creates no file.
-  write_selection(options.get("out"), *set, selection, format);
+  write_selection(request.out, *set, *selection, request.format);
   return kExitOk;
 }
 

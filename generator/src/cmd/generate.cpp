@@ -177,6 +177,136 @@ std::string help_text() {
   return help;
 }
 
+// What one run makes, validated before the store is touched.
+struct GenerateRequest {
+  std::string path;
+  std::vector<JobGroup> groups;
+  std::vector<Job> batch;  // this shard's sets, largest first
+  std::uint64_t jobs = 1;
+  bool quiet = false;
+  bool sharded = false;
+};
+
+GenerateRequest parse_generate(const Options& options) {
+  GenerateRequest request;
+  request.path = options.required("store");
+  if (const auto jobs_file = options.get("jobs-file")) {
+    for (const OptionSpec& spec : job_group_option_specs())
+      if (options.has(spec.name))
+        throw UsageError("--" + spec.name + " goes into the jobs file, not beside --jobs-file");
+    request.groups = read_jobs_file(*jobs_file);
+  } else {
+    request.groups.push_back(parse_job_group(options));
+  }
+  const Shard shard = options.has("shard") ? parse_shard(*options.get("shard")) : Shard{};
+  request.jobs = options.get_uint("jobs", 1);
+  if (request.jobs < 1 || request.jobs > 256) throw UsageError("--jobs must be between 1 and 256");
+  check_batch_size(request.groups);
+  request.batch = shard_jobs(batch_jobs(request.groups), shard);
+  request.quiet = options.has("quiet");
+  request.sharded = options.has("shard");
+  return request;
+}
+
+// The batch's sets the store lacks, still largest first so the parallel
+// tail is short; `skipped` counts the others.
+std::vector<Job> missing_jobs(const Store& store, const GenerateRequest& request, std::size_t& skipped) {
+  std::vector<Job> todo;
+  for (const Job& job : request.batch) {
+    const JobGroup& group = request.groups[job.group];
+    if (store.contains(group.method, job.n, job.seed, group.params_for(job.n)))
+      ++skipped;
+    else
+      todo.push_back(job);
+  }
+  return todo;
+}
+
+// Makes one set with its partitions and orders (a worker thread's part);
+// a failure is kept in the outcome, never thrown.
+Outcome make_set(const Job& job, const JobGroup& group, BatchProgress& progress) {
+  Outcome outcome{job, std::nullopt, {}, {}, {}};
+  try {
+    if (group.progressive && group.relax.start == ProgressiveStart::Lattice) {
+      // No FPO stage: the relaxation of the jittered nested lattice is the set.
+      progress.working_on(job.n, 0);
+      ProgressiveSet made = make_progressive_lattice(static_cast<std::uint32_t>(job.n), job.seed, group.relax);
+      GeneratedSet set;
+      set.points = std::move(made.points);
+      set.quality = made.quality;
+      set.seconds = made.order.seconds;
+      set.stop_reason = "complete";
+      outcome.result = std::move(set);
+      outcome.orders.push_back(std::move(made.order));
+    } else {
+      outcome.result = generate_set(group.method_options, job.n, job.seed,
+                                    [&](const PassProgress& pass) { progress.working_on(job.n, pass.pass); });
+    }
+    if (group.progressive && group.relax.start == ProgressiveStart::Fpo) {
+      ProgressiveSet made = make_progressive(outcome.result->points, group.relax);
+      outcome.result->points = std::move(made.points);
+      outcome.result->quality = made.quality;
+      outcome.result->seconds += made.order.seconds;
+      outcome.orders.push_back(std::move(made.order));
+    }
+    outcome.partitions = partition_records(outcome.result->points, group.partition_counts, group.partition_method);
+  } catch (const std::exception& e) {
+    outcome.result.reset();  // a set is stored with all its partitions or not at all
+    outcome.error = e.what();
+  }
+  return outcome;
+}
+
+SetRecord record_of(const Job& job, const JobGroup& group, const GeneratedSet& result) {
+  SetRecord record;
+  record.method = group.method;
+  record.n = job.n;
+  record.seed = job.seed;
+  record.params = group.params_for(job.n);
+  record.generator_version = FPO_GENERATOR_VERSION;
+  record.passes = result.passes;
+  record.stop_reason = result.stop_reason;
+  record.restarts = result.restarts;
+  record.best_attempt = result.best_attempt;
+  record.seconds = result.seconds;
+  record.quality = result.quality;
+  record.points = result.points;
+  return record;
+}
+
+struct Tally {
+  std::size_t generated = 0, skipped = 0, failed = 0;
+};
+
+// Stores one finished set (this thread alone touches the store) and reports it.
+void store_outcome(Store& store, const GenerateRequest& request, const Outcome& outcome, const std::string& count,
+                   BatchProgress& progress, Tally& tally) {
+  const Job& job = outcome.job;
+  const std::string which = count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed);
+  if (!outcome.result) {
+    ++tally.failed;
+    progress.finished(job.n, which + " FAILED: " + outcome.error, true);
+    return;
+  }
+  const SetRecord record = record_of(job, request.groups[job.group], *outcome.result);
+  std::int64_t set_id = 0;
+  try {
+    set_id = store.insert(record, outcome.partitions, outcome.orders);
+  } catch (const std::exception& e) {
+    progress.close();
+    throw std::runtime_error("cannot write to store '" + request.path + "': " + e.what() +
+                             " (nothing of this set was written; " + std::to_string(tally.generated) +
+                             " sets of this run are stored, rerun to resume)");
+  }
+  if (set_id == 0) {
+    ++tally.skipped;  // another writer stored the same set meanwhile
+    progress.finished(job.n, which + " stored meanwhile by another writer", false);
+    return;
+  }
+  ++tally.generated;
+  progress.finished(job.n, count + describe_set(job, record, outcome.partitions), false);
+}
+
 }  // namespace
 
 int run_generate(const std::vector<std::string>& args) {
@@ -185,86 +315,27 @@ int run_generate(const std::vector<std::string>& args) {
     std::fputs(help_text().c_str(), stdout);
     return kExitOk;
   }
-
-  // Everything is validated before the store is touched.
-  const std::string path = options.required("store");
-  std::vector<JobGroup> groups;
-  if (const auto jobs_file = options.get("jobs-file")) {
-    for (const OptionSpec& spec : job_group_option_specs())
-      if (options.has(spec.name))
-        throw UsageError("--" + spec.name + " goes into the jobs file, not beside --jobs-file");
-    groups = read_jobs_file(*jobs_file);
-  } else {
-    groups.push_back(parse_job_group(options));
-  }
-  const Shard shard = options.has("shard") ? parse_shard(*options.get("shard")) : Shard{};
-  const std::uint64_t jobs = options.get_uint("jobs", 1);
-  if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be between 1 and 256");
-  check_batch_size(groups);
-  const std::vector<Job> batch = shard_jobs(batch_jobs(groups), shard);
-
-  Store store = Store::open(path, Store::Mode::CreateOrOpen);
+  const GenerateRequest request = parse_generate(options);
+  Store store = Store::open(request.path, Store::Mode::CreateOrOpen);
   const auto t0 = std::chrono::steady_clock::now();
+  Tally tally;
+  const std::vector<Job> todo = missing_jobs(store, request, tally.skipped);
+  if (!request.quiet)
+    std::fprintf(stderr, "fpo generate: %zu sets to make (%zu of this %s already stored)\n", todo.size(), tally.skipped,
+                 request.sharded ? "shard" : "batch");
 
-  // What is missing, still the largest sets first so the parallel tail is short.
-  std::vector<Job> todo;
-  std::size_t skipped = 0;
-  for (const Job& job : batch) {
-    const JobGroup& group = groups[job.group];
-    if (store.contains(group.method, job.n, job.seed, group.params_for(job.n)))
-      ++skipped;
-    else
-      todo.push_back(job);
-  }
-
-  if (!options.has("quiet"))
-    std::fprintf(stderr, "fpo generate: %zu sets to make (%zu of this %s already stored)\n", todo.size(), skipped,
-                 options.has("shard") ? "shard" : "batch");
   double total_work = 0;
   for (const Job& job : todo) total_work += BatchProgress::work_of(job.n);
-  BatchProgress progress(options.has("quiet"), isatty(STDERR_FILENO) != 0, todo.size(), total_work);
+  BatchProgress progress(request.quiet, isatty(STDERR_FILENO) != 0, todo.size(), total_work);
   std::mutex done_mutex;
   std::condition_variable done_ready;
   std::deque<Outcome> done;
-  WorkerPool pool(jobs, todo.size(), [&](std::size_t i) {
-    Outcome outcome{todo[i], std::nullopt, {}, {}, {}};
-    const JobGroup& group = groups[outcome.job.group];
-    try {
-      if (group.progressive && group.relax.start == ProgressiveStart::Lattice) {
-        // No FPO stage: the relaxation of the jittered nested lattice is the set.
-        progress.working_on(outcome.job.n, 0);
-        ProgressiveSet made =
-            make_progressive_lattice(static_cast<std::uint32_t>(outcome.job.n), outcome.job.seed, group.relax);
-        GeneratedSet set;
-        set.points = std::move(made.points);
-        set.quality = made.quality;
-        set.seconds = made.order.seconds;
-        set.stop_reason = "complete";
-        outcome.result = std::move(set);
-        outcome.orders.push_back(std::move(made.order));
-      } else {
-        outcome.result = generate_set(group.method_options, outcome.job.n, outcome.job.seed,
-                                      [&](const PassProgress& pass) { progress.working_on(outcome.job.n, pass.pass); });
-      }
-      if (group.progressive && group.relax.start == ProgressiveStart::Fpo) {
-        ProgressiveSet made = make_progressive(outcome.result->points, group.relax);
-        outcome.result->points = std::move(made.points);
-        outcome.result->quality = made.quality;
-        outcome.result->seconds += made.order.seconds;
-        outcome.orders.push_back(std::move(made.order));
-      }
-      outcome.partitions = partition_records(outcome.result->points, group.partition_counts, group.partition_method);
-    } catch (const std::exception& e) {
-      outcome.result.reset();  // a set is stored with all its partitions or not at all
-      outcome.error = e.what();
-    }
+  WorkerPool pool(request.jobs, todo.size(), [&](std::size_t i) {
+    Outcome outcome = make_set(todo[i], request.groups[todo[i].group], progress);
     std::lock_guard<std::mutex> lock(done_mutex);
     done.push_back(std::move(outcome));
     done_ready.notify_one();
   });
-
-  // Only this thread touches the store.
-  std::size_t generated = 0, failed = 0;
   for (std::size_t finished = 0; finished < todo.size(); ++finished) {
     Outcome outcome;
     {
@@ -273,58 +344,16 @@ int run_generate(const std::vector<std::string>& args) {
       outcome = std::move(done.front());
       done.pop_front();
     }
-    const Job& job = outcome.job;
     const std::string count = "[" + std::to_string(finished + 1) + "/" + std::to_string(todo.size()) + "] ";
-    if (!outcome.result) {
-      ++failed;
-      progress.finished(
-          job.n,
-          count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed) + " FAILED: " + outcome.error,
-          true);
-      continue;
-    }
-    const JobGroup& group = groups[job.group];
-    const GeneratedSet& result = *outcome.result;
-    SetRecord record;
-    record.method = group.method;
-    record.n = job.n;
-    record.seed = job.seed;
-    record.params = group.params_for(job.n);
-    record.generator_version = FPO_GENERATOR_VERSION;
-    record.passes = result.passes;
-    record.stop_reason = result.stop_reason;
-    record.restarts = result.restarts;
-    record.best_attempt = result.best_attempt;
-    record.seconds = result.seconds;
-    record.quality = result.quality;
-    record.points = result.points;
-    std::int64_t set_id = 0;
-    try {
-      set_id = store.insert(record, outcome.partitions, outcome.orders);
-    } catch (const std::exception& e) {
-      progress.close();
-      throw std::runtime_error("cannot write to store '" + path + "': " + e.what() +
-                               " (nothing of this set was written; " + std::to_string(generated) +
-                               " sets of this run are stored, rerun to resume)");
-    }
-    if (set_id == 0) {
-      ++skipped;  // another writer stored the same set meanwhile
-      progress.finished(job.n,
-                        count + "n=" + std::to_string(job.n) + " seed=" + std::to_string(job.seed) +
-                            " stored meanwhile by another writer",
-                        false);
-      continue;
-    }
-    ++generated;
-    progress.finished(job.n, count + describe_set(job, record, outcome.partitions), false);
+    store_outcome(store, request, outcome, count, progress, tally);
   }
   progress.close();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("generated %zu sets, skipped %zu already stored, failed %zu, in %.2f s wall time, peak memory %.0f MiB\n",
-              generated, skipped, failed, wall, static_cast<double>(usage.ru_maxrss) / 1024.0);
-  return finish_writing(store, "generate", failed == 0 ? kExitOk : kExitFailure);
+              tally.generated, tally.skipped, tally.failed, wall, static_cast<double>(usage.ru_maxrss) / 1024.0);
+  return finish_writing(store, "generate", tally.failed == 0 ? kExitOk : kExitFailure);
 }
 
 }  // namespace fpo::gen

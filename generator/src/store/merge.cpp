@@ -145,51 +145,23 @@ void check_orders(sqlite3* db, const std::string& schema, std::vector<std::strin
   }
 }
 
-}  // namespace
-
-std::vector<std::string> damaged_store_contents(sqlite3* db, const std::string& schema) {
-  std::vector<std::string> problems;
-  check_sets(db, schema, problems);
-  check_partitions(db, schema, problems);
-  check_orders(db, schema, problems);
-  return problems;
-}
-
-std::vector<std::string> damaged_shard_contents(const std::string& shard) {
-  const Store store = Store::open(shard, Store::Mode::ReadOnly);
-  return damaged_store_contents(store.db(), "main");
-}
-
-MergeResult merge_store(Store& target, const std::string& shard) {
-  MergeResult result;
-  // Checks the application id, that the schema version is the current one,
-  // and the contents, before the target is touched.
-  result.conflicts = damaged_shard_contents(shard);
-  if (!result.conflicts.empty()) return result;  // nothing of a damaged shard
-
-  target.prepare_to_write();
-  sqlite3* db = target.db();
-  const Attached attached(db, shard);
-  Transaction transaction(db);
-  // An older target is upgraded in the merge's own transaction: a refused
-  // shard leaves it at its version, byte for byte.
-  target.upgrade_in_transaction();
-  result.conflicts = damaged_store_contents(db, "shard");  // as attached, in this transaction
-  if (!result.conflicts.empty()) return result;
-
+// The shard's sets, partitions and orders whose key the target holds with
+// other points or another permutation, one line each.
+std::vector<std::string> find_conflicts(sqlite3* db) {
+  std::vector<std::string> conflicts;
   Statement set_conflicts(db, std::string("SELECT s.method, s.n, s.seed, s.params FROM ") + kSameSet +
                                   " WHERE s.points IS NOT t.points ORDER BY s.method, s.n, s.seed");
   while (set_conflicts.step())
-    result.conflicts.push_back("set " + set_conflicts.text(0) + " n=" + std::to_string(set_conflicts.int64(1)) +
-                               " seed=" + std::to_string(set_conflicts.int64(2)) + " params " + set_conflicts.text(3) +
-                               ": other points than in the target");
+    conflicts.push_back("set " + set_conflicts.text(0) + " n=" + std::to_string(set_conflicts.int64(1)) +
+                        " seed=" + std::to_string(set_conflicts.int64(2)) + " params " + set_conflicts.text(3) +
+                        ": other points than in the target");
   Statement partition_conflicts(
       db, std::string("SELECT s.method, s.n, s.seed, sp.k, sp.method FROM ") + kSameSet +
               " JOIN shard.point_partition AS sp ON sp.set_id = s.set_id "
               "JOIN main.point_partition AS tp ON tp.set_id = t.set_id AND tp.k = sp.k AND tp.method = sp.method "
               "AND tp.params = sp.params WHERE sp.permutation IS NOT tp.permutation");
   while (partition_conflicts.step())
-    result.conflicts.push_back(
+    conflicts.push_back(
         "partition of set " + partition_conflicts.text(0) + " n=" + std::to_string(partition_conflicts.int64(1)) +
         " seed=" + std::to_string(partition_conflicts.int64(2)) + " k=" + std::to_string(partition_conflicts.int64(3)) +
         " " + partition_conflicts.text(4) + ": another permutation than in the target");
@@ -198,12 +170,14 @@ MergeResult merge_store(Store& target, const std::string& shard) {
                                     "JOIN main.point_order AS tor ON tor.set_id = t.set_id AND tor.method = so.method "
                                     "AND tor.params = so.params WHERE so.permutation IS NOT tor.permutation");
   while (order_conflicts.step())
-    result.conflicts.push_back("order of set " + order_conflicts.text(0) +
-                               " n=" + std::to_string(order_conflicts.int64(1)) +
-                               " seed=" + std::to_string(order_conflicts.int64(2)) + " " + order_conflicts.text(3) +
-                               ": another permutation than in the target");
-  if (!result.conflicts.empty()) return result;  // rolled back: nothing of this shard
+    conflicts.push_back("order of set " + order_conflicts.text(0) + " n=" + std::to_string(order_conflicts.int64(1)) +
+                        " seed=" + std::to_string(order_conflicts.int64(2)) + " " + order_conflicts.text(3) +
+                        ": another permutation than in the target");
+  return conflicts;
+}
 
+// Sets and partitions (with their subset statistics) the target lacks.
+void copy_sets_and_partitions(sqlite3* db, MergeResult& result) {
   result.sets_identical = count(db, (std::string("SELECT count(*) FROM ") + kSameSet).c_str());
   exec_sql(db,
            "INSERT INTO main.point_set (method, n, seed, params, generator_version, passes, stop_reason, seconds, "
@@ -238,8 +212,11 @@ MergeResult merge_store(Store& target, const std::string& shard) {
             "ON CONFLICT (partition_id, subset) DO NOTHING")
                .c_str(),
            "copying partition subsets");
-  // Nested orders with their prefix statistics, and the stratification
-  // measures: they describe a set, so they travel with it.
+}
+
+// Nested orders (with their prefix statistics) and stratification measures.
+void copy_orders_and_measures(sqlite3* db, MergeResult& result) {
+  // They describe a set, so they travel with it.
   exec_sql(db,
            (std::string("INSERT INTO main.point_order (set_id, method, params, generator_version, seconds, created_at, "
                         "worst_prefix_delta_min, worst_prefix_delta_avg, permutation) "
@@ -273,6 +250,44 @@ MergeResult merge_store(Store& target, const std::string& shard) {
                .c_str(),
            "copying stratification measures");
   result.stratification_added = static_cast<std::size_t>(sqlite3_changes(db));
+}
+
+}  // namespace
+
+std::vector<std::string> damaged_store_contents(sqlite3* db, const std::string& schema) {
+  std::vector<std::string> problems;
+  check_sets(db, schema, problems);
+  check_partitions(db, schema, problems);
+  check_orders(db, schema, problems);
+  return problems;
+}
+
+std::vector<std::string> damaged_shard_contents(const std::string& shard) {
+  const Store store = Store::open(shard, Store::Mode::ReadOnly);
+  return damaged_store_contents(store.db(), "main");
+}
+
+MergeResult merge_store(Store& target, const std::string& shard) {
+  MergeResult result;
+  // Checks the application id, that the schema version is the current one,
+  // and the contents, before the target is touched.
+  result.conflicts = damaged_shard_contents(shard);
+  if (!result.conflicts.empty()) return result;  // nothing of a damaged shard
+
+  target.prepare_to_write();
+  sqlite3* db = target.db();
+  const Attached attached(db, shard);
+  Transaction transaction(db);
+  // An older target is upgraded in the merge's own transaction: a refused
+  // shard leaves it at its version, byte for byte.
+  target.upgrade_in_transaction();
+  result.conflicts = damaged_store_contents(db, "shard");  // as attached, in this transaction
+  if (!result.conflicts.empty()) return result;
+
+  result.conflicts = find_conflicts(db);
+  if (!result.conflicts.empty()) return result;  // rolled back: nothing of this shard
+  copy_sets_and_partitions(db, result);
+  copy_orders_and_measures(db, result);
   transaction.commit();
   return result;
 }
