@@ -12,6 +12,7 @@
 #include "store/store.h"
 #include "util/int_list.h"
 #include "util/output_file.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -177,7 +178,7 @@ std::vector<SetRecord> find_stored_sets(const std::string& path, const StoredSet
       const std::string of =
           (method ? " of method '" + *method + "'" : std::string()) + (seeds.empty() ? "" : " and those seeds");
       std::fprintf(stderr, "fpo %s: no set with n = %llu%s in '%s'\n", command, static_cast<unsigned long long>(n),
-                   of.c_str(), path.c_str());
+                   printable(of).c_str(), printable(path).c_str());
       return {};
     }
   return sets;

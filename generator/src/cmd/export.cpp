@@ -12,6 +12,7 @@
 #include "util/json_writer.h"
 #include "util/npy_writer.h"
 #include "util/output_file.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -196,8 +197,8 @@ std::optional<Selection> select_in_order(const Store& store, const ExportRequest
   const auto order = store.find_order(set.set_id, request.order_method);
   if (!order) {
     std::fprintf(stderr, "fpo export: set %lld (%s) has no %s%snested order in '%s'; make one with fpo order\n",
-                 static_cast<long long>(set.set_id), wanted.c_str(), request.order_method.c_str(),
-                 request.order_method.empty() ? "" : " ", request.path.c_str());
+                 static_cast<long long>(set.set_id), printable(wanted).c_str(), request.order_method.c_str(),
+                 request.order_method.empty() ? "" : " ", printable(request.path).c_str());
     return std::nullopt;
   }
   Selection selection;
@@ -227,9 +228,9 @@ std::optional<Selection> select_partition(const Store& store, const ExportReques
       std::fprintf(stderr,
                    "fpo export: set %lld (%s) has no %s%spartition into %llu subsets in '%s'; make one with fpo "
                    "partition\n",
-                   static_cast<long long>(set.set_id), wanted.c_str(), request.partition_method.c_str(),
+                   static_cast<long long>(set.set_id), printable(wanted).c_str(), request.partition_method.c_str(),
                    request.partition_method.empty() ? "" : " ", static_cast<unsigned long long>(k),
-                   request.path.c_str());
+                   printable(request.path).c_str());
       return std::nullopt;
     }
     permutation = partition->permutation;
@@ -268,7 +269,8 @@ int run_export(const std::vector<std::string>& args) {
   std::string wanted;
   const std::optional<SetRecord> set = find_set(store, request, wanted);
   if (!set) {
-    std::fprintf(stderr, "fpo export: no set with %s in '%s'\n", wanted.c_str(), request.path.c_str());
+    std::fprintf(stderr, "fpo export: no set with %s in '%s'\n", printable(wanted).c_str(),
+                 printable(request.path).c_str());
     return kExitUsage;
   }
   std::optional<Selection> selection;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -88,6 +89,84 @@ bool valid_c_name(const std::string& name) {
   return true;
 }
 
+// What table to write, checked before the store is opened.
+struct TableRequest {
+  std::string path, format, spp_text, name, method, strata;
+  std::optional<std::string> out;
+  std::vector<std::uint32_t> spp;
+  std::uint64_t seeds = 0, k = 1;
+  bool fail_missing = false;
+};
+
+TableRequest parse_table_request(const Options& options) {
+  TableRequest r;
+  r.path = options.required("store");
+  r.format = options.required("format");
+  r.spp_text = options.required("spp");
+  for (const std::uint64_t s : options.get_list("spp")) {
+    if (s < 1 || s > FPO_SAMPLER_MAX_SPP)
+      throw UsageError("--spp: " + std::to_string(s) + " is outside 1 .. " + std::to_string(FPO_SAMPLER_MAX_SPP));
+    r.spp.push_back(static_cast<std::uint32_t>(s));
+  }
+  if (r.spp.empty()) throw UsageError("--spp: no values");
+  if (r.format == "table" && !options.has("out")) throw UsageError("--format table needs --out FILE");
+  r.name = options.get("name").value_or("fpo_sample_table");
+  if (!valid_c_name(r.name)) throw UsageError("--name: '" + r.name + "' is not a C identifier");
+  r.seeds = options.get_uint("seeds", 0);
+  r.k = options.get_uint("partitions", 1);
+  if (r.seeds > UINT32_MAX) throw UsageError("--seeds is too large");
+  if (r.k < 1 || r.k > 4096) throw UsageError("--partitions must be 1 .. 4096");
+  r.method = options.get("method").value_or("");
+  r.strata = options.get("strata").value_or("none");
+  if (r.strata != "none" && r.strata != "pixel" && r.strata != "all")
+    throw UsageError("--strata: '" + r.strata + "' is not none, pixel or all");
+  r.fail_missing = options.has("fail-missing");
+  r.out = options.get("out");
+  check_store_path(r.path);
+  return r;
+}
+
+// The library's table for the request; on a refusal the library's message
+// on stderr and the exit code in `code`.
+std::vector<float> library_table(const TableRequest& r, int& code) {
+  fpo_store* store = nullptr;
+  if (const int rc = fpo_store_open(r.path.c_str(), nullptr, &store); rc != FPO_OK) {
+    std::fprintf(stderr, "fpo export: %s\n", printable(fpo_open_errmsg()).c_str());
+    code = library_exit_code(rc);
+    return {};
+  }
+  fpo_sampler_options o;
+  fpo_sampler_options_init(&o, 1);
+  o.k = static_cast<std::uint32_t>(r.k);
+  o.seeds = static_cast<std::uint32_t>(r.seeds);
+  o.method = r.method.empty() ? nullptr : r.method.c_str();
+  o.missing_spp = r.fail_missing ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX;
+  o.strata = r.strata == "pixel" ? FPO_STRATA_PIXEL : r.strata == "all" ? FPO_STRATA_ALL : FPO_STRATA_NONE;
+  std::size_t words = 0;
+  int rc = fpo_store_sample_table(store, &o, r.spp.data(), r.spp.size(), nullptr, 0, &words);
+  std::vector<float> table(words);
+  if (rc == FPO_BUFFER_TOO_SMALL)
+    rc = fpo_store_sample_table(store, &o, r.spp.data(), r.spp.size(), table.data(), table.size(), &words);
+  if (rc != FPO_OK) {
+    std::fprintf(stderr, "fpo export: %s\n", printable(fpo_store_errmsg(store)).c_str());
+    table.clear();
+    code = library_exit_code(rc);
+  }
+  fpo_store_close(store);
+  return table;
+}
+
+// One line per spp served by a prefix of larger sets.
+void report_prefixes(const std::vector<float>& table) {
+  const std::uint32_t entries = static_cast<std::uint32_t>(table[2]);
+  for (std::uint32_t e = 0; e < entries; ++e) {
+    const fpo_sample_entry en = fpo_sample_entry_at(table.data(), e);
+    if ((en.flags & FPO_SAMPLE_FLAG_PREFIX) != 0)
+      std::fprintf(stderr, "fpo export: spp %u is not stored: served by the first %u points of sets of %u%s\n", en.spp,
+                   en.spp, en.n, (en.flags & FPO_SAMPLE_FLAG_NESTED) != 0 ? " in nested order" : "");
+  }
+}
+
 }  // namespace
 
 bool export_wants_sample_table(const std::vector<std::string>& args) {
@@ -116,68 +195,19 @@ int run_export_table(const std::vector<std::string>& args) {
     std::fputs(kHelp, stdout);
     return kExitOk;
   }
-  const std::string path = options.required("store");
-  const std::string format = options.required("format");
-  const std::string spp_text = options.required("spp");
-  const std::vector<std::uint64_t> spp_list = options.get_list("spp");
-  std::vector<std::uint32_t> spp;
-  for (const std::uint64_t s : spp_list) {
-    if (s < 1 || s > FPO_SAMPLER_MAX_SPP)
-      throw UsageError("--spp: " + std::to_string(s) + " is outside 1 .. " + std::to_string(FPO_SAMPLER_MAX_SPP));
-    spp.push_back(static_cast<std::uint32_t>(s));
-  }
-  if (spp.empty()) throw UsageError("--spp: no values");
-  if (format == "table" && !options.has("out")) throw UsageError("--format table needs --out FILE");
-  const std::string name = options.get("name").value_or("fpo_sample_table");
-  if (!valid_c_name(name)) throw UsageError("--name: '" + name + "' is not a C identifier");
-  const std::uint64_t seeds = options.get_uint("seeds", 0);
-  const std::uint64_t k = options.get_uint("partitions", 1);
-  if (seeds > UINT32_MAX) throw UsageError("--seeds is too large");
-  if (k < 1 || k > 4096) throw UsageError("--partitions must be 1 .. 4096");
-  const std::string method = options.get("method").value_or("");
-  const std::string strata = options.get("strata").value_or("none");
-  if (strata != "none" && strata != "pixel" && strata != "all")
-    throw UsageError("--strata: '" + strata + "' is not none, pixel or all");
-
-  check_store_path(path);
-  fpo_store* store = nullptr;
-  if (const int rc = fpo_store_open(path.c_str(), nullptr, &store); rc != FPO_OK) {
-    std::fprintf(stderr, "fpo export: %s\n", printable(fpo_open_errmsg()).c_str());
-    return library_exit_code(rc);
-  }
-  fpo_sampler_options o;
-  fpo_sampler_options_init(&o, 1);
-  o.k = static_cast<std::uint32_t>(k);
-  o.seeds = static_cast<std::uint32_t>(seeds);
-  o.method = method.empty() ? nullptr : method.c_str();
-  o.missing_spp = options.has("fail-missing") ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX;
-  o.strata = strata == "pixel" ? FPO_STRATA_PIXEL : strata == "all" ? FPO_STRATA_ALL : FPO_STRATA_NONE;
-  std::size_t words = 0;
-  int rc = fpo_store_sample_table(store, &o, spp.data(), spp.size(), nullptr, 0, &words);
-  std::vector<float> table(words);
-  if (rc == FPO_BUFFER_TOO_SMALL)
-    rc = fpo_store_sample_table(store, &o, spp.data(), spp.size(), table.data(), table.size(), &words);
-  if (rc != FPO_OK) {
-    std::fprintf(stderr, "fpo export: %s\n", printable(fpo_store_errmsg(store)).c_str());
-    fpo_store_close(store);
-    return library_exit_code(rc);
-  }
-  fpo_store_close(store);
-
-  const std::uint32_t entries = static_cast<std::uint32_t>(table[2]);
-  for (std::uint32_t e = 0; e < entries; ++e) {
-    const fpo_sample_entry en = fpo_sample_entry_at(table.data(), e);
-    if ((en.flags & FPO_SAMPLE_FLAG_PREFIX) != 0)
-      std::fprintf(stderr, "fpo export: spp %u is not stored: served by the first %u points of sets of %u%s\n", en.spp,
-                   en.spp, en.n, (en.flags & FPO_SAMPLE_FLAG_NESTED) != 0 ? " in nested order" : "");
-  }
-  const std::string bytes = format == "table" ? little_endian(table) : c_header(table, name, spp_text);
-  if (!options.has("out")) {
+  const TableRequest request = parse_table_request(options);
+  int code = kExitOk;
+  const std::vector<float> table = library_table(request, code);
+  if (code != kExitOk) return code;
+  report_prefixes(table);
+  const std::string bytes =
+      request.format == "table" ? little_endian(table) : c_header(table, request.name, request.spp_text);
+  if (!request.out) {
     if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
       throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
     return kExitOk;
   }
-  OutputFile out(*options.get("out"));
+  OutputFile out(*request.out);
   out.write(bytes);
   out.commit();
   return kExitOk;

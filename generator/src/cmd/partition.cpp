@@ -45,6 +45,30 @@ options:
   --help                this text
 )";
 
+// Per set, the k not stored yet.
+std::vector<std::vector<std::uint32_t>> missing_partitions(const Store& store, const std::vector<SetRecord>& sets,
+                                                           const std::vector<std::uint32_t>& ks,
+                                                           PartitionMethod method) {
+  const std::string params = partition_params_json(method);
+  std::vector<std::vector<std::uint32_t>> missing(sets.size());
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    for (const std::uint32_t k : ks)
+      if (k > 1 && !store.contains_partition(sets[i].set_id, k, partition_method_name(method), params))
+        missing[i].push_back(k);
+  return missing;
+}
+
+// One line per set: its new partitions' worst and mean subsets.
+void report_set(std::size_t i, std::size_t total, const SetRecord& set, const std::vector<PartitionRecord>& made) {
+  std::fprintf(stderr, "[%zu/%zu] set %lld %s n=%u seed=%llu:", i + 1, total, static_cast<long long>(set.set_id),
+               set.method.c_str(), set.n, static_cast<unsigned long long>(set.seed));
+  if (made.empty()) std::fputs(" nothing missing", stderr);
+  for (const PartitionRecord& p : made)
+    std::fprintf(stderr, " k=%u worst %.3f mean %.3f (%.2f s)", p.k, p.quality.delta_min_min, p.quality.delta_avg_mean,
+                 p.seconds);
+  std::fputc('\n', stderr);
+}
+
 }  // namespace
 
 int run_partition(const std::vector<std::string>& args) {
@@ -73,13 +97,7 @@ int run_partition(const std::vector<std::string>& args) {
 
   Store store = Store::open(path, Store::Mode::CreateOrOpen);
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string params = partition_params_json(method);
-  // Per set, the k not stored yet.
-  std::vector<std::vector<std::uint32_t>> missing(sets.size());
-  for (std::size_t i = 0; i < sets.size(); ++i)
-    for (const std::uint32_t k : ks)
-      if (k > 1 && !store.contains_partition(sets[i].set_id, k, partition_method_name(method), params))
-        missing[i].push_back(k);
+  const std::vector<std::vector<std::uint32_t>> missing = missing_partitions(store, sets, ks, method);
 
   // Workers partition; this thread alone writes, in set order.
   std::vector<std::vector<PartitionRecord>> results(sets.size());
@@ -117,15 +135,7 @@ int run_partition(const std::vector<std::string>& args) {
       continue;
     }
     written += store.insert_partitions(set.set_id, results[i]);
-    if (quiet) continue;
-    std::fprintf(stderr, "[%zu/%zu] set %lld %s n=%u seed=%llu:", i + 1, sets.size(),
-                 static_cast<long long>(set.set_id), set.method.c_str(), set.n,
-                 static_cast<unsigned long long>(set.seed));
-    if (results[i].empty()) std::fputs(" nothing missing", stderr);
-    for (const PartitionRecord& p : results[i])
-      std::fprintf(stderr, " k=%u worst %.3f mean %.3f (%.2f s)", p.k, p.quality.delta_min_min,
-                   p.quality.delta_avg_mean, p.seconds);
-    std::fputc('\n', stderr);
+    if (!quiet) report_set(i, sets.size(), set, results[i]);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("partitioned %zu sets (%s): %zu partitions written, in %.2f s wall time\n", sets.size(),

@@ -9,6 +9,7 @@
 #include "store/sqlite_statement.h"
 #include "store/store.h"
 #include "util/int_list.h"
+#include "util/printable.h"
 
 namespace fpo::gen {
 
@@ -83,7 +84,7 @@ int run_prefixes(const std::vector<std::string>& args) {
   }
   if (rows == 0) {
     std::fprintf(stderr, "fpo prefixes: no nested order%s in '%s'; make one with fpo order\n",
-                 ns.empty() ? "" : " of those n", path.c_str());
+                 ns.empty() ? "" : " of those n", printable(path).c_str());
     return kExitUsage;
   }
   return kExitOk;
