@@ -333,25 +333,21 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
       strata != Strata::None ? analysis::SetRandomisation::Strata : analysis::SetRandomisation::Shift);
 }
 
-}  // namespace
+// What to run, every name checked before the store is opened (and upgraded).
+struct RenderBenchRequest {
+  std::string path;
+  analysis::RenderBenchOptions bench;
+  std::uint64_t width = 64, scene_seed = 0;
+  std::vector<std::string> integrand_names, sampler_names;
+  std::string fpo_method;
+  std::uint32_t prefix_n = 0;
+  std::vector<std::uint64_t> set_seeds;
+  SamplerContext context;
+  bool quiet = false;
+};
 
-int run_render_bench(const std::vector<std::string>& args) {
-  const Options options(args, {{"store", true},
-                               {"spp", true},
-                               {"seeds", true},
-                               {"size", true},
-                               {"integrands", true},
-                               {"samplers", true},
-                               {"method", true},
-                               {"set-seeds", true},
-                               {"scene-seed", true},
-                               {"prefix-n", true},
-                               {"missing-spp", true},
-                               {"quiet", false}});
-  if (options.help()) {
-    std::fputs(kHelp, stdout);
-    return kExitOk;
-  }
+RenderBenchRequest parse_render_bench(const Options& options) {
+  RenderBenchRequest request;
   const std::string path = options.required("store");
   check_store_path(path);
 
@@ -412,12 +408,28 @@ int run_render_bench(const std::vector<std::string>& args) {
   }
 
   if (!std::ifstream(path)) throw StoreError("no store at '" + path + "'");
-  Store store = Store::open(path, Store::Mode::CreateOrOpen);
-  SetsByMethod stored;
+  request.path = path;
+  request.bench = bench;
+  request.width = width;
+  request.scene_seed = scene_seed;
+  request.integrand_names = integrand_names;
+  request.sampler_names = sampler_names;
+  request.fpo_method = fpo_method;
+  request.prefix_n = prefix_n;
+  request.set_seeds = options.get_list("set-seeds");
+  request.context = context;
+  request.quiet = options.has("quiet");
+  return request;
+}
+
+// Loads the stored sets the set and prefix samplers draw from into `stored`;
+// per sampler, what it serves (stored with the results).
+std::map<std::string, std::string> load_sampler_sets(const Store& store, const RenderBenchRequest& request,
+                                                     SetsByMethod& stored) {
   std::map<std::string, std::string> sets_of_sampler;
-  for (const std::string& name : sampler_names) {
+  for (const std::string& name : request.sampler_names) {
     const std::string base = base_sampler(name);
-    const Source source = source_of(base, fpo_method);
+    const Source source = source_of(base, request.fpo_method);
     if (source.kind == Source::Kind::Library) {
       const Strata strata = strata_of(name);
       const std::string method = library_method(base, source, strata);
@@ -426,47 +438,78 @@ int run_render_bench(const std::vector<std::string>& args) {
                               (strata == Strata::All     ? " strata all"
                                : strata == Strata::Pixel ? " strata pixel"
                                                          : "") +
-                              (context.missing_prefix ? " missing spp prefix" : "");
+                              (request.context.missing_prefix ? " missing spp prefix" : "");
     }
     if (source.kind != Source::Kind::Sets && source.kind != Source::Kind::Prefix) continue;
     const std::string key = source.key();
     if (!stored.count(key))
       stored[key] = source.kind == Source::Kind::Sets
-                        ? load_stored_sets(store, source.method, options.get_list("set-seeds"), bench.spp)
-                        : load_prefix_sets(store, source.method, source.order, prefix_n, options.get_list("set-seeds"),
-                                           bench.spp);
+                        ? load_stored_sets(store, source.method, request.set_seeds, request.bench.spp)
+                        : load_prefix_sets(store, source.method, source.order, request.prefix_n, request.set_seeds,
+                                           request.bench.spp);
     sets_of_sampler[name] = stored[key].description;
   }
+  return sets_of_sampler;
+}
+
+// The samplers over the loaded sets; one that cannot serve an spp (e.g.
+// +strata over sets that are not n-rooks) is bad input, refused before any work.
+std::vector<analysis::SamplerSpec> checked_samplers(const RenderBenchRequest& request, const SetsByMethod& stored) {
+  SamplerContext context = request.context;
   context.sets = &stored;
   std::vector<analysis::SamplerSpec> samplers;
-  for (const std::string& name : sampler_names) samplers.push_back(make_sampler(name, context));
-  // A sampler that cannot serve an spp (e.g. +strata over sets that are not
-  // n-rooks) is bad input, refused before any work.
+  for (const std::string& name : request.sampler_names) samplers.push_back(make_sampler(name, context));
   for (const analysis::SamplerSpec& spec : samplers)
-    for (const std::uint32_t spp : bench.spp) {
+    for (const std::uint32_t spp : request.bench.spp) {
       try {
         spec.make(spp, 0);
       } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
       }
     }
+  return samplers;
+}
+
+}  // namespace
+
+int run_render_bench(const std::vector<std::string>& args) {
+  const Options options(args, {{"store", true},
+                               {"spp", true},
+                               {"seeds", true},
+                               {"size", true},
+                               {"integrands", true},
+                               {"samplers", true},
+                               {"method", true},
+                               {"set-seeds", true},
+                               {"scene-seed", true},
+                               {"prefix-n", true},
+                               {"missing-spp", true},
+                               {"quiet", false}});
+  if (options.help()) {
+    std::fputs(kHelp, stdout);
+    return kExitOk;
+  }
+  const RenderBenchRequest request = parse_render_bench(options);
+  const analysis::RenderBenchOptions& bench = request.bench;
+  Store store = Store::open(request.path, Store::Mode::CreateOrOpen);
+  SetsByMethod stored;
+  const std::map<std::string, std::string> sets_of_sampler = load_sampler_sets(store, request, stored);
+  std::vector<analysis::SamplerSpec> samplers = checked_samplers(request, stored);
 
   std::vector<std::unique_ptr<analysis::RenderIntegrand>> integrands;
-  for (const std::string& name : integrand_names)
-    integrands.push_back(analysis::make_render_integrand(name, static_cast<int>(width), scene_seed));
-
-  const bool quiet = options.has("quiet");
+  for (const std::string& name : request.integrand_names)
+    integrands.push_back(analysis::make_render_integrand(name, static_cast<int>(request.width), request.scene_seed));
   const std::vector<analysis::RenderBenchCell> cells =
       analysis::run_render_bench(integrands, samplers, bench, [&](const analysis::RenderBenchCell& c) {
-        if (!quiet)
+        if (!request.quiet)
           std::fprintf(stderr, "%s spp=%u %s: MSE %.4e\n", c.integrand.c_str(), c.spp, c.sampler.c_str(), c.mse);
       });
   std::fputs(analysis::format_render_bench(cells).c_str(), stdout);
   samplers.clear();  // closes the library samplers' read-only store handles before the write
-  save_render_bench(store, cells, scene_seed, sets_of_sampler);
+  save_render_bench(store, cells, request.scene_seed, sets_of_sampler);
   std::printf("stored %zu rows (%llux%llu pixels, %u images each) in %s: table render_bench_result\n", cells.size(),
-              static_cast<unsigned long long>(width), static_cast<unsigned long long>(width), bench.seeds,
-              path.c_str());
+              static_cast<unsigned long long>(request.width), static_cast<unsigned long long>(request.width),
+              bench.seeds, request.path.c_str());
   return kExitOk;
 }
 
