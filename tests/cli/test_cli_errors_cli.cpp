@@ -232,6 +232,21 @@ TEST(CliErrors, OptionsThatWouldBeIgnoredAreRefused) {
     EXPECT_EQ(lines(run.err), 1) << options << ": " << run.err;
     EXPECT_NE(run.err.find("applies to"), std::string::npos) << options << ": " << run.err;
   }
+  // The same in the other commands: an option of another mode is refused.
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --method random --quiet", dir).exit_code, 0);
+  const std::string points = dir.file("points.txt");
+  write_file(points, "0.1 0.2\n0.6 0.7\n");
+  for (const std::string& args :
+       {"export --store " + store + " --set-id 1 --method random",
+        "export --store " + store + " --format table --spp 16 --name t --out " + dir.file("t"),
+        "stats --points " + points + " --sets"}) {
+    const CliRun run = run_fpo(args, dir);
+    EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
+    EXPECT_EQ(lines(run.err), 1) << args << ": " << run.err;
+  }
+  EXPECT_FALSE(exists(dir.file("t")));
+  std::remove(store.c_str());
+
   const std::string jobs = dir.file("jobs.json");
   write_file(jobs, R"({"groups": [{"n": 16, "method": "random"}, {"n": 16, "candidates": 4}]})");
   const CliRun in_file = run_fpo("generate --store " + store + " --jobs-file " + jobs + " --quiet", dir);

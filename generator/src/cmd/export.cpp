@@ -137,7 +137,8 @@ std::string canonical_order_method(const Options& options) {
 // The set to export: --set-id, or --n and --seed (and --method).
 void parse_set_choice(const Options& options, ExportRequest& request) {
   if (options.has("set-id")) {
-    if (options.has("n") || options.has("seed")) throw UsageError("give either --set-id or --n and --seed");
+    if (options.has("n") || options.has("seed") || options.has("method"))
+      throw UsageError("give either --set-id or --n and --seed (and --method)");
     request.set_id = options.get_uint("set-id", 0);
     return;
   }

@@ -110,6 +110,7 @@ TableRequest parse_table_request(const Options& options) {
   }
   if (r.spp.empty()) throw UsageError("--spp: no values");
   if (r.format == "table" && !options.has("out")) throw UsageError("--format table needs --out FILE");
+  if (r.format == "table" && options.has("name")) throw UsageError("--name applies to --format c-header only");
   r.name = options.get("name").value_or("fpo_sample_table");
   if (!valid_c_name(r.name)) throw UsageError("--name: '" + r.name + "' is not a C identifier");
   r.seeds = options.get_uint("seeds", 0);

@@ -166,6 +166,7 @@ int run_stats(const std::vector<std::string>& args) {
     return kExitOk;
   }
   if (options.has("points") == options.has("store")) throw UsageError("give exactly one of --store and --points");
+  if (options.has("sets") && !options.has("store")) throw UsageError("--sets applies to --store only");
   if (const auto file = options.get("points")) {
     const PointList points = read_points_file(*file);
     const fpo_quality q = measure_quality(points);
