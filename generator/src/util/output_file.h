@@ -41,9 +41,13 @@ class OutputFile {
       if (use == Use::Stream && !(stream_ = std::fopen(path_.c_str(), "wb"))) fail(std::strerror(errno));
       return;
     }
+    const bool replacing = ::stat(path_.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+    // A file the user may not write is not replaced behind their back.
+    if (replacing && ::access(path_.c_str(), W_OK) != 0) fail(std::strerror(errno));
     temp_ = temporary_name(path_);
     const int fd = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) fail(std::strerror(errno));
+    if (replacing) ::fchmod(fd, info.st_mode & 07777);  // the new contents keep the old file's mode
     if (use == Use::ByName) {
       ::close(fd);
       return;
