@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
 // The generator's store: lossless point BLOBs, creation, refusal of files that
-// are not stores, and writes that never touch what is already there.
+// are not stores, and writes that never touch what is already there; and its
+// output files, which appear whole or not at all.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
 
 #include "store/store.h"
 #include "support/test_helpers.h"
 #include "torus/random_points.h"
+#include "util/output_file.h"
 
 using namespace fpo::gen;
 using fpo_test::read_file;
@@ -170,4 +175,41 @@ TEST(Store, ADeferredUpgradeHappensOnlyInTheCallersTransaction) {
     sqlite3_exec(store.db(), "COMMIT", nullptr, nullptr, nullptr);
   }
   EXPECT_EQ(Store::open(path, Store::Mode::ReadOnly).schema_version(), FPO_STORE_SCHEMA_VERSION);
+}
+
+// The generator's output files appear whole or not at all.
+TEST(OutputFile, AppearsOnlyOnCommitAndKeepsAReplacedFilesMode) {
+  TempDir dir;
+  const std::string path = dir.file("out.txt");
+  write_file(path, "old");
+  ::chmod(path.c_str(), 0640);
+  {
+    OutputFile file(path);
+    file.write("new contents");
+    EXPECT_EQ(read_file(path), "old") << "visible before the commit";
+    file.commit();
+  }
+  EXPECT_EQ(read_file(path), "new contents");
+  struct stat info {};
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0640u);
+  {
+    OutputFile abandoned(path);
+    abandoned.write("half");
+  }  // no commit: as if a write had failed
+  EXPECT_EQ(read_file(path), "new contents");
+  const std::string listing = dir.file("listing.txt");
+  std::system(("ls -A " + dir.file("") + " > " + listing).c_str());
+  EXPECT_EQ(read_file(listing), "listing.txt\nout.txt\n") << "a temporary file was left";
+}
+
+TEST(OutputFile, AWriterByNameReportsTheFinalName) {
+  TempDir dir;
+  OutputFile file(dir.file("image.exr"), OutputFile::Use::ByName);
+  EXPECT_NE(file.temp_path(), file.path());
+  EXPECT_EQ(file.named("cannot write '" + file.temp_path() + "': disk full"),
+            "cannot write '" + dir.file("image.exr") + "': disk full");
+  write_file(file.temp_path(), "pixels");
+  file.commit();
+  EXPECT_EQ(read_file(dir.file("image.exr")), "pixels");
 }
