@@ -38,7 +38,9 @@ commands:
   upgrade    upgrade a store to the current schema version
 
 Run 'fpo <command> --help' for a command's options (all of them, with the
-jobs-file keys: docs/reference/cli.md).
+jobs-file keys: docs/reference/cli.md). A store argument is a file path,
+never an SQLite URI, empty or :memory:. A file fpo writes appears whole or
+not at all.
 
 exit codes (every command):
   0  done

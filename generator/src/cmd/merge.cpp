@@ -21,11 +21,17 @@ Copies the point sets of each SHARD store, with their partitions, nested
 orders and stratification measures (for example the
 stores of `fpo generate --shard I/N` runs) into STORE, created if missing.
 Every shard must be an fpo-tiles store of the current schema version (else
-exit 2 before anything is written). A set already in STORE with the same
-method, n, seed and parameters and identical points is skipped; one with other
-points is a conflict: it is reported, nothing of that shard is merged, and
-the exit code is 1. Each shard is merged in one transaction, so STORE never
-holds part of a shard. The analysis tables (spectra, zone plates, render
+exit 2 before anything is written), and is checked as the runtime would read
+it first: a set whose n, seed, method or points break the format, a
+partition whose k does not divide n (or exceeds it), whose permutation is not
+one or whose subset rows are not k, an order whose permutation is not one,
+make it a damaged shard: reported, nothing of it merged, exit 1 (with no
+mergeable shard STORE is not even created). A set already in STORE with the
+same method, n, seed and parameters and identical points is skipped; one with
+other points is a conflict: it is reported, nothing of that shard is merged,
+and the exit code is 1. Each shard is merged in one transaction, which also
+upgrades an older STORE, so STORE never holds part of a shard and a refused
+shard leaves it as it was. The analysis tables (spectra, zone plates, render
 benchmark results) are not merged: rerun those commands on STORE.
 
 options:
