@@ -217,6 +217,40 @@ TEST(CliErrors, ExitCodesFollowOneRule) {
   }
 }
 
+// Every subcommand: an unknown option and a missing store are exit 2, one
+// line, and create nothing.
+TEST(CliErrors, EveryCommandRefusesBadOptionsAndMissingStoresWithExitTwo) {
+  TempDir dir;
+  const std::string none = dir.file("none.fpo");
+  const std::string points = dir.file("p.txt");
+  write_file(points, "0.1 0.2\n0.6 0.7\n");
+  const std::vector<std::string> missing_store = {
+      "generate --store " + none + " --jobs-file " + dir.file("no-jobs.json"),
+      "partition --store " + none + " --n 16 --k 2",
+      "order --store " + none + " --n 16",
+      "prefixes --store " + none,
+      "merge --into " + dir.file("target.fpo") + " " + none,
+      "export --store " + none + " --n 16 --seed 0",
+      "export --store " + none + " --format c-header --spp 16",
+      "stats --store " + none,
+      "spectrum --store " + none + " --method fpo --n 16 --out " + dir.file("s.exr"),
+      "stratification --store " + none,
+      "zoneplate --store " + none + " --method fpo --spp 16 --out " + dir.file("z.exr"),
+      "render-bench --store " + none + " --samplers random --quiet",
+      "upgrade --store " + none};
+  for (const std::string& args : missing_store) {
+    const CliRun run = run_fpo(args, dir);
+    EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
+    EXPECT_EQ(lines(run.err), 1) << args << ": " << run.err;
+    const std::string command = args.substr(0, args.find(' '));
+    const CliRun unknown = run_fpo(command + " --no-such-option 1", dir);
+    EXPECT_EQ(unknown.exit_code, 2) << command << ": " << unknown.err;
+    EXPECT_EQ(lines(unknown.err), 1) << command << ": " << unknown.err;
+  }
+  EXPECT_EQ(listing(dir.file("")), (std::set<std::string>{"p.txt", "stderr.txt"}));
+  EXPECT_EQ(run_fpo("stats --points " + points, dir).exit_code, 0);
+}
+
 // An option the chosen method or mode would never use is refused in one
 // line, on the command line and in a jobs file; nothing is written.
 TEST(CliErrors, OptionsThatWouldBeIgnoredAreRefused) {
