@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
 // The generator's store: lossless point BLOBs, creation, refusal of files that
-// are not stores, and writes that never touch what is already there.
+// are not stores, and writes that never touch what is already there; and its
+// output files, which appear whole or not at all.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
 
 #include "store/store.h"
 #include "support/test_helpers.h"
 #include "torus/random_points.h"
+#include "util/output_file.h"
 
 using namespace fpo::gen;
 using fpo_test::read_file;
@@ -119,4 +124,92 @@ TEST(Store, RefusesANewerSchemaVersion) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(read_file(path) == before);
+}
+
+// A store argument is a path: "" and ":memory:" (SQLite's temporary and
+// in-memory databases) are refused in every mode, before SQLite sees them.
+TEST(Store, EmptyAndMemoryPathsAreRefused) {
+  for (const std::string path : {"", ":memory:"}) {
+    EXPECT_NE(store_path_problem(path), "");
+    for (const Store::Mode mode : {Store::Mode::ReadOnly, Store::Mode::Inspect, Store::Mode::CreateOrOpen,
+                                   Store::Mode::CreateOrOpenDeferUpgrade})
+      EXPECT_THROW(Store::open(path, mode), StoreError) << "'" << path << "'";
+  }
+  EXPECT_EQ(store_path_problem("./:memory:"), "");
+  EXPECT_EQ(store_path_problem("file:x.fpo"), "");
+}
+
+// A new store appears whole: nothing but the store is left in its directory
+// (the temporary file it was built under is gone), and it is a current store.
+TEST(Store, ANewStoreIsCreatedWholeUnderItsName) {
+  TempDir dir;
+  const std::string path = dir.file("new.fpo");
+  { Store::open(path, Store::Mode::CreateOrOpen); }
+  EXPECT_EQ(Store::open(path, Store::Mode::ReadOnly).schema_version(), FPO_STORE_SCHEMA_VERSION);
+  const std::string listing = dir.file("listing.txt");
+  std::system(("ls -A " + dir.file("") + " > " + listing).c_str());
+  EXPECT_EQ(read_file(listing), "listing.txt\nnew.fpo\n");
+}
+
+// CreateOrOpenDeferUpgrade leaves an older store at its version until the
+// caller upgrades it in its own transaction; a rolled-back upgrade leaves
+// the file as it was.
+TEST(Store, ADeferredUpgradeHappensOnlyInTheCallersTransaction) {
+  TempDir dir;
+  const std::string path = dir.file("v1.fpo");
+  run_sql(path, read_file(std::string(FPO_TEST_DATA_DIR) + "/schema-v1.sql").c_str());
+  const std::string before = read_file(path);
+  {
+    Store store = Store::open(path, Store::Mode::CreateOrOpenDeferUpgrade);
+    EXPECT_EQ(store.schema_version(), 1);
+    sqlite3_exec(store.db(), "BEGIN IMMEDIATE", nullptr, nullptr, nullptr);
+    store.upgrade_in_transaction();
+    EXPECT_EQ(store.schema_version(), FPO_STORE_SCHEMA_VERSION);
+    sqlite3_exec(store.db(), "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  EXPECT_TRUE(read_file(path) == before);
+  {
+    Store store = Store::open(path, Store::Mode::CreateOrOpenDeferUpgrade);
+    sqlite3_exec(store.db(), "BEGIN IMMEDIATE", nullptr, nullptr, nullptr);
+    store.upgrade_in_transaction();
+    sqlite3_exec(store.db(), "COMMIT", nullptr, nullptr, nullptr);
+  }
+  EXPECT_EQ(Store::open(path, Store::Mode::ReadOnly).schema_version(), FPO_STORE_SCHEMA_VERSION);
+}
+
+// The generator's output files appear whole or not at all.
+TEST(OutputFile, AppearsOnlyOnCommitAndKeepsAReplacedFilesMode) {
+  TempDir dir;
+  const std::string path = dir.file("out.txt");
+  write_file(path, "old");
+  ::chmod(path.c_str(), 0640);
+  {
+    OutputFile file(path);
+    file.write("new contents");
+    EXPECT_EQ(read_file(path), "old") << "visible before the commit";
+    file.commit();
+  }
+  EXPECT_EQ(read_file(path), "new contents");
+  struct stat info {};
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0640u);
+  {
+    OutputFile abandoned(path);
+    abandoned.write("half");
+  }  // no commit: as if a write had failed
+  EXPECT_EQ(read_file(path), "new contents");
+  const std::string listing = dir.file("listing.txt");
+  std::system(("ls -A " + dir.file("") + " > " + listing).c_str());
+  EXPECT_EQ(read_file(listing), "listing.txt\nout.txt\n") << "a temporary file was left";
+}
+
+TEST(OutputFile, AWriterByNameReportsTheFinalName) {
+  TempDir dir;
+  OutputFile file(dir.file("image.exr"), OutputFile::Use::ByName);
+  EXPECT_NE(file.temp_path(), file.path());
+  EXPECT_EQ(file.named("cannot write '" + file.temp_path() + "': disk full"),
+            "cannot write '" + dir.file("image.exr") + "': disk full");
+  write_file(file.temp_path(), "pixels");
+  file.commit();
+  EXPECT_EQ(read_file(dir.file("image.exr")), "pixels");
 }
