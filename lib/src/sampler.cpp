@@ -71,6 +71,7 @@ extern "C" void fpo_sampler_destroy(fpo_sampler* sampler) { delete sampler; }
 
 extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_xy) {
+  if (out_xy != nullptr) out_xy[0] = out_xy[1] = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_xy == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);
@@ -80,6 +81,7 @@ extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, ui
 
 extern "C" int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_x) {
+  if (out_x != nullptr) *out_x = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_x == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);

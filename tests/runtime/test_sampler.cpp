@@ -241,11 +241,11 @@ TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   EXPECT_EQ(fpo_sampler_sample_2d(nullptr, 0, 0, 0, 0, xy), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_sampler_sample_2d(s, 0, 0, 16, 0, xy), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(fpo_sampler_sample_2d(s, 0, 0, 0, 0, nullptr), FPO_INVALID_ARGUMENT);
-  EXPECT_EQ(xy[0], -1.0f);
+  EXPECT_EQ(xy[0], 0.0f);  // outputs are 0 on failure (fpo.h, "Conventions")
   EXPECT_EQ(fpo_sampler_sample_1d(nullptr, 0, 0, 0, 0, &x), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_sampler_sample_1d(s, 0, 0, 99, 0, &x), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(fpo_sampler_sample_1d(s, 0, 0, 0, 0, nullptr), FPO_INVALID_ARGUMENT);
-  EXPECT_EQ(x, -1.0f);
+  EXPECT_EQ(x, 0.0f);
   fpo_sampler_info i;
   EXPECT_EQ(fpo_sampler_get_info(nullptr, &i), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_sampler_get_info(s, nullptr), FPO_INVALID_ARGUMENT);

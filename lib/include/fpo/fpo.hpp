@@ -424,7 +424,9 @@ class PixelSampler {
     strata_pixel_ = (entry_.flags & FPO_SAMPLE_FLAG_STRATA) != 0;
   }
 
-  /* index < samples_per_pixel() (unchecked, like operator[]). */
+  /* index < samples_per_pixel(), unchecked (like operator[]): a larger
+   * index still returns at once, with the sample of the index that
+   * fpo/sample.h's permute folds it to, never reading outside the table. */
   FPO_HPP_INLINE void start_pixel_sample(uint32_t px, uint32_t py, uint32_t index, uint32_t dim = 0) noexcept {
     if (px != px_ || py != py_ || valid_ == kNoPixel) new_pixel(px, py);
     index_ = index;

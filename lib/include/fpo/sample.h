@@ -93,8 +93,7 @@
  *
  * ---- The permutation --------------------------------------------------------
  *
- * permute(i, l, p) is a bijection of [0, l) for each key p (1 <= l <= 2^16,
- * i < l),
+ * permute(i, l, p) is a bijection of [0, l) for each key p (1 <= l <= 2^16),
  * after Kensler's "Correlated Multi-Jittered Sampling" (Pixar TM 13-01,
  * 2013): an invertible hash on the w low bits, w the bits of l - 1, walked
  * until it lands below l (cycle walking: since 2^w < 2l, fewer than 2 rounds
@@ -104,6 +103,7 @@
  * rotation below cannot wrap.)
  *
  *   m = l - 1; m |= m >> 1; m |= m >> 2; m |= m >> 4; m |= m >> 8; m |= m >> 16
+ *   i &= m;  if i >= l: i -= l       (the fold: the identity for i < l)
  *   repeat:
  *     i ^= p;               i *= 0xe170893d;
  *     i ^= p >> 16;         i ^= (i & m) >> 4;
@@ -121,8 +121,12 @@
  * Every step maps the low w bits through an invertible map that depends on
  * those bits alone, so the loop is a permutation of [0, 2^w) and walking it
  * restricted to [0, l) is a permutation of [0, l). Cost: O(1) expected per
- * element, no table, no state. (An i >= l still returns a value below l;
- * only i < l is a bijection.)
+ * element, no table, no state. The fold first maps any index, however
+ * large, into [0, l) (an i < l is left as it is), so every index returns a
+ * value below l after the same bounded walk as an index below l; only
+ * 0 <= i < l is the bijection, an index >= l repeats one of them. Without
+ * the fold an i >= l may start on a cycle of the round that lies wholly in
+ * [l, 2^w), and the walk would never end.
  *
  * ---- A sample ---------------------------------------------------------------
  *
@@ -322,6 +326,11 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute_rotation(uint32_t l, u
 FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_permute_rotated(uint32_t i, uint32_t l, uint32_t m,
                                                                                     const fpo_sample_permute_key* k,
                                                                                     uint32_t r) {
+  /* Fold any index into [0, l) first: an identity for i < l, and since
+   * 2^w < 2l, (i & m) - l is below l. Without it an i >= l could start on a
+   * cycle of the round that never comes below l, and the walk would not end. */
+  i &= m;
+  if (i >= l) i -= l;
   do {
     i = fpo_sample_permute_round_keyed(i, k, m);
   } while (i >= l);
@@ -549,8 +558,9 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, ui
 }
 
 /* 2D sample `index` of pixel (px, py) in dimension `dim` under sampler seed
- * `seed`, from entry e of a valid table. index < spp (an index >= spp still
- * reads inside the table, but is not a sample of the pattern). */
+ * `seed`, from entry e of a valid table. index < spp; an index >= spp
+ * returns too and reads inside the table (permute folds it into [0, spp):
+ * the sample of another index), but is not a sample of its own. */
 FPO_HOST_DEVICE static inline void fpo_sample_2d(const float* table, uint32_t e, uint32_t px, uint32_t py,
                                                  uint32_t index, uint32_t dim, uint32_t seed, float* out_xy) {
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim);
