@@ -60,15 +60,44 @@ bool size_column(sqlite3_stmt* stmt, int col, uint32_t& out) {
   return true;
 }
 
-// Appends one entry per row of `sql`: method, n, [k], seeds, [methods].
+// A method name of column 0 that lookups would refuse as corrupt (NULL, a
+// NUL inside, not UTF-8) makes the catalogue corrupt too: it never lists a
+// name the API cannot hand out whole.
+int method_column(const fpo_store* store, sqlite3_stmt* stmt, const char* what, std::string& out) {
+  const std::string bad = fpo::internal::read_name(stmt, 0, out);
+  if (bad.empty()) return FPO_OK;
+  if (sqlite3_errcode(store->db) == SQLITE_NOMEM) return store_fail(store, FPO_OUT_OF_MEMORY, "out of memory");
+  return store_fail(store, FPO_CORRUPT, std::string("catalogue: ") + what + " whose method " + bad);
+}
+
+// Every partition method: the catalogue's list of them is one concatenated
+// string, so each name is checked on its own first.
+int check_partition_methods(const fpo_store* store) {
+  sqlite3_stmt* raw = nullptr;
+  int rc = sqlite3_prepare_v2(store->db, "SELECT DISTINCT method FROM point_partition", -1, &raw, nullptr);
+  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
+  std::string name;
+  while (rc == SQLITE_OK || rc == SQLITE_ROW) {
+    if ((rc = sqlite3_step(raw)) != SQLITE_ROW) break;
+    if (const int bad = method_column(store, raw, "a partition", name)) return bad;
+  }
+  if (rc == SQLITE_DONE) return FPO_OK;
+  return store_fail(store, fpo::internal::from_sqlite(rc),
+                    std::string("catalogue: SQLite: ") + sqlite3_errmsg(store->db));
+}
+
+// Appends one entry per row of `sql`: method, n, [k], seeds, [methods]. A
+// partition whose k does not divide n is left out: no lookup serves it
+// (they answer FPO_PARTITION_NOT_FOUND for that k).
 int read_rows(const fpo_store* store, const char* sql, bool partitions, fpo_catalog& cat) {
   sqlite3_stmt* raw = nullptr;
   int rc = sqlite3_prepare_v2(store->db, sql, -1, &raw, nullptr);
   std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
+  std::string method;
   while (rc == SQLITE_OK || rc == SQLITE_ROW) {
     if ((rc = sqlite3_step(raw)) != SQLITE_ROW) break;
     fpo_catalog_entry e{};
-    e.method = cat.keep(text(raw, 0));
+    if (const int bad = method_column(store, raw, partitions ? "a partitioned set" : "a set", method)) return bad;
     if (!size_column(raw, 1, e.n))
       return store_fail(store, FPO_CORRUPT,
                         "catalogue: a set with n = " + text(raw, 1) + " (the format allows 2 to 4294967295)");
@@ -76,6 +105,8 @@ int read_rows(const fpo_store* store, const char* sql, bool partitions, fpo_cata
     if (partitions && !size_column(raw, 2, e.k))
       return store_fail(store, FPO_CORRUPT,
                         "catalogue: a partition with k = " + text(raw, 2) + " (the format allows 2 to 4294967295)");
+    if (e.n % e.k != 0) continue;
+    e.method = cat.keep(method);
     e.seeds = count_column(raw, partitions ? 3 : 2);
     e.partition_methods = cat.keep(partitions ? sorted_list(text(raw, 4)) : "");
     cat.entries.push_back(e);
@@ -94,8 +125,10 @@ extern "C" int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog) {
   return fpo::internal::with_db_locked(store, [&]() -> int {
     auto cat = std::make_unique<fpo_catalog>();
     if (const int rc = read_rows(store, fpo::internal::kCatalogSetsSql, false, *cat)) return rc;
-    if (store->has_partitions)
+    if (store->has_partitions) {
+      if (const int rc = check_partition_methods(store)) return rc;
       if (const int rc = read_rows(store, fpo::internal::kCatalogPartitionsSql, true, *cat)) return rc;
+    }
     std::sort(cat->entries.begin(), cat->entries.end(), [](const fpo_catalog_entry& a, const fpo_catalog_entry& b) {
       const int m = std::strcmp(a.method, b.method);
       return m != 0 ? m < 0 : std::tie(a.n, a.k) < std::tie(b.n, b.k);

@@ -64,4 +64,50 @@ std::string decode_permutation(const unsigned char* blob, size_t bytes, uint32_t
   return "";
 }
 
+namespace {
+
+// Whether bytes [at, at + count) continue a UTF-8 sequence (10xxxxxx each).
+bool continuation(const unsigned char* s, size_t at, size_t count, size_t bytes) {
+  if (at + count > bytes) return false;
+  for (size_t i = at; i < at + count; ++i)
+    if ((s[i] & 0xc0) != 0x80) return false;
+  return true;
+}
+
+// Well-formed UTF-8 (RFC 3629): no overlong forms, no surrogates, at most
+// U+10FFFF, which is what strict decoders (Python's among them) accept.
+bool valid_utf8(const unsigned char* s, size_t bytes) {
+  for (size_t i = 0; i < bytes;) {
+    const unsigned char c = s[i];
+    size_t more = 0;
+    uint32_t cp = 0, least = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xe0) == 0xc0) {
+      more = 1, cp = c & 0x1fu, least = 0x80;
+    } else if ((c & 0xf0) == 0xe0) {
+      more = 2, cp = c & 0x0fu, least = 0x800;
+    } else if ((c & 0xf8) == 0xf0) {
+      more = 3, cp = c & 0x07u, least = 0x10000;
+    } else {
+      return false;
+    }
+    if (!continuation(s, i + 1, more, bytes)) return false;
+    for (size_t j = 1; j <= more; ++j) cp = (cp << 6) | (s[i + j] & 0x3fu);
+    if (cp < least || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return false;
+    i += more + 1;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string name_error(const unsigned char* text, size_t bytes) {
+  if (text == nullptr) return "is NULL";
+  if (std::memchr(text, 0, bytes) != nullptr) return "holds a NUL byte";
+  if (!valid_utf8(text, bytes)) return "is not UTF-8";
+  return "";
+}
+
 }  // namespace fpo::internal

@@ -27,6 +27,8 @@ extern "C" uint64_t fpo_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t se
 }
 
 extern "C" int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed, double* out_u, double* out_v) {
+  if (out_u != nullptr) *out_u = 0.0;
+  if (out_v != nullptr) *out_v = 0.0;
   if (out_u == nullptr || out_v == nullptr) return FPO_INVALID_ARGUMENT;
   const uint64_t h = fpo_hash(px, py, dim, seed);
   *out_u = unit(mix(h ^ (4 * kGolden)));

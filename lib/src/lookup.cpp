@@ -42,26 +42,31 @@ int count_locked(const fpo_store* store, const char* method, uint32_t n, uint32_
   return FPO_OK;
 }
 
+// A stored n read by min() or max(): NULL (no such n) reads as 0. An n
+// outside 2..UINT32_MAX, or not an integer, breaks the schema (a damaged
+// store): report it, never hand out a truncated n.
+int stored_n(const fpo_store* store, sqlite3_stmt* stmt, int col, uint32_t* out) {
+  *out = 0;
+  const int type = sqlite3_column_type(stmt, col);
+  if (type == SQLITE_NULL) return FPO_OK;
+  const long long stored = sqlite3_column_int64(stmt, col);
+  if (type != SQLITE_INTEGER || stored < 2 || stored > static_cast<long long>(UINT32_MAX)) {
+    const unsigned char* text = sqlite3_column_text(stmt, col);
+    return store_fail(store, FPO_CORRUPT,
+                      std::string("a set with n = ") + (text ? reinterpret_cast<const char*>(text) : "?") +
+                          " (the format allows the integers 2 to 4294967295)");
+  }
+  *out = static_cast<uint32_t>(stored);
+  return FPO_OK;
+}
+
 int nearest_locked(const fpo_store* store, const char* method, uint32_t n, uint32_t* below, uint32_t* above) {
   StatementUse use(store->nearest_stmt);
   use.bind(1, n);
   use.bind(2, method);
   if (const int rc = step_row(store, use.get())) return rc;
-  // NULL (no such n) reads as 0. A stored n outside 2..UINT32_MAX breaks the
-  // schema (a damaged store): report it, never hand out a truncated n.
-  uint32_t* const outs[] = {below, above};
-  for (int col = 0; col < 2; ++col) {
-    if (sqlite3_column_type(use.get(), col) == SQLITE_NULL) {
-      *outs[col] = 0;
-      continue;
-    }
-    const long long stored = sqlite3_column_int64(use.get(), col);
-    if (stored < 2 || stored > static_cast<long long>(UINT32_MAX))
-      return store_fail(store, FPO_CORRUPT,
-                        "a set with n = " + std::to_string(stored) + " (the format allows 2 to 4294967295)");
-    *outs[col] = static_cast<uint32_t>(stored);
-  }
-  return FPO_OK;
+  if (const int rc = stored_n(store, use.get(), 0, below)) return rc;
+  return stored_n(store, use.get(), 1, above);
 }
 
 int seed_index_missing(const fpo_store* store, const char* method, uint32_t n, uint32_t count, uint32_t seed_index) {
@@ -94,10 +99,9 @@ int read_set(const fpo_store* store, sqlite3_stmt* stmt, uint32_t n, std::unique
   auto set = std::make_unique<fpo_set>();
   set->set_id = set_id;
   set->seed = static_cast<uint64_t>(seed);
-  if (const unsigned char* m = sqlite3_column_text(stmt, 2))
-    set->method = reinterpret_cast<const char*>(m);
-  else if (sqlite3_errcode(store->db) == SQLITE_NOMEM)
-    return store_fail(store, FPO_OUT_OF_MEMORY, "out of memory");
+  if (const std::string bad = fpo::internal::read_name(stmt, 2, set->method); !bad.empty())
+    return sqlite3_errcode(store->db) == SQLITE_NOMEM ? store_fail(store, FPO_OUT_OF_MEMORY, "out of memory")
+                                                      : store_fail(store, FPO_CORRUPT, where + ": method " + bad);
 
   if (sqlite3_column_type(stmt, 3) != SQLITE_BLOB)
     return store_fail(store, FPO_CORRUPT, where + ": points is not a BLOB");
@@ -161,8 +165,9 @@ int attach_partition(const fpo_store* store, fpo_set& set, uint32_t k, const cha
 
   const long long partition_id = sqlite3_column_int64(use.get(), 0);
   const std::string pwhere = where + ", partition " + std::to_string(partition_id) + ": ";
-  if (const unsigned char* m = sqlite3_column_text(use.get(), 1))
-    set.partition_method = reinterpret_cast<const char*>(m);
+  if (const std::string bad = fpo::internal::read_name(use.get(), 1, set.partition_method); !bad.empty())
+    return sqlite3_errcode(store->db) == SQLITE_NOMEM ? store_fail(store, FPO_OUT_OF_MEMORY, "out of memory")
+                                                      : store_fail(store, FPO_CORRUPT, pwhere + "method " + bad);
   if (sqlite3_column_type(use.get(), 2) != SQLITE_BLOB)
     return store_fail(store, FPO_CORRUPT, pwhere + "permutation is not a BLOB");
   const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(use.get(), 2));
@@ -209,7 +214,9 @@ int find_nested(const fpo_store* store, const fpo_query& q, uint32_t n, std::uni
   if (rc != SQLITE_ROW) return sqlite_fail(store, rc);
   if (const int read = read_set(store, use.get(), n, out)) return read;
   const std::string where = "set " + std::to_string(out->set_id) + " (n = " + std::to_string(n) + "), nested order: ";
-  if (const unsigned char* m = sqlite3_column_text(use.get(), 4)) out->order_method = reinterpret_cast<const char*>(m);
+  if (const std::string bad = fpo::internal::read_name(use.get(), 4, out->order_method); !bad.empty())
+    return sqlite3_errcode(store->db) == SQLITE_NOMEM ? store_fail(store, FPO_OUT_OF_MEMORY, "out of memory")
+                                                      : store_fail(store, FPO_CORRUPT, where + "method " + bad);
   if (sqlite3_column_type(use.get(), 5) != SQLITE_BLOB)
     return store_fail(store, FPO_CORRUPT, where + "permutation is not a BLOB");
   const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(use.get(), 5));
@@ -246,7 +253,8 @@ int lookup_nested_locked(const fpo_store* store, const fpo_query& q, std::unique
     use.bind(2, q.method);
     use.bind(4, q.order_method);
     if (const int rc = step_row(store, use.get())) return rc;
-    const auto above = static_cast<uint32_t>(sqlite3_column_int64(use.get(), 0));  // NULL reads as 0
+    uint32_t above = 0;
+    if (const int rc = stored_n(store, use.get(), 0, &above)) return rc;
     if (above != 0) {
       if (const int rc = find_nested(store, q, above, out)) return rc;
       if (out) return FPO_OK;

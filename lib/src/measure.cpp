@@ -62,11 +62,13 @@ Grid build_grid(const double* points, size_t n) {
 }
 
 // Lowers `best` to the nearest squared distance from sorted point k to any
-// other point of cell (cx, cy).
+// other point of cell (cx, cy). Stops at a coincident point: nothing is
+// nearer than 0, and without the stop n coincident points, all in one cell,
+// would cost n^2 distances.
 inline void scan_cell(const Grid& grid, size_t k, size_t cx, size_t cy, double& best) {
   const double x = grid.xy[2 * k], y = grid.xy[2 * k + 1];
   const size_t c = cy * grid.g + cx;
-  for (size_t j = grid.start[c], end = grid.start[c + 1]; j < end; ++j) {
+  for (size_t j = grid.start[c], end = grid.start[c + 1]; j < end && best > 0.0; ++j) {
     if (j == k) continue;
     const double d2 = torus_dist2(x, y, grid.xy[2 * j], grid.xy[2 * j + 1]);
     if (d2 < best) best = d2;
@@ -88,7 +90,7 @@ double nearest_dist2(const Grid& grid, size_t k) {
   double best = std::numeric_limits<double>::infinity();
 
   scan_cell(grid, k, cx, cy, best);
-  for (size_t r = 1;; ++r) {
+  for (size_t r = 1; best > 0.0; ++r) {
     if (2 * r + 1 >= g) {
       // Ring r would wrap onto cells already seen: everything is near.
       for (size_t y = 0; y < g; ++y)
@@ -110,6 +112,7 @@ double nearest_dist2(const Grid& grid, size_t k) {
     const double bound = static_cast<double>(r) * h * (1.0 - 1e-9);
     if (best <= bound * bound) return best;
   }
+  return best;  // 0: a coincident point
 }
 
 bool in_unit_interval(double c) { return c >= 0.0 && c < 1.0; }  // false for NaN
@@ -122,6 +125,7 @@ extern "C" double fpo_d_max(size_t n) {
 }
 
 extern "C" int fpo_measure(const double* points, size_t n, fpo_quality* out_quality, double* local_mindist) {
+  if (out_quality != nullptr) *out_quality = fpo_quality{};
   if (points == nullptr || out_quality == nullptr || n < 2 ||
       n > std::numeric_limits<size_t>::max() / (2 * sizeof(double)))
     return FPO_INVALID_ARGUMENT;

@@ -6,8 +6,24 @@
 #include <sqlite3.h>
 
 #include <cstdint>
+#include <string>
+
+#include "decode.h"
 
 namespace fpo::internal {
+
+// A stored name (a method) of column `col`: into `out`, returning "", or
+// why it breaks the format (not text, NULL, a NUL inside, not UTF-8). A name
+// SQLite could not allocate reads as NULL: the caller checks for SQLITE_NOMEM.
+inline std::string read_name(sqlite3_stmt* stmt, int col, std::string& out) {
+  const int type = sqlite3_column_type(stmt, col);
+  if (type != SQLITE_TEXT && type != SQLITE_NULL) return "is not text";
+  const unsigned char* text = sqlite3_column_text(stmt, col);
+  const auto bytes = static_cast<size_t>(sqlite3_column_bytes(stmt, col));
+  std::string error = name_error(text, bytes);
+  if (error.empty()) out.assign(reinterpret_cast<const char*>(text), bytes);
+  return error;
+}
 
 // Parameter ?2 selects the set method: any FPO method when NULL.
 #define FPO_METHOD_FILTER "(CASE WHEN ?2 IS NULL THEN method LIKE 'fpo-%' ELSE method = ?2 END)"

@@ -4,6 +4,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -139,6 +140,71 @@ void exec_open(sqlite3* db, const char* sql, const std::string& path) {
   if (rc != SQLITE_OK) throw open_failure(db, rc, path);
 }
 
+// SQLite's type affinity of a declared column type (its five rules, in order).
+char affinity_of(std::string declared) {
+  for (char& c : declared) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const auto has = [&](const char* word) { return declared.find(word) != std::string::npos; };
+  if (has("INT")) return 'i';
+  if (has("CHAR") || has("CLOB") || has("TEXT")) return 't';
+  if (declared.empty() || has("BLOB")) return 'b';
+  if (has("REAL") || has("FLOA") || has("DOUB")) return 'r';
+  return 'n';
+}
+
+// A column a lookup or the catalogue reads, with the affinity the format
+// declares for it (i INTEGER, t TEXT, r REAL, b BLOB), from a schema version on.
+struct ReadColumn {
+  const char* table;
+  const char* column;
+  char affinity;
+  int since_version;
+};
+
+constexpr ReadColumn kReadColumns[] = {
+    {"point_set", "set_id", 'i', 1},
+    {"point_set", "method", 't', 1},
+    {"point_set", "n", 'i', 1},
+    {"point_set", "seed", 'i', 1},
+    {"point_set", "delta_avg", 'r', 1},
+    {"point_set", "points", 'b', 1},
+    {"point_partition", "partition_id", 'i', 2},
+    {"point_partition", "set_id", 'i', 2},
+    {"point_partition", "k", 'i', 2},
+    {"point_partition", "method", 't', 2},
+    {"point_partition", "subset_delta_min_min", 'r', 2},
+    {"point_partition", "permutation", 'b', 2},
+    {"point_order", "order_id", 'i', 4},
+    {"point_order", "set_id", 'i', 4},
+    {"point_order", "method", 't', 4},
+    {"point_order", "worst_prefix_delta_min", 'r', 4},
+    {"point_order", "permutation", 'b', 4},
+};
+
+// A column whose declared type was changed (e.g. n declared TEXT through
+// writable_schema) makes SQLite compare and convert its values by other
+// rules: lookups would miss stored sets or find wrong ones. Such a schema
+// breaks the format. (A column that is missing is left to prepare(), below.)
+void check_column_types(sqlite3* db, const std::string& path, int version) {
+  sqlite3_stmt* raw = nullptr;
+  int rc = sqlite3_prepare_v2(db, "SELECT type FROM pragma_table_info(?1) WHERE name = ?2", -1, &raw, nullptr);
+  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
+  if (rc != SQLITE_OK) throw open_failure(db, rc, path);
+  for (const ReadColumn& c : kReadColumns) {
+    if (version < c.since_version) continue;
+    sqlite3_reset(raw);
+    sqlite3_bind_text(raw, 1, c.table, -1, SQLITE_STATIC);
+    sqlite3_bind_text(raw, 2, c.column, -1, SQLITE_STATIC);
+    rc = sqlite3_step(raw);
+    if (rc == SQLITE_DONE) continue;
+    if (rc != SQLITE_ROW) throw open_failure(db, rc, path);
+    const unsigned char* type = sqlite3_column_text(raw, 0);
+    const std::string declared = type ? reinterpret_cast<const char*>(type) : "";
+    if (affinity_of(declared) != c.affinity)
+      throw OpenError{FPO_CORRUPT, quoted(path) + ": column " + c.table + "." + c.column + " is declared '" + declared +
+                                       "', which the format does not allow"};
+  }
+}
+
 sqlite3_stmt* prepare(sqlite3* db, const char* sql, const std::string& path) {
   sqlite3_stmt* stmt = nullptr;
   const int rc = sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr);
@@ -223,6 +289,7 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, in
                                        " store without its " + tables[i] + " table"};
   }
 
+  check_column_types(store->db, path, store->schema_version);
   // Preparing checks the tables and columns the lookups need.
   store->find_stmt = prepare(store->db, sql::kFindSql, path);
   store->count_stmt = prepare(store->db, sql::kCountSql, path);
@@ -292,6 +359,7 @@ extern "C" void fpo_store_close(fpo_store* store) {
 }
 
 extern "C" int fpo_store_schema_version(const fpo_store* store, int* out_version) {
+  if (out_version != nullptr) *out_version = 0;
   if (store == nullptr) return FPO_INVALID_HANDLE;
   if (out_version == nullptr)
     return fpo::internal::invalid_argument(store, "fpo_store_schema_version: out_version is NULL");

@@ -146,6 +146,34 @@ TEST(Measure, AllPointsCoincident) {
   for (double d : local) EXPECT_EQ(d, 0.0);
 }
 
+// Coincident points share one grid cell; each must stop at its first
+// coincident neighbour, or n of them cost n^2 distances (200,000 points:
+// minutes). Mixed with scattered points the results stay exact.
+TEST(Measure, ManyCoincidentPointsTakeLinearTime) {
+  const size_t n = 200000;
+  std::vector<double> pts(2 * n, 0.625);
+  std::vector<double> local(n, -1.0);
+  fpo_quality q;
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(fpo_measure(pts.data(), n, &q, local.data()), FPO_OK);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 5.0);  // about 0.05 s; quadratic, it would take minutes
+  EXPECT_EQ(q.d_min, 0.0);
+  EXPECT_EQ(q.d_avg, 0.0);
+  EXPECT_EQ(std::count(local.begin(), local.end(), 0.0), static_cast<std::ptrdiff_t>(n));
+
+  SplitMix64 rng{21};
+  std::vector<double> mixed(2 * 3000);
+  for (size_t i = 0; i < 3000; ++i) {
+    const bool stacked = i % 3 != 0;  // two thirds on a few shared spots
+    mixed[2 * i] = stacked ? 0.1 * static_cast<double>(i % 4) : rng.unit();
+    mixed[2 * i + 1] = stacked ? 0.5 : rng.unit();
+  }
+  mixed[2] = 0.9;  // point 1 alone on its spot, far from every other
+  mixed[3] = 0.05;
+  expect_matches_brute_force(mixed);
+}
+
 // Dense clusters leave most grid cells empty and force wide ring searches.
 TEST(Measure, CornerClusterMatchesBruteForce) {
   SplitMix64 rng{9};

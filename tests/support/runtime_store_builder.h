@@ -142,6 +142,22 @@ class StoreBuilder {
     return run_insert(st);
   }
 
+  // A nested-order row (schema version 4); `blob` empty means encode(perm).
+  int64_t add_order(int64_t set_id, const std::string& method, double worst, const std::vector<uint32_t>& perm,
+                    const std::string& blob = "") {
+    const std::string b = blob.empty() ? encode(perm) : blob;
+    sqlite3_stmt* st = prepare(
+        "INSERT INTO point_order (set_id, method, params, generator_version, seconds, created_at,"
+        " worst_prefix_delta_min, worst_prefix_delta_avg, permutation)"
+        " VALUES (?, ?, '{}', 'test', 0.1, '2024-01-01T00:00:00Z', ?, ?, ?)");
+    sqlite3_bind_int64(st, 1, set_id);
+    sqlite3_bind_text(st, 2, method.c_str(), -1, SQLITE_TRANSIENT);
+    sqlite3_bind_double(st, 3, worst);
+    sqlite3_bind_double(st, 4, worst + 0.05);
+    sqlite3_bind_blob(st, 5, b.data(), static_cast<int>(b.size()), SQLITE_TRANSIENT);
+    return run_insert(st);
+  }
+
   // Turns the store into a schema version 1 store (no partition objects).
   void make_version_1() {
     exec(

@@ -24,9 +24,19 @@
  *                                           fpo_store_catalog)
  *     Closing, releasing or destroying NULL is a no-op.
  *   - Options come in a struct with an fpo_*_init() function that fills in
- *     the defaults; there is one function per job, no _v2 variants.
- *   - Parameters a function writes through are named out_*. Output pointers
- *     are set on every path: the result on success, NULL or 0 on failure.
+ *     the defaults, so that a struct grows without a new function: there is
+ *     one function per job. Two old names stay for one release, deprecated
+ *     (FPO_DEPRECATED makes the compiler warn where they are used), each the
+ *     same function as its new name: fpo_store_open_v2 (fpo_store_open) and
+ *     fpo_catalog_release (fpo_catalog_destroy).
+ *   - Parameters a function writes through are named out_*. Each that
+ *     receives a value (a handle, a pointer, a count, a struct, the one or
+ *     two floats of a sample) is set on every path where it is not NULL: the
+ *     result on success; NULL, 0 or all zeros on failure. Arrays whose size
+ *     the caller gives (out_points of fpo_shift() and of the tile calls,
+ *     out_indices, out_table, out_local_mindist) are written on success
+ *     only, unless the function describes a partial write
+ *     (FPO_BUFFER_TOO_SMALL).
  *   - Constants are macros, FPO_UPPER_CASE, grouped by a common prefix
  *     (FPO_OPEN_*, FPO_MISSING_N_*, ...).
  *   - Points are 2D, in [0,1)^2, interleaved: x0 y0 x1 y1 ... Counts are
@@ -173,9 +183,16 @@ typedef struct fpo_open_options {
  * before setting fields, so that fields added later get their defaults. */
 FPO_API void fpo_open_options_init(fpo_open_options* out_options);
 
-/* Opens the store at `path` read-only (SQLite `mode=ro`; nothing is ever
- * written, no journal is created) and checks its application id, its schema
- * version and that its tables match that version. `options` NULL means the
+/* Opens the store at `path` read-only (SQLite `mode=ro`): the store file is
+ * never written and no journal is created. A store in WAL mode (fpo writes
+ * none; another tool may) is the one exception beside it: SQLite reads such
+ * a store through its `-wal` and `-shm` files, so when they are missing it
+ * creates them (an empty `-wal`, and a `-shm` index), and a read-only
+ * connection cannot remove them at close; the store file is unchanged.
+ * (`fpo upgrade --store S` makes it one file again; FPO_OPEN_IMMUTABLE
+ * creates nothing.) The open checks the store's application id, its schema
+ * version, that its tables match that version and that the columns the
+ * lookups read have their declared types. `options` NULL means the
  * defaults. On success *out_store is a new handle; on failure it is NULL and
  * fpo_open_errmsg() describes the failure:
  *   FPO_CANNOT_OPEN          missing, a directory, unreadable
@@ -184,7 +201,9 @@ FPO_API void fpo_open_options_init(fpo_open_options* out_options);
  *                            below 1
  *   FPO_CORRUPT              SQLite reports corruption, the file is shorter
  *                            than its header says (truncated), or a table the
- *                            version requires is missing or wrong
+ *                            version requires is missing or wrong (a column
+ *                            missing, or declared with another type, e.g. n
+ *                            as TEXT)
  * Flags other than the FPO_OPEN_* bits give FPO_INVALID_ARGUMENT. */
 FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store);
 
@@ -208,7 +227,8 @@ FPO_API void fpo_store_close(fpo_store* store);
  * Never NULL. */
 FPO_API const char* fpo_store_errmsg(const fpo_store* store);
 
-/* The store's schema version (PRAGMA user_version), 1 .. FPO_STORE_SCHEMA_VERSION. */
+/* The store's schema version (PRAGMA user_version), 1 ..
+ * FPO_STORE_SCHEMA_VERSION; 0 on failure (a NULL store). */
 FPO_API int fpo_store_schema_version(const fpo_store* store, int* out_version);
 
 /* ---- The decoded-set cache ---------------------------------------------- */
@@ -433,7 +453,8 @@ FPO_API uint64_t fpo_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed)
  *   u = (mix(h ^ (4G)) >> 11) * 2^-53,  v = (mix(h ^ (4G + 1)) >> 11) * 2^-53
  * each in [0,1) with 53 random bits. Over pixels (or seeds) the offsets are
  * uniform, so fpo_shift() by them gives unbiased per-pixel estimates with
- * decorrelated patterns. NULL outputs give FPO_INVALID_ARGUMENT. */
+ * decorrelated patterns. A NULL output gives FPO_INVALID_ARGUMENT (the
+ * other, when not NULL, is set to 0). */
 FPO_API int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed, double* out_u, double* out_v);
 
 /* ---- Image-plane tiles -------------------------------------------------- */
@@ -601,12 +622,15 @@ FPO_API void fpo_sampler_destroy(fpo_sampler* sampler);
  * out_xy[0], out_xy[1] in [0,1), exactly fpo_sample_2d() of fpo/sample.h
  * over fpo_sampler_table() with the sampler's seed. Any px, py and dim. A
  * NULL sampler gives FPO_INVALID_HANDLE, NULL out_xy or index >= spp
- * FPO_INVALID_ARGUMENT (out_xy then untouched). */
+ * FPO_INVALID_ARGUMENT; on failure out_xy (when not NULL) is 0, 0. The
+ * header's fpo_sample_2d() has no error path: it folds an index >= spp into
+ * [0, spp) (sample.h, "The permutation") and returns that index's sample. */
 FPO_API int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                   float* out_xy);
 
 /* 1D sample `index` of pixel (px, py) in dimension `dim`, in [0,1): exactly
- * fpo_sample_1d(), x = (permute(index) + u) / spp. Errors as above. */
+ * fpo_sample_1d(), x = (permute(index) + u) / spp. Errors as above; on
+ * failure *out_x (when not NULL) is 0. */
 FPO_API int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                   float* out_x);
 
@@ -643,7 +667,9 @@ FPO_API int fpo_store_sample_table(fpo_store* store, const fpo_sampler_options* 
 /* ---- Quality measure ---------------------------------------------------- */
 
 /* Mindist statistics under the toroidal metric on [0,1)^2, computed exactly
- * (every nearest neighbour is found; grid-accelerated, O(n) expected). */
+ * (every nearest neighbour is found; grid-accelerated, O(n) expected, and
+ * O(n) for coincident points too: a point stops at its first coincident
+ * neighbour). */
 typedef struct fpo_quality {
   double d_min;     /* global mindist d_X: the smallest pairwise distance */
   double d_avg;     /* average mindist: the mean over points of the distance
@@ -659,7 +685,8 @@ typedef struct fpo_quality {
  * Distances are sqrt(dx^2 + dy^2) with dx = min(|xa - xb|, 1 - |xa - xb|)
  * (likewise dy); d_avg sums the local mindists in index order. NULL pointers,
  * n < 2, or a coordinate outside [0,1) (NaN included) give
- * FPO_INVALID_ARGUMENT. */
+ * FPO_INVALID_ARGUMENT; on failure *out_quality (when not NULL) is all
+ * zeros and out_local_mindist is not written. */
 FPO_API int fpo_measure(const double* points, size_t n, fpo_quality* out_quality, double* out_local_mindist);
 
 /* sqrt(2 / (sqrt(3) n)); 0 for n == 0. */
