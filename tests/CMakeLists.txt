@@ -19,6 +19,18 @@ function(fpo_test name label)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${label}." PROPERTIES LABELS ${label})
 endfunction()
 
+# The damaged-store corpus (support/damaged_corpus.h): a library for the
+# runtime's and the CLI's corpus tests, and the command
+# `fpo_damaged_corpus OUTDIR [--count N] [--seed S]` for the Python tests
+# ($FPO_BUILD_DIR/tests/fpo_damaged_corpus).
+add_library(fpo_damaged_corpus_lib STATIC support/damaged_corpus.cpp)
+target_include_directories(fpo_damaged_corpus_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fpo_damaged_corpus_lib PUBLIC SQLite::SQLite3 PRIVATE fpo::warnings)
+target_compile_definitions(fpo_damaged_corpus_lib PRIVATE
+  FPO_SCHEMA_SQL_PATH="${PROJECT_SOURCE_DIR}/data-schema/schema.sql")
+add_executable(fpo_damaged_corpus support/damaged_corpus_main.cpp)
+target_link_libraries(fpo_damaged_corpus PRIVATE fpo_damaged_corpus_lib fpo::warnings)
+
 # The runtime library: no CGAL.
 fpo_test(fpo_runtime_tests runtime
   SOURCES
@@ -39,10 +51,12 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_api_names.cpp
     runtime/test_api_promises.cpp
     runtime/test_sample_fold.cpp
+    runtime/test_sample_table_fuzz.cpp
+    runtime/test_damaged_corpus.cpp
     runtime/test_tile_estimator.cpp
     runtime/test_adapters.cpp
     runtime/sample_c99.c
-  LIBS fpo::runtime SQLite::SQLite3 Threads::Threads)
+  LIBS fpo::runtime fpo_damaged_corpus_lib SQLite::SQLite3 Threads::Threads)
 # The sampler header must build as C99 too (runtime/sample_c99.c).
 set_target_properties(fpo_runtime_tests PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF)

@@ -105,6 +105,7 @@ bool valid_utf8(const unsigned char* s, size_t bytes) {
 
 std::string name_error(const unsigned char* text, size_t bytes) {
   if (text == nullptr) return "is NULL";
+  if (bytes == 0) return "is empty";
   if (std::memchr(text, 0, bytes) != nullptr) return "holds a NUL byte";
   if (!valid_utf8(text, bytes)) return "is not UTF-8";
   return "";

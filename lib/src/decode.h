@@ -20,8 +20,8 @@ std::string decode_points(const unsigned char* blob, size_t bytes, uint32_t n, s
 std::string decode_permutation(const unsigned char* blob, size_t bytes, uint32_t n, std::vector<uint32_t>& perm);
 
 // A stored name (a set's, partition's or order's method): "" when it is
-// text the API can hand out as a C string, else why not (NULL, a NUL byte
-// inside, not UTF-8). `text` and `bytes` as sqlite3_column_text/_bytes give them.
+// text the API can hand out as a C string, else why not (NULL, empty, a NUL
+// byte inside, not UTF-8). `text` and `bytes` as sqlite3_column_text/_bytes give them.
 std::string name_error(const unsigned char* text, size_t bytes);
 
 }  // namespace fpo::internal

@@ -69,9 +69,19 @@ extern "C" const char* fpo_store_errmsg(const fpo_store* store) {
 
 namespace fpo::internal {
 
+// A message is one line: SQLite's own messages may quote a damaged schema's
+// SQL, newlines and control bytes included; each becomes a space.
+namespace {
+void one_line(std::string& message) noexcept {
+  for (char& c : message)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+}
+}  // namespace
+
 void set_open_error(const std::string& message) noexcept {
   try {
     open_message = message;
+    one_line(open_message);
   } catch (...) {
     // Fits in any string's capacity (at least the small buffer): no allocation.
     open_message = "out of memory";
@@ -85,6 +95,7 @@ int store_fail(const fpo_store* store, int code, const std::string& message) noe
     std::lock_guard<std::mutex> lock(store->error_mutex);
     try {
       store->errmsg = message;
+      one_line(store->errmsg);
     } catch (...) {
       store->errmsg.clear();  // keeps the old capacity: "" never allocates
     }

@@ -75,6 +75,16 @@ int seed_index_missing(const fpo_store* store, const char* method, uint32_t n, u
                         "; seed index " + std::to_string(seed_index) + " requested");
 }
 
+// The count (read from the index point_set_by_n) says the seed index is
+// stored but the lookup found no set: the index and the table disagree, which
+// only damage does (SQLite checks neither against the other when reading).
+int index_disagrees(const fpo_store* store, const char* method, uint32_t n, uint32_t count, uint32_t seed_index) {
+  return store_fail(store, FPO_CORRUPT,
+                    "the store counts " + std::to_string(count) + (count == 1 ? " seed" : " seeds") + " of " +
+                        what(n, method) + " but holds no set at seed index " + std::to_string(seed_index) +
+                        ": its index and its table disagree");
+}
+
 int n_missing(const fpo_store* store, const char* method, uint32_t n, uint32_t below, uint32_t above,
               bool wanted_above) {
   std::string nearest;
@@ -274,6 +284,7 @@ int lookup_locked(const fpo_store* store, const fpo_query& q, std::unique_ptr<fp
   if (!out) {
     uint32_t count = 0;
     if (const int rc = count_locked(store, q.method, n, &count)) return rc;
+    if (count > q.seed_index) return index_disagrees(store, q.method, n, count, q.seed_index);
     if (count > 0) return seed_index_missing(store, q.method, n, count, q.seed_index);
     uint32_t below = 0, above = 0;
     if (const int rc = nearest_locked(store, q.method, n, &below, &above)) return rc;
@@ -283,6 +294,7 @@ int lookup_locked(const fpo_store* store, const fpo_query& q, std::unique_ptr<fp
     if (const int rc = find_row(store, q, n, out)) return rc;
     if (!out) {
       if (const int rc = count_locked(store, q.method, n, &count)) return rc;
+      if (count > q.seed_index) return index_disagrees(store, q.method, n, count, q.seed_index);
       return seed_index_missing(store, q.method, n, count, q.seed_index);
     }
   }

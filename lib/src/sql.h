@@ -13,7 +13,7 @@
 namespace fpo::internal {
 
 // A stored name (a method) of column `col`: into `out`, returning "", or
-// why it breaks the format (not text, NULL, a NUL inside, not UTF-8). A name
+// why it breaks the format (not text, NULL, empty, a NUL inside, not UTF-8). A name
 // SQLite could not allocate reads as NULL: the caller checks for SQLITE_NOMEM.
 inline std::string read_name(sqlite3_stmt* stmt, int col, std::string& out) {
   const int type = sqlite3_column_type(stmt, col);
