@@ -152,7 +152,8 @@ if(FPO_BUILD_GENERATOR)
       cli/test_progressive_cli.cpp
       cli/test_export_table_cli.cpp
       cli/test_store_promises_cli.cpp
-    LIBS fpo_generator_core fpo_analysis fpo::runtime SQLite::SQLite3)
+      cli/test_damaged_corpus_cli.cpp
+    LIBS fpo_generator_core fpo_analysis fpo::runtime fpo_damaged_corpus_lib SQLite::SQLite3)
   add_dependencies(fpo_cli_tests fpo)
 
   # Baselines, spectra, the zone plate, EXR I/O.

@@ -20,10 +20,13 @@ struct CliRun {
   std::string err;
 };
 
-// `args` go through the shell; stderr is captured in a file of `dir`.
-inline CliRun run_fpo(const std::string& args, const TempDir& dir) {
+// `args` go through the shell; stderr is captured in a file of `dir`. With
+// `timeout_seconds` > 0 the command is killed after that long (exit 124). A
+// command killed by a signal exits 128 + the signal (the shell's report).
+inline CliRun run_fpo(const std::string& args, const TempDir& dir, int timeout_seconds = 0) {
   const std::string err_path = dir.file("stderr.txt");
-  const std::string command = std::string(FPO_EXE_PATH) + " " + args + " 2>" + err_path;
+  const std::string bound = timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : "";
+  const std::string command = bound + std::string(FPO_EXE_PATH) + " " + args + " 2>" + err_path;
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
