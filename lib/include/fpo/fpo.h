@@ -13,7 +13,8 @@
  *   - Every function that can fail returns an int result code: FPO_OK (0) on
  *     success, a positive FPO_* code otherwise. fpo_errstr() names a code;
  *     fpo_store_errmsg() gives the detailed message of a store's last failure,
- *     fpo_open_errmsg() that of a failed open.
+ *     fpo_open_errmsg() that of a failed open. A message is one line: a
+ *     control byte in it (SQLite quoting a damaged schema) becomes a space.
  *   - Handles are opaque, and each kind of object ends one way:
  *       a store is opened and closed        fpo_store_open / fpo_store_close
  *       a reference-counted set is retained and released
@@ -320,7 +321,11 @@ FPO_API void fpo_query_init(fpo_query* out_query, uint32_t n);
  * Errors: FPO_INVALID_HANDLE (NULL store), FPO_INVALID_ARGUMENT (NULL query
  * or out_set, unknown missing_n), FPO_CORRUPT (the chosen set's BLOBs break
  * the format: wrong length, a coordinate outside [0,1) or NaN, a permutation
- * that is not one of 0..n-1), FPO_OUT_OF_MEMORY, FPO_INTERNAL.
+ * that is not one of 0..n-1; its method, partition method or order method is
+ * NULL, empty, holds a NUL byte or is not UTF-8; a negative seed; the next
+ * larger n, nested or not, is not an integer from 2 to 4294967295 (never
+ * truncated into another n); the store counts the seed index but holds no
+ * set for it: its index and table disagree), FPO_OUT_OF_MEMORY, FPO_INTERNAL.
  *
  * On success *out_set is a new reference owned by the caller (release it with
  * fpo_set_release()); on failure it is NULL. The strings in `query` are only
@@ -357,9 +362,14 @@ typedef struct fpo_catalog fpo_catalog;
 /* Lists what the store holds: one entry per (method, n, k), ordered by
  * method, n and k, every method included (also non-FPO ones). For k = 1,
  * `seeds` is fpo_store_count() of that method; for k >= 2 it counts the
- * seeds with at least one such partition. The catalogue is a snapshot that
- * owns its strings (destroy it with fpo_catalog_destroy()); *out_catalog is
- * NULL on failure. */
+ * seeds with at least one such partition. It lists only what a lookup can
+ * serve: a stored partition whose k does not divide n is left out (a lookup
+ * of that k gives FPO_PARTITION_NOT_FOUND). A store whose rows break the
+ * format where a lookup would refuse them gives FPO_CORRUPT: an n or k that
+ * is not an integer from 2 to 4294967295, a set or partition method that is
+ * NULL, empty, holds a NUL byte or is not UTF-8. The catalogue is a snapshot
+ * that owns its strings (destroy it with fpo_catalog_destroy()); *out_catalog
+ * is NULL on failure. */
 FPO_API int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog);
 FPO_API void fpo_catalog_destroy(fpo_catalog* catalog);
 /* The old name of fpo_catalog_destroy(). */
