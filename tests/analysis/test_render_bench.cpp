@@ -13,15 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "analysis/baselines/multi_jittered.h"
 #include "analysis/disc_square_area.h"
 #include "analysis/index_permutation.h"
+#include "analysis/quadrature.h"
 #include "analysis/render_bench.h"
 #include "analysis/render_library_sampler.h"
 #include "store/store.h"
 #include "support/fpo_sets.h"
+#include "torus/random_points.h"
 
 namespace {
 
+using fpo::gen::hashed_unit;
 using fpo::gen::Point2;
 using namespace fpo::gen::analysis;
 
@@ -99,6 +103,49 @@ std::shared_ptr<const SetsBySpp> n_rooks_sets() {
   return sets;
 }
 
+// Multi-jittered sets: the spaced construction with few sweeps.
+std::shared_ptr<const SetsBySpp> mj_sets() {
+  static const std::shared_ptr<const SetsBySpp> sets = [] {
+    auto made = std::make_shared<SetsBySpp>();
+    for (std::uint32_t n : {4u, 16u})
+      for (std::uint64_t s = 0; s < 2; ++s) (*made)[n].push_back(mj_spaced_set(n, s, 2));
+    return made;
+  }();
+  return sets;
+}
+
+// Base-2 (0,k,2)-nets: Hammersley points (i / n, bit reversal of i / n), the
+// x coordinates moved inside their cells so the sets differ.
+std::shared_ptr<const SetsBySpp> net_sets() {
+  auto sets = std::make_shared<SetsBySpp>();
+  for (const auto& [n, bits] : {std::pair<std::uint32_t, int>{4, 2}, {16, 4}})
+    for (std::uint32_t s = 0; s < 2; ++s) {
+      fpo::gen::PointList points;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        std::uint32_t r = 0;
+        for (int b = 0; b < bits; ++b) r |= ((i >> b) & 1u) << (bits - 1 - b);
+        points.push_back({(i + 0.25 + 0.5 * s) / n, (r + 0.5) / n});
+      }
+      (*sets)[n].push_back(points);
+    }
+  return sets;
+}
+
+// The 1/n columns, 1/n rows and m x m cells (n = m^2) a pattern's points are in.
+struct Occupancy {
+  std::set<int> columns, rows, cells;
+};
+Occupancy occupancy(const std::vector<Point2>& p, int m) {
+  Occupancy o;
+  const int n = m * m;
+  for (const Point2& q : p) {
+    o.columns.insert(static_cast<int>(q.x * n));
+    o.rows.insert(static_cast<int>(q.y * n));
+    o.cells.insert(static_cast<int>(q.x * m) * m + static_cast<int>(q.y * m));
+  }
+  return o;
+}
+
 // A store holding test_sets() as fpo-global sets (seed = position), written
 // once per test program and removed at exit: what the library sampler reads.
 class TestStore {
@@ -151,7 +198,7 @@ const std::string& library_store() {
 }
 
 std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& sets) {
-  const SamplerSpec fpo = fpo_sets_sampler("fpo", sets);
+  const SamplerSpec fpo = stored_sets_sampler("set:fpo-global", sets);
   return {random_sampler(),
           jittered_sampler(),
           owen_sobol_sampler(),
@@ -159,8 +206,13 @@ std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& se
           fpo,
           with_symmetries(fpo),
           with_baker(fpo),
-          fpo_sets_sampler("n-rooks+strata", n_rooks_sets(), SetRandomisation::Strata),
-          library_sampler("fpo-sampler", library_store(), "fpo-global")};
+          stored_sets_sampler("n-rooks+strata", n_rooks_sets(), SetRandomisation::Strata),
+          library_sampler("fpo-sampler", library_store(), "fpo-global"),
+          latin_sampler(),
+          cmj_sampler(),
+          mj_spaced_sampler(2),
+          stored_sets_sampler("mj+mj", mj_sets(), SetRandomisation::MultiJitter),
+          stored_sets_sampler("net+owen", net_sets(), SetRandomisation::Owen)};
 }
 
 #ifdef FPO_STRATA_ALL
@@ -255,6 +307,24 @@ TEST(RenderSamplers, SamplesLieInTheUnitSquareAndJitteredIsStratified) {
       if (spec.name == "jittered") {
         EXPECT_EQ(cells.size(), 16u);
       }
+      if (spec.name == "cmj" || spec.name == "mj-spaced" || spec.name == "mj+mj" || spec.name == "net+owen" ||
+          spec.name == "latin") {
+        std::vector<Point2> pattern;
+        for (std::uint32_t i = 0; i < 16; ++i) pattern.push_back(sampler->sample(5, 7, dim, i));
+        const Occupancy o = occupancy(pattern, 4);
+        EXPECT_EQ(o.columns.size(), 16u) << spec.name;
+        EXPECT_EQ(o.rows.size(), 16u) << spec.name;
+        if (spec.name != "latin") {
+          EXPECT_EQ(o.cells.size(), 16u) << spec.name;  // multi-jittered
+        }
+        if (spec.name == "net+owen")  // and the 1/2 x 1/8 and 1/8 x 1/2 intervals of a net
+          for (int a : {1, 3}) {
+            std::set<int> intervals;
+            for (const Point2& q : pattern)
+              intervals.insert(static_cast<int>(q.x * (1 << a)) * 16 + static_cast<int>(q.y * (1 << (4 - a))));
+            EXPECT_EQ(intervals.size(), 16u) << a;
+          }
+      }
       if (spec.name == "n-rooks+strata") {  // one sample in each 1/16 column
         std::set<int> columns;
         for (std::uint32_t i = 0; i < 16; ++i) columns.insert(static_cast<int>(sampler->sample(5, 7, dim, i).x * 16));
@@ -266,7 +336,7 @@ TEST(RenderSamplers, SamplesLieInTheUnitSquareAndJitteredIsStratified) {
 
 TEST(RenderSamplers, FpoSamplerServesEachPixelOneShiftedSet) {
   const auto sets = test_sets();
-  const auto sampler = fpo_sets_sampler("fpo", sets).make(16, 0);
+  const auto sampler = stored_sets_sampler("set:fpo-global", sets).make(16, 0);
   // The 16 samples of a pixel are one stored set under one toroidal shift:
   // their toroidal distances are a stored set's distances.
   std::vector<Point2> s;
@@ -291,8 +361,14 @@ TEST(RenderSamplers, FpoSamplerServesEachPixelOneShiftedSet) {
 TEST(RenderSamplers, RefuseWhatTheyCannotServe) {
   const auto sets = test_sets();
   EXPECT_THROW(jittered_sampler().make(8, 0), std::invalid_argument);
-  EXPECT_THROW(fpo_sets_sampler("fpo", sets).make(64, 0), std::invalid_argument);
-  EXPECT_THROW(fpo_sets_sampler("fpo", sets, SetRandomisation::Strata).make(16, 0), std::invalid_argument);
+  EXPECT_THROW(stored_sets_sampler("set:fpo-global", sets).make(64, 0), std::invalid_argument);
+  EXPECT_THROW(stored_sets_sampler("set:fpo-global", sets, SetRandomisation::Strata).make(16, 0),
+               std::invalid_argument);
+  EXPECT_THROW(stored_sets_sampler("set:fpo-global", sets, SetRandomisation::MultiJitter).make(16, 0),
+               std::invalid_argument);
+  EXPECT_THROW(stored_sets_sampler("n-rooks+owen", n_rooks_sets(), SetRandomisation::Owen).make(16, 0),
+               std::invalid_argument);
+  EXPECT_THROW(mj_spaced_sampler().make(8, 0), std::invalid_argument);
   EXPECT_THROW(make_render_integrand("teapot", 8, 0), std::invalid_argument);
   EXPECT_THROW(make_render_integrand("smooth", 0, 0), std::invalid_argument);
   std::vector<std::unique_ptr<RenderIntegrand>> fs;
@@ -304,6 +380,80 @@ TEST(RenderSamplers, RefuseWhatTheyCannotServe) {
   options.seeds = 2;
   options.spp = {8};
   EXPECT_THROW(run_render_bench(fs, {random_sampler(), jittered_sampler()}, options), std::invalid_argument);
+}
+
+// The closed form of the parallel light against tensor Gauss-Legendre
+// quadrature (the integrand is smooth on every rectangle).
+TEST(CornellLight, ParallelLightIntegralMatchesQuadrature) {
+  const GaussLegendreRule rule = gauss_legendre(16);
+  for (int i = 0; i < 20; ++i) {
+    const double cx = -0.5 + 2 * hashed_unit(7, i, 0), cy = -0.5 + 2 * hashed_unit(7, i, 1);
+    const double d = 0.4 + 1.6 * hashed_unit(7, i, 2);
+    const double xa = hashed_unit(7, i, 3) * 0.5, xb = 0.5 + hashed_unit(7, i, 4) * 0.5;
+    const double ya = hashed_unit(7, i, 5) * 0.5, yb = 0.5 + hashed_unit(7, i, 6) * 0.5;
+    const auto g = [&](double x, double y) {
+      const double t = 1 / (1 + ((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (d * d));
+      return t * t;
+    };
+    const double quadrature = integrate(
+        rule, xa, xb, 8, [&](double x) { return integrate(rule, ya, yb, 8, [&](double y) { return g(x, y); }); });
+    EXPECT_NEAR(parallel_light_integral(cx, cy, d, xa, xb, ya, yb), quadrature, 1e-12) << i;
+  }
+  // The whole plane under a light at height d: pi d^2.
+  EXPECT_NEAR(parallel_light_integral(0, 0, 0.5, -1e7, 1e7, -1e7, 1e7), kPi * 0.25, 1e-6);
+}
+
+// Every pixel's reference against brute force: 8 independent means of f
+// through value() over a 4D jittered grid (16^4 cells, one random point
+// each); their mean within 5 of their standard errors.
+TEST(CornellLight, ReferenceMatchesBruteForce) {
+  const auto f = make_render_integrand("cornell-light", 4, 3);
+  const int k = 16, replicates = 8;
+  for (std::size_t pixel = 0; pixel < f->pixels(); ++pixel) {
+    std::vector<double> means;
+    Point2 s[2];
+    for (int r = 0; r < replicates; ++r) {
+      double sum = 0;
+      const std::uint64_t seed = pixel * replicates + r;
+      for (int a = 0; a < k * k; ++a)
+        for (int b = 0; b < k * k; ++b) {
+          const std::uint64_t index = static_cast<std::uint64_t>(a) * k * k + b;
+          s[0] = {(a % k + hashed_unit(seed, index, 0)) / k, (a / k + hashed_unit(seed, index, 1)) / k};
+          s[1] = {(b % k + hashed_unit(seed, index, 2)) / k, (b / k + hashed_unit(seed, index, 3)) / k};
+          sum += f->value(pixel, s);
+        }
+      means.push_back(sum / (k * k * k * k));
+    }
+    double mean = 0, var = 0;
+    for (const double m : means) mean += m / replicates;
+    for (const double m : means) var += (m - mean) * (m - mean) / (replicates - 1);
+    const double se = std::sqrt(var / replicates);
+    EXPECT_NEAR(mean, f->reference(pixel), 5 * se + 1e-12) << "pixel " << pixel;
+    EXPECT_LT(se, 1e-3) << "pixel " << pixel;
+  }
+}
+
+// The spaced multi-jittered sets keep the structure and spread their points
+// further apart than the arrangement they start from.
+TEST(MultiJittered, SpacedSetsAreMultiJitteredAndSpacedApart) {
+  // The construction's own objective: the repulsion energy over the
+  // variants the +mj randomisation serves.
+  const auto energy = [](const fpo::gen::PointList& p) {
+    const MultiJitteredCells c = multi_jittered_cells(p);
+    const multi_jittered_detail::Energy e(c.m);
+    double total = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j) total += e.pair(c, i, j);
+    return total;
+  };
+  for (std::uint32_t n : {16u, 64u})
+    for (std::uint64_t seed = 0; seed < 2; ++seed) {
+      const fpo::gen::PointList set = mj_spaced_set(n, seed, n == 64 ? 2 : 12);
+      EXPECT_EQ(multi_jittered_cells(set).m, square_side(n));
+      EXPECT_EQ(set, mj_spaced_set(n, seed, n == 64 ? 2 : 12));  // deterministic
+      EXPECT_LT(energy(set), 0.9 * energy(mj_spaced_set(n, seed, 0))) << n << " " << seed;
+    }
+  EXPECT_EQ(multi_jittered_cells(test_sets()->at(16)[0]).m, 0u);  // FPO sets are not multi-jittered
 }
 
 // Every (integrand, sampler, spp): the mean error over 256 pixels and 8

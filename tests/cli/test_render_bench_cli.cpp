@@ -60,34 +60,35 @@ TEST_F(RenderBenchCli, PrintsAndStoresTheTableAndTheViewsRankIt) {
   EXPECT_EQ(run.err, "");  // --quiet
   EXPECT_NE(run.out.find("disc-edge"), std::string::npos);
   EXPECT_NE(run.out.find("fpo+baker"), std::string::npos);
-  EXPECT_NE(run.out.find("stored 48 rows"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("stored 56 rows"), std::string::npos) << run.out;
 
-  // 6 integrands x 2 spp x 4 samplers.
-  EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result")[0][0], "48");
+  // 7 integrands x 2 spp x 4 samplers.
+  EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result")[0][0], "56");
   EXPECT_EQ(
       query(store_, "SELECT count(*) FROM render_bench_result WHERE sampler = 'random' AND ratio_to_random = 1")[0][0],
-      "12");
+      "14");
+  // The fpo row is the runtime library's sampler.
   EXPECT_EQ(query(store_, "SELECT DISTINCT sets FROM render_bench_result WHERE sampler = 'fpo'")[0][0],
-            "fpo-global seeds 0,1");
+            "fpo_sampler fpo-global every stored seed");
   EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result WHERE sampler = 'jittered' AND sets IS NULL")[0][0],
-            "12");
+            "14");
   // One winner per (integrand, spp), and it has the lowest MSE.
   const auto winners = query(store_, "SELECT integrand, spp, winner, mse FROM render_bench_ranking WHERE rank = 1");
-  ASSERT_EQ(winners.size(), 12u);
+  ASSERT_EQ(winners.size(), 14u);
   for (const auto& w : winners) {
     const auto lowest =
         query(store_, "SELECT min(mse) FROM render_bench_result WHERE integrand = '" + w[0] + "' AND spp = " + w[1]);
     EXPECT_EQ(lowest[0][0], w[3]);
   }
   EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_ranking WHERE rank = 1 AND tied_with_winner = 1")[0][0],
-            "12");
+            "14");
   // Random never wins at 16 spp: every other sampler stratifies.
   EXPECT_EQ(query(store_,
                   "SELECT count(*) FROM render_bench_ranking WHERE rank = 1 AND spp = 16 AND winner = 'random'")[0][0],
             "0");
   // FPO's ratios: owen-sobol was not run, jittered was.
   const auto fpo = query(store_, "SELECT fpo_over_owen_sobol, fpo_over_jittered > 0 FROM render_bench_fpo");
-  ASSERT_EQ(fpo.size(), 12u);
+  ASSERT_EQ(fpo.size(), 14u);
   EXPECT_EQ(fpo[0][0], "NULL");
   EXPECT_EQ(fpo[0][1], "1");
 
@@ -97,7 +98,7 @@ TEST_F(RenderBenchCli, PrintsAndStoresTheTableAndTheViewsRankIt) {
                     *dir_)
                 .exit_code,
             0);
-  EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result")[0][0], "48");
+  EXPECT_EQ(query(store_, "SELECT count(*) FROM render_bench_result")[0][0], "56");
   EXPECT_EQ(
       query(
           store_,
@@ -109,15 +110,22 @@ TEST_F(RenderBenchCli, StoredSetsOfAnyMethodServeAsASampler) {
   const std::string store = dir_->file("methods.sqlite");
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --max-passes 40 --quiet", *dir_).exit_code, 0);
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --method jittered --quiet", *dir_).exit_code, 0);
-  const auto run = run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
-                               "--integrands smooth --samplers fpo,set:fpo-global,set:jittered,set:jittered+d4",
-                           *dir_);
+  const auto run =
+      run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
+                  "--integrands smooth --samplers fpo,fpo-sampler,set:fpo-global,set:jittered,set:jittered+d4",
+              *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  // set:fpo-global is the fpo sampler under another name: the same estimates.
+  // fpo is the library's sampler under another name: the same estimates;
+  // set:fpo-global is the benchmark's own randomisation of the same sets.
+  EXPECT_EQ(
+      query(store, "SELECT count(DISTINCT mse) FROM render_bench_result WHERE sampler IN ('fpo', 'fpo-sampler')")[0][0],
+      "1");
   EXPECT_EQ(
       query(store,
             "SELECT count(DISTINCT mse) FROM render_bench_result WHERE sampler IN ('fpo', 'set:fpo-global')")[0][0],
-      "1");
+      "2");
+  EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'set:fpo-global'")[0][0],
+            "fpo-global seeds 0,1");
   EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'set:jittered+d4'")[0][0],
             "jittered seeds 0,1");
   // +strata needs n-rooks sets: jittered sets of n = 16 are (one per 1/4 cell, not per 1/16 column).
@@ -177,11 +185,11 @@ TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
   EXPECT_EQ(
       run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --missing-spp teapot", *dir_).exit_code,
       2);
-  // The library's construction is not the analysis' fpo row: other hashes, other estimates.
+  // The fpo row is the library's sampler: the same estimates as fpo-sampler.
   EXPECT_EQ(query(store,
                   "SELECT count(DISTINCT mse) FROM render_bench_result WHERE integrand = 'disc-edge' AND sampler IN "
                   "('fpo', 'fpo-sampler')")[0][0],
-            "2");
+            "1");
   for (const char* bad : {"--spp 4 --samplers fpo-sampler",  // no set of n = 4: the library refuses
                           "--spp 16 --samplers fpo-sampler:lloyd", "--spp 16 --samplers fpo-sampler:",
                           "--spp 16 --samplers random+strata-pixel", "--spp 16 --samplers set:fpo-nrooks+strata-pixel",
@@ -207,9 +215,10 @@ TEST_F(RenderBenchCli, PrefixRowsTakeTheFirstSamplesOfANestedOrder) {
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --max-passes 40 --progressive --quiet", *dir_)
                 .exit_code,
             0);
-  const auto run = run_fpo("render-bench --store " + store + " --spp 4,16 --seeds 2 --size 8 --quiet " +
-                               "--integrands smooth,disc-edge --samplers fpo,prefix:fpo/greedy,prefix:fpo-progressive",
-                           *dir_);
+  const auto run =
+      run_fpo("render-bench --store " + store + " --spp 4,16 --seeds 2 --size 8 --quiet " +
+                  "--integrands smooth,disc-edge --samplers set:fpo,prefix:fpo/greedy,prefix:fpo-progressive",
+              *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(query(store, "SELECT count(*) FROM render_bench_result WHERE sampler LIKE 'prefix:%'")[0][0], "8");
   EXPECT_EQ(query(store, "SELECT DISTINCT sets FROM render_bench_result WHERE sampler = 'prefix:fpo/greedy'")[0][0],
@@ -217,18 +226,35 @@ TEST_F(RenderBenchCli, PrefixRowsTakeTheFirstSamplesOfANestedOrder) {
   EXPECT_EQ(
       query(store, "SELECT DISTINCT sets FROM render_bench_result WHERE sampler = 'prefix:fpo-progressive'")[0][0],
       "prefixes of fpo-progressive n 16 in progressive order seeds 0,1");
-  // At spp = n the prefix is the whole set: the fpo row's estimates, summed in another order.
+  // At spp = n the prefix is the whole set: the set:fpo row's estimates, summed in another order.
   EXPECT_EQ(query(store,
                   "SELECT count(*) FROM render_bench_result AS a JOIN render_bench_result AS b USING (integrand, spp) "
-                  "WHERE a.sampler = 'fpo' AND b.sampler = 'prefix:fpo/greedy' AND spp = 16 AND "
+                  "WHERE a.sampler = 'set:fpo' AND b.sampler = 'prefix:fpo/greedy' AND spp = 16 AND "
                   "abs(a.mse - b.mse) <= 1e-12 * a.mse")[0][0],
             "2");
   // At spp 4 it is 4 of the 16 points, not the stored 4-point sets.
-  EXPECT_EQ(query(store,
-                  "SELECT count(*) FROM render_bench_result AS a JOIN render_bench_result AS b USING (integrand, spp) "
-                  "WHERE a.sampler = 'fpo' AND b.sampler = 'prefix:fpo/greedy' AND spp = 4 AND a.mse <> b.mse")[0][0],
-            "2");
+  EXPECT_EQ(
+      query(store,
+            "SELECT count(*) FROM render_bench_result AS a JOIN render_bench_result AS b USING (integrand, spp) "
+            "WHERE a.sampler = 'set:fpo' AND b.sampler = 'prefix:fpo/greedy' AND spp = 4 AND a.mse <> b.mse")[0][0],
+      "2");
+  // --prefix-n next: per spp the next stored n; /stored: the points as stored, no nested order.
+  const auto next = run_fpo("render-bench --store " + store + " --spp 12 --seeds 2 --size 8 --quiet --prefix-n next " +
+                                "--integrands smooth --samplers prefix:fpo/stored,prefix:fpo/greedy,cmj,mj-spaced",
+                            *dir_);
+  ASSERT_EQ(next.exit_code, 2) << "mj-spaced needs a square spp";
+  const auto next12 = run_fpo("render-bench --store " + store + " --spp 12 --seeds 2 --size 8 --quiet --prefix-n " +
+                                  "next --integrands smooth --samplers prefix:fpo/stored,prefix:fpo/greedy,cmj",
+                              *dir_);
+  ASSERT_EQ(next12.exit_code, 0) << next12.err;
+  EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'prefix:fpo/stored' AND spp = 12")[0][0],
+            "prefixes of fpo-global n 16 in stored order seeds 0,1");
+  EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'prefix:fpo/greedy' AND spp = 12")[0][0],
+            "prefixes of fpo-global n 16 in greedy order seeds 0,1");
   for (const char* bad : {"--spp 16 --prefix-n 4 --samplers prefix:fpo",  // spp above n
+                          "--spp 16 --samplers set:fpo+owen",             // not a net
+                          "--spp 16 --samplers set:fpo+mj",               // not multi-jittered
+                          "--spp 16 --samplers cmj+mj",                   // not a set sampler
                           "--spp 16 --samplers prefix:fpo/teapot", "--spp 16 --samplers prefix:",
                           "--spp 16 --samplers prefix:fpo/halving",  // no halving order stored
                           "--spp 4 --prefix-n 1 --samplers prefix:fpo"}) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "analysis/disc_square_area.h"
 #include "analysis/measures/zoneplate.h"
@@ -22,6 +23,7 @@ enum : std::uint32_t {
   kSmoothStream = 30,     // 5 numbers: c.x, c.y, a, b, angle
   kHalfPlaneStream = 40,  // 2: axis, t
   kSquareStream = 50,     // 3: w, a, b
+  kCornellStream = 60,    // 17 numbers, see CornellLight
 };
 
 double scene_unit(std::uint64_t scene_seed, std::size_t pixel, std::uint32_t stream) {
@@ -196,11 +198,107 @@ class SquareLight final : public RenderIntegrand {
   std::vector<Square> squares_;
 };
 
+// An axis-aligned rectangle [x0, x1) x [y0, y1); empty when x0 >= x1.
+struct Rect {
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  bool contains(const Point2& s) const { return s.x >= x0 && s.x < x1 && s.y >= y0 && s.y < y1; }
+  double area() const { return std::max(0.0, x1 - x0) * std::max(0.0, y1 - y0); }
+};
+
+// The part [0, e) or [e, 1) of [0, 1), by the side bit.
+std::pair<double, double> part(double e, bool lower) {
+  return lower ? std::pair<double, double>{0.0, e} : std::pair<double, double>{e, 1.0};
+}
+
+class CornellLight final : public RenderIntegrand {
+ public:
+  CornellLight(int width, std::uint64_t scene_seed) {
+    width_ = width;
+    const auto pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(width);
+    params_.resize(pixels);
+    reference_.resize(pixels);
+    for (std::size_t i = 0; i < pixels; ++i) {
+      params_[i] = make_params(scene_seed, i);
+      reference_[i] = exact(params_[i]);
+    }
+  }
+  const char* name() const override { return "cornell-light"; }
+  std::uint32_t dimensions() const override { return 2; }
+  double value(std::size_t pixel, const Point2* s) const override {
+    const Params& p = params_[pixel];
+    if (p.seen.contains(s[0])) return kRadiance;
+    if (!p.visible[0].contains(s[1]) && !p.visible[1].contains(s[1])) return 0;
+    const double dx = s[1].x - p.cx, dy = s[1].y - p.cy;
+    const double g = 1 / (1 + (dx * dx + dy * dy) * p.inv_d2);
+    return (p.rho0 + p.rhox * (s[0].x - 0.5) + p.rhoy * (s[0].y - 0.5)) * g * g;
+  }
+
+ private:
+  static constexpr double kRadiance = 3;
+  struct Params {
+    Rect seen;        // the light's image in the pixel's footprint
+    Rect visible[2];  // the unoccluded part of the light's sample square
+    double rho0 = 0, rhox = 0, rhoy = 0, cx = 0, cy = 0, d = 1, inv_d2 = 1;
+  };
+  static Params make_params(std::uint64_t scene_seed, std::size_t i) {
+    const auto u = [&](std::uint32_t k) { return scene_unit(scene_seed, i, kCornellStream + k); };
+    Params p;
+    if (u(0) < 0.25) {  // the pixel straddles the light's image: an edge or a corner
+      const double kind = u(1);
+      const auto [x0, x1] = kind < 2.0 / 3 ? part(u(2), u(3) < 0.5) : std::pair<double, double>{0.0, 1.0};
+      const auto [y0, y1] = kind >= 1.0 / 3 ? part(u(4), u(5) < 0.5) : std::pair<double, double>{0.0, 1.0};
+      p.seen = {x0, x1, y0, y1};
+    }
+    p.rho0 = 0.3 + 0.5 * u(6);
+    p.rhox = 0.4 * (u(7) - 0.5);
+    p.rhoy = 0.4 * (u(8) - 0.5);
+    p.cx = -0.5 + 2 * u(9);
+    p.cy = -0.5 + 2 * u(10);
+    p.d = 0.4 + 1.6 * u(11);
+    p.inv_d2 = 1 / (p.d * p.d);
+    p.visible[0] = {0, 1, 0, 1};
+    const double occluder = u(12);
+    if (occluder >= 0.5 && occluder < 0.75) {  // a straight occluder edge
+      const auto [a0, a1] = part(u(13), u(14) < 0.5);
+      p.visible[0] = u(15) < 0.5 ? Rect{a0, a1, 0, 1} : Rect{0, 1, a0, a1};
+    } else if (occluder >= 0.75) {  // an occluder's corner hides a corner of the light
+      // Hidden: [hx0, hx1) x (the y part below); visible: the rest.
+      const auto [hx0, hx1] = part(u(13), u(14) < 0.5);
+      const auto [vx0, vx1] = part(u(13), !(u(14) < 0.5));  // the rest of the x range
+      const auto [vy0, vy1] = part(u(15), !(u(16) < 0.5));  // the y range left visible above the hidden part
+      p.visible[0] = {vx0, vx1, 0, 1};
+      p.visible[1] = {hx0, hx1, vy0, vy1};
+    }
+    return p;
+  }
+  static double exact(const Params& p) {
+    const Rect& r = p.seen;
+    const double shading = r.area() > 0 ? p.rho0 * (1 - r.area()) - r.area() * (p.rhox * (0.5 * (r.x0 + r.x1) - 0.5) +
+                                                                                p.rhoy * (0.5 * (r.y0 + r.y1) - 0.5))
+                                        : p.rho0;
+    double light = 0;
+    for (const Rect& v : p.visible)
+      if (v.area() > 0) light += parallel_light_integral(p.cx, p.cy, p.d, v.x0, v.x1, v.y0, v.y1);
+    return kRadiance * r.area() + shading * light;
+  }
+  std::vector<Params> params_;
+};
+
 }  // namespace
 
+double parallel_light_integral(double cx, double cy, double d, double x0, double x1, double y0, double y1) {
+  // The integral of (1 + u^2 + v^2)^-2 over [0, X] x [0, Y], odd in X and Y.
+  const auto corner = [](double x, double y) {
+    const double sx = std::sqrt(1 + x * x), sy = std::sqrt(1 + y * y);
+    return 0.5 * (x / sx * std::atan(y / sx) + y / sy * std::atan(x / sy));
+  };
+  const auto at = [&](double x, double y) { return corner((x - cx) / d, (y - cy) / d); };
+  return d * d * (at(x1, y1) - at(x0, y1) - at(x1, y0) + at(x0, y0));
+}
+
 const std::vector<std::string>& render_integrand_names() {
-  static const std::vector<std::string> names = {"zoneplate-pixel", "disc-edge",  "smooth",
-                                                 "pixel-x-light",   "half-plane", "square-light"};
+  static const std::vector<std::string> names = {"zoneplate-pixel", "disc-edge",    "smooth",       "pixel-x-light",
+                                                 "half-plane",      "square-light", "cornell-light"};
   return names;
 }
 
@@ -213,6 +311,7 @@ std::unique_ptr<RenderIntegrand> make_render_integrand(const std::string& name, 
   if (name == "pixel-x-light") return std::make_unique<PixelTimesLight>(width, scene_seed);
   if (name == "half-plane") return std::make_unique<HalfPlane>(width, scene_seed);
   if (name == "square-light") return std::make_unique<SquareLight>(width, scene_seed);
+  if (name == "cornell-light") return std::make_unique<CornellLight>(width, scene_seed);
   throw std::invalid_argument("render benchmark: unknown integrand '" + name + "'");
 }
 

@@ -30,6 +30,23 @@
 //   square-light     an axis-aligned square light [a, a+w) x [b, b+w), w in
 //                    [0.2, 0.8], a, b in [-w, 1); reference: the product of
 //                    the overlaps with [0,1)
+//   cornell-light    4D, a Cornell box's ceiling light: dimension 0 is the
+//                    pixel footprint, dimension 1 the light's sample square,
+//                    whose edges and occluders are axis-aligned.
+//                    f = E [s0 in R] + [s0 not in R] rho(s0) G(s1) V(s1):
+//                    R the light's image in the footprint (empty for 3 of 4
+//                    pixels, else an axis-aligned edge or corner), E = 3;
+//                    rho(s0) = rho0 + rx (s0.x - 1/2) + ry (s0.y - 1/2), a
+//                    diffuse surface's varying shading, rho0 in [0.3, 0.8],
+//                    rx, ry in [-0.2, 0.2]; G(s) = (1 + |s - c|^2 / d^2)^-2, the
+//                    cosines over distance squared of a light parallel to
+//                    the surface at height d in [0.4, 2] above the foot point
+//                    c in [-0.5, 1.5]^2 (sample-square units); V the light's
+//                    unoccluded part: all of it (1/2 of the pixels), a
+//                    half [t, 1) or [0, t) in x or y (1/4), or all but a
+//                    corner rectangle (1/4). Reference: E |R| + (integral of
+//                    rho outside R) x (integral of G over V), the last by
+//                    parallel_light_integral() on each rectangle of V
 #pragma once
 
 #include <cstddef>
@@ -59,6 +76,13 @@ class RenderIntegrand {
   int width_ = 0;
   std::vector<double> reference_;
 };
+
+// The integral of (1 + ((x - cx)^2 + (y - cy)^2) / d^2)^-2 over the
+// rectangle [x0, x1] x [y0, y1], in closed form: d^2 times the sum over the
+// corners, with signs, of F(X, Y) = (X / sqrt(1 + X^2) atan(Y / sqrt(1 + X^2))
+// + Y / sqrt(1 + Y^2) atan(X / sqrt(1 + Y^2))) / 2 at X = (x - cx) / d,
+// Y = (y - cy) / d (the point-to-parallel-rectangle form factor, times pi).
+double parallel_light_integral(double cx, double cy, double d, double x0, double x1, double y0, double y1);
 
 // Every integrand's name, in the benchmark's order.
 const std::vector<std::string>& render_integrand_names();

@@ -2,7 +2,7 @@
 // The runtime library's sampler as a render-benchmark row: every sample comes
 // from fpo_sampler_sample_2d() (lib/include/fpo/fpo.h), so the row shows what a
 // renderer linking fpo_runtime gets, not the analysis' own reconstruction of
-// it (render_sampler.h's fpo-sets rows).
+// it (render_sampler.h's set: rows).
 //
 // One fpo_sampler per (spp, benchmark seed): options.spp = spp, options.seed =
 // the benchmark seed, options.method = the stored method, every stored seed's

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/baselines/multi_jittered.h"
 #include "analysis/baselines/owen_sobol.h"
 #include "analysis/baselines/pmj02.h"
 #include "analysis/index_permutation.h"
@@ -18,7 +19,15 @@
 namespace fpo::gen::analysis {
 namespace {
 
-enum : std::uint64_t { kSetStream = 1, kIndexStream = 2, kSymmetryStream = 3, kStrataStream = 4, kJitterStream = 5 };
+enum : std::uint64_t {
+  kSetStream = 1,
+  kIndexStream = 2,
+  kSymmetryStream = 3,
+  kStrataStream = 4,
+  kJitterStream = 5,
+  kColumnStream = 6,  // cmj's column permutation; +mj's coarse shifts; +owen's x scramble
+  kRowStream = 7,     // cmj's row permutation; +mj's fine shifts; +owen's y scramble
+};
 
 std::uint64_t pixel_hash(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint64_t seed) {
   return fpo_hash(px, py, dim, seed);
@@ -53,6 +62,68 @@ class JitteredSampler final : public RenderSampler {
 
  private:
   std::uint32_t spp_, side_;
+  std::uint64_t seed_;
+};
+
+// Random n-rooks (Latin hypercube): column p of sample p, row a permutation.
+class LatinSampler final : public RenderSampler {
+ public:
+  LatinSampler(std::uint32_t spp, std::uint64_t seed) : spp_(spp), seed_(seed) {}
+  Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
+    const std::uint64_t h = pixel_hash(px, py, dim, seed_);
+    const std::uint32_t column = permute_index(index, spp_, sampler_key(h, kIndexStream));
+    // A uniform cyclic shift after the keyed permutation: every row is
+    // exactly equally likely for each column, so the estimate is unbiased.
+    const std::uint64_t row_key = sampler_key(h, kRowStream);
+    const std::uint32_t row =
+        static_cast<std::uint32_t>((permute_index(column, spp_, row_key) + (row_key >> 32) % spp_) % spp_);
+    const std::uint64_t jitter = sampler_key(h, kJitterStream);
+    return {wrap01((column + hashed_unit(jitter, column, 0)) / spp_),
+            wrap01((row + hashed_unit(jitter, column, 1)) / spp_)};
+  }
+
+ private:
+  std::uint32_t spp_;
+  std::uint64_t seed_;
+};
+
+// The largest divisor of n not above sqrt(n): cmj's columns.
+std::uint32_t cmj_columns(std::uint32_t n) {
+  std::uint32_t m = 1;
+  for (std::uint32_t d = 1; d * d <= n; ++d)
+    if (n % d == 0) m = d;
+  return m;
+}
+
+// Correlated multi-jittered sampling (Kensler 2013) on m columns x r rows,
+// n = m r: sample p in coarse cell (i, j) = (p mod m, p div m) at
+// x = (i + (sy(j) + jx) / r) / m, y = (j + (sx(i) + jy) / m) / r, sx and sy
+// one permutation of the columns and one of the rows per (pixel, dimension);
+// the sample order permuted per (pixel, dimension) as Mitsuba's multijitter
+// does. Kensler's own permutation hash is replaced by permute_index composed
+// with a uniform cyclic shift (exactly uniform offsets).
+class CmjSampler final : public RenderSampler {
+ public:
+  CmjSampler(std::uint32_t spp, std::uint64_t seed) : spp_(spp), columns_(cmj_columns(spp)), seed_(seed) {}
+  Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
+    const std::uint64_t h = pixel_hash(px, py, dim, seed_);
+    const std::uint32_t rows = spp_ / columns_;
+    const std::uint32_t p = permute_index(index, spp_, sampler_key(h, kIndexStream));
+    const std::uint32_t i = p % columns_, j = p / columns_;
+    // Each permutation followed by a uniform cyclic shift, so every fine
+    // offset is exactly equally likely (unbiased estimates).
+    const std::uint64_t column_key = sampler_key(h, kColumnStream), row_key = sampler_key(h, kRowStream);
+    const std::uint32_t sx =
+        static_cast<std::uint32_t>((permute_index(i, columns_, column_key) + (column_key >> 32) % columns_) % columns_);
+    const std::uint32_t sy =
+        static_cast<std::uint32_t>((permute_index(j, rows, row_key) + (row_key >> 32) % rows) % rows);
+    const std::uint64_t jitter = sampler_key(h, kJitterStream);
+    return {wrap01((i + (sy + hashed_unit(jitter, p, 0)) / rows) / columns_),
+            wrap01((j + (sx + hashed_unit(jitter, p, 1)) / columns_) / rows)};
+  }
+
+ private:
+  std::uint32_t spp_, columns_;
   std::uint64_t seed_;
 };
 
@@ -91,9 +162,9 @@ class Pmj02Sampler final : public RenderSampler {
   std::uint64_t seed_;
 };
 
-class FpoSetsSampler final : public RenderSampler {
+class ShiftSetsSampler final : public RenderSampler {
  public:
-  FpoSetsSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed)
+  ShiftSetsSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed)
       : all_(std::move(all)), sets_(all_->at(spp)), spp_(spp), seed_(seed) {}
   Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
     const std::uint64_t h = pixel_hash(px, py, dim, seed_);
@@ -136,6 +207,99 @@ class StrataSampler final : public RenderSampler {
   std::uint32_t spp_;
   std::uint64_t seed_;
 };
+
+// A multi-jittered set (n = m^2) with its coarse and fine stratum indices
+// shifted separately per axis, x' = (((cx/m + a) mod m) m + (cx mod m + b)
+// mod m + u) / n, a, b (and the y axis' own) from key(h, 6) and key(h, 7), u
+// a fresh jitter: for a fixed point every (coarse, fine, offset) is uniform,
+// so every sample is uniform, and each variant is multi-jittered again.
+class MultiJitterSampler final : public RenderSampler {
+ public:
+  MultiJitterSampler(std::vector<MultiJitteredCells> sets, std::uint32_t spp, std::uint64_t seed)
+      : sets_(std::move(sets)), spp_(spp), seed_(seed) {}
+  Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
+    const std::uint64_t h = pixel_hash(px, py, dim, seed_);
+    const MultiJitteredCells& set = sets_[sampler_key(h, kSetStream) % sets_.size()];
+    const std::uint32_t j = permute_index(index, spp_, sampler_key(h, kIndexStream));
+    const std::uint64_t coarse = sampler_key(h, kColumnStream), fine = sampler_key(h, kRowStream);
+    const std::uint32_t m = set.m;
+    const auto shift = [m](std::uint32_t c, std::uint64_t a, std::uint64_t b) {
+      return static_cast<std::uint32_t>((c / m + a % m) % m * m + (c % m + b % m) % m);
+    };
+    const std::uint64_t jitter = sampler_key(h, kJitterStream);
+    const double n = spp_;
+    return {wrap01((shift(set.cx[j], coarse & 0xffffffffu, fine & 0xffffffffu) + hashed_unit(jitter, j, 0)) / n),
+            wrap01((shift(set.cy[j], coarse >> 32, fine >> 32) + hashed_unit(jitter, j, 1)) / n)};
+  }
+
+ private:
+  std::vector<MultiJitteredCells> sets_;
+  std::uint32_t spp_;
+  std::uint64_t seed_;
+};
+
+// A nested uniform (Owen) scramble of the `bits`-bit index c: bit l (from the
+// top) flipped by a hash of the key, l and the bits above it. A bijection
+// that maps every dyadic interval onto one of the same length.
+std::uint32_t owen_scramble_index(std::uint32_t c, int bits, std::uint64_t key) {
+  std::uint32_t out = c;
+  for (int level = 0; level < bits; ++level) {
+    const std::uint32_t above = c >> (bits - level);
+    const std::uint64_t flip = splitmix_finalize(key ^ (std::uint64_t{above} << 6 | static_cast<std::uint64_t>(level)));
+    out ^= static_cast<std::uint32_t>(flip & 1u) << (bits - 1 - level);
+  }
+  return out;
+}
+
+// A base-2 (0,k,2)-net (n = 2^k) served with its 1/n column and row indices
+// Owen-scrambled per axis (keys key(h, 6), key(h, 7)) and a fresh jitter
+// inside the 1/n x 1/n cell: every elementary interval is mapped onto one, so
+// each pixel's set is a net again, and every sample is uniform.
+class OwenNetSampler final : public RenderSampler {
+ public:
+  OwenNetSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed)
+      : all_(std::move(all)), sets_(all_->at(spp)), spp_(spp), bits_(0), seed_(seed) {
+    while ((1u << bits_) < spp) ++bits_;
+  }
+  Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
+    const std::uint64_t h = pixel_hash(px, py, dim, seed_);
+    const PointList& set = sets_[sampler_key(h, kSetStream) % sets_.size()];
+    const std::uint32_t j = permute_index(index, spp_, sampler_key(h, kIndexStream));
+    const double n = spp_;
+    const auto cell = [&](double t) { return std::min<std::uint32_t>(static_cast<std::uint32_t>(t * n), spp_ - 1); };
+    const std::uint64_t jitter = sampler_key(h, kJitterStream);
+    return {
+        wrap01((owen_scramble_index(cell(set[j].x), bits_, sampler_key(h, kColumnStream)) + hashed_unit(jitter, j, 0)) /
+               n),
+        wrap01((owen_scramble_index(cell(set[j].y), bits_, sampler_key(h, kRowStream)) + hashed_unit(jitter, j, 1)) /
+               n)};
+  }
+
+ private:
+  std::shared_ptr<const SetsBySpp> all_;  // keeps sets_ alive
+  const std::vector<PointList>& sets_;
+  std::uint32_t spp_;
+  int bits_;
+  std::uint64_t seed_;
+};
+
+// n = 2^k and every elementary interval of area 1/n (2^a x 2^(k-a) cells)
+// holds exactly one point.
+bool is_base2_net(const PointList& set) {
+  const auto n = static_cast<std::uint32_t>(set.size());
+  int k = 0;
+  while ((1u << k) < n) ++k;
+  if ((1u << k) != n) return false;
+  for (int a = 0; a <= k; ++a) {
+    std::vector<char> seen(n, 0);
+    for (const Point2& p : set) {
+      const auto i = std::min<std::uint32_t>(static_cast<std::uint32_t>(p.x * (1u << a)), (1u << a) - 1);
+      const auto j = std::min<std::uint32_t>(static_cast<std::uint32_t>(p.y * (1u << (k - a))), (1u << (k - a)) - 1);
+      if (seen[(i << (k - a)) | j]++) return false;
+    }
+  }
+  return true;
+}
 
 // Every column and every row of width 1/n holds exactly one point.
 bool is_n_rooks(const PointList& set) {
@@ -226,8 +390,53 @@ SamplerSpec pmj02_sampler() {
           }};
 }
 
-SamplerSpec fpo_sets_sampler(const std::string& name, std::shared_ptr<const SetsBySpp> sets,
-                             SetRandomisation randomisation) {
+SamplerSpec latin_sampler() {
+  return {"latin", [](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
+            return std::make_unique<LatinSampler>(spp, seed);
+          }};
+}
+
+SamplerSpec cmj_sampler() {
+  return {"cmj", [](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
+            return std::make_unique<CmjSampler>(spp, seed);
+          }};
+}
+
+SamplerSpec mj_spaced_sampler(std::uint32_t sets_per_spp) {
+  if (sets_per_spp < 1) throw std::invalid_argument("mj-spaced: at least one set");
+  // Built once per spp for every image and row that shares the spec.
+  auto cache = std::make_shared<std::map<std::uint32_t, std::vector<MultiJitteredCells>>>();
+  return {"mj-spaced", [cache, sets_per_spp](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
+            if (square_side(spp) < 2)
+              throw std::invalid_argument("mj-spaced needs a square spp >= 4, not " + std::to_string(spp));
+            std::vector<MultiJitteredCells>& sets = (*cache)[spp];
+            for (std::uint32_t s = static_cast<std::uint32_t>(sets.size()); s < sets_per_spp; ++s)
+              sets.push_back(multi_jittered_cells(mj_spaced_set(spp, s)));
+            return std::make_unique<MultiJitterSampler>(sets, spp, seed);
+          }};
+}
+
+namespace {
+
+// Why `set` cannot be served with `randomisation`, or "" when it can.
+std::string refusal(const PointList& set, SetRandomisation randomisation) {
+  switch (randomisation) {
+    case SetRandomisation::Shift:
+      return "";
+    case SetRandomisation::Strata:
+      return is_n_rooks(set) ? "" : "is not n-rooks (one point per 1/n column and row)";
+    case SetRandomisation::MultiJitter:
+      return multi_jittered_cells(set).m ? "" : "is not multi-jittered (n-rooks and one point per sqrt(n) cell)";
+    case SetRandomisation::Owen:
+      return is_base2_net(set) ? "" : "is not a base-2 (0,m,2)-net";
+  }
+  return "";
+}
+
+}  // namespace
+
+SamplerSpec stored_sets_sampler(const std::string& name, std::shared_ptr<const SetsBySpp> sets,
+                                SetRandomisation randomisation) {
   return {name, [name, sets, randomisation](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
             const auto it = sets->find(spp);
             if (it == sets->end() || it->second.empty())
@@ -235,12 +444,23 @@ SamplerSpec fpo_sets_sampler(const std::string& name, std::shared_ptr<const Sets
             for (const PointList& set : it->second) {
               if (set.size() != spp)
                 throw std::invalid_argument(name + ": a set of n = " + std::to_string(spp) + " has another size");
-              if (randomisation == SetRandomisation::Strata && !is_n_rooks(set))
-                throw std::invalid_argument(name + ": a set of n = " + std::to_string(spp) +
-                                            " is not n-rooks (one point per 1/n column and row)");
+              const std::string why = refusal(set, randomisation);
+              if (!why.empty()) throw std::invalid_argument(name + ": a set of n = " + std::to_string(spp) + " " + why);
             }
-            if (randomisation == SetRandomisation::Strata) return std::make_unique<StrataSampler>(sets, spp, seed);
-            return std::make_unique<FpoSetsSampler>(sets, spp, seed);
+            switch (randomisation) {
+              case SetRandomisation::Strata:
+                return std::make_unique<StrataSampler>(sets, spp, seed);
+              case SetRandomisation::MultiJitter: {
+                std::vector<MultiJitteredCells> cells;
+                for (const PointList& set : it->second) cells.push_back(multi_jittered_cells(set));
+                return std::make_unique<MultiJitterSampler>(std::move(cells), spp, seed);
+              }
+              case SetRandomisation::Owen:
+                return std::make_unique<OwenNetSampler>(sets, spp, seed);
+              case SetRandomisation::Shift:
+                break;
+            }
+            return std::make_unique<ShiftSetsSampler>(sets, spp, seed);
           }};
 }
 

@@ -19,9 +19,17 @@
 //              index permutation
 //   pmj02      the pmj02 sequence of pmj02.h with seed h, its first spp
 //              points, point permute_index(index, spp, key(h, 2))
-//   fpo-sets   the stored sets of n = spp: set number key(h, 1) mod sets,
-//              point permute_index(index, spp, key(h, 2)), shifted by
-//              fpo_pixel_offset(px, py, dim, seed) with wrap-around
+//   latin      random n-rooks (Latin hypercube): column c =
+//              permute_index(index, spp, key(h, 2)), row
+//              permute_index(c, spp, key(h, 7)), jittered by
+//              hashed_unit(key(h, 5), c, 0 / 1)
+//   cmj        correlated multi-jittered (Kensler 2013), see CmjSampler
+//   mj-spaced  multi-jittered sets spaced apart (baselines/multi_jittered.h),
+//              served with the +mj randomisation below
+//   set:M      stored sets of n = spp (the analysis' own randomisation, not
+//              the library sampler's, which has its own rows): set number
+//              key(h, 1) mod sets, point permute_index(index, spp, key(h, 2)),
+//              shifted by fpo_pixel_offset(px, py, dim, seed) with wrap-around
 // where key(h, c) = splitmix_finalize(h ^ (c * 0x9e3779b97f4a7c15)). The
 // shift makes every sample uniform in [0,1)^2 (so estimates are unbiased),
 // and the index permutation pairs dimension 0's samples with dimension 1's
@@ -82,6 +90,10 @@ SamplerSpec random_sampler();
 SamplerSpec jittered_sampler();  // spp must be a square
 SamplerSpec owen_sobol_sampler();
 SamplerSpec pmj02_sampler();
+SamplerSpec latin_sampler();
+SamplerSpec cmj_sampler();  // any spp: m x (spp / m) cells, m the largest divisor <= sqrt(spp)
+// Square spp >= 4; `sets_per_spp` sets (seeds 0 ..), built on first use.
+SamplerSpec mj_spaced_sampler(std::uint32_t sets_per_spp = 8);
 
 // Sets of one n each, keyed by n = spp; a spp without sets is refused.
 using SetsBySpp = std::map<std::uint32_t, std::vector<PointList>>;
@@ -97,9 +109,18 @@ using SetsBySpp = std::map<std::uint32_t, std::vector<PointList>>;
 //           sample stays uniform and both projections stay stratified with
 //           independent jitter, as Owen-Sobol's are; points move by less
 //           than sqrt(2)/n, against a spacing of about 1/sqrt(n).
-enum class SetRandomisation { Shift, Strata };
-SamplerSpec fpo_sets_sampler(const std::string& name, std::shared_ptr<const SetsBySpp> sets,
-                             SetRandomisation randomisation = SetRandomisation::Shift);
+//   MultiJitter  for multi-jittered sets (n = m^2, n-rooks, one point per
+//           m x m cell): per axis the coarse index c div m and the fine
+//           index c mod m shifted separately mod m (keys key(h, 6), key(h, 7)),
+//           a fresh offset inside the 1/n cell; every variant is multi-
+//           jittered and every sample uniform.
+//   Owen    for base-2 (0,k,2)-nets (n = 2^k): the 1/n column and row
+//           indices Owen-scrambled (nested uniform scrambling of their k
+//           bits, keys key(h, 6), key(h, 7)), a fresh offset inside the cell:
+//           a net again, every sample uniform.
+enum class SetRandomisation { Shift, Strata, MultiJitter, Owen };
+SamplerSpec stored_sets_sampler(const std::string& name, std::shared_ptr<const SetsBySpp> sets,
+                                SetRandomisation randomisation = SetRandomisation::Shift);
 
 SamplerSpec with_symmetries(const SamplerSpec& inner);  // name + "+d4"
 SamplerSpec with_baker(const SamplerSpec& inner);       // name + "+baker"

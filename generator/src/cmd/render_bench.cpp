@@ -59,14 +59,28 @@ StoredSets load_stored_sets(const Store& store, const std::string& method, const
   return result;
 }
 
-StoredSets load_prefix_sets(const Store& store, const std::string& method, const std::string& order_method,
-                            std::uint32_t n, const std::vector<std::uint64_t>& set_seeds,
-                            const std::vector<std::uint32_t>& spps) {
-  for (const std::uint32_t spp : spps)
-    if (spp > n)
-      throw std::invalid_argument("prefix:" + method + ": spp " + std::to_string(spp) +
-                                  " is above the sets' n = " + std::to_string(n) + " (--prefix-n)");
-  std::vector<std::uint64_t> seeds = set_seeds;
+// The smallest stored n >= spp of `method`'s sets (--prefix-n next).
+std::uint32_t next_stored_n(const Store& store, const std::string& method, std::uint32_t spp) {
+  std::uint32_t best = 0;
+  for (const SetRecord& row : store.list())
+    if (row.method == method && row.n >= spp && (best == 0 || row.n < best)) best = row.n;
+  if (best == 0)
+    throw StoreError("no " + method + " set with n >= " + std::to_string(spp) + " in '" + store.path() +
+                     "' for a prefix: sampler (--prefix-n next)");
+  return best;
+}
+
+// The sets of n in the order their prefixes are taken: a stored nested order
+// (order_method, "" = the best stored), or "stored": the points as stored.
+std::vector<PointList> ordered_sets(const Store& store, const std::string& method, const std::string& order_method,
+                                    std::uint32_t n, std::vector<std::uint64_t> seeds,
+                                    std::vector<std::string>& order_methods, std::vector<std::uint64_t>& used) {
+  if (order_method == "stored") {
+    std::vector<PointList> sets = load_sets(store, method, n, seeds, &used);
+    if (std::find(order_methods.begin(), order_methods.end(), "stored") == order_methods.end())
+      order_methods.push_back("stored");
+    return sets;
+  }
   if (seeds.empty()) {
     for (const SetRecord& row : store.list())
       if (row.method == method && row.n == n) seeds.push_back(row.seed);
@@ -76,7 +90,6 @@ StoredSets load_prefix_sets(const Store& store, const std::string& method, const
   const std::string what = method + " set with n = " + std::to_string(n);
   if (seeds.empty()) throw StoreError("no " + what + " in '" + store.path() + "'");
   std::vector<PointList> ordered;
-  std::vector<std::string> order_methods;
   for (const std::uint64_t seed : seeds) {
     const std::int64_t id = store.find_ordered_set(n, seed, method, order_method);
     const std::optional<SetRecord> set = id != 0 ? store.find(id) : std::nullopt;
@@ -87,18 +100,39 @@ StoredSets load_prefix_sets(const Store& store, const std::string& method, const
                        store.path() + "' (fpo order --store " + store.path() + " --n " + std::to_string(n) +
                        (order_method.empty() ? std::string() : " --order-method " + order_method) + ")");
     ordered.push_back(in_order(set->points, order->permutation));
+    used.push_back(seed);
     if (std::find(order_methods.begin(), order_methods.end(), order->method) == order_methods.end())
       order_methods.push_back(order->method);
   }
+  return ordered;
+}
+
+// Prefixes of n = prefix_n (0: per spp the next stored n, --prefix-n next).
+StoredSets load_prefix_sets(const Store& store, const std::string& method, const std::string& order_method,
+                            std::uint32_t prefix_n, const std::vector<std::uint64_t>& set_seeds,
+                            const std::vector<std::uint32_t>& spps) {
+  for (const std::uint32_t spp : spps)
+    if (prefix_n != 0 && spp > prefix_n)
+      throw std::invalid_argument("prefix:" + method + ": spp " + std::to_string(spp) +
+                                  " is above the sets' n = " + std::to_string(prefix_n) + " (--prefix-n)");
   StoredSets result;
+  std::map<std::uint32_t, std::vector<PointList>> by_n;
+  std::vector<std::string> order_methods;
+  std::vector<std::uint64_t> used;
+  std::string sizes;
   for (const std::uint32_t spp : spps) {
+    const std::uint32_t n = prefix_n != 0 ? prefix_n : next_stored_n(store, method, spp);
+    if (!by_n.count(n)) {
+      used.clear();
+      by_n[n] = ordered_sets(store, method, order_method, n, set_seeds, order_methods, used);
+      sizes += (sizes.empty() ? "" : ",") + std::to_string(n);
+    }
     std::vector<PointList>& prefixes = (*result.sets)[spp];
-    for (const PointList& points : ordered) prefixes.emplace_back(points.begin(), points.begin() + spp);
+    for (const PointList& points : by_n[n]) prefixes.emplace_back(points.begin(), points.begin() + spp);
   }
   std::string orders;
   for (const std::string& m : order_methods) orders += (orders.empty() ? "" : ",") + m;
-  result.description =
-      "prefixes of " + method + " n " + std::to_string(n) + " in " + orders + " order seeds " + seed_text(seeds);
+  result.description = "prefixes of " + method + " n " + sizes + " in " + orders + " order seeds " + seed_text(used);
   return result;
 }
 
@@ -124,6 +158,9 @@ integrands (per pixel; docs/render-benchmark.md has the formulas):
   pixel-x-light    4D: zone-plate footprint (dimension 0) x disc-edge light (dimension 1)
   half-plane       an axis-aligned edge
   square-light     an axis-aligned square light, partly inside
+  cornell-light    4D: a pixel footprint that may see a ceiling light's edge
+                   (dimension 0) x that light's sample square, axis-aligned
+                   edges and occluders, cosines over distance squared (dimension 1)
 
 samplers (per pixel and dimension, decorrelated by fpo_hash):
   random       independent uniform samples
@@ -132,27 +169,40 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
                dimension, padded like pbrt's PaddedSobol
   pmj02        progressive multi-jittered (0,2) (Christensen et al. 2018),
                a sequence per pixel and dimension
-  fpo          the stored FPO sets of n = spp: a set per pixel and dimension,
-               a toroidal shift, an index permutation
-  set:METHOD   like fpo, with the stored sets of another method (fpo-nrooks,
-               lattice, ...), e.g. set:fpo-local
+  latin        random n-rooks (Latin hypercube), one sample per 1/spp column and row
+  cmj          correlated multi-jittered (Kensler 2013): n-rooks and one
+               sample per cell of an m x spp/m grid, permuted per pixel and
+               dimension as Mitsuba's multijitter
+  mj-spaced    multi-jittered sets (square spp) spaced apart by moves that
+               keep both properties, served with +mj's randomisation
+  fpo          the runtime library's sampler over the stored sets of --method
+               (as fpo-sampler)
+  set:METHOD   the stored sets of n = spp of METHOD (fpo-global, fpo-nrooks,
+               lattice, ...) with the benchmark's own randomisation: a set per
+               pixel and dimension, a toroidal shift, an index permutation
   prefix:METHOD[/ORDER]
                progressive: the first spp points of each stored set of
                METHOD with n = --prefix-n in its stored nested order (ORDER
                greedy, halving or progressive; default the best stored
-               order), then as fpo, e.g. prefix:fpo-progressive
+               order; stored: the points in stored order, no nested order),
+               then as set:, e.g. prefix:fpo-progressive
   fpo-sampler  every sample from the runtime library's fpo_sampler
                (fpo_sampler_sample_2d, one sampler per image seed, the sets
                of --method); dimension 0 is the pixel sample (get_pixel_2d),
                dimension 1 get_2d's dimension 0
   fpo-sampler:METHOD  the same over the stored sets of METHOD
-  NAME+strata  for fpo, set: and prefix: samplers over n-rooks sets (e.g.
+  NAME+strata  for set: and prefix: samplers over n-rooks sets (e.g.
                set:fpo-nrooks+strata): whole-stratum shifts and a fresh
                jitter inside each point's 1/n cell instead of the toroidal shift;
-               for fpo-sampler[:METHOD]: the library's strata option
+               for fpo and fpo-sampler[:METHOD]: the library's strata option
                FPO_STRATA_ALL (fpo-sampler+strata: the library's n-rooks default)
   NAME+strata-pixel  fpo-sampler[:METHOD] with FPO_STRATA_PIXEL (the pixel
                dimension alone)
+  NAME+mj      set: and prefix: samplers over multi-jittered sets: coarse and
+               fine stratum indices shifted separately per axis, fresh jitter
+  NAME+owen    set: and prefix: samplers over base-2 (0,m,2)-nets (e.g.
+               set:fpo-net+owen): the 1/n column and row indices Owen-scrambled,
+               fresh jitter
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
   NAME+baker   NAME with the baker's (tent) transform of each coordinate
 
@@ -162,16 +212,17 @@ options:
   --spp LIST          samples per pixel (default 4,16,64)
   --seeds K           independent images per cell, at least 2 (default 8)
   --size W            image width and height in pixels, 1 to 4096 (default 64)
-  --integrands LIST   comma-separated names (default: all six)
+  --integrands LIST   comma-separated names (default: all seven)
   --samplers LIST     comma-separated names (default: random,jittered,
                       owen-sobol,pmj02,fpo,fpo+d4,fpo+baker)
-  --method M          the stored method of the fpo sampler's sets (default fpo-global)
-  --set-seeds LIST    the stored seeds of the fpo, set: and prefix: samplers'
-                      sets (default: every stored seed; fpo-sampler always
-                      uses every stored seed, as the library does)
+  --method M          the stored method of the fpo and fpo-sampler rows' sets
+                      (default fpo-global)
+  --set-seeds LIST    the stored seeds of the set: and prefix: samplers' sets
+                      (default: every stored seed; fpo and fpo-sampler always
+                      use every stored seed, as the library does)
   --prefix-n N        the n of the prefix: samplers' sets (default: the
-                      largest --spp)
-  --missing-spp P     fpo-sampler rows at an spp without stored sets of n = spp:
+                      largest --spp); next: per spp the smallest stored n >= spp
+  --missing-spp P     fpo and fpo-sampler rows at an spp without stored sets of n = spp:
                       fail (default; exit 2) or prefix (the library's default
                       FPO_MISSING_SPP_PREFIX: the first spp points, in stored
                       order, of the next larger stored sets)
@@ -180,7 +231,7 @@ options:
   --help              this text
 
 Exit codes: 0 success; 2 bad arguments, a missing store, no stored set of
-n = spp for an fpo, set: or fpo-sampler sampler (generate it first: fpo
+n = spp for a set:, fpo or fpo-sampler sampler (generate it first: fpo
 generate --n 4,16,64), or no nested order of a prefix: sampler's sets (fpo
 order, fpo generate --progressive).
 )";
@@ -204,7 +255,7 @@ bool has_suffix(const std::string& name, const std::string& suffix) {
 std::string base_sampler(std::string name) {
   for (bool trimmed = true; trimmed;) {
     trimmed = false;
-    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel"})
+    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel", "+mj", "+owen"})
       if (has_suffix(name, suffix)) {
         name.resize(name.size() - std::string(suffix).size());
         trimmed = true;
@@ -225,13 +276,14 @@ struct Source {
   std::string key() const { return kind == Kind::Prefix ? "prefix:" + method + "/" + order : method; }
 };
 
-// fpo and set:M read whole stored sets, prefix:M[/ORDER] prefixes of ordered
-// ones, fpo-sampler[:M] the runtime library's sampler; the others are built in.
+// set:M reads whole stored sets, prefix:M[/ORDER] prefixes of ordered ones
+// (ORDER stored: the points as stored), fpo and fpo-sampler[:M] are the
+// runtime library's sampler; the others are built in.
 Source source_of(const std::string& base, const std::string& fpo_method) {
   Source s;
   const auto tail = [&](std::size_t from) { return stored_method_name(base.substr(from)); };
-  if (base == "fpo") {
-    s.kind = Source::Kind::Sets;
+  if (base == "fpo") {  // the library's sampler: no look-alike is called fpo
+    s.kind = Source::Kind::Library;
     s.method = fpo_method;
   } else if (base.rfind("set:", 0) == 0 && base.size() > 4) {
     s.kind = Source::Kind::Sets;
@@ -249,11 +301,11 @@ Source source_of(const std::string& base, const std::string& fpo_method) {
     s.method = stored_method_name(rest.substr(0, slash));
     if (slash != std::string::npos) {
       s.order = rest.substr(slash + 1);
-      try {
-        parse_order_method(s.order);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string(e.what()) + " in sampler '" + base + "'");
-      }
+      if (s.order != "stored") try {
+          parse_order_method(s.order);
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(std::string(e.what()) + " in sampler '" + base + "'");
+        }
     }
     if (s.method.empty()) throw UsageError("sampler '" + base + "' names no stored method");
   }
@@ -268,8 +320,9 @@ struct SamplerContext {
 };
 
 // +strata: the set samplers' whole-stratum randomisation, the library
-// sampler's FPO_STRATA_ALL; +strata-pixel: the library's FPO_STRATA_PIXEL.
-enum class Strata { None, All, Pixel };
+// sampler's FPO_STRATA_ALL; +strata-pixel: the library's FPO_STRATA_PIXEL;
+// +mj and +owen: the set samplers' multi-jittered and net randomisations.
+enum class Strata { None, All, Pixel, MultiJitter, Owen };
 
 // The stored method a library row asks for: fpo-sampler with a strata option
 // leaves it to the library (its n-rooks default), as a renderer setting only
@@ -289,8 +342,10 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
     return analysis::with_symmetries(make_sampler(name.substr(0, name.size() - 3), context, strata));
   if (has_suffix(name, "+baker"))
     return analysis::with_baker(make_sampler(name.substr(0, name.size() - 6), context, strata));
-  for (const auto& [suffix, mode] :
-       {std::pair<std::string, Strata>{"+strata", Strata::All}, {"+strata-pixel", Strata::Pixel}})
+  for (const auto& [suffix, mode] : {std::pair<std::string, Strata>{"+strata", Strata::All},
+                                     {"+strata-pixel", Strata::Pixel},
+                                     {"+mj", Strata::MultiJitter},
+                                     {"+owen", Strata::Owen}})
     if (has_suffix(name, suffix)) {
       if (strata != Strata::None) throw UsageError("'" + name + "' asks for strata twice");
       analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - suffix.size()), context, mode);
@@ -304,18 +359,24 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   if (strata == Strata::Pixel && source.kind != Source::Kind::Library)
     throw UsageError("+strata-pixel applies to fpo-sampler samplers (the library's FPO_STRATA_PIXEL), not to '" + name +
                      "'");
+  if ((strata == Strata::MultiJitter || strata == Strata::Owen) && source.kind == Source::Kind::Library)
+    throw UsageError("+mj and +owen apply to set:METHOD and prefix:METHOD samplers, not to '" + name + "'");
   if (strata != Strata::None && source.kind == Source::Kind::Library && !analysis::library_has_strata())
     throw UsageError("'" + name + "': this fpo_runtime's sampler has no strata option");
   if (name == "random") return analysis::random_sampler();
   if (name == "jittered") return analysis::jittered_sampler();
   if (name == "owen-sobol") return analysis::owen_sobol_sampler();
   if (name == "pmj02") return analysis::pmj02_sampler();
+  if (name == "latin") return analysis::latin_sampler();
+  if (name == "cmj") return analysis::cmj_sampler();
+  if (name == "mj-spaced") return analysis::mj_spaced_sampler();
   if (source.kind == Source::Kind::Builtin)
     throw UsageError("unknown sampler '" + name +
-                     "' (random, jittered, owen-sobol, pmj02, fpo, set:METHOD, prefix:METHOD[/ORDER], fpo-sampler, "
-                     "fpo-sampler:METHOD, NAME+strata, NAME+d4, NAME+baker)");
+                     "' (random, jittered, owen-sobol, pmj02, latin, cmj, mj-spaced, fpo, set:METHOD, "
+                     "prefix:METHOD[/ORDER], fpo-sampler, fpo-sampler:METHOD, NAME+strata, NAME+mj, NAME+owen, "
+                     "NAME+d4, NAME+baker)");
   if (!context.sets)  // names are being checked: a stand-in that serves nothing
-    return analysis::fpo_sets_sampler(name, std::make_shared<analysis::SetsBySpp>());
+    return analysis::stored_sets_sampler(name, std::make_shared<analysis::SetsBySpp>());
   if (source.kind == Source::Kind::Library) {
     try {
       return analysis::library_sampler(name, context.store_path, library_method(name, source, strata),
@@ -328,9 +389,12 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
     }
   }
   const auto it = context.sets->find(source.key());
-  return analysis::fpo_sets_sampler(
+  return analysis::stored_sets_sampler(
       name, it == context.sets->end() ? std::make_shared<analysis::SetsBySpp>() : it->second.sets,
-      strata != Strata::None ? analysis::SetRandomisation::Strata : analysis::SetRandomisation::Shift);
+      strata == Strata::MultiJitter ? analysis::SetRandomisation::MultiJitter
+      : strata == Strata::Owen      ? analysis::SetRandomisation::Owen
+      : strata != Strata::None      ? analysis::SetRandomisation::Strata
+                                    : analysis::SetRandomisation::Shift);
 }
 
 }  // namespace
@@ -390,9 +454,13 @@ int run_render_bench(const std::vector<std::string>& args) {
   std::uint32_t prefix_n = 0;
   for (const std::uint32_t spp : bench.spp) prefix_n = std::max(prefix_n, spp);
   if (options.has("prefix-n")) {
-    const std::uint64_t n = options.get_uint("prefix-n", 0);
-    if (n < 2 || n > 65536) throw UsageError("--prefix-n must be between 2 and 65536");
-    prefix_n = static_cast<std::uint32_t>(n);
+    if (options.get("prefix-n").value_or("") == "next") {
+      prefix_n = 0;  // per spp, the smallest stored n >= spp
+    } else {
+      const std::uint64_t n = options.get_uint("prefix-n", 0);
+      if (n < 2 || n > 65536) throw UsageError("--prefix-n must be next or between 2 and 65536");
+      prefix_n = static_cast<std::uint32_t>(n);
+    }
   }
 
   // Every name is checked before the store is opened (and upgraded).
@@ -406,7 +474,7 @@ int run_render_bench(const std::vector<std::string>& args) {
     make_sampler(name, context);
     if (source_of(base_sampler(name), fpo_method).kind == Source::Kind::Prefix)
       for (const std::uint32_t spp : bench.spp)
-        if (spp > prefix_n)
+        if (prefix_n != 0 && spp > prefix_n)
           throw UsageError(name + ": spp " + std::to_string(spp) + " is above --prefix-n " + std::to_string(prefix_n));
   }
 
