@@ -255,10 +255,13 @@ std::uint32_t owen_scramble_index(std::uint32_t c, int bits, std::uint64_t key) 
 // Owen-scrambled per axis (keys key(h, 6), key(h, 7)) and a fresh jitter
 // inside the 1/n x 1/n cell: every elementary interval is mapped onto one, so
 // each pixel's set is a net again, and every sample is uniform.
+// With `xor_shift` the indices get a random digital shift instead (c XOR a,
+// a uniform in [0, n) per axis): also a bijection of every level's dyadic
+// intervals, and one that moves whole blocks rigidly.
 class OwenNetSampler final : public RenderSampler {
  public:
-  OwenNetSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed)
-      : all_(std::move(all)), sets_(all_->at(spp)), spp_(spp), bits_(0), seed_(seed) {
+  OwenNetSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed, bool xor_shift)
+      : all_(std::move(all)), sets_(all_->at(spp)), spp_(spp), bits_(0), seed_(seed), xor_shift_(xor_shift) {
     while ((1u << bits_) < spp) ++bits_;
   }
   Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
@@ -268,19 +271,20 @@ class OwenNetSampler final : public RenderSampler {
     const double n = spp_;
     const auto cell = [&](double t) { return std::min<std::uint32_t>(static_cast<std::uint32_t>(t * n), spp_ - 1); };
     const std::uint64_t jitter = sampler_key(h, kJitterStream);
-    return {
-        wrap01((owen_scramble_index(cell(set[j].x), bits_, sampler_key(h, kColumnStream)) + hashed_unit(jitter, j, 0)) /
-               n),
-        wrap01((owen_scramble_index(cell(set[j].y), bits_, sampler_key(h, kRowStream)) + hashed_unit(jitter, j, 1)) /
-               n)};
+    return {wrap01((scramble(cell(set[j].x), sampler_key(h, kColumnStream)) + hashed_unit(jitter, j, 0)) / n),
+            wrap01((scramble(cell(set[j].y), sampler_key(h, kRowStream)) + hashed_unit(jitter, j, 1)) / n)};
   }
 
  private:
   std::shared_ptr<const SetsBySpp> all_;  // keeps sets_ alive
   const std::vector<PointList>& sets_;
   std::uint32_t spp_;
+  std::uint32_t scramble(std::uint32_t c, std::uint64_t key) const {
+    return xor_shift_ ? c ^ static_cast<std::uint32_t>(key & (spp_ - 1)) : owen_scramble_index(c, bits_, key);
+  }
   int bits_;
   std::uint64_t seed_;
+  bool xor_shift_;
 };
 
 // n = 2^k and every elementary interval of area 1/n (2^a x 2^(k-a) cells)
@@ -428,6 +432,7 @@ std::string refusal(const PointList& set, SetRandomisation randomisation) {
     case SetRandomisation::MultiJitter:
       return multi_jittered_cells(set).m ? "" : "is not multi-jittered (n-rooks and one point per sqrt(n) cell)";
     case SetRandomisation::Owen:
+    case SetRandomisation::DigitalShift:
       return is_base2_net(set) ? "" : "is not a base-2 (0,m,2)-net";
   }
   return "";
@@ -456,7 +461,9 @@ SamplerSpec stored_sets_sampler(const std::string& name, std::shared_ptr<const S
                 return std::make_unique<MultiJitterSampler>(std::move(cells), spp, seed);
               }
               case SetRandomisation::Owen:
-                return std::make_unique<OwenNetSampler>(sets, spp, seed);
+              case SetRandomisation::DigitalShift:
+                return std::make_unique<OwenNetSampler>(sets, spp, seed,
+                                                        randomisation == SetRandomisation::DigitalShift);
               case SetRandomisation::Shift:
                 break;
             }

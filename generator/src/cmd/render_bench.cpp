@@ -203,6 +203,7 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
   NAME+owen    set: and prefix: samplers over base-2 (0,m,2)-nets (e.g.
                set:fpo-net+owen): the 1/n column and row indices Owen-scrambled,
                fresh jitter
+  NAME+xor     the same nets with a random digital shift (XOR) of those indices
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
   NAME+baker   NAME with the baker's (tent) transform of each coordinate
 
@@ -255,7 +256,7 @@ bool has_suffix(const std::string& name, const std::string& suffix) {
 std::string base_sampler(std::string name) {
   for (bool trimmed = true; trimmed;) {
     trimmed = false;
-    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel", "+mj", "+owen"})
+    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel", "+mj", "+owen", "+xor"})
       if (has_suffix(name, suffix)) {
         name.resize(name.size() - std::string(suffix).size());
         trimmed = true;
@@ -322,7 +323,7 @@ struct SamplerContext {
 // +strata: the set samplers' whole-stratum randomisation, the library
 // sampler's FPO_STRATA_ALL; +strata-pixel: the library's FPO_STRATA_PIXEL;
 // +mj and +owen: the set samplers' multi-jittered and net randomisations.
-enum class Strata { None, All, Pixel, MultiJitter, Owen };
+enum class Strata { None, All, Pixel, MultiJitter, Owen, DigitalShift };
 
 // The stored method a library row asks for: fpo-sampler with a strata option
 // leaves it to the library (its n-rooks default), as a renderer setting only
@@ -345,7 +346,8 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   for (const auto& [suffix, mode] : {std::pair<std::string, Strata>{"+strata", Strata::All},
                                      {"+strata-pixel", Strata::Pixel},
                                      {"+mj", Strata::MultiJitter},
-                                     {"+owen", Strata::Owen}})
+                                     {"+owen", Strata::Owen},
+                                     {"+xor", Strata::DigitalShift}})
     if (has_suffix(name, suffix)) {
       if (strata != Strata::None) throw UsageError("'" + name + "' asks for strata twice");
       analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - suffix.size()), context, mode);
@@ -359,8 +361,9 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   if (strata == Strata::Pixel && source.kind != Source::Kind::Library)
     throw UsageError("+strata-pixel applies to fpo-sampler samplers (the library's FPO_STRATA_PIXEL), not to '" + name +
                      "'");
-  if ((strata == Strata::MultiJitter || strata == Strata::Owen) && source.kind == Source::Kind::Library)
-    throw UsageError("+mj and +owen apply to set:METHOD and prefix:METHOD samplers, not to '" + name + "'");
+  if ((strata == Strata::MultiJitter || strata == Strata::Owen || strata == Strata::DigitalShift) &&
+      source.kind == Source::Kind::Library)
+    throw UsageError("+mj, +owen and +xor apply to set:METHOD and prefix:METHOD samplers, not to '" + name + "'");
   if (strata != Strata::None && source.kind == Source::Kind::Library && !analysis::library_has_strata())
     throw UsageError("'" + name + "': this fpo_runtime's sampler has no strata option");
   if (name == "random") return analysis::random_sampler();
@@ -371,10 +374,11 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   if (name == "cmj") return analysis::cmj_sampler();
   if (name == "mj-spaced") return analysis::mj_spaced_sampler();
   if (source.kind == Source::Kind::Builtin)
-    throw UsageError("unknown sampler '" + name +
-                     "' (random, jittered, owen-sobol, pmj02, latin, cmj, mj-spaced, fpo, set:METHOD, "
-                     "prefix:METHOD[/ORDER], fpo-sampler, fpo-sampler:METHOD, NAME+strata, NAME+mj, NAME+owen, "
-                     "NAME+d4, NAME+baker)");
+    throw UsageError(
+        "unknown sampler '" + name +
+        "' (random, jittered, owen-sobol, pmj02, latin, cmj, mj-spaced, fpo, set:METHOD, "
+        "prefix:METHOD[/ORDER], fpo-sampler, fpo-sampler:METHOD, NAME+strata, NAME+mj, NAME+owen, NAME+xor, "
+        "NAME+d4, NAME+baker)");
   if (!context.sets)  // names are being checked: a stand-in that serves nothing
     return analysis::stored_sets_sampler(name, std::make_shared<analysis::SetsBySpp>());
   if (source.kind == Source::Kind::Library) {
@@ -391,10 +395,11 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   const auto it = context.sets->find(source.key());
   return analysis::stored_sets_sampler(
       name, it == context.sets->end() ? std::make_shared<analysis::SetsBySpp>() : it->second.sets,
-      strata == Strata::MultiJitter ? analysis::SetRandomisation::MultiJitter
-      : strata == Strata::Owen      ? analysis::SetRandomisation::Owen
-      : strata != Strata::None      ? analysis::SetRandomisation::Strata
-                                    : analysis::SetRandomisation::Shift);
+      strata == Strata::MultiJitter    ? analysis::SetRandomisation::MultiJitter
+      : strata == Strata::Owen         ? analysis::SetRandomisation::Owen
+      : strata == Strata::DigitalShift ? analysis::SetRandomisation::DigitalShift
+      : strata != Strata::None         ? analysis::SetRandomisation::Strata
+                                       : analysis::SetRandomisation::Shift);
 }
 
 }  // namespace
