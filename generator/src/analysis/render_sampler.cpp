@@ -432,8 +432,9 @@ std::string refusal(const PointList& set, SetRandomisation randomisation) {
     case SetRandomisation::MultiJitter:
       return multi_jittered_cells(set).m ? "" : "is not multi-jittered (n-rooks and one point per sqrt(n) cell)";
     case SetRandomisation::Owen:
-    case SetRandomisation::DigitalShift:
       return is_base2_net(set) ? "" : "is not a base-2 (0,m,2)-net";
+    case SetRandomisation::DigitalShift:  // a bijection of the 1/n columns: keeps n-rooks, and nets
+      return (set.size() & (set.size() - 1)) == 0 && is_n_rooks(set) ? "" : "is not n-rooks with n a power of two";
   }
   return "";
 }

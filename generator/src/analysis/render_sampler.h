@@ -118,8 +118,11 @@ using SetsBySpp = std::map<std::uint32_t, std::vector<PointList>>;
 //           indices Owen-scrambled (nested uniform scrambling of their k
 //           bits, keys key(h, 6), key(h, 7)), a fresh offset inside the cell:
 //           a net again, every sample uniform.
-//   DigitalShift  for the same nets: the indices XORed with a uniform
+//   DigitalShift  for n-rooks sets with n a power of two (nets among
+//           them): the 1/n column and row indices XORed with a uniform
 //           a in [0, n) per axis (a random digital shift), a fresh offset.
+//           A bijection of the columns (n-rooks kept) that maps every
+//           dyadic interval onto one (nets kept); every sample uniform.
 enum class SetRandomisation { Shift, Strata, MultiJitter, Owen, DigitalShift };
 SamplerSpec stored_sets_sampler(const std::string& name, std::shared_ptr<const SetsBySpp> sets,
                                 SetRandomisation randomisation = SetRandomisation::Shift);

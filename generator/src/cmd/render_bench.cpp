@@ -203,7 +203,8 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
   NAME+owen    set: and prefix: samplers over base-2 (0,m,2)-nets (e.g.
                set:fpo-net+owen): the 1/n column and row indices Owen-scrambled,
                fresh jitter
-  NAME+xor     the same nets with a random digital shift (XOR) of those indices
+  NAME+xor     n-rooks sets with n a power of two (nets among them): a
+               random digital shift (XOR) of the 1/n column and row indices
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
   NAME+baker   NAME with the baker's (tent) transform of each coordinate
 
