@@ -370,6 +370,9 @@ TEST(RenderSamplers, RefuseWhatTheyCannotServe) {
   EXPECT_THROW(stored_sets_sampler("n-rooks+owen", n_rooks_sets(), SetRandomisation::Owen).make(16, 0),
                std::invalid_argument);
   EXPECT_THROW(mj_spaced_sampler().make(8, 0), std::invalid_argument);
+  EXPECT_THROW(stored_sets_sampler("set:fpo-global+xor", sets, SetRandomisation::DigitalShift).make(16, 0),
+               std::invalid_argument);
+  EXPECT_NO_THROW(stored_sets_sampler("n-rooks+xor", n_rooks_sets(), SetRandomisation::DigitalShift).make(16, 0));
   EXPECT_THROW(make_render_integrand("teapot", 8, 0), std::invalid_argument);
   EXPECT_THROW(make_render_integrand("smooth", 0, 0), std::invalid_argument);
   std::vector<std::unique_ptr<RenderIntegrand>> fs;

@@ -254,6 +254,7 @@ TEST_F(RenderBenchCli, PrefixRowsTakeTheFirstSamplesOfANestedOrder) {
   for (const char* bad : {"--spp 16 --prefix-n 4 --samplers prefix:fpo",  // spp above n
                           "--spp 16 --samplers set:fpo+owen",             // not a net
                           "--spp 16 --samplers set:fpo+mj",               // not multi-jittered
+                          "--spp 16 --samplers set:fpo+xor",              // not n-rooks
                           "--spp 16 --samplers cmj+mj",                   // not a set sampler
                           "--spp 16 --samplers prefix:fpo/teapot", "--spp 16 --samplers prefix:",
                           "--spp 16 --samplers prefix:fpo/halving",  // no halving order stored
