@@ -403,6 +403,16 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
                                        : analysis::SetRandomisation::Shift);
 }
 
+// --prefix-n: the n of the prefix: rows' sets; 0 for next (per spp the
+// smallest stored n >= spp); by default the largest spp.
+std::uint32_t parse_prefix_n(const Options& options, const std::vector<std::uint32_t>& spps) {
+  if (!options.has("prefix-n")) return spps.empty() ? 0 : *std::max_element(spps.begin(), spps.end());
+  if (options.get("prefix-n").value_or("") == "next") return 0;
+  const std::uint64_t n = options.get_uint("prefix-n", 0);
+  if (n < 2 || n > 65536) throw UsageError("--prefix-n must be next or between 2 and 65536");
+  return static_cast<std::uint32_t>(n);
+}
+
 }  // namespace
 
 int run_render_bench(const std::vector<std::string>& args) {
@@ -457,17 +467,7 @@ int run_render_bench(const std::vector<std::string>& args) {
         if (side * side != spp) throw UsageError("jittered needs square spp, not " + std::to_string(spp));
       }
 
-  std::uint32_t prefix_n = 0;
-  for (const std::uint32_t spp : bench.spp) prefix_n = std::max(prefix_n, spp);
-  if (options.has("prefix-n")) {
-    if (options.get("prefix-n").value_or("") == "next") {
-      prefix_n = 0;  // per spp, the smallest stored n >= spp
-    } else {
-      const std::uint64_t n = options.get_uint("prefix-n", 0);
-      if (n < 2 || n > 65536) throw UsageError("--prefix-n must be next or between 2 and 65536");
-      prefix_n = static_cast<std::uint32_t>(n);
-    }
-  }
+  const std::uint32_t prefix_n = parse_prefix_n(options, bench.spp);
 
   // Every name is checked before the store is opened (and upgraded).
   SamplerContext context;
