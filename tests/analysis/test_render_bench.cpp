@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fpo/fpo.hpp>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -435,6 +436,34 @@ TEST(CornellLight, ReferenceMatchesBruteForce) {
     EXPECT_NEAR(mean, f->reference(pixel), 5 * se + 1e-12) << "pixel " << pixel;
     EXPECT_LT(se, 1e-3) << "pixel " << pixel;
   }
+}
+
+// Kensler's correlation: the fine x offset of a sample depends only on its
+// coarse row and the fine y offset only on its coarse column (one row and
+// one column permutation per pixel and dimension); an spp that is not a
+// square uses m x (spp / m) cells.
+TEST(RenderSamplers, CmjSharesOnePermutationPerAxis) {
+  const auto sampler = cmj_sampler().make(16, 2);
+  for (std::uint32_t dim = 0; dim < 2; ++dim) {
+    std::map<int, std::set<int>> x_offsets_of_row, y_offsets_of_column;
+    for (std::uint32_t i = 0; i < 16; ++i) {
+      const Point2 p = sampler->sample(3, 4, dim, i);
+      const int column = static_cast<int>(p.x * 4), row = static_cast<int>(p.y * 4);
+      x_offsets_of_row[row].insert(static_cast<int>(p.x * 16) % 4);
+      y_offsets_of_column[column].insert(static_cast<int>(p.y * 16) % 4);
+    }
+    for (const auto& [row, offsets] : x_offsets_of_row) EXPECT_EQ(offsets.size(), 1u) << row;
+    for (const auto& [column, offsets] : y_offsets_of_column) EXPECT_EQ(offsets.size(), 1u) << column;
+  }
+  const auto twelve = cmj_sampler().make(12, 0);  // 3 x 4 cells, and 12-rooks
+  std::set<int> cells, columns;
+  for (std::uint32_t i = 0; i < 12; ++i) {
+    const Point2 p = twelve->sample(1, 1, 0, i);
+    cells.insert(static_cast<int>(p.x * 3) * 4 + static_cast<int>(p.y * 4));
+    columns.insert(static_cast<int>(p.x * 12));
+  }
+  EXPECT_EQ(cells.size(), 12u);
+  EXPECT_EQ(columns.size(), 12u);
 }
 
 // The spaced multi-jittered sets keep the structure and spread their points
