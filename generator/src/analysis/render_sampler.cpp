@@ -257,11 +257,21 @@ std::uint32_t owen_scramble_index(std::uint32_t c, int bits, std::uint64_t key) 
 // each pixel's set is a net again, and every sample is uniform.
 // With `xor_shift` the indices get a random digital shift instead (c XOR a,
 // a uniform in [0, n) per axis): also a bijection of every level's dyadic
-// intervals, and one that moves whole blocks rigidly.
+// intervals, and one that moves whole blocks rigidly. With `wrap_offsets`
+// the offset inside the cell is the point's own, shifted by one uniform w per
+// (pixel, dimension, axis) and wrapped inside the cell (frac(frac(t n) + w)),
+// as the library's stratum-keeping shift treats offsets.
 class OwenNetSampler final : public RenderSampler {
  public:
-  OwenNetSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed, bool xor_shift)
-      : all_(std::move(all)), sets_(all_->at(spp)), spp_(spp), bits_(0), seed_(seed), xor_shift_(xor_shift) {
+  OwenNetSampler(std::shared_ptr<const SetsBySpp> all, std::uint32_t spp, std::uint64_t seed, bool xor_shift,
+                 bool wrap_offsets)
+      : all_(std::move(all)),
+        sets_(all_->at(spp)),
+        spp_(spp),
+        bits_(0),
+        seed_(seed),
+        xor_shift_(xor_shift),
+        wrap_offsets_(wrap_offsets) {
     while ((1u << bits_) < spp) ++bits_;
   }
   Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
@@ -271,8 +281,13 @@ class OwenNetSampler final : public RenderSampler {
     const double n = spp_;
     const auto cell = [&](double t) { return std::min<std::uint32_t>(static_cast<std::uint32_t>(t * n), spp_ - 1); };
     const std::uint64_t jitter = sampler_key(h, kJitterStream);
-    return {wrap01((scramble(cell(set[j].x), sampler_key(h, kColumnStream)) + hashed_unit(jitter, j, 0)) / n),
-            wrap01((scramble(cell(set[j].y), sampler_key(h, kRowStream)) + hashed_unit(jitter, j, 1)) / n)};
+    const auto offset = [&](double t, std::uint32_t axis) {
+      if (!wrap_offsets_) return hashed_unit(jitter, j, axis);
+      const double own = t * n - std::floor(t * n), shifted = own + hashed_unit(jitter, 0, 2 + axis);
+      return std::min(shifted < 1 ? shifted : shifted - 1, kOneMinusEpsilon);
+    };
+    return {wrap01((scramble(cell(set[j].x), sampler_key(h, kColumnStream)) + offset(set[j].x, 0)) / n),
+            wrap01((scramble(cell(set[j].y), sampler_key(h, kRowStream)) + offset(set[j].y, 1)) / n)};
   }
 
  private:
@@ -284,7 +299,7 @@ class OwenNetSampler final : public RenderSampler {
   }
   int bits_;
   std::uint64_t seed_;
-  bool xor_shift_;
+  bool xor_shift_, wrap_offsets_;
 };
 
 // n = 2^k and every elementary interval of area 1/n (2^a x 2^(k-a) cells)
@@ -433,7 +448,8 @@ std::string refusal(const PointList& set, SetRandomisation randomisation) {
       return multi_jittered_cells(set).m ? "" : "is not multi-jittered (n-rooks and one point per sqrt(n) cell)";
     case SetRandomisation::Owen:
       return is_base2_net(set) ? "" : "is not a base-2 (0,m,2)-net";
-    case SetRandomisation::DigitalShift:  // a bijection of the 1/n columns: keeps n-rooks, and nets
+    case SetRandomisation::DigitalShift:
+    case SetRandomisation::DigitalShiftWrap:  // a bijection of the 1/n columns: keeps n-rooks, and nets
       return (set.size() & (set.size() - 1)) == 0 && is_n_rooks(set) ? "" : "is not n-rooks with n a power of two";
   }
   return "";
@@ -463,8 +479,9 @@ SamplerSpec stored_sets_sampler(const std::string& name, std::shared_ptr<const S
               }
               case SetRandomisation::Owen:
               case SetRandomisation::DigitalShift:
-                return std::make_unique<OwenNetSampler>(sets, spp, seed,
-                                                        randomisation == SetRandomisation::DigitalShift);
+              case SetRandomisation::DigitalShiftWrap:
+                return std::make_unique<OwenNetSampler>(sets, spp, seed, randomisation != SetRandomisation::Owen,
+                                                        randomisation == SetRandomisation::DigitalShiftWrap);
               case SetRandomisation::Shift:
                 break;
             }

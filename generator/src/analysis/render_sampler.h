@@ -123,7 +123,11 @@ using SetsBySpp = std::map<std::uint32_t, std::vector<PointList>>;
 //           a in [0, n) per axis (a random digital shift), a fresh offset.
 //           A bijection of the columns (n-rooks kept) that maps every
 //           dyadic interval onto one (nets kept); every sample uniform.
-enum class SetRandomisation { Shift, Strata, MultiJitter, Owen, DigitalShift };
+//   DigitalShiftWrap  the same XOR, but the offset inside the 1/n cell is
+//           the point's own shifted by one uniform w per (pixel, dimension,
+//           axis) and wrapped inside the cell, as the library's
+//           stratum-keeping shift does.
+enum class SetRandomisation { Shift, Strata, MultiJitter, Owen, DigitalShift, DigitalShiftWrap };
 SamplerSpec stored_sets_sampler(const std::string& name, std::shared_ptr<const SetsBySpp> sets,
                                 SetRandomisation randomisation = SetRandomisation::Shift);
 

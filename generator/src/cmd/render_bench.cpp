@@ -205,6 +205,9 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
                fresh jitter
   NAME+xor     n-rooks sets with n a power of two (nets among them): a
                random digital shift (XOR) of the 1/n column and row indices
+  NAME+xor-wrap  the same XOR, each point keeping its offset inside its cell
+               shifted by one uniform per pixel and axis, wrapped inside the
+               cell (as the library's strata option treats offsets)
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
   NAME+baker   NAME with the baker's (tent) transform of each coordinate
 
@@ -257,7 +260,7 @@ bool has_suffix(const std::string& name, const std::string& suffix) {
 std::string base_sampler(std::string name) {
   for (bool trimmed = true; trimmed;) {
     trimmed = false;
-    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel", "+mj", "+owen", "+xor"})
+    for (const char* suffix : {"+d4", "+baker", "+strata", "+strata-pixel", "+mj", "+owen", "+xor", "+xor-wrap"})
       if (has_suffix(name, suffix)) {
         name.resize(name.size() - std::string(suffix).size());
         trimmed = true;
@@ -324,7 +327,7 @@ struct SamplerContext {
 // +strata: the set samplers' whole-stratum randomisation, the library
 // sampler's FPO_STRATA_ALL; +strata-pixel: the library's FPO_STRATA_PIXEL;
 // +mj and +owen: the set samplers' multi-jittered and net randomisations.
-enum class Strata { None, All, Pixel, MultiJitter, Owen, DigitalShift };
+enum class Strata { None, All, Pixel, MultiJitter, Owen, DigitalShift, DigitalShiftWrap };
 
 // The stored method a library row asks for: fpo-sampler with a strata option
 // leaves it to the library (its n-rooks default), as a renderer setting only
@@ -348,7 +351,8 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
                                      {"+strata-pixel", Strata::Pixel},
                                      {"+mj", Strata::MultiJitter},
                                      {"+owen", Strata::Owen},
-                                     {"+xor", Strata::DigitalShift}})
+                                     {"+xor", Strata::DigitalShift},
+                                     {"+xor-wrap", Strata::DigitalShiftWrap}})
     if (has_suffix(name, suffix)) {
       if (strata != Strata::None) throw UsageError("'" + name + "' asks for strata twice");
       analysis::SamplerSpec spec = make_sampler(name.substr(0, name.size() - suffix.size()), context, mode);
@@ -362,7 +366,8 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   if (strata == Strata::Pixel && source.kind != Source::Kind::Library)
     throw UsageError("+strata-pixel applies to fpo-sampler samplers (the library's FPO_STRATA_PIXEL), not to '" + name +
                      "'");
-  if ((strata == Strata::MultiJitter || strata == Strata::Owen || strata == Strata::DigitalShift) &&
+  if ((strata == Strata::MultiJitter || strata == Strata::Owen || strata == Strata::DigitalShift ||
+       strata == Strata::DigitalShiftWrap) &&
       source.kind == Source::Kind::Library)
     throw UsageError("+mj, +owen and +xor apply to set:METHOD and prefix:METHOD samplers, not to '" + name + "'");
   if (strata != Strata::None && source.kind == Source::Kind::Library && !analysis::library_has_strata())
@@ -396,11 +401,12 @@ analysis::SamplerSpec make_sampler(const std::string& name, const SamplerContext
   const auto it = context.sets->find(source.key());
   return analysis::stored_sets_sampler(
       name, it == context.sets->end() ? std::make_shared<analysis::SetsBySpp>() : it->second.sets,
-      strata == Strata::MultiJitter    ? analysis::SetRandomisation::MultiJitter
-      : strata == Strata::Owen         ? analysis::SetRandomisation::Owen
-      : strata == Strata::DigitalShift ? analysis::SetRandomisation::DigitalShift
-      : strata != Strata::None         ? analysis::SetRandomisation::Strata
-                                       : analysis::SetRandomisation::Shift);
+      strata == Strata::MultiJitter        ? analysis::SetRandomisation::MultiJitter
+      : strata == Strata::Owen             ? analysis::SetRandomisation::Owen
+      : strata == Strata::DigitalShift     ? analysis::SetRandomisation::DigitalShift
+      : strata == Strata::DigitalShiftWrap ? analysis::SetRandomisation::DigitalShiftWrap
+      : strata != Strata::None             ? analysis::SetRandomisation::Strata
+                                           : analysis::SetRandomisation::Shift);
 }
 
 // --prefix-n: the n of the prefix: rows' sets; 0 for next (per spp the
