@@ -214,7 +214,8 @@ std::vector<SamplerSpec> all_samplers(const std::shared_ptr<const SetsBySpp>& se
           mj_spaced_sampler(2),
           stored_sets_sampler("mj+mj", mj_sets(), SetRandomisation::MultiJitter),
           stored_sets_sampler("net+owen", net_sets(), SetRandomisation::Owen),
-          stored_sets_sampler("net+xor", net_sets(), SetRandomisation::DigitalShift)};
+          stored_sets_sampler("net+xor", net_sets(), SetRandomisation::DigitalShift),
+          stored_sets_sampler("net+xor-wrap", net_sets(), SetRandomisation::DigitalShiftWrap)};
 }
 
 #ifdef FPO_STRATA_ALL
@@ -310,7 +311,7 @@ TEST(RenderSamplers, SamplesLieInTheUnitSquareAndJitteredIsStratified) {
         EXPECT_EQ(cells.size(), 16u);
       }
       if (spec.name == "cmj" || spec.name == "mj-spaced" || spec.name == "mj+mj" || spec.name == "net+owen" ||
-          spec.name == "net+xor" || spec.name == "latin") {
+          spec.name == "net+xor" || spec.name == "net+xor-wrap" || spec.name == "latin") {
         std::vector<Point2> pattern;
         for (std::uint32_t i = 0; i < 16; ++i) pattern.push_back(sampler->sample(5, 7, dim, i));
         const Occupancy o = occupancy(pattern, 4);
@@ -319,7 +320,7 @@ TEST(RenderSamplers, SamplesLieInTheUnitSquareAndJitteredIsStratified) {
         if (spec.name != "latin") {
           EXPECT_EQ(o.cells.size(), 16u) << spec.name;  // multi-jittered
         }
-        if (spec.name == "net+owen" || spec.name == "net+xor")  // and the 1/2 x 1/8 and 1/8 x 1/2 intervals of a net
+        if (spec.name.rfind("net+", 0) == 0)  // and the 1/2 x 1/8 and 1/8 x 1/2 intervals of a net
           for (int a : {1, 3}) {
             std::set<int> intervals;
             for (const Point2& q : pattern)
