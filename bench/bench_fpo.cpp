@@ -110,7 +110,7 @@ BENCHMARK(BM_PassStrips)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// The tiled engine that optimize() uses below kTiledEngineBelowN points.
+// The tiled engine that optimize() uses below kSmallNEngineBelowN points.
 void BM_PassTiled(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
   TiledFarthestPointOptimizer optimizer(uniform_random_points(n, 0));
@@ -127,7 +127,7 @@ void BM_PassTiled(benchmark::State& state) {
 }
 BENCHMARK(BM_PassTiled)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecond);
 
-// The small-n engine that optimize() uses below kTiledEngineBelowN points: the
+// The small-n engine that optimize() uses below kSmallNEngineBelowN points: the
 // flat triangulation where every circle is below radius 1/4, else the tiled engine.
 void BM_PassSmallN(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));

@@ -104,14 +104,19 @@ TEST(SmallNEngine, MakesTheTiledEnginesMoves) {
 }
 
 // From n = 128 the default variant runs on the small-n engine
-// (uses_small_n_engine): it starts on the flat triangulation and makes
+// (choose_engine): it starts on the flat triangulation and makes
 // FpoEngine's moves bit for bit, so the sets are those of before.
 TEST(SmallNEngine, MakesFpoEnginesMovesFrom128To256) {
-  EXPECT_TRUE(uses_small_n_engine(256, Variant::Global));
-  EXPECT_FALSE(uses_small_n_engine(257, Variant::Global));
-  EXPECT_FALSE(uses_small_n_engine(128, Variant::Local));
-  EXPECT_FALSE(uses_small_n_engine(200, Variant::Hybrid));
-  EXPECT_TRUE(uses_small_n_engine(127, Variant::Local));
+  auto engine_for = [](std::size_t n, Variant variant) {
+    OptimizeOptions options;
+    options.variant = variant;
+    return choose_engine(n, options);
+  };
+  EXPECT_EQ(engine_for(256, Variant::Global), Engine::SmallN);
+  EXPECT_EQ(engine_for(257, Variant::Global), Engine::Fpo);
+  EXPECT_EQ(engine_for(128, Variant::Local), Engine::Fpo);
+  EXPECT_EQ(engine_for(200, Variant::Hybrid), Engine::Fpo);
+  EXPECT_EQ(engine_for(127, Variant::Local), Engine::SmallN);
   for (const std::uint32_t n : {128u, 161u, 200u, 256u})
     for (std::uint64_t seed = 0; seed < 2; ++seed) {
       const PointList start = uniform_random_points(n, seed);
@@ -189,7 +194,7 @@ TEST(SmallNEngine, FlatRefusesLargeCirclesWithoutChange) {
   ASSERT_EQ(flat.check_invariants(), "");
   ASSERT_GE(flat.largest_radius2_bound(), FlatOptimizer::kSmallCircleLimit2);
   const PointList before = flat.points();
-  EXPECT_THROW(flat.move_point(0), FlatOptimizer::LeavesOneSheet);
+  EXPECT_THROW(flat.move_point(0), FlatOptimizer::LeavesValidity);
   EXPECT_EQ(flat.points(), before);
   EXPECT_EQ(flat.check_invariants(), "");
   EXPECT_THROW(FlatOptimizer(tiled.points(), faces, SearchScope::Local, TorusTriangulation::Validity::SmallCircles),

@@ -16,13 +16,6 @@ namespace {
 
 constexpr double kEps = 1e-12;  // relative gain below which a move is noise
 
-double torus_d2(const Point2& p, const Point2& q) {
-  double dx = std::fabs(p.x - q.x), dy = std::fabs(p.y - q.y);
-  dx = std::min(dx, 1 - dx);
-  dy = std::min(dy, 1 - dy);
-  return dx * dx + dy * dy;
-}
-
 // Point positions in a bucket grid with moves, for exact nearest-neighbour
 // distances of single points.
 class MovableGrid {
@@ -54,7 +47,7 @@ class MovableGrid {
     double best = std::numeric_limits<double>::infinity();
     auto scan = [&](int x, int y) {
       for (const std::uint32_t j : buckets_[static_cast<std::size_t>(wrap(y)) * cells_ + wrap(x)])
-        if (j != i) best = std::min(best, torus_d2(q, points_[j]));
+        if (j != i) best = std::min(best, torus_distance2(q, points_[j]));
     };
     for (int r = 0;; ++r) {
       if (2 * r + 1 >= cells_) {  // the ring would wrap onto itself: scan all

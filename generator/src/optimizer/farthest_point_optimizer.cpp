@@ -11,29 +11,16 @@
 #include <utility>
 #include <vector>
 
+#include "optimizer/circle_queue.h"
 #include "optimizer/move_rule.h"
+#include "optimizer/stamped_faces.h"
 #include "torus/cgal_periodic.h"
+#include "torus/spatial_order.h"
 #include "triangulation/torus_geometry.h"
 #include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
 namespace {
-
-// A face base with a stamp that names one incarnation of a face. CGAL's
-// remove() recycles the faces of a low-degree vertex in place, so a face
-// handle alone does not identify a triangle; a stamp renewed whenever a face's
-// vertices may have changed does.
-template <class Gt, class Fb>
-class StampedFaceBase : public Fb {
- public:
-  template <class Tds2>
-  struct Rebind_TDS {
-    using Fb2 = typename Fb::template Rebind_TDS<Tds2>::Other;
-    using Other = StampedFaceBase<Gt, Fb2>;
-  };
-  using Fb::Fb;
-  std::uint64_t stamp = 0;  // 0: never stamped (a face CGAL just created)
-};
 
 using FaceBase = StampedFaceBase<cgal::Traits, cgal::PlainFaceBase>;
 using Triangulation = cgal::PeriodicDelaunay<FaceBase>;
@@ -41,36 +28,15 @@ using Vertex_handle = Triangulation::Vertex_handle;
 using Face_handle = Triangulation::Face_handle;
 using CgalPoint = Triangulation::Point;
 
-// Stamps are counters far below 2^62; the top values mark faces during a
-// hole flood (collect_hole).
-constexpr std::uint64_t kOuterFlag = 1ULL << 63;
-constexpr std::uint64_t kInHole = kOuterFlag - 1;
-
 // Start points inserted before the Morton-ordered rest (see Impl::Impl).
 constexpr std::size_t kSpreadBatch = 128;
 
-// A 2x16-bit Morton key: inserting in this order keeps each locate walk short.
+// The Morton key of a point of [0,1)^2 on the 2^16 x 2^16 grid.
 std::uint32_t morton_key(const Point2& p) {
-  auto spread = [](std::uint32_t v) {
-    v &= 0xffff;
-    v = (v | (v << 8)) & 0x00ff00ff;
-    v = (v | (v << 4)) & 0x0f0f0f0f;
-    v = (v | (v << 2)) & 0x33333333;
-    v = (v | (v << 1)) & 0x55555555;
-    return v;
-  };
-  const auto qx = static_cast<std::uint32_t>(p.x * 65536.0);
-  const auto qy = static_cast<std::uint32_t>(p.y * 65536.0);
-  return spread(qx) | (spread(qy) << 1);
+  return morton_code(static_cast<std::uint32_t>(p.x * 65536.0), static_cast<std::uint32_t>(p.y * 65536.0));
 }
 
-// One entry of the circle queue: valid while its face is alive and
-// carries the same stamp.
-struct QueueEntry {
-  double radius2;
-  std::uint64_t stamp;
-  Face_handle face;
-};
+using QueueEntry = CircleEntry<Face_handle>;
 
 }  // namespace
 
@@ -79,16 +45,12 @@ struct FarthestPointOptimizer::Impl {
   PointList points;
   std::vector<Vertex_handle> vertex_of;  // point index -> its vertex
   SearchScope scope;
-  std::vector<QueueEntry> queue;  // Global scope only
+  CircleQueue<Face_handle> queue;  // Global scope only
   std::uint64_t next_stamp = 1;
   OptimizerCounters counters;
 
   // Scratch for one move: the faces around the hole, then the hole's faces.
-  struct BoundaryEdge {
-    Face_handle outer;  // a face outside the hole; survives the removal
-    int index;          // its edge on the hole boundary
-  };
-  std::vector<BoundaryEdge> boundary;
+  std::vector<HoleBoundaryEdge<Face_handle>> boundary;
   std::vector<Face_handle> hole;
 
   Impl(const PointList& start, SearchScope search_scope);
@@ -182,8 +144,7 @@ bool FarthestPointOptimizer::Impl::is_live(const QueueEntry& c) const {
 
 void FarthestPointOptimizer::Impl::stamp_and_queue(Face_handle f) {
   f->stamp = next_stamp++;
-  queue.push_back({face_circle(f).radius2, f->stamp, f});
-  std::push_heap(queue.begin(), queue.end(), QueueOrder());
+  queue.push(face_circle(f).radius2, f->stamp, f);
 }
 
 void FarthestPointOptimizer::Impl::rebuild_queue() {
@@ -191,24 +152,14 @@ void FarthestPointOptimizer::Impl::rebuild_queue() {
   queue.clear();
   for (auto f = triangulation.faces_begin(); f != triangulation.faces_end(); ++f) {
     f->stamp = next_stamp++;
-    queue.push_back({face_circle(f).radius2, f->stamp, f});
+    queue.add(face_circle(f).radius2, f->stamp, f);
   }
-  std::make_heap(queue.begin(), queue.end(), QueueOrder());
+  queue.heapify();
 }
 
 const QueueEntry& FarthestPointOptimizer::Impl::largest_queued_circle() {
-  // Dead entries pile up; compact when they outnumber the live ones 3:1.
-  if (queue.size() > 4 * triangulation.tds().number_of_faces() + 1024) {
-    queue.erase(std::remove_if(queue.begin(), queue.end(), [&](const QueueEntry& c) { return !is_live(c); }),
-                queue.end());
-    std::make_heap(queue.begin(), queue.end(), QueueOrder());
-  }
-  while (!is_live(queue.front())) {
-    std::pop_heap(queue.begin(), queue.end(), QueueOrder());
-    queue.pop_back();
-    ++counters.stale_pops;
-  }
-  return queue.front();
+  // A triangulation always has a live face.
+  return *queue.top([&](const QueueEntry& c) { return is_live(c); }, counters.stale_pops);
 }
 
 void FarthestPointOptimizer::Impl::refresh_vertex_table() {
@@ -237,30 +188,12 @@ double FarthestPointOptimizer::Impl::squared_mindist_and_hole_boundary(Vertex_ha
   do {
     const int i = face->index(v);
     best = std::min(best, edge_length2(face, i, Triangulation::ccw(i)));
-    const Face_handle outer = face->neighbor(i);
-    boundary.push_back({outer, outer->index(Face_handle(face))});
+    boundary.push_back(boundary_edge(Face_handle(face), i));
   } while (++face != done);
   return best;
 }
 
-void FarthestPointOptimizer::Impl::collect_hole() {
-  // Flood the faces that replaced the star, starting across each boundary
-  // edge and never crossing back out. Among them are any faces remove()
-  // recycled in place. Outer faces are flagged for the flood by a high stamp
-  // bit (restored below); hole faces by a sentinel stamp (renewed when queued).
-  for (const BoundaryEdge& edge : boundary) edge.outer->stamp |= kOuterFlag;
-  hole.clear();
-  auto add = [&](Face_handle f) {
-    if ((f->stamp & kOuterFlag) == 0 && f->stamp != kInHole) {
-      f->stamp = kInHole;
-      hole.push_back(f);
-    }
-  };
-  for (const BoundaryEdge& edge : boundary) add(edge.outer->neighbor(edge.index));
-  for (std::size_t i = 0; i < hole.size(); ++i)
-    for (int e = 0; e < 3; ++e) add(hole[i]->neighbor(e));
-  for (const BoundaryEdge& edge : boundary) edge.outer->stamp &= ~kOuterFlag;
-}
+void FarthestPointOptimizer::Impl::collect_hole() { flood_hole(boundary, hole); }
 
 Face_handle FarthestPointOptimizer::Impl::largest_face(const std::vector<Face_handle>& faces, double& radius2) const {
   Face_handle best = faces.front();
@@ -392,8 +325,7 @@ void FarthestPointOptimizer::set_scope(SearchScope scope) {
   if (scope == SearchScope::Global) {
     impl_->rebuild_queue();
   } else {
-    impl_->queue.clear();
-    impl_->queue.shrink_to_fit();
+    impl_->queue.release();
   }
 }
 
@@ -434,16 +366,7 @@ EdgeMindists FarthestPointOptimizer::edge_mindists() const {
       local2[c[j].id] = std::min(local2[c[j].id], d2);
     }
   }
-  EdgeMindists result;
-  result.d_min = std::numeric_limits<double>::infinity();
-  double sum = 0;
-  for (const double d2 : local2) {
-    const double d = std::sqrt(d2);
-    result.d_min = std::min(result.d_min, d);
-    sum += d;
-  }
-  result.d_avg = sum / static_cast<double>(local2.size());
-  return result;
+  return EdgeMindists::from_squared(local2);
 }
 
 bool FarthestPointOptimizer::export_faces(std::vector<TorusFace>& faces) const {
@@ -490,7 +413,7 @@ std::string FarthestPointOptimizer::check_invariants() const {
     largest = std::max(largest, m.face_circle(f).radius2);
   // The queue's top live entry must be the largest circle, found by brute force.
   double top = -1;
-  for (const QueueEntry& c : m.queue)
+  for (const QueueEntry& c : m.queue.entries())
     if (m.is_live(c)) top = std::max(top, c.radius2);
   if (top != largest) {
     failure << "queue top radius^2 " << top << " differs from the largest circle " << largest;

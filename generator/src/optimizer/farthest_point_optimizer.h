@@ -2,7 +2,6 @@
 // Farthest-point optimization on the unit torus (Schlömer, Heck, Deussen 2011)
 // on CGAL's periodic Delaunay triangulation: the reference engine
 // (`--triangulation cgal`) and the fallback of the flat one (fpo_engine.h).
-// Also the types every engine shares (MoveReport, SearchScope, counters).
 //
 // No CGAL header is reachable from here, so only farthest_point_optimizer.cpp
 // pays CGAL's compile time (the flat triangulation reaches CGAL through
@@ -15,52 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "optimizer/engine_types.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
 
 struct TorusFace;
-
-// What one move did, for tests and statistics.
-struct MoveReport {
-  double mindist_before = 0;  // the point's nearest-neighbour distance before the move
-  double mindist_after = 0;   // ... and after (the empty circle's radius if it moved)
-  bool moved = false;
-};
-
-// Mindists read off the triangulation: every nearest neighbour is a Delaunay
-// neighbour, so these are exact up to rounding, and O(n) with a small constant.
-struct EdgeMindists {
-  double d_min = 0;  // global mindist
-  double d_avg = 0;  // average over points of the distance to the nearest other point
-};
-
-// Counters over the optimizer's lifetime.
-struct OptimizerCounters {
-  std::uint64_t moves_tried = 0;
-  std::uint64_t moves_made = 0;
-  std::uint64_t full_rebuilds = 0;     // bookkeeping rebuilt from scratch (9-sheeted covering)
-  std::uint64_t stale_pops = 0;        // dead entries discarded from the circle queue
-  std::uint64_t queue_refills = 0;     // flat triangulation: the circle queue's floor lowered (O(faces))
-  std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
-  std::uint64_t hole_choices = 0;      // flat, Global: moves whose circle was in the point's own hole
-  std::uint64_t bound_moves = 0;       // flat, Global: moves made in bound mode
-  std::uint64_t bound_scans = 0;       // ... and of these, the ones that scanned every face
-  std::uint64_t stars_kept = 0;        // flat: moves that kept the point's neighbours (no removal)
-};
-
-// Where a removed point may go.
-enum class SearchScope {
-  // The centre of the largest empty circumcircle of the whole triangulation
-  // (the paper's main algorithm). The circle queue (a max-heap of
-  // circumcircles) keeps a move at O(log n).
-  Global,
-  // The centre of the largest circumcircle among the faces that fill the
-  // point's own hole (the paper's local variant, Variant::Local): O(1) per
-  // move, no queue. In CGAL's 9-sheeted covering (tiny n) it searches
-  // globally instead.
-  Local,
-};
 
 // Each point, in turn, is removed and re-inserted at the farthest point of its
 // scope, if that circle's radius exceeds the point's current nearest-neighbour

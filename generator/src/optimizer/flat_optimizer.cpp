@@ -55,8 +55,7 @@ void FlatOptimizer::set_scope(SearchScope scope) {
   if (scope == SearchScope::Global) {
     rebuild_queue();
   } else {
-    queue_.clear();
-    queue_.shrink_to_fit();
+    queue_.release();
     bound_mode_ = false;
     hole_run_ = 0;
   }
@@ -67,8 +66,7 @@ void FlatOptimizer::stamp_and_queue(std::uint32_t f) {
   const double r2 = triangulation_.circle(f).radius2;
   radius2_[f] = r2;
   if (bound_mode_ || r2 < queue_floor_) return;
-  queue_.push_back({r2, stamps_[f], f});
-  std::push_heap(queue_.begin(), queue_.end(), QueueOrder());
+  queue_.push(r2, stamps_[f], f);
 }
 
 FlatOptimizer::QueueEntry FlatOptimizer::scan_largest_circle() const {
@@ -121,29 +119,17 @@ void FlatOptimizer::refill_queue() {
   queue_floor_ = scratch_[k - 1];
   queue_.clear();
   for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f)
-    if (triangulation_.face_alive(f) && radius2_[f] >= queue_floor_) queue_.push_back({radius2_[f], stamps_[f], f});
-  std::make_heap(queue_.begin(), queue_.end(), QueueOrder());
-  compact_at_ = 2 * queue_.size() + 1024;
+    if (triangulation_.face_alive(f) && radius2_[f] >= queue_floor_) queue_.add(radius2_[f], stamps_[f], f);
+  queue_.heapify();
   ++counters_.queue_refills;
 }
 
 const FlatOptimizer::QueueEntry& FlatOptimizer::largest_queued_circle() {
-  // Dead entries below the top pile up: drop them once they could outnumber
-  // the live ones (amortized O(1) per entry).
-  if (queue_.size() > compact_at_) {
-    queue_.erase(std::remove_if(queue_.begin(), queue_.end(), [&](const QueueEntry& e) { return !is_live(e); }),
-                 queue_.end());
-    std::make_heap(queue_.begin(), queue_.end(), QueueOrder());
-    compact_at_ = 2 * queue_.size() + 1024;
-  }
-  while (!queue_.empty() && !is_live(queue_.front())) {
-    std::pop_heap(queue_.begin(), queue_.end(), QueueOrder());
-    queue_.pop_back();
-    ++counters_.stale_pops;
-  }
+  if (const QueueEntry* top = queue_.top([&](const QueueEntry& e) { return is_live(e); }, counters_.stale_pops))
+    return *top;
   // No live face at or above the floor: the largest circle is below it.
-  if (queue_.empty()) refill_queue();
-  return queue_.front();
+  refill_queue();
+  return queue_.entries().front();
 }
 
 MoveReport FlatOptimizer::move_point(std::uint32_t index) {
@@ -160,30 +146,23 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   //     re-inserting it; without gain it stays (Global: removed and put back
   //     where it was, into a hole face at its old offset).
   //  4. Queue the faces of the new star (Global).
-  // A step that would leave the 1-sheeted covering throws LeavesOneSheet
+  // A step that would leave the validity condition throws LeavesValidity
   // before any point changed.
   if (broken_) throw std::logic_error("FlatOptimizer used after it left its validity condition");
-  // Small circles: the removal needs every circle below radius 1/4 now.
-  if (triangulation_.validity() == TorusTriangulation::Validity::SmallCircles) {
-    if (bound_mode_ && bound2_ >= kSmallCircleLimit2) bound2_ = scan_largest_circle().radius2;
-    if ((bound_mode_ ? bound2_ : largest_queued_circle().radius2) >= kSmallCircleLimit2)
-      throw LeavesOneSheet();  // nothing changed
-  }
+  refuse_if_circles_too_big();
   MoveReport report;
   const Point2 old_position = triangulation_.points()[index];
-  TorusOffset old_offset;
   TorusTriangulation::StarGeometry star;
   TorusTriangulation::Workspace& workspace = triangulation_.own_workspace();
-  if (!triangulation_.plan_removal(index, &star, workspace, nullptr)) throw LeavesOneSheet();  // nothing changed
+  if (!triangulation_.plan_removal(index, &star, workspace, nullptr)) throw LeavesValidity();  // nothing changed
   const double before2 = star.mindist2;
-  const bool star_too_big = star.star_too_big;
   report.mindist_before = std::sqrt(before2);
-  if (scope_ == SearchScope::Local && !star_too_big) {
+  if (scope_ == SearchScope::Local && !star.star_too_big) {
     // Local: the planned hole's circles decide, and most moves keep the star.
     const LocalMove local = local_move(index, star.mindist2, workspace, nullptr, hole_, star_);
     if (!local.inserted) {
       broken_ = true;
-      throw LeavesOneSheet();  // the points are still as before the move
+      throw LeavesValidity();  // the points are still as before the move
     }
     if (local.kept_star) ++counters_.stars_kept;
     finish_move(report, local.moved, local.radius2);
@@ -191,50 +170,14 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   }
   if (scope_ == SearchScope::Global && bound_mode_ && bound_move_keeping_star(index, star.mindist2, workspace, report))
     return report;
+  TorusOffset old_offset;
   triangulation_.commit_removal(index, hole_, old_offset, workspace);
-
-  std::uint32_t best = hole_.front();
   double best_radius2 = -1;
-  if (scope_ == SearchScope::Global) {
-    for (const std::uint32_t f : hole_) stamp_and_queue(f);
-    if (bound_mode_) {
-      // The hole's largest circle (on ties the older stamp: the first in
-      // hole_); if it beats the bound of every other face it is the top.
-      QueueEntry top{-1, 0, 0};
-      for (const std::uint32_t f : hole_)
-        if (radius2_[f] > top.radius2) top = {radius2_[f], stamps_[f], f};
-      ++bound_moves_;
-      ++counters_.bound_moves;
-      if (!(top.radius2 > bound2_)) {
-        top = scan_largest_circle();
-        bound2_ = top.radius2;
-        ++bound_scans_;
-        ++counters_.bound_scans;
-      }
-      best = top.face;
-      best_radius2 = top.radius2;
-    } else {
-      const QueueEntry& top = largest_queued_circle();
-      best = top.face;
-      best_radius2 = top.radius2;
-    }
-    largest_radius2_bound_ = best_radius2;
-    const bool in_hole = std::find(hole_.begin(), hole_.end(), best) != hole_.end();
-    counters_.hole_choices += in_hole ? 1 : 0;
-    hole_run_ = in_hole ? hole_run_ + 1 : 0;
-  } else {
-    // Local with a star too big (the rest went to local_move): CGAL removes
-    // such a star in its 9-sheeted covering, where the CGAL optimizer's hole
-    // search is global: do the same.
-    for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
-      if (!triangulation_.face_alive(f)) continue;
-      const double r2 = triangulation_.circle(f).radius2;
-      if (r2 > best_radius2) {
-        best_radius2 = r2;
-        best = f;
-      }
-    }
-  }
+  // Local with a star too big (the rest went to local_move): CGAL removes
+  // such a star in its 9-sheeted covering, where the CGAL optimizer's hole
+  // search is global: do the same.
+  const std::uint32_t best =
+      scope_ == SearchScope::Global ? global_circle_after_removal(best_radius2) : largest_circle_anywhere(best_radius2);
 
   const bool improves = move_gains(best_radius2, before2);
   Point2 target = old_position;
@@ -248,29 +191,78 @@ MoveReport FlatOptimizer::move_point(std::uint32_t index) {
   }
   if (!triangulation_.insert(index, target, face, offset, star_)) {
     broken_ = true;
-    throw LeavesOneSheet();  // the points are still as before the move
+    throw LeavesValidity();  // the points are still as before the move
   }
   if (triangulation_.face_capacity() > stamps_.size()) {
     stamps_.resize(triangulation_.face_capacity(), 0);
     radius2_.resize(triangulation_.face_capacity(), 0);
   }
-  if (scope_ == SearchScope::Global) {
-    const std::uint64_t first_star_stamp = next_stamp_;
-    for (const std::uint32_t f : star_) stamp_and_queue(f);
-    if (bound_mode_) {
-      // The bound covers every face: add the new star and the hole's
-      // faces that survived the insertion (not restamped).
-      for (const std::uint32_t f : star_) bound2_ = std::max(bound2_, radius2_[f]);
-      for (const std::uint32_t f : hole_)
-        if (triangulation_.face_alive(f) && stamps_[f] < first_star_stamp) bound2_ = std::max(bound2_, radius2_[f]);
-      leave_bound_mode_if_scans_cost();
-    } else if (hole_run_ >= kEnterBoundRun) {
-      enter_bound_mode();
-    }
-  }
-
+  if (scope_ == SearchScope::Global) queue_new_star();
   finish_move(report, improves, best_radius2);
   return report;
+}
+
+void FlatOptimizer::refuse_if_circles_too_big() {
+  // Small circles: the removal needs every circle below radius 1/4 now.
+  if (triangulation_.validity() != TorusTriangulation::Validity::SmallCircles) return;
+  if (bound_mode_ && bound2_ >= kSmallCircleLimit2) bound2_ = scan_largest_circle().radius2;
+  if ((bound_mode_ ? bound2_ : largest_queued_circle().radius2) >= kSmallCircleLimit2)
+    throw LeavesValidity();  // nothing changed
+}
+
+std::uint32_t FlatOptimizer::global_circle_after_removal(double& radius2) {
+  for (const std::uint32_t f : hole_) stamp_and_queue(f);
+  QueueEntry top{-1, 0, 0};
+  if (bound_mode_) {
+    // The hole's largest circle (on ties the older stamp: the first in
+    // hole_); if it beats the bound of every other face it is the top.
+    for (const std::uint32_t f : hole_)
+      if (radius2_[f] > top.radius2) top = {radius2_[f], stamps_[f], f};
+    ++bound_moves_;
+    ++counters_.bound_moves;
+    if (!(top.radius2 > bound2_)) {
+      top = scan_largest_circle();
+      bound2_ = top.radius2;
+      ++bound_scans_;
+      ++counters_.bound_scans;
+    }
+  } else {
+    top = largest_queued_circle();
+  }
+  radius2 = top.radius2;
+  largest_radius2_bound_ = top.radius2;
+  const bool in_hole = std::find(hole_.begin(), hole_.end(), top.face) != hole_.end();
+  counters_.hole_choices += in_hole ? 1 : 0;
+  hole_run_ = in_hole ? hole_run_ + 1 : 0;
+  return top.face;
+}
+
+std::uint32_t FlatOptimizer::largest_circle_anywhere(double& radius2) const {
+  std::uint32_t best = hole_.front();
+  for (std::uint32_t f = 0; f < triangulation_.face_capacity(); ++f) {
+    if (!triangulation_.face_alive(f)) continue;
+    const double r2 = triangulation_.circle(f).radius2;
+    if (r2 > radius2) {
+      radius2 = r2;
+      best = f;
+    }
+  }
+  return best;
+}
+
+void FlatOptimizer::queue_new_star() {
+  const std::uint64_t first_star_stamp = next_stamp_;
+  for (const std::uint32_t f : star_) stamp_and_queue(f);
+  if (bound_mode_) {
+    // The bound covers every face: add the new star and the hole's faces
+    // that survived the insertion (not restamped).
+    for (const std::uint32_t f : star_) bound2_ = std::max(bound2_, radius2_[f]);
+    for (const std::uint32_t f : hole_)
+      if (triangulation_.face_alive(f) && stamps_[f] < first_star_stamp) bound2_ = std::max(bound2_, radius2_[f]);
+    leave_bound_mode_if_scans_cost();
+  } else if (hole_run_ >= kEnterBoundRun) {
+    enter_bound_mode();
+  }
 }
 
 void FlatOptimizer::finish_move(MoveReport& report, bool moved, double radius2) {
@@ -409,16 +401,7 @@ EdgeMindists FlatOptimizer::edge_mindists() const {
       local2[c[j].id] = std::min(local2[c[j].id], d2);
     }
   }
-  EdgeMindists result;
-  result.d_min = std::numeric_limits<double>::infinity();
-  double sum = 0;
-  for (const double d2 : local2) {
-    const double d = std::sqrt(d2);
-    result.d_min = std::min(result.d_min, d);
-    sum += d;
-  }
-  result.d_avg = sum / static_cast<double>(local2.size());
-  return result;
+  return EdgeMindists::from_squared(local2);
 }
 
 std::string FlatOptimizer::check_invariants() const {
@@ -452,7 +435,7 @@ std::string FlatOptimizer::check_invariants() const {
   }
   double top = -1;
   std::size_t live = 0;
-  for (const QueueEntry& e : queue_)
+  for (const QueueEntry& e : queue_.entries())
     if (is_live(e)) {
       top = std::max(top, e.radius2);
       ++live;

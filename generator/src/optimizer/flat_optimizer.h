@@ -3,7 +3,7 @@
 // (torus_triangulation.h): the same moves as FarthestPointOptimizer (CGAL),
 // the same move rule and circle queue, without CGAL's per-element overhead.
 // Valid while the triangulation stays in the 1-sheeted covering; a move that
-// would leave it throws LeavesOneSheet before changing any point, so a caller
+// would leave it throws LeavesValidity before changing any point, so a caller
 // can replay it on the CGAL triangulation (fpo_engine.h does).
 #pragma once
 
@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/circle_queue.h"
+#include "optimizer/engine_types.h"
 #include "torus/point.h"
 #include "triangulation/torus_triangulation.h"
 
@@ -23,8 +24,8 @@ class FlatOptimizer {
  public:
   // The move would leave the triangulation's validity condition (the
   // 1-sheeted covering, or with Validity::SmallCircles circles below 1/4).
-  struct LeavesOneSheet : std::runtime_error {
-    LeavesOneSheet() : std::runtime_error("the move would leave the flat triangulation's validity condition") {}
+  struct LeavesValidity : std::runtime_error {
+    LeavesValidity() : std::runtime_error("the move would leave the flat triangulation's validity condition") {}
   };
 
   // With Validity::SmallCircles (Global scope only) a move is refused before
@@ -40,7 +41,7 @@ class FlatOptimizer {
   SearchScope scope() const { return scope_; }
   void set_scope(SearchScope scope);
 
-  // Moves one point. After LeavesOneSheet the points are as before the move
+  // Moves one point. After LeavesValidity the points are as before the move
   // and this optimizer must not be used again (its triangulation lost the
   // point's star).
   MoveReport move_point(std::uint32_t index);
@@ -75,7 +76,7 @@ class FlatOptimizer {
   const TorusTriangulation& triangulation() const { return triangulation_; }
   // Global scope: an upper bound of the largest empty circle's radius^2, the
   // largest circle seen after the last removal (a re-insertion only shrinks
-  // circles), or at the start. Still valid after LeavesOneSheet.
+  // circles), or at the start. Still valid after LeavesValidity.
   double largest_radius2_bound() const { return largest_radius2_bound_; }
 
   // The triangulation's check(), the points in [0,1), and (Global) the queue
@@ -83,13 +84,7 @@ class FlatOptimizer {
   std::string check_invariants() const;
 
  private:
-  // One entry of the circle queue: valid while its face is alive and carries
-  // the same stamp (the stamp names one incarnation of a face).
-  struct QueueEntry {
-    double radius2;
-    std::uint64_t stamp;
-    std::uint32_t face;
-  };
+  using QueueEntry = CircleEntry<std::uint32_t>;
   bool is_live(const QueueEntry& e) const { return triangulation_.face_alive(e.face) && stamps_[e.face] == e.stamp; }
   // A Local move after plan_removal() (TorusTriangulation): the planned
   // hole's largest circle; no gain: nothing changes; else the move keeps the
@@ -110,6 +105,17 @@ class FlatOptimizer {
   TorusCircle largest_planned_circle(const TorusTriangulation::Workspace& workspace, std::size_t& index) const;
   bool bound_move_keeping_star(std::uint32_t index, double mindist2, TorusTriangulation::Workspace& workspace,
                                MoveReport& report);
+  // Small circles: throws LeavesValidity (nothing changed) while the
+  // largest circle is too big for a removal.
+  void refuse_if_circles_too_big();
+  // Global, after the removal: queues the hole's faces and returns the
+  // largest circle's face (bound mode or heap) and its radius^2.
+  std::uint32_t global_circle_after_removal(double& radius2);
+  // The largest circle of every face, by a scan (radius2 starts at -1).
+  std::uint32_t largest_circle_anywhere(double& radius2) const;
+  // Global, after the insertion: queues the new star's faces, keeps the
+  // bound mode's bound, enters or leaves bound mode.
+  void queue_new_star();
   // A move's last step: the counters and the report's result.
   void finish_move(MoveReport& report, bool moved, double radius2);
   // Bound mode: back to the heap once its scans cost more than the heap.
@@ -130,9 +136,8 @@ class FlatOptimizer {
   // heap runs out of live entries, refill_queue() lowers the floor. The top is
   // the same as that of a heap of every face (the same radius^2 and stamp
   // order), at a fraction of the heap's size.
-  std::vector<QueueEntry> queue_;
+  CircleQueue<std::uint32_t> queue_;
   double queue_floor_ = 0;
-  std::size_t compact_at_ = 0;         // queue size at which dead entries are dropped
   std::vector<std::uint64_t> stamps_;  // per face
   std::vector<double> radius2_;        // per face: its circle's radius^2 when stamped (Global scope)
   std::vector<double> scratch_;        // refill_queue's selection

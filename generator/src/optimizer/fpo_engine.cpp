@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/strip_pass.h"
 #include "optimizer/tiled_optimizer.h"
@@ -27,7 +28,7 @@ namespace {
 // exactly Delaunay; else null. Its triangulation is CGAL's (Delaunay
 // triangulations of points in general position are unique), so the moves are.
 std::unique_ptr<FlatOptimizer> flat_from_tiled(const PointList& start, SearchScope scope) {
-  const double margin = 2 * 1.05 * 1.3 * empty_circle_radius_bound(start);
+  const double margin = kTiledStartMarginPerRadius * empty_circle_radius_bound(start);
   if (!(margin < 1)) return nullptr;
   try {
     const TiledFarthestPointOptimizer tiled(start, margin);
@@ -82,18 +83,9 @@ MoveReport FpoEngine::move_point(std::uint32_t index) {
   if (flat_) {
     try {
       return flat_->move_point(index);
-    } catch (const FlatOptimizer::LeavesOneSheet&) {
+    } catch (const FlatOptimizer::LeavesValidity&) {
       // The points are as before this move: CGAL takes over from them.
-      const OptimizerCounters& c = flat_->counters();
-      carried_.moves_tried += c.moves_tried;
-      carried_.moves_made += c.moves_made;
-      carried_.full_rebuilds += c.full_rebuilds;
-      carried_.stale_pops += c.stale_pops;
-      carried_.queue_refills += c.queue_refills;
-      carried_.hole_choices += c.hole_choices;
-      carried_.bound_moves += c.bound_moves;
-      carried_.bound_scans += c.bound_scans;
-      carried_.stars_kept += c.stars_kept;
+      carried_ += flat_->counters();
       cgal_ = std::make_unique<FarthestPointOptimizer>(flat_->points(), scope_);
       flat_.reset();
       strips_.reset();
@@ -145,16 +137,7 @@ const PointList& FpoEngine::points() const { return flat_ ? flat_->points() : cg
 
 OptimizerCounters FpoEngine::counters() const {
   OptimizerCounters sum = flat_ ? flat_->counters() : cgal_->counters();
-  sum.moves_tried += carried_.moves_tried;
-  sum.moves_made += carried_.moves_made;
-  sum.full_rebuilds += carried_.full_rebuilds;
-  sum.stale_pops += carried_.stale_pops;
-  sum.queue_refills += carried_.queue_refills;
-  sum.start_duplicates += carried_.start_duplicates;
-  sum.hole_choices += carried_.hole_choices;
-  sum.bound_moves += carried_.bound_moves;
-  sum.bound_scans += carried_.bound_scans;
-  sum.stars_kept += carried_.stars_kept;
+  sum += carried_;
   return sum;
 }
 

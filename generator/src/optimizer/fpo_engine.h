@@ -11,11 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/engine_types.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
 
+class FarthestPointOptimizer;
 class FlatOptimizer;
 class StripPass;
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// What the three engines (flat, CGAL, tiled) share of a move, so that they
-// decide alike: when a point moves, and the order of the circle queue.
+// What the three back-ends (flat, CGAL, tiled) share of a move, so that they
+// decide alike: when a point moves (the circle queue's order: circle_queue.h).
 #pragma once
 
 #include <cstdint>
@@ -16,16 +16,5 @@ inline constexpr double kMinRelativeGain = 1e-13;
 inline bool move_gains(double circle_radius2, double mindist2) {
   return circle_radius2 > mindist2 * (1 + 2 * kMinRelativeGain);
 }
-
-// Max-heap order of circle queue entries ({radius2, stamp, ...}): by radius,
-// equal radii by the older stamp first, so the order never depends on memory
-// addresses (determinism) and every engine picks the same circle.
-struct QueueOrder {
-  template <class Entry>
-  bool operator()(const Entry& a, const Entry& b) const {
-    if (a.radius2 != b.radius2) return a.radius2 < b.radius2;
-    return a.stamp > b.stamp;
-  }
-};
 
 }  // namespace fpo::gen

@@ -223,15 +223,19 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
 
 }  // namespace
 
-bool uses_tiled_engine(std::size_t n) { return n < kTiledEngineBelowN; }
-bool uses_small_n_engine(std::size_t n, Variant variant) {
-  return uses_tiled_engine(n) || (variant == Variant::Global && n <= kSmallNEngineGlobalMaxN);
+Engine choose_engine(std::size_t n, const OptimizeOptions& options) {
+  // The rule (optimize.h): below 128 points only the small-n engine is
+  // fast; up to 256 it is the cheaper of two engines that make the same
+  // global moves.
+  if (n < kSmallNEngineBelowN) return Engine::SmallN;
+  if (options.variant == Variant::Global && n <= kSmallNEngineGlobalMaxN) return Engine::SmallN;
+  return Engine::Fpo;
 }
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options,
                         const std::function<void(const PassProgress&)>& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (uses_small_n_engine(start.size(), options.variant)) {
+  if (choose_engine(start.size(), options) == Engine::SmallN) {
     SmallNEngine optimizer(start);
     return run_passes(optimizer, rule, options, on_pass, t0);
   }

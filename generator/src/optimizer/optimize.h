@@ -54,7 +54,7 @@ enum class VisitOrder {
             // each pass: neighbouring moves touch neighbouring memory
   Strips,   // local passes strip by strip, on OptimizeOptions::threads threads
             // with the same bits for any count (optimizer/strip_pass.h); global
-            // passes and n < kTiledEngineBelowN in index order
+            // passes and n < kSmallNEngineBelowN in index order
 };
 
 struct RestartPolicy;  // optimizer/restarts.h
@@ -106,17 +106,27 @@ struct OptimizeResult {
 // Measures points with the runtime library's exact measure; throws on failure.
 fpo_quality measure_quality(const PointList& points);
 
-// Sets with fewer points than this are optimized by the small-n engine
-// (optimizer/small_n_engine.h: the flat triangulation where its small-circle
-// condition holds, the tiled engine elsewhere; global search for every
-// variant), the rest by FpoEngine (optimizer/fpo_engine.h). docs/small-n.md.
-inline constexpr std::size_t kTiledEngineBelowN = 128;
-bool uses_tiled_engine(std::size_t n);
-// Global-variant sets up to this many points run on the small-n engine too:
-// from n = 128 it starts on the flat triangulation and makes FpoEngine's
-// moves (the same sets) at less cost. docs/small-n.md.
+// The two engines a set can run on (docs/internals/optimizer.md).
+enum class Engine {
+  // optimizer/small_n_engine.h: the flat triangulation under its small-circle
+  // condition, the tiled engine where that fails; global search only.
+  SmallN,
+  // optimizer/fpo_engine.h: the flat triangulation in CGAL's 1-sheeted
+  // covering, CGAL's periodic triangulation where it leaves it (or
+  // throughout, TriangulationKind::Cgal); every scope and visit order.
+  Fpo,
+};
+// Below this n only the small-n engine runs (CGAL's periodic triangulation
+// stays in its slow 9-sheeted covering there).
+inline constexpr std::size_t kSmallNEngineBelowN = 128;
+// Global-variant sets up to this n run on the small-n engine too: from
+// n = 128 it makes FpoEngine's moves bit for bit, at less cost.
 inline constexpr std::size_t kSmallNEngineGlobalMaxN = 256;
-bool uses_small_n_engine(std::size_t n, Variant variant);
+// Which engine optimizes a set of n points (the one place that decides):
+//   n < 128                 -> SmallN
+//   n <= 256, Variant::Global -> SmallN
+//   otherwise               -> Fpo
+Engine choose_engine(std::size_t n, const OptimizeOptions& options);
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options = {},
                         const std::function<void(const PassProgress&)>& on_pass = {});

@@ -12,17 +12,11 @@
 namespace fpo::gen {
 namespace {
 
-// A tiled engine rebuilt from the flat triangulation's points starts with
-// this many times the bound of the largest empty circle as its margin: it
-// must be at least that circle's radius; the tiled engine keeps 2.1 R and
-// grows by 1.3 when short, so this first margin is already its own.
-constexpr double kRebuildMarginPerRadius = 2 * 1.05 * 1.3;
-
 std::unique_ptr<TiledFarthestPointOptimizer> tiled_start(const PointList& start) {
   // A margin from the grid's bound of the largest circle, if the points are
   // distinct (the tiled engine refuses repeats below margin 1): one build of
   // fewer copies than margin 1's nine per point.
-  const double margin = kRebuildMarginPerRadius * full_grid_radius_bound(start);
+  const double margin = kTiledStartMarginPerRadius * full_grid_radius_bound(start);
   if (margin < 1) {
     try {
       return std::make_unique<TiledFarthestPointOptimizer>(start, margin);
@@ -33,17 +27,13 @@ std::unique_ptr<TiledFarthestPointOptimizer> tiled_start(const PointList& start)
   return std::make_unique<TiledFarthestPointOptimizer>(start);
 }
 
-// A start straight on the flat triangulation needs only the torus's faces:
-// a plain triangulation of the copies within twice the bound of the largest
-// circle (the faces' need, tiled_optimizer.h; 1.05 absorbs rounding), a
-// smaller margin than the tiled engine's own, and no circle queue.
-constexpr double kFlatStartMarginPerRadius = 2 * 1.05;
-
 // The flat triangulation of `start`, if its faces come out of one plain
 // triangulation and it is exactly Delaunay and under the small-circle
 // condition; else null (the tiled engine starts instead).
 std::unique_ptr<FlatOptimizer> flat_start(const PointList& start) {
-  const double margin = kFlatStartMarginPerRadius * empty_circle_radius_bound(start);
+  // Only the torus's faces are needed: the faces' margin (smaller than the
+  // tiled engine's own), and no circle queue.
+  const double margin = kFacesMarginPerRadius * empty_circle_radius_bound(start);
   std::vector<TorusFace> faces;
   if (!(margin < 1) || !plain_torus_faces(start, margin, faces)) return nullptr;
   std::unique_ptr<FlatOptimizer> flat;
@@ -102,10 +92,10 @@ MoveReport SmallNEngine::move_point(std::uint32_t index) {
     try {
       ++counters_.flat_moves;
       return flat_->move_point(index);
-    } catch (const FlatOptimizer::LeavesOneSheet&) {
+    } catch (const FlatOptimizer::LeavesValidity&) {
       // The points are as before this move: the tiled engine replays it.
       --counters_.flat_moves;
-      const double margin = kRebuildMarginPerRadius * std::sqrt(flat_->largest_radius2_bound());
+      const double margin = kTiledStartMarginPerRadius * std::sqrt(flat_->largest_radius2_bound());
       tiled_ = std::make_unique<TiledFarthestPointOptimizer>(flat_->points(), std::min(1.0, margin));
       flat_.reset();
       ++counters_.to_tiled;

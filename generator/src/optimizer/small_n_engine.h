@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// FPO below kTiledEngineBelowN points (optimize.h): the flat torus
+// FPO below kSmallNEngineBelowN points (optimize.h): the flat torus
 // triangulation (flat_optimizer.h) wherever it is valid, the tiled engine
 // (tiled_optimizer.h) where it is not.
 //
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/engine_types.h"
 #include "torus/point.h"
 
 namespace fpo::gen {

@@ -19,7 +19,10 @@
 #include <utility>
 #include <vector>
 
+#include "optimizer/circle_queue.h"
 #include "optimizer/move_rule.h"
+#include "optimizer/stamped_faces.h"
+#include "torus/spatial_order.h"
 #include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
@@ -37,21 +40,6 @@ constexpr int kOriginal = 4;
 constexpr int copy_dx(int code) { return code / 3 - 1; }
 constexpr int copy_dy(int code) { return code % 3 - 1; }
 
-// A face base with a stamp naming one incarnation of a face: remove()
-// recycles the faces of a low-degree vertex in place, so a handle alone does
-// not identify a triangle (as in the periodic engine, farthest_point_optimizer.cpp).
-template <class Gt, class Fb>
-class StampedFaceBase : public Fb {
- public:
-  template <class Tds2>
-  struct Rebind_TDS {
-    using Fb2 = typename Fb::template Rebind_TDS<Tds2>::Other;
-    using Other = StampedFaceBase<Gt, Fb2>;
-  };
-  using Fb::Fb;
-  std::uint64_t stamp = 0;  // 0: never stamped (a face CGAL just created)
-};
-
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<CopyInfo, Kernel>;
 using FaceBase = StampedFaceBase<Kernel, CGAL::Triangulation_face_base_2<Kernel>>;
@@ -61,35 +49,23 @@ using Vertex_handle = Triangulation::Vertex_handle;
 using Face_handle = Triangulation::Face_handle;
 using CgalPoint = Kernel::Point_2;
 
-// The margin is kept at kMarginSlack times twice the largest empty circle
-// (the bound the correctness argument needs, docs/small-n.md), and shrunk
-// between passes once it exceeds that by kShrinkFactor more.
-constexpr double kMarginSlack = 1.05;
-constexpr double kGrowFactor = 1.3;    // a margin that must grow grows by this much more
-constexpr double kShrinkFactor = 1.6;  // and shrinks only once this much too large
+// The margin (kTiledMarginSlack, kTiledGrowFactor: tiled_optimizer.h) is
+// shrunk between passes once it exceeds its need by this factor.
+constexpr double kShrinkFactor = 1.6;
 
 // A circle's centre counts as inside the unit square up to this much
 // outside it: a circle seen twice (two copies of one torus face) is
 // harmless, one seen never would be a missed move.
 constexpr double kCentreTolerance = 1e-12;
 
-// Stamps are counters far below 2^62; the top values mark faces during a
-// hole flood.
-constexpr std::uint64_t kOuterFlag = 1ULL << 63;
-constexpr std::uint64_t kInHole = kOuterFlag - 1;
-
 struct Circle {
   Point2 center;  // not wrapped
   double radius2 = 0;
 };
 
-// One entry of the circle queue: a candidate circle (centred in the unit square,
-// inside the margin): valid while its face is alive with the same stamp.
-struct QueueEntry {
-  double radius2;
-  std::uint64_t stamp;
-  Face_handle face;
-};
+// The circle queue holds the candidate circles (centred in the unit square,
+// inside the margin).
+using QueueEntry = CircleEntry<Face_handle>;
 
 inline Point2 to_point(const CgalPoint& p) { return {p.x(), p.y()}; }
 
@@ -112,18 +88,10 @@ inline double squared_distance(const Point2& a, const Point2& b) {
 // A 2x16-bit Morton key of a position in [lo, hi)^2: inserting in this
 // order keeps each locate walk short.
 std::uint32_t morton_key(const Point2& p, double lo, double hi) {
-  auto spread = [](std::uint32_t v) {
-    v &= 0xffff;
-    v = (v | (v << 8)) & 0x00ff00ff;
-    v = (v | (v << 4)) & 0x0f0f0f0f;
-    v = (v | (v << 2)) & 0x33333333;
-    v = (v | (v << 1)) & 0x55555555;
-    return v;
-  };
   const double scale = 65535.0 / (hi - lo);
   const auto qx = static_cast<std::uint32_t>(std::clamp((p.x - lo) * scale, 0.0, 65535.0));
   const auto qy = static_cast<std::uint32_t>(std::clamp((p.y - lo) * scale, 0.0, 65535.0));
-  return spread(qx) | (spread(qy) << 1);
+  return morton_code(qx, qy);
 }
 
 Point2 copy_position(const Point2& p, int code) { return {p.x + copy_dx(code), p.y + copy_dy(code)}; }
@@ -274,18 +242,15 @@ struct TiledFarthestPointOptimizer::Impl {
   std::vector<std::array<Vertex_handle, kCopies>> copies;  // point -> its copies (null: outside the margin)
   double margin = 1;
   // The largest empty circle's radius (exact up to rounding); the margin
-  // stays >= 2 * kMarginSlack * radius_bound, or 1, which holds every copy.
+  // stays >= 2 * kTiledMarginSlack * radius_bound, or 1, which holds every copy.
   double radius_bound = 1;
-  std::vector<QueueEntry> queue;
+  CircleQueue<Face_handle> queue;
   std::uint64_t next_stamp = 1;
   TiledCounters counters;
+  std::uint64_t stale_pops = 0;
 
   // Scratch for one removal: the faces around the hole, then the hole's faces.
-  struct BoundaryEdge {
-    Face_handle outer;  // a face outside the hole; survives the removal
-    int index;          // its edge on the hole boundary
-  };
-  std::vector<BoundaryEdge> boundary;
+  std::vector<HoleBoundaryEdge<Face_handle>> boundary;
   std::vector<Face_handle> hole;
 
   explicit Impl(const PointList& start, double start_margin = 1);
@@ -371,8 +336,7 @@ void TiledFarthestPointOptimizer::Impl::stamp_and_queue(Face_handle f) {
   if (triangulation.is_infinite(f)) return;
   const Circle c = face_circle(f);
   if (!is_candidate(c)) return;
-  queue.push_back({c.radius2, f->stamp, f});
-  std::push_heap(queue.begin(), queue.end(), QueueOrder());
+  queue.push(c.radius2, f->stamp, f);
 }
 
 void TiledFarthestPointOptimizer::Impl::rebuild_queue() {
@@ -381,23 +345,13 @@ void TiledFarthestPointOptimizer::Impl::rebuild_queue() {
     f->stamp = next_stamp++;
     if (triangulation.is_infinite(f)) continue;
     const Circle c = face_circle(f);
-    if (is_candidate(c)) queue.push_back({c.radius2, f->stamp, f});
+    if (is_candidate(c)) queue.add(c.radius2, f->stamp, f);
   }
-  std::make_heap(queue.begin(), queue.end(), QueueOrder());
+  queue.heapify();
 }
 
 const QueueEntry* TiledFarthestPointOptimizer::Impl::largest_circle() {
-  // Dead entries pile up; compact when they outnumber the faces 4:1.
-  if (queue.size() > 4 * triangulation.tds().number_of_faces() + 256) {
-    queue.erase(std::remove_if(queue.begin(), queue.end(), [&](const QueueEntry& c) { return !is_live(c); }),
-                queue.end());
-    std::make_heap(queue.begin(), queue.end(), QueueOrder());
-  }
-  while (!queue.empty() && !is_live(queue.front())) {
-    std::pop_heap(queue.begin(), queue.end(), QueueOrder());
-    queue.pop_back();
-  }
-  return queue.empty() ? nullptr : &queue.front();
+  return queue.top([&](const QueueEntry& c) { return is_live(c); }, stale_pops);
 }
 
 void TiledFarthestPointOptimizer::Impl::build(const std::vector<std::uint32_t>& which, double new_margin) {
@@ -443,22 +397,10 @@ void TiledFarthestPointOptimizer::Impl::remove_vertex(Vertex_handle v) {
   auto face = triangulation.incident_faces(v), done = face;
   do {
     const int i = face->index(v);
-    const Face_handle outer = face->neighbor(i);
-    boundary.push_back({outer, outer->index(Face_handle(face))});
+    boundary.push_back(boundary_edge(Face_handle(face), i));
   } while (++face != done);
   triangulation.remove(v);
-  for (const BoundaryEdge& edge : boundary) edge.outer->stamp |= kOuterFlag;
-  hole.clear();
-  auto add = [&](Face_handle f) {
-    if ((f->stamp & kOuterFlag) == 0 && f->stamp != kInHole) {
-      f->stamp = kInHole;
-      hole.push_back(f);
-    }
-  };
-  for (const BoundaryEdge& edge : boundary) add(edge.outer->neighbor(edge.index));
-  for (std::size_t i = 0; i < hole.size(); ++i)
-    for (int e = 0; e < 3; ++e) add(hole[i]->neighbor(e));
-  for (const BoundaryEdge& edge : boundary) edge.outer->stamp &= ~kOuterFlag;
+  flood_hole(boundary, hole);
   for (const Face_handle f : hole) stamp_and_queue(f);
 }
 
@@ -484,9 +426,9 @@ double TiledFarthestPointOptimizer::Impl::squared_mindist(std::uint32_t index) c
 void TiledFarthestPointOptimizer::Impl::update_bound_and_margin(bool allow_shrink) {
   const QueueEntry* top = largest_circle();
   radius_bound = top ? std::sqrt(top->radius2) : 0;
-  const double needed = 2 * kMarginSlack * radius_bound;
+  const double needed = 2 * kTiledMarginSlack * radius_bound;
   if (margin < 1 && needed > margin) {
-    build_all(needed * kGrowFactor);
+    build_all(needed * kTiledGrowFactor);
   } else if (allow_shrink && needed * kShrinkFactor < margin) {
     build_all(needed);
   }
@@ -589,16 +531,9 @@ bool plain_torus_faces(const PointList& points, double margin, std::vector<Torus
 }
 
 EdgeMindists TiledFarthestPointOptimizer::edge_mindists() const {
-  EdgeMindists result;
-  result.d_min = std::numeric_limits<double>::infinity();
-  double sum = 0;
-  for (std::uint32_t i = 0; i < impl_->points.size(); ++i) {
-    const double d = std::sqrt(impl_->squared_mindist(i));
-    result.d_min = std::min(result.d_min, d);
-    sum += d;
-  }
-  result.d_avg = sum / static_cast<double>(impl_->points.size());
-  return result;
+  std::vector<double> local2(impl_->points.size());
+  for (std::uint32_t i = 0; i < local2.size(); ++i) local2[i] = impl_->squared_mindist(i);
+  return EdgeMindists::from_squared(local2);
 }
 
 std::string TiledFarthestPointOptimizer::check_invariants() const {
@@ -641,7 +576,7 @@ std::string TiledFarthestPointOptimizer::check_invariants() const {
     if (m.is_candidate(c)) largest2 = std::max(largest2, c.radius2);
   }
   double top2 = 0;
-  for (const QueueEntry& c : m.queue)
+  for (const QueueEntry& c : m.queue.entries())
     if (m.is_live(c)) top2 = std::max(top2, c.radius2);
   if (top2 != largest2) {
     failure << "queue top radius^2 " << top2 << " differs from the largest circle " << largest2;
@@ -654,13 +589,8 @@ std::string TiledFarthestPointOptimizer::check_invariants() const {
   }
   for (std::uint32_t i = 0; i < m.points.size(); ++i) {
     double brute = std::numeric_limits<double>::infinity();
-    for (std::uint32_t j = 0; j < m.points.size(); ++j) {
-      if (j == i) continue;
-      double dx = std::fabs(m.points[i].x - m.points[j].x), dy = std::fabs(m.points[i].y - m.points[j].y);
-      dx = std::min(dx, 1 - dx);
-      dy = std::min(dy, 1 - dy);
-      brute = std::min(brute, dx * dx + dy * dy);
-    }
+    for (std::uint32_t j = 0; j < m.points.size(); ++j)
+      if (j != i) brute = std::min(brute, torus_distance2(m.points[i], m.points[j]));
     const double seen = m.squared_mindist(i);
     if (std::fabs(seen - brute) > 1e-12 * brute) {
       failure << "point " << i << ": mindist^2 " << seen << " from the triangulation, " << brute << " by brute force";

@@ -20,10 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/engine_types.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
+
+struct TorusFace;
 
 // Counters of the tiled engine over its lifetime.
 struct TiledCounters {
@@ -32,6 +34,19 @@ struct TiledCounters {
   std::uint64_t rebuilds = 0;          // triangulation rebuilt for a new margin
   std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
 };
+
+// The margin rule (docs/internals/small-n.md): the engine keeps its margin at
+// kTiledMarginSlack times twice the largest empty circle R (the bound its
+// correctness needs; the slack absorbs rounding), and a margin that must grow
+// grows by kTiledGrowFactor more.
+inline constexpr double kTiledMarginSlack = 1.05;
+inline constexpr double kTiledGrowFactor = 1.3;
+// A tiled engine started (or rebuilt) from an upper bound R of the largest
+// circle: margin kTiledStartMarginPerRadius * R (2 * 1.05 * 1.3), the margin
+// it would grow to itself, so it does not grow at once.
+inline constexpr double kTiledStartMarginPerRadius = 2 * kTiledMarginSlack * kTiledGrowFactor;
+// The torus's faces alone (plain_torus_faces) need 2 R, and the slack.
+inline constexpr double kFacesMarginPerRadius = 2 * kTiledMarginSlack;
 
 // An upper bound of the largest empty circle's radius on the torus, O(n):
 // (J + 2) h / sqrt(2) on a grid of cell side h with about 4 cells a point,
