@@ -191,16 +191,32 @@ TEST_F(CliStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) {
 TEST(Cli, AnFpoMethodNameMakesThatVariant) {
   TempDir dir;
   const std::string store = dir.file("local.sqlite");
-  ASSERT_EQ(fpo_cli("generate --store " + store + " --n 64 --max-passes 5 --method fpo-local --quiet", dir).exit_code,
+  ASSERT_EQ(fpo_cli("generate --store " + store + " --n 128 --max-passes 5 --method fpo-local --quiet", dir).exit_code,
             0);
   ASSERT_EQ(
-      fpo_cli("generate --store " + store + " --n 64 --max-passes 5 --method fpo-hybrid --variant hybrid --quiet", dir)
+      fpo_cli("generate --store " + store + " --n 128 --max-passes 5 --method fpo-hybrid --variant hybrid --quiet", dir)
           .exit_code,
       0);
   const CliRun stats = fpo_cli("stats --store " + store + " --sets", dir);
   EXPECT_NE(stats.out.find("fpo-local"), std::string::npos) << stats.out;
   EXPECT_NE(stats.out.find("fpo-hybrid"), std::string::npos) << stats.out;
   EXPECT_EQ(stats.out.find("fpo-global"), std::string::npos) << stats.out;
+}
+
+// Below n = 128 the small-n engine makes global moves only: a local variant
+// is refused with the reason, not stored as fpo-local.
+TEST(Cli, OptionsTheSmallNEngineCannotHonourAreRefused) {
+  TempDir dir;
+  const std::string store = dir.file("small.sqlite");
+  const std::pair<const char*, const char*> cases[] = {{"--variant local", "searches globally only"},
+                                                       {"--variant hybrid", "searches globally only"},
+                                                       {"--triangulation cgal", "below n = 128"},
+                                                       {"--order strips", "local passes"}};
+  for (const auto& [options, reason] : cases) {
+    const CliRun run = fpo_cli("generate --store " + store + " --n 64 --quiet " + options, dir);
+    EXPECT_EQ(run.exit_code, 2) << options;
+    EXPECT_NE(run.err.find(reason), std::string::npos) << options << ": " << run.err;
+  }
 }
 
 TEST(Cli, UnusableStoresAreRefusedUntouched) {

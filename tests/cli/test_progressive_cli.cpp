@@ -303,7 +303,7 @@ TEST(ProgressiveLatticeCli, StoresTheRelaxedLatticeWithItsOrder) {
       {"--n 64 --progressive --progressive-start grid", "unknown progressive start 'grid'"},
       {"--n 64 --progressive --lattice-jitter 0.2", "--lattice-jitter applies to --progressive-start lattice only"},
       {"--n 64 --progressive --progressive-start lattice --lattice-jitter 2", "--lattice-jitter must lie in [0, 1]"},
-      {"--n 64 --progressive --progressive-start lattice --variant local", "does not apply to --progressive-start"},
+      {"--n 128 --progressive --progressive-start lattice --variant local", "does not apply to --progressive-start"},
       {"--n 64 --progressive-start lattice", "--progressive-start applies to --progressive only"},
   };
   const std::string before = read_file(store);

@@ -49,7 +49,7 @@ TEST(JobsFile, GroupsBecomeWhatTheCommandLineWouldGive) {
   const auto groups = fpo::gen::parse_jobs_text(R"({"groups": [
       {"n": "16..64:pow2", "seeds": "0-1", "partitions": [2, 4]},
       {"n": [36, 49], "method": "jittered"},
-      {"n": 100, "variant": "hybrid", "hybrid-switch": 0.9, "stop-converged": 1e-6, "max-passes": 50}]})",
+      {"n": 200, "variant": "hybrid", "hybrid-switch": 0.9, "stop-converged": 1e-6, "max-passes": 50}]})",
                                                 "jobs.json");
   ASSERT_EQ(groups.size(), 3u);
   EXPECT_EQ(groups[0].ns, (std::vector<std::uint64_t>{16, 32, 64}));
@@ -63,7 +63,7 @@ TEST(JobsFile, GroupsBecomeWhatTheCommandLineWouldGive) {
 
   // The command line's own parse of the same options gives the same params.
   const fpo::gen::Options cli(
-      {"--n=100", "--variant=hybrid", "--hybrid-switch=0.9", "--stop-converged=1e-6", "--max-passes=50"},
+      {"--n=200", "--variant=hybrid", "--hybrid-switch=0.9", "--stop-converged=1e-6", "--max-passes=50"},
       fpo::gen::job_group_option_specs());
   EXPECT_EQ(fpo::gen::parse_job_group(cli).params_for(16), groups[2].params_for(16));
   EXPECT_EQ(fpo::gen::parse_job_group(cli).params_for(4096), groups[2].params_for(4096));

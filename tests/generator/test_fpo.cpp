@@ -142,8 +142,9 @@ TEST(Fpo, SquareLatticeIsAFixedPoint) {
 
 TEST(Fpo, CollinearAndClusteredStartsLoseNoPoint) {
   PointList line, cluster;
-  for (int i = 0; i < 64; ++i) line.push_back({0.5, i / 64.0});
-  const PointList random = uniform_random_points(120, 9);
+  // From n = 128, where every variant runs (check_engine_options).
+  for (int i = 0; i < 128; ++i) line.push_back({0.5, i / 128.0});
+  const PointList random = uniform_random_points(130, 9);
   for (const Point2& p : random) cluster.push_back({0.5 + p.x * 0.01, 0.25 + p.y * 0.01});
   for (const PointList* start : {&line, &cluster}) {
     for (const char* variant : {"global", "local", "hybrid"}) {

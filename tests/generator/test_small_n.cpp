@@ -228,3 +228,68 @@ TEST(SmallN, ParamsNameTheRestartPolicyOnlyWhenItApplies) {
   EXPECT_EQ(options.params_json(16),
             R"({"max_passes":5000,"order":"index","stop_converged":1e-09,"stop_mindist":null})");
 }
+
+// Below n = 128 the small-n engine searches globally on its own
+// triangulations: a local or hybrid variant, or CGAL's triangulation, would
+// be ignored there, so they are refused with the reason (and a stored
+// method name always names the moves that made the set).
+TEST(SmallN, OptionsTheSmallNEngineCannotHonourAreRefused) {
+  auto refusal = [](std::uint32_t n, const MethodOptions& options) -> std::string {
+    try {
+      options.check_n(n);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  MethodOptions options;
+  for (const Variant variant : {Variant::Local, Variant::Hybrid}) {
+    options.fpo.variant = variant;
+    EXPECT_NE(refusal(64, options).find("searches globally only"), std::string::npos) << refusal(64, options);
+    EXPECT_EQ(refusal(128, options), "") << "FpoEngine makes local moves from n = 128";
+    EXPECT_THROW(optimize(uniform_random_points(64, 0), StopRule{}, options.fpo), std::invalid_argument);
+    for (const SetMethod method : {SetMethod::FpoNrooks, SetMethod::FpoClamped}) {
+      MethodOptions stratified = options;
+      stratified.method = method;
+      EXPECT_NE(refusal(64, stratified), "") << "the FPO stage is the same run";
+    }
+  }
+  options.fpo.variant = Variant::Global;
+  EXPECT_EQ(refusal(2, options), "");
+  EXPECT_EQ(refusal(127, options), "");
+  options.fpo.triangulation = TriangulationKind::Cgal;
+  EXPECT_NE(refusal(127, options).find("--triangulation cgal"), std::string::npos);
+  EXPECT_EQ(refusal(128, options), "");
+  options.fpo.triangulation = TriangulationKind::Flat;
+  // Strips order local passes; the global variant has none at any n.
+  options.fpo.order = VisitOrder::Strips;
+  EXPECT_NE(refusal(64, options).find("--order strips"), std::string::npos);
+  EXPECT_NE(refusal(4096, options).find("--order strips"), std::string::npos);
+  options.fpo.variant = Variant::Hybrid;
+  EXPECT_EQ(refusal(4096, options), "");
+  // Baselines take no FPO option.
+  MethodOptions random;
+  random.method = SetMethod::Random;
+  random.fpo.variant = Variant::Local;
+  EXPECT_EQ(refusal(16, random), "");
+}
+
+// From n = 128 CGAL's periodic triangulation is honoured for the default
+// variant too (FpoEngine instead of the small-n engine), and makes the same
+// sets as the flat triangulation.
+TEST(SmallN, CgalTriangulationRunsFrom128WithTheSameSets) {
+  OptimizeOptions flat, cgal;
+  cgal.triangulation = TriangulationKind::Cgal;
+  EXPECT_EQ(choose_engine(200, flat), Engine::SmallN);
+  EXPECT_EQ(choose_engine(200, cgal), Engine::Fpo);
+  EXPECT_EQ(choose_engine(127, cgal), Engine::SmallN);
+  const RestartPolicy policy;
+  for (const std::uint32_t n : {128u, 171u}) {
+    const PointList start = uniform_random_points(n, 1);
+    const RestartedResult a = optimize_with_restarts(start, 1, StopRule{}, flat, policy);
+    const RestartedResult b = optimize_with_restarts(start, 1, StopRule{}, cgal, policy);
+    EXPECT_EQ(a.best.points, b.best.points) << "n=" << n;
+    EXPECT_EQ(a.passes, b.passes);
+    EXPECT_EQ(a.restarts, b.restarts);
+  }
+}

@@ -102,6 +102,7 @@ std::string MethodOptions::params_json(std::uint32_t n) const {
 }
 
 void MethodOptions::check_n(std::uint32_t n) const {
+  if (has_fpo_stage()) check_engine_options(n, fpo);
   if (method == SetMethod::FpoNet && (n & (n - 1)) != 0)
     throw std::invalid_argument("fpo-net needs n a power of two (a (0,m,2)-net), not " + std::to_string(n));
   if (method != SetMethod::Jittered) return;

@@ -53,7 +53,8 @@ struct MethodOptions {
   // larger n keep the params they had before restarts existed).
   std::string params_json(std::uint32_t n) const;
   // Throws std::invalid_argument if the method cannot make n points (jittered
-  // needs a square n, fpo-net a power of two).
+  // needs a square n, fpo-net a power of two) or its FPO stage cannot honour
+  // the FPO options at n (check_engine_options, optimizer/optimize.h).
   void check_n(std::uint32_t n) const;
 };
 

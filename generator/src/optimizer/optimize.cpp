@@ -118,7 +118,7 @@ std::size_t run_one_pass(FpoEngine& optimizer, const OptimizeOptions& options) {
   }
   return optimizer.run_pass();
 }
-// The small-n engine's passes are global: strips visit in index order.
+// The small-n engine runs global passes only (check_engine_options).
 std::size_t run_one_pass(SmallNEngine& optimizer, const OptimizeOptions& options) {
   return options.order == VisitOrder::Hilbert ? optimizer.run_pass(hilbert_order(optimizer.points()))
                                               : optimizer.run_pass();
@@ -226,15 +226,35 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
 Engine choose_engine(std::size_t n, const OptimizeOptions& options) {
   // The rule (optimize.h): below 128 points only the small-n engine is
   // fast; up to 256 it is the cheaper of two engines that make the same
-  // global moves.
+  // global moves (CGAL's triangulation, when asked for, runs on FpoEngine).
   if (n < kSmallNEngineBelowN) return Engine::SmallN;
-  if (options.variant == Variant::Global && n <= kSmallNEngineGlobalMaxN) return Engine::SmallN;
+  if (options.variant == Variant::Global && options.triangulation == TriangulationKind::Flat &&
+      n <= kSmallNEngineGlobalMaxN)
+    return Engine::SmallN;
   return Engine::Fpo;
+}
+
+void check_engine_options(std::size_t n, const OptimizeOptions& options) {
+  if (options.order == VisitOrder::Strips && options.variant == Variant::Global)
+    throw std::invalid_argument(
+        "--order strips orders local passes: use it with --variant local or hybrid (global passes run in index "
+        "order)");
+  if (choose_engine(n, options) != Engine::SmallN) return;
+  const std::string below = "below n = " + std::to_string(kSmallNEngineBelowN) + " (n = " + std::to_string(n) + ")";
+  if (options.variant != Variant::Global)
+    throw std::invalid_argument(options.method() + " " + below +
+                                ": the small-n engine searches globally only; use --variant global "
+                                "(docs/internals/small-n.md)");
+  if (options.triangulation == TriangulationKind::Cgal)
+    throw std::invalid_argument("--triangulation cgal " + below +
+                                ": the small-n engine runs on the flat triangulation and the tiled engine "
+                                "(docs/internals/small-n.md)");
 }
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options,
                         const std::function<void(const PassProgress&)>& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
+  check_engine_options(start.size(), options);
   if (choose_engine(start.size(), options) == Engine::SmallN) {
     SmallNEngine optimizer(start);
     return run_passes(optimizer, rule, options, on_pass, t0);

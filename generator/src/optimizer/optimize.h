@@ -30,7 +30,7 @@ struct StopRule {
   // many passes, or (with min_delta, after kStallProjectionWindows windows
   // of this many passes) once its shrinking gains project a limit below
   // min_delta: the restarts' rule for runs that creep towards a fixed point
-  // (optimizer/restarts.h, docs/small-n.md). Off when empty.
+  // (optimizer/restarts.h, docs/internals/small-n.md). Off when empty.
   std::optional<std::uint32_t> stall_passes;
 
   static constexpr int kConvergedPasses = 3;
@@ -53,8 +53,8 @@ enum class VisitOrder {
   Hilbert,  // along a Hilbert curve through the current positions, recomputed
             // each pass: neighbouring moves touch neighbouring memory
   Strips,   // local passes strip by strip, on OptimizeOptions::threads threads
-            // with the same bits for any count (optimizer/strip_pass.h); global
-            // passes and n < kSmallNEngineBelowN in index order
+            // with the same bits for any count (optimizer/strip_pass.h); the
+            // global passes of Variant::Hybrid in index order
 };
 
 struct RestartPolicy;  // optimizer/restarts.h
@@ -123,10 +123,20 @@ inline constexpr std::size_t kSmallNEngineBelowN = 128;
 // n = 128 it makes FpoEngine's moves bit for bit, at less cost.
 inline constexpr std::size_t kSmallNEngineGlobalMaxN = 256;
 // Which engine optimizes a set of n points (the one place that decides):
-//   n < 128                 -> SmallN
-//   n <= 256, Variant::Global -> SmallN
-//   otherwise               -> Fpo
+//   n < 128                                          -> SmallN
+//   n <= 256, Variant::Global, TriangulationKind::Flat -> SmallN
+//   otherwise                                        -> Fpo
 Engine choose_engine(std::size_t n, const OptimizeOptions& options);
+
+// Throws std::invalid_argument with a one-line reason if a set of n points
+// cannot be made as `options` ask, rather than ignore an option:
+//   - n < 128: the small-n engine searches globally on its own
+//     triangulations, so Variant::Local and Hybrid and TriangulationKind::Cgal
+//     are refused;
+//   - VisitOrder::Strips orders local passes: with Variant::Global (no local
+//     pass) it is refused.
+// optimize() checks this; MethodOptions::check_n reports it before a run.
+void check_engine_options(std::size_t n, const OptimizeOptions& options);
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options = {},
                         const std::function<void(const PassProgress&)>& on_pass = {});
