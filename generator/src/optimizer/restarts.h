@@ -6,7 +6,7 @@
 // that stops short continues from its best set so far, shaken: every point
 // moved by a hash-derived offset, then optimized again, up to a budget of
 // restarts; the best attempt is kept. Everything derives from (n, seed,
-// parameters), so a set stays a pure function of them. docs/small-n.md.
+// parameters), so a set stays a pure function of them. docs/internals/small-n.md.
 #pragma once
 
 #include <cstdint>

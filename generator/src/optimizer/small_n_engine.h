@@ -10,7 +10,7 @@
 // in the covering, and goes back to the tiled engine (rebuilt from the
 // current points, replaying the move) when a move would leave it. Both
 // engines search globally (the paper's main algorithm), whatever the variant.
-// No CGAL header is reachable from here. docs/small-n.md.
+// No CGAL header is reachable from here. docs/internals/small-n.md.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Strip passes: a local FPO pass on several threads whose result does not
-// depend on the number of threads (VisitOrder::Strips, docs/optimizer.md).
+// depend on the number of threads (VisitOrder::Strips, docs/internals/optimizer.md).
 //
 // The torus is cut into S vertical strips (strip_count(n)). A face belongs to
 // a strip's zone when its three vertices lie in the strip; a point's move in

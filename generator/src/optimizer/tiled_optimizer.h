@@ -7,7 +7,7 @@
 // Delaunay triangulation (CGAL, EPICK: exact predicates) of the points and
 // of their toroidal copies that fall within a margin m around the unit
 // square, [-m, 1+m)^2, and takes the largest empty circle from a queue of
-// its candidate faces (those whose circle is centred in the unit square). docs/small-n.md has the
+// its candidate faces (those whose circle is centred in the unit square). docs/internals/small-n.md has the
 // argument why the circles it sees are exactly the torus's empty circles.
 //
 // No CGAL header is reachable from here; only tiled_optimizer.cpp pays
@@ -53,7 +53,7 @@ inline constexpr double kFacesMarginPerRadius = 2 * kTiledMarginSlack;
 // J the side of its largest square block of empty cells (a disk of radius r
 // holds a block of floor(r sqrt(2) / h) - 1 cells); where that gives
 // nothing, sqrt(2) / k for the finest k x k grid (k <= sqrt(n)) whose cells
-// all hold a point; 1 if neither bounds it. docs/small-n.md.
+// all hold a point; 1 if neither bounds it. docs/internals/small-n.md.
 double empty_circle_radius_bound(const PointList& points);
 // The full-grid bound alone (as empty_circle_radius_bound was before the
 // block bound): the tiled engine's start margin keeps it, so the runs that
