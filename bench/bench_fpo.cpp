@@ -69,12 +69,13 @@ void BM_PassGlobalHilbert(benchmark::State& s) { pass(s, SearchScope::Global, Vi
 void BM_PassLocal(benchmark::State& s) { pass(s, SearchScope::Local, VisitOrder::Index); }
 void BM_PassLocalHilbert(benchmark::State& s) { pass(s, SearchScope::Local, VisitOrder::Hilbert); }
 
-#define FPO_PASS_SIZES \
-  ->ArgsProduct({{1024, 4096, 16384, 65536}, {0, 1}})->ArgNames({"n", "flat"})->Unit(benchmark::kMillisecond)
-BENCHMARK(BM_PassGlobal) FPO_PASS_SIZES;
-BENCHMARK(BM_PassGlobalHilbert) FPO_PASS_SIZES;
-BENCHMARK(BM_PassLocal) FPO_PASS_SIZES;
-BENCHMARK(BM_PassLocalHilbert) FPO_PASS_SIZES;
+void pass_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{1024, 4096, 16384, 65536}, {0, 1}})->ArgNames({"n", "flat"})->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_PassGlobal)->Apply(pass_sizes);
+BENCHMARK(BM_PassGlobalHilbert)->Apply(pass_sizes);
+BENCHMARK(BM_PassLocal)->Apply(pass_sizes);
+BENCHMARK(BM_PassLocalHilbert)->Apply(pass_sizes);
 
 // Local strip passes (optimizer/strip_pass.h; --order strips) on 1 or 2
 // threads (second argument), wall time: the same moves on both. Counters:
@@ -174,11 +175,12 @@ void BM_ToTargetHybrid(benchmark::State& s) { to_target(s, Variant::Hybrid); }
 // --order strips, second argument the threads (wall time).
 void BM_ToTargetHybridStrips(benchmark::State& s) { to_target(s, Variant::Hybrid, static_cast<unsigned>(s.range(1))); }
 
-#define FPO_TARGET_SIZES \
-  ->ArgsProduct({{1024, 4096}, {0, 1}})->ArgNames({"n", "flat"})->Iterations(4)->Unit(benchmark::kMillisecond)
-BENCHMARK(BM_ToTargetGlobal) FPO_TARGET_SIZES;
-BENCHMARK(BM_ToTargetLocal) FPO_TARGET_SIZES;
-BENCHMARK(BM_ToTargetHybrid) FPO_TARGET_SIZES;
+void target_sizes(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{1024, 4096}, {0, 1}})->ArgNames({"n", "flat"})->Iterations(4)->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_ToTargetGlobal)->Apply(target_sizes);
+BENCHMARK(BM_ToTargetLocal)->Apply(target_sizes);
+BENCHMARK(BM_ToTargetHybrid)->Apply(target_sizes);
 // n = 65536 on the flat triangulation only (CGAL: ~25 s a set).
 BENCHMARK(BM_ToTargetGlobal)->Args({65536, 1})->ArgNames({"n", "flat"})->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ToTargetHybrid)->Args({65536, 1})->ArgNames({"n", "flat"})->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -45,10 +45,11 @@ void split(benchmark::State& state, PartitionMethod method) {
 void BM_Greedy(benchmark::State& s) { split(s, PartitionMethod::Greedy); }
 void BM_Refined(benchmark::State& s) { split(s, PartitionMethod::Refined); }
 
-#define FPO_PARTITION_CASES \
-  ->ArgsProduct({{1024, 4096}, {2, 4, 8, 16}})->ArgNames({"n", "k"})->Unit(benchmark::kMillisecond)
-BENCHMARK(BM_Greedy) FPO_PARTITION_CASES;
-BENCHMARK(BM_Refined) FPO_PARTITION_CASES;
+void partition_cases(benchmark::internal::Benchmark* b) {
+  b->ArgsProduct({{1024, 4096}, {2, 4, 8, 16}})->ArgNames({"n", "k"})->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_Greedy)->Apply(partition_cases);
+BENCHMARK(BM_Refined)->Apply(partition_cases);
 
 }  // namespace
 

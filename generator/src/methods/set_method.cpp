@@ -132,6 +132,13 @@ SetMethod parse_set_method(const std::string& name) {
                               "fpo-nrooks, fpo-net, fpo-clamped, lattice, sobol-owen, pmj02)");
 }
 
+namespace {
+// fpo-nrooks and fpo-clamped: the FPO stage, then the constraint.
+void constrained_fpo(const MethodOptions& options, std::uint32_t n, std::uint64_t seed, GeneratedSet& set);
+// The methods without an FPO stage.
+void other_method(const MethodOptions& options, std::uint32_t n, std::uint64_t seed, GeneratedSet& set);
+}  // namespace
+
 GeneratedSet generate_set(const MethodOptions& options, std::uint32_t n, std::uint64_t seed,
                           const std::function<void(const PassProgress&)>& on_pass) {
   GeneratedSet set;
@@ -148,25 +155,35 @@ GeneratedSet generate_set(const MethodOptions& options, std::uint32_t n, std::ui
     return set;
   }
   const auto t0 = std::chrono::steady_clock::now();
-  if (options.method == SetMethod::FpoNrooks || options.method == SetMethod::FpoClamped) {
-    // The FPO stage of the same seed, then the constraint.
-    const RestartedResult stage = fpo_stage(options, n, seed);
-    set.restarts = stage.restarts;
-    set.best_attempt = stage.best_attempt;
+  if (options.method == SetMethod::FpoNrooks || options.method == SetMethod::FpoClamped)
+    constrained_fpo(options, n, seed, set);
+  else
+    other_method(options, n, seed, set);
+  set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  set.quality = measure_quality(set.points);
+  return set;
+}
+
+namespace {
+
+void constrained_fpo(const MethodOptions& options, std::uint32_t n, std::uint64_t seed, GeneratedSet& set) {
+  // The FPO stage of the same seed, then the constraint.
+  const RestartedResult stage = fpo_stage(options, n, seed);
+  set.restarts = stage.restarts;
+  set.best_attempt = stage.best_attempt;
+  if (options.method == SetMethod::FpoNrooks) {
     StratifiedReport report;
-    if (options.method == SetMethod::FpoNrooks) {
-      set.points = optimize_nrooks(stage.best.points, options.stratified, report);
-      set.passes = stage.passes + report.passes;
-      set.stop_reason = report.stop_reason;
-    } else {
-      set.points = rank_clamped(stage.best.points);
-      set.passes = stage.passes;
-      set.stop_reason = stage.stop_reason;
-    }
-    set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    set.quality = measure_quality(set.points);
-    return set;
+    set.points = optimize_nrooks(stage.best.points, options.stratified, report);
+    set.passes = stage.passes + report.passes;
+    set.stop_reason = report.stop_reason;
+  } else {
+    set.points = rank_clamped(stage.best.points);
+    set.passes = stage.passes;
+    set.stop_reason = stage.stop_reason;
   }
+}
+
+void other_method(const MethodOptions& options, std::uint32_t n, std::uint64_t seed, GeneratedSet& set) {
   set.stop_reason = "complete";
   switch (options.method) {
     case SetMethod::Random:
@@ -209,9 +226,8 @@ GeneratedSet generate_set(const MethodOptions& options, std::uint32_t n, std::ui
     case SetMethod::FpoClamped:
       break;
   }
-  set.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  set.quality = measure_quality(set.points);
-  return set;
 }
+
+}  // namespace
 
 }  // namespace fpo::gen

@@ -138,6 +138,32 @@ bool projected_short(const std::vector<double>& history, std::uint32_t window, d
   return history[p] + g1 * q / (1 - q) < target;
 }
 
+// The stall rule (StopRule::stall_passes): delta_X and the pass at which it
+// last rose by kStallGain, and delta_X after every pass, for its projection.
+class StallWatch {
+ public:
+  StallWatch(const StopRule& rule, double start_delta_min)
+      : rule_(rule), mark_(start_delta_min), history_{start_delta_min} {}
+  // After each pass: true once the run stalled.
+  bool stalled(const PassProgress& progress) {
+    if (!rule_.stall_passes) return false;
+    history_.push_back(progress.quality.delta_min);
+    if (progress.quality.delta_min >= mark_ + StopRule::kStallGain) {
+      mark_ = progress.quality.delta_min;
+      mark_pass_ = progress.pass;
+    } else if (progress.pass - mark_pass_ >= *rule_.stall_passes) {
+      return true;
+    }
+    return rule_.min_delta && projected_short(history_, *rule_.stall_passes, *rule_.min_delta);
+  }
+
+ private:
+  const StopRule& rule_;
+  double mark_;
+  std::uint32_t mark_pass_ = 0;
+  std::vector<double> history_;
+};
+
 template <class Engine>
 OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const OptimizeOptions& options,
                           const std::function<void(const PassProgress&)>& on_pass,
@@ -159,11 +185,7 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
     progress.quality = measure_quality(optimizer.points());
     return progress.quality.delta_min >= *rule.min_delta;
   };
-  // The stall rule's mark: delta_X and the pass at which it last rose by
-  // kStallGain; and delta_X after every pass, for its projection.
-  double stall_mark = progress.quality.delta_min;
-  std::uint32_t stall_mark_pass = 0;
-  std::vector<double> history{progress.quality.delta_min};
+  StallWatch stall(rule, progress.quality.delta_min);
   if (reached_mindist()) {
     result.reason = StopReason::MindistReached;
   } else {
@@ -188,19 +210,9 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
         result.reason = StopReason::FixedPoint;
         break;
       }
-      if (rule.stall_passes) {
-        history.push_back(progress.quality.delta_min);
-        if (progress.quality.delta_min >= stall_mark + StopRule::kStallGain) {
-          stall_mark = progress.quality.delta_min;
-          stall_mark_pass = progress.pass;
-        } else if (progress.pass - stall_mark_pass >= *rule.stall_passes) {
-          result.reason = StopReason::Stalled;
-          break;
-        }
-        if (rule.min_delta && projected_short(history, *rule.stall_passes, *rule.min_delta)) {
-          result.reason = StopReason::Stalled;
-          break;
-        }
+      if (stall.stalled(progress)) {
+        result.reason = StopReason::Stalled;
+        break;
       }
       if (rule.converged_eps) {
         const double change = std::fabs(progress.quality.delta_avg - previous_avg) / previous_avg;

@@ -84,6 +84,19 @@ bool TorusTriangulation::plan_removal(std::uint32_t v, StarGeometry* geometry, W
 
 template <bool kZoned>
 bool TorusTriangulation::plan_in(std::uint32_t v, StarGeometry* geometry, Workspace& ws, const Zone* zone) {
+  double mindist2 = 0;
+  bool star_too_big = false;
+  if (!walk_star<kZoned>(v, ws, zone, mindist2, star_too_big)) return false;
+  if (geometry) {
+    geometry->mindist2 = mindist2;
+    geometry->star_too_big = star_too_big;
+  }
+  return clip_ears(ws, star_too_big);
+}
+
+template <bool kZoned>
+bool TorusTriangulation::walk_star(std::uint32_t v, Workspace& ws, const Zone* zone, double& mindist2,
+                                   bool& star_too_big) {
   // The star, counterclockwise: link vertex k and the polygon edge k -> k+1,
   // in v's frame (v at offset 0). The walk also reads v's StarGeometry.
   ws.star_faces.clear();
@@ -92,48 +105,45 @@ bool TorusTriangulation::plan_in(std::uint32_t v, StarGeometry* geometry, Worksp
   const Point2 pv = points_[v];
   double best = std::numeric_limits<double>::infinity();
   double xmin = pv.x, xmax = pv.x, ymin = pv.y, ymax = pv.y;
-  {
-    const std::uint32_t start = corner_of_[v];
-    std::uint32_t f = start / 3;
-    int i = static_cast<int>(start % 3);
-    const std::uint32_t first = f;
-    do {
-      const std::uint32_t base = 3 * f;
-      const int j = ccw(i);
-      const std::uint32_t w = vertex_[base + j];
-      if (w == v) return false;  // v next to its own copy: nothing changed yet
-      // The star's faces and those across its link (their adjacency changes).
-      if (outside<kZoned>(zone, f) || outside<kZoned>(zone, adj_[base + i] / 3)) return false;
-      const TorusOffset o = offset_[base + j] - offset_[base + i];
-      const Point2 pw = points_[w];
-      ws.star_faces.push_back(f);
-      ws.link.push_back({w, o, adj_[base + i]});
-      ws.link_points.push_back(pw);
-      const double dx = (pw.x - pv.x) + static_cast<double>(o.x), dy = (pw.y - pv.y) + static_cast<double>(o.y);
-      best = std::min(best, dx * dx + dy * dy);
-      const double bx = pw.x + static_cast<double>(o.x), by = pw.y + static_cast<double>(o.y);
-      xmin = std::min(xmin, bx);
-      xmax = std::max(xmax, bx);
-      ymin = std::min(ymin, by);
-      ymax = std::max(ymax, by);
-      const std::uint32_t half = adj_[base + j];
-      f = half / 3;
-      i = ccw(static_cast<int>(half % 3));
-    } while (f != first);
-  }
-  const int d = static_cast<int>(ws.link.size());
-  if (d < 3) throw std::logic_error("a vertex of degree below 3");
+  const std::uint32_t start = corner_of_[v];
+  std::uint32_t f = start / 3;
+  int i = static_cast<int>(start % 3);
+  const std::uint32_t first = f;
+  do {
+    const std::uint32_t base = 3 * f;
+    const int j = ccw(i);
+    const std::uint32_t w = vertex_[base + j];
+    if (w == v) return false;  // v next to its own copy: nothing changed yet
+    // The star's faces and those across its link (their adjacency changes).
+    if (outside<kZoned>(zone, f) || outside<kZoned>(zone, adj_[base + i] / 3)) return false;
+    const TorusOffset o = offset_[base + j] - offset_[base + i];
+    const Point2 pw = points_[w];
+    ws.star_faces.push_back(f);
+    ws.link.push_back({w, o, adj_[base + i]});
+    ws.link_points.push_back(pw);
+    const double dx = (pw.x - pv.x) + static_cast<double>(o.x), dy = (pw.y - pv.y) + static_cast<double>(o.y);
+    best = std::min(best, dx * dx + dy * dy);
+    const double bx = pw.x + static_cast<double>(o.x), by = pw.y + static_cast<double>(o.y);
+    xmin = std::min(xmin, bx);
+    xmax = std::max(xmax, bx);
+    ymin = std::min(ymin, by);
+    ymax = std::max(ymax, by);
+    const std::uint32_t half = adj_[base + j];
+    f = half / 3;
+    i = ccw(static_cast<int>(half % 3));
+  } while (f != first);
+  if (ws.link.size() < 3) throw std::logic_error("a vertex of degree below 3");
   const double box_x = xmax - xmin, box_y = ymax - ymin;
-  const bool star_too_big = box_x * box_x + box_y * box_y > kOneSheetEdge2;
-  if (kZoned && star_too_big) return false;
-  if (geometry) {
-    geometry->mindist2 = best;
-    geometry->star_too_big = star_too_big;
-  }
+  star_too_big = box_x * box_x + box_y * box_y > kOneSheetEdge2;
+  mindist2 = best;
+  return !(kZoned && star_too_big);
+}
 
+bool TorusTriangulation::clip_ears(Workspace& ws, bool star_too_big) {
   // Ear clipping by empty circles: an ear (prev, mid, next) that turns left
   // and whose circle holds no other polygon vertex strictly inside is a face
   // of the hole's Delaunay triangulation (the polygon is star-shaped from v).
+  const int d = static_cast<int>(ws.link.size());
   ws.ears.clear();
   ws.next_in_polygon.resize(static_cast<std::size_t>(d));
   int* const next = ws.next_in_polygon.data();
@@ -164,11 +174,8 @@ bool TorusTriangulation::plan_in(std::uint32_t v, StarGeometry* geometry, Worksp
       if (++failures > remaining) throw std::logic_error("no Delaunay ear in a vertex's hole");
     }
   }
-  {
-    const int mid = next[prev];
-    ws.ears.push_back({prev, mid, next[mid]});
-  }
-
+  const int mid = next[prev];
+  ws.ears.push_back({prev, mid, next[mid]});
   return true;
 }
 
@@ -262,15 +269,25 @@ bool TorusTriangulation::insert(std::uint32_t v, const Point2& p, std::uint32_t 
 template <bool kZoned>
 bool TorusTriangulation::insert_in(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po,
                                    std::vector<std::uint32_t>& star, Workspace& ws, const Zone* zone) {
-  // Epochs of 64 bits, in the workspace's lane: they never run out and no
-  // two workspaces' marks are equal.
-  const std::uint64_t epoch = ++ws.epoch * kEpochLanes + ws.lane;
-  const std::uint64_t in = 2 * epoch, out = 2 * epoch + 1;
   if (!face_alive(f)) throw std::logic_error("the insertion face is not a face");
   if (outside<kZoned>(zone, f)) return false;
   // Cocircular points: start from p's own face.
   if (side_of_circle(f, p, po) <= 0 && !locate(p, f, po, zone)) return false;
+  if (!flood_conflicts<kZoned>(p, f, po, ws, zone)) return false;
+  if (validity_ == Validity::OneSheet)
+    for (const Workspace::BoundaryEdge& edge : ws.boundary)
+      if (edge_too_long_for_one_sheet(p, edge.op, points_[edge.a], edge.oa)) return false;
+  commit_insertion(v, p, star, ws, zone);
+  return true;
+}
 
+template <bool kZoned>
+bool TorusTriangulation::flood_conflicts(const Point2& p, std::uint32_t f, TorusOffset po, Workspace& ws,
+                                         const Zone* zone) {
+  // Epochs of 64 bits, in the workspace's lane: they never run out and no
+  // two workspaces' marks are equal.
+  const std::uint64_t epoch = ++ws.epoch * kEpochLanes + ws.lane;
+  const std::uint64_t in = 2 * epoch, out = 2 * epoch + 1;
   // Bowyer-Watson: flood the faces whose circle holds the point strictly,
   // depth first and counterclockwise (each face's edges after the one it was
   // entered by), so the boundary edges come out in counterclockwise order
@@ -320,12 +337,13 @@ bool TorusTriangulation::insert_in(std::uint32_t v, const Point2& p, std::uint32
     }
     ws.boundary.push_back({vertex_[ca], vertex_[cb], offset_[ca], offset_[cb], cpo, half});
   }
-  const std::size_t b = ws.boundary.size();
-  if (validity_ == Validity::OneSheet)
-    for (const Workspace::BoundaryEdge& edge : ws.boundary)
-      if (edge_too_long_for_one_sheet(p, edge.op, points_[edge.a], edge.oa)) return false;
+  return true;
+}
 
-  // Commit: one face (a, b, v) per boundary edge a->b.
+void TorusTriangulation::commit_insertion(std::uint32_t v, const Point2& p, std::vector<std::uint32_t>& star,
+                                          Workspace& ws, const Zone* zone) {
+  // One face (a, b, v) per boundary edge a->b.
+  const std::size_t b = ws.boundary.size();
   points_[v] = p;
   star.resize(b);
   for (std::size_t k = 0; k < b; ++k) star[k] = k < ws.conflicts.size() ? ws.conflicts[k].f : new_face(ws, zone);
@@ -344,7 +362,6 @@ bool TorusTriangulation::insert_in(std::uint32_t v, const Point2& p, std::uint32
       throw std::logic_error("the conflict region is not a disc");
     link(3 * star[k] + 0, 3 * star[succ] + 1);
   }
-  return true;
 }
 
 bool TorusTriangulation::locate(const Point2& p, std::uint32_t& f, TorusOffset& po, const Zone* zone) const {

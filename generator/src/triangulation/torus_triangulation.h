@@ -230,9 +230,6 @@ class TorusTriangulation {
     __builtin_prefetch(&adj_[c]);
   }
 
-  // Moves the point of a removed vertex (between remove and insert).
-  void set_point(std::uint32_t v, const Point2& p) { points_[v] = p; }
-
  private:
   static int ccw(int i) { return i == 2 ? 0 : i + 1; }
   static int cw(int i) { return i == 0 ? 2 : i - 1; }
@@ -247,9 +244,20 @@ class TorusTriangulation {
   // The operations, compiled once without zone checks (serial) and once with.
   template <bool kZoned>
   bool plan_in(std::uint32_t v, StarGeometry* geometry, Workspace& workspace, const Zone* zone);
+  // plan_in's two steps: the walk around v's star (link, mindist, box), then
+  // the ear clipping of its link polygon (the hole's faces).
+  template <bool kZoned>
+  bool walk_star(std::uint32_t v, Workspace& workspace, const Zone* zone, double& mindist2, bool& star_too_big);
+  bool clip_ears(Workspace& workspace, bool star_too_big);
   template <bool kZoned>
   bool insert_in(std::uint32_t v, const Point2& p, std::uint32_t f, TorusOffset po, std::vector<std::uint32_t>& star,
                  Workspace& workspace, const Zone* zone);
+  // insert_in's two steps: the Bowyer-Watson flood of the faces whose circle
+  // holds p (nothing changes; false refuses), then the new star's faces.
+  template <bool kZoned>
+  bool flood_conflicts(const Point2& p, std::uint32_t f, TorusOffset po, Workspace& workspace, const Zone* zone);
+  void commit_insertion(std::uint32_t v, const Point2& p, std::vector<std::uint32_t>& star, Workspace& workspace,
+                        const Zone* zone);
   template <bool kZoned>
   static bool outside(const Zone* zone, std::uint32_t f) {
     return kZoned && zone->zone_of[f] != zone->own;
