@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/measures/stratification.h"
+#include "optimizer/move_rule.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen {
@@ -90,7 +91,7 @@ struct GroupSpacing {
 // Local maximin: the moved group's smallest mindist grows, or stays and the
 // mean grows.
 bool better(const GroupSpacing& after, const GroupSpacing& before) {
-  if (after.min2 > before.min2 * (1 + 2 * kEps)) return true;
+  if (gains_by(after.min2, before.min2, 2 * kEps)) return true;
   return after.min2 >= before.min2 && after.sum > before.sum * (1 + kEps);
 }
 

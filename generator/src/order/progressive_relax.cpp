@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "optimizer/move_rule.h"
 #include "order/nested_order.h"
 #include "torus/point_grid.h"
 
@@ -235,7 +236,7 @@ class Relaxer {
 
   // Moves point i from x0 by `at` if `best` gains on `start`.
   bool move_if_gained(std::uint32_t i, Point2 x0, Point2 at, double best, double start) {
-    if (!(best > start * (1 + 1e-12))) return false;
+    if (!gains_by(best, start, 1e-12)) return false;
     grid_.erase(i);
     points_[i] = {wrap01(x0.x + at.x), wrap01(x0.y + at.y)};
     grid_.insert(i);
