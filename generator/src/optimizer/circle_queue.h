@@ -3,8 +3,8 @@
 // face circles {radius^2, stamp, face}, where a stamp names one incarnation
 // of a face (the face is renewed in place by removals and insertions). An
 // entry is live while its face is alive and carries the same stamp; dead
-// entries are discarded when they surface, and dropped in bulk once they
-// could outnumber the live ones.
+// entries are discarded when they surface, and dropped in bulk once the
+// queue outgrows its live entries several times over.
 #pragma once
 
 #include <algorithm>
@@ -56,14 +56,20 @@ class CircleQueue {
   void add(double radius2, std::uint64_t stamp, Face face) { heap_.push_back({radius2, stamp, face}); }
   void heapify() {
     std::make_heap(heap_.begin(), heap_.end(), QueueOrder());
-    compact_at_ = kCompactFactor * heap_.size() + kCompactSlack;
+    heapified_size_ = heap_.size();
   }
+  // The size after the last heapify() (a rebuild, refill or drop).
+  std::size_t heapified_size() const { return heapified_size_; }
 
   // The largest live circle, or null if no entry is live. Dead entries on
-  // top are popped (and counted in stale_pops).
+  // top are popped (and counted in stale_pops). `live_bound`: how many
+  // entries can be live at once (a back-end that queues every face: its
+  // face count; the flat one, which queues the largest circles only:
+  // heapified_size()); dead entries are dropped once the queue exceeds
+  // kGrowth times that (amortized O(1) an entry), plus some slack.
   template <class IsLive>
-  const Entry* top(IsLive is_live, std::uint64_t& stale_pops) {
-    if (heap_.size() > compact_at_) {
+  const Entry* top(IsLive is_live, std::uint64_t& stale_pops, std::size_t live_bound) {
+    if (heap_.size() > kGrowth * live_bound + kSlack) {
       heap_.erase(std::remove_if(heap_.begin(), heap_.end(), [&](const Entry& e) { return !is_live(e); }), heap_.end());
       heapify();
     }
@@ -76,12 +82,10 @@ class CircleQueue {
   }
 
  private:
-  // Dead entries are dropped once the queue has grown to twice its size
-  // after the last drop (amortized O(1) an entry), plus some slack.
-  static constexpr std::size_t kCompactFactor = 2;
-  static constexpr std::size_t kCompactSlack = 1024;
+  static constexpr std::size_t kGrowth = 4;
+  static constexpr std::size_t kSlack = 1024;
   std::vector<Entry> heap_;
-  std::size_t compact_at_ = kCompactSlack;
+  std::size_t heapified_size_ = 0;
 };
 
 }  // namespace fpo::gen

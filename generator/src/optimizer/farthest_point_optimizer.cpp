@@ -159,7 +159,8 @@ void FarthestPointOptimizer::Impl::rebuild_queue() {
 
 const QueueEntry& FarthestPointOptimizer::Impl::largest_queued_circle() {
   // A triangulation always has a live face.
-  return *queue.top([&](const QueueEntry& c) { return is_live(c); }, counters.stale_pops);
+  return *queue.top([&](const QueueEntry& c) { return is_live(c); }, counters.stale_pops,
+                    triangulation.tds().number_of_faces());
 }
 
 void FarthestPointOptimizer::Impl::refresh_vertex_table() {

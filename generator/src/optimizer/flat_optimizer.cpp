@@ -125,7 +125,8 @@ void FlatOptimizer::refill_queue() {
 }
 
 const FlatOptimizer::QueueEntry& FlatOptimizer::largest_queued_circle() {
-  if (const QueueEntry* top = queue_.top([&](const QueueEntry& e) { return is_live(e); }, counters_.stale_pops))
+  if (const QueueEntry* top =
+          queue_.top([&](const QueueEntry& e) { return is_live(e); }, counters_.stale_pops, queue_.heapified_size()))
     return *top;
   // No live face at or above the floor: the largest circle is below it.
   refill_queue();

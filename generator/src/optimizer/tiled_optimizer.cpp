@@ -351,7 +351,7 @@ void TiledFarthestPointOptimizer::Impl::rebuild_queue() {
 }
 
 const QueueEntry* TiledFarthestPointOptimizer::Impl::largest_circle() {
-  return queue.top([&](const QueueEntry& c) { return is_live(c); }, stale_pops);
+  return queue.top([&](const QueueEntry& c) { return is_live(c); }, stale_pops, triangulation.tds().number_of_faces());
 }
 
 void TiledFarthestPointOptimizer::Impl::build(const std::vector<std::uint32_t>& which, double new_margin) {
