@@ -7,7 +7,7 @@
 // Delaunay triangulation (CGAL, EPICK: exact predicates) of the points and
 // of their toroidal copies that fall within a margin m around the unit
 // square, [-m, 1+m)^2, and takes the largest empty circle from a queue of
-// its candidate faces (those whose circle is centred in the unit square). docs/small-n.md has the
+// its candidate faces (those whose circle is centred in the unit square). docs/internals/small-n.md has the
 // argument why the circles it sees are exactly the torus's empty circles.
 //
 // No CGAL header is reachable from here; only tiled_optimizer.cpp pays
@@ -20,10 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "optimizer/farthest_point_optimizer.h"
+#include "optimizer/engine_types.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
+
+struct TorusFace;
 
 // Counters of the tiled engine over its lifetime.
 struct TiledCounters {
@@ -33,12 +35,25 @@ struct TiledCounters {
   std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
 };
 
+// The margin rule (docs/internals/small-n.md): the engine keeps its margin at
+// kTiledMarginSlack times twice the largest empty circle R (the bound its
+// correctness needs; the slack absorbs rounding), and a margin that must grow
+// grows by kTiledGrowFactor more.
+inline constexpr double kTiledMarginSlack = 1.05;
+inline constexpr double kTiledGrowFactor = 1.3;
+// A tiled engine started (or rebuilt) from an upper bound R of the largest
+// circle: margin kTiledStartMarginPerRadius * R (2 * 1.05 * 1.3), the margin
+// it would grow to itself, so it does not grow at once.
+inline constexpr double kTiledStartMarginPerRadius = 2 * kTiledMarginSlack * kTiledGrowFactor;
+// The torus's faces alone (plain_torus_faces) need 2 R, and the slack.
+inline constexpr double kFacesMarginPerRadius = 2 * kTiledMarginSlack;
+
 // An upper bound of the largest empty circle's radius on the torus, O(n):
 // (J + 2) h / sqrt(2) on a grid of cell side h with about 4 cells a point,
 // J the side of its largest square block of empty cells (a disk of radius r
 // holds a block of floor(r sqrt(2) / h) - 1 cells); where that gives
 // nothing, sqrt(2) / k for the finest k x k grid (k <= sqrt(n)) whose cells
-// all hold a point; 1 if neither bounds it. docs/small-n.md.
+// all hold a point; 1 if neither bounds it. docs/internals/small-n.md.
 double empty_circle_radius_bound(const PointList& points);
 // The full-grid bound alone (as empty_circle_radius_bound was before the
 // block bound): the tiled engine's start margin keeps it, so the runs that
