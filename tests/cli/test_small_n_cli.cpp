@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Small n through the command: the store records passes, restarts and the
 // stop reason of every set as generate_set makes it; bad restart parameters
-// are refused (docs/small-n.md).
+// are refused (docs/internals/small-n.md).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

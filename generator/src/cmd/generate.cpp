@@ -51,14 +51,18 @@ options:
   --variant NAME        FPO variant, stored as method fpo-NAME: global
                         (default; the whole triangulation's largest circle),
                         local (the point's own hole), hybrid (global until the
-                        average mindist reaches --hybrid-switch, then local)
+                        average mindist reaches --hybrid-switch, then local);
+                        local and hybrid need n >= 128 (below, the small-n
+                        engine searches globally and refuses them)
   --hybrid-switch X     delta_avg at which hybrid turns local (default 0.93)
   --order O             FPO visit order: index (default), hilbert, or strips
-                        (local passes strip by strip, on --threads threads)
+                        (local passes strip by strip, on --threads threads;
+                        local or hybrid variant only)
   --threads T           --order strips: threads of one set's local passes
                         (default 1); any T gives the same sets
   --triangulation T     FPO triangulation: flat (default; flat arrays, CGAL
-                        where the 1-sheeted covering fails) or cgal; same sets
+                        where the 1-sheeted covering fails) or cgal (n >=
+                        128); same sets
   --candidates K        best-candidate: k*i candidates for point i (default 10)
   --dart-radius R       dart: minimum distance R * d_max (default 0.75)
   --lloyd-iterations N  lloyd: iterations (default 1000)
@@ -73,12 +77,12 @@ options:
                         --stall-passes passes) restarts from its best set so
                         far, shaken, at most N times; the best attempt is
                         kept (default 64; 0: off, one attempt as before;
-                        docs/small-n.md)
+                        docs/internals/small-n.md)
   --stall-passes K      see --restarts (default 12)
   --restart-shake S     a restart moves each point by up to S * d_max
                         (default 0.5; 0 < S <= 2)
-  --jobs-file FILE      the groups of sets to make, as JSON (README.md, "Batch
-                        generation"): {"groups": [{"n": "16..1024:pow2",
+  --jobs-file FILE      the groups of sets to make, as JSON (docs/generator.md,
+                        "Batch generation"): {"groups": [{"n": "16..1024:pow2",
                         "seeds": "0-3", "variant": "local"}, ...]}; a
                         group's keys, checked as on the command line (and
                         not allowed beside --jobs-file), are:
