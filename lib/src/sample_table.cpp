@@ -20,58 +20,86 @@ namespace {
 using fpo::internal::ServedSets;
 using fpo::internal::store_fail;
 
-bool method_matches(const char* wanted, const char* method) {
-  return wanted != nullptr ? std::strcmp(wanted, method) == 0 : std::strncmp(method, "fpo-", 4) == 0;
-}
-
 std::string sets_text(uint32_t spp, uint32_t k, const char* method) {
   std::string s = k < 2 ? "sets of " + std::to_string(spp) + " points"
                         : "sets of " + std::to_string(spp * k) + " points split into " + std::to_string(k);
-  if (method != nullptr) s += std::string(" by method '") + method + "'";
-  return s;
+  return s + " by method '" + method + "'";
 }
 
-// The stored size that serves spp: n = spp * k if stored (with a partition
-// into k when k >= 2), else under FPO_MISSING_SPP_PREFIX the smallest
-// n = m * k, m > spp, that is.
-int choose_n(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint32_t spp, uint32_t& out_n,
-             uint32_t& out_flags) {
-  fpo_catalog* raw = nullptr;
-  if (const int rc = fpo_store_catalog(store, &raw)) return rc;
-  std::unique_ptr<fpo_catalog, void (*)(fpo_catalog*)> cat(raw, fpo_catalog_destroy);
+// The `fpo generate` command that makes what a sampler asks for, for the
+// error messages: what to generate is more use than what is missing.
+std::string generate_hint(const char* method, uint64_t n, uint32_t k) {
+  std::string cmd = "fpo generate --store STORE";
+  const std::string m = method;
+  if (m == "fpo-local" || m == "fpo-hybrid")
+    cmd += " --variant " + m.substr(4);
+  else if (m != "fpo-global")  // plain FPO is generate's default
+    cmd += " --method " + m;
+  cmd += " --n " + std::to_string(n) + " --seeds 0-7";
+  if (k >= 2) cmd += " --partitions " + std::to_string(k);
+  return "generate them: " + cmd;
+}
+
+// What the catalogue holds of one method for spp (split k ways).
+struct Sizes {
+  bool exact = false;          // sets of n = spp * k with a partition into k (k >= 2)
+  bool exact_unsplit = false;  // k >= 2: sets of n = spp * k, none split into k
+  uint32_t above = 0;          // the smallest larger n = m * k, m > spp, so split; 0: none
+};
+
+using Catalog = std::unique_ptr<fpo_catalog, void (*)(fpo_catalog*)>;
+
+void stored_sizes(const fpo_catalog* cat, const char* method, uint32_t k, uint32_t spp, Sizes& out) {
   const uint64_t exact = uint64_t{spp} * k;
-  uint32_t above = 0;
-  bool exact_found = false, exact_unsplit = false;
-  for (size_t i = 0; i < fpo_catalog_size(raw); ++i) {
-    const fpo_catalog_entry* e = fpo_catalog_entry_at(raw, i);
-    if (!method_matches(o.method, e->method) || e->seeds == 0) continue;
-    if (k >= 2 && e->k == 1 && e->n == exact) exact_unsplit = true;
+  out = Sizes{};
+  for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
+    const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
+    if (std::strcmp(method, e->method) != 0 || e->seeds == 0) continue;
+    if (k >= 2 && e->k == 1 && e->n == exact) out.exact_unsplit = true;
     if (e->k != k || e->n % k != 0) continue;
     if (e->n == exact)
-      exact_found = true;
-    else if (e->n > exact && (above == 0 || e->n < above))
-      above = e->n;
+      out.exact = true;
+    else if (e->n > exact && (out.above == 0 || e->n < out.above))
+      out.above = e->n;
   }
-  if (exact_found) {
-    out_n = static_cast<uint32_t>(exact);
-    out_flags = 0;
+}
+
+// The stored size that serves spp (o.method set): n = spp * k if stored
+// (with a partition into k when k >= 2); else by o.missing_spp the smallest
+// n = m * k, m > spp, that is, whole (round-up: the entry serves m samples)
+// or its first spp points (prefix, never with strata). out.spp is the
+// samples the entry serves.
+int choose_n(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options& o, uint32_t k, uint32_t spp,
+             ServedSets& out) {
+  Sizes sz;
+  stored_sizes(cat, o.method, k, spp, sz);
+  const bool strata = o.strata != FPO_STRATA_NONE;
+  out.spp = spp;
+  out.flags = 0;
+  if (sz.exact) {
+    out.n = spp * k;
     return FPO_OK;
   }
-  if (o.missing_spp == FPO_MISSING_SPP_PREFIX && above != 0) {
-    out_n = above;
-    out_flags = FPO_SAMPLE_FLAG_PREFIX;
+  if (o.missing_spp == FPO_MISSING_SPP_ROUND_UP && sz.above != 0) {
+    out.n = sz.above;
+    out.spp = sz.above / k;
     return FPO_OK;
   }
-  std::string msg = "the store has no " + sets_text(spp, k, o.method);
-  if (exact_unsplit) msg += " (the sets exist, but none has a partition into " + std::to_string(k) + ")";
-  if (o.missing_spp == FPO_MISSING_SPP_PREFIX)
-    msg += ", and none larger to serve a prefix of";
-  else if (above != 0)
-    msg += "; the next larger is n = " + std::to_string(above) + " (FPO_MISSING_SPP_PREFIX would serve a prefix of it)";
-  return store_fail(store,
-                    exact_unsplit && !(o.missing_spp == FPO_MISSING_SPP_PREFIX && above != 0) ? FPO_PARTITION_NOT_FOUND
-                                                                                              : FPO_NOT_FOUND,
-                    msg);
+  if (o.missing_spp == FPO_MISSING_SPP_PREFIX && sz.above != 0 && !strata) {
+    out.n = sz.above;
+    out.flags = FPO_SAMPLE_FLAG_PREFIX;
+    return FPO_OK;
+  }
+  std::string msg = (strata ? "strata: the store has no " : "the store has no ") + sets_text(spp, k, o.method);
+  if (sz.exact_unsplit) msg += " (the sets exist, but none has a partition into " + std::to_string(k) + ")";
+  if (sz.above == 0) {
+    msg += o.missing_spp == FPO_MISSING_SPP_FAIL ? "" : " and none larger";
+  } else {
+    if (strata && o.missing_spp == FPO_MISSING_SPP_PREFIX) msg += " (a prefix of a larger n-rooks set is not n-rooks)";
+    msg += "; the next larger is n = " + std::to_string(sz.above) + " (FPO_MISSING_SPP_ROUND_UP serves its sets whole)";
+  }
+  msg += "; " + generate_hint(o.method, uint64_t{spp} * k, k);
+  return store_fail(store, sz.exact_unsplit ? FPO_PARTITION_NOT_FOUND : FPO_NOT_FOUND, msg);
 }
 
 // Appends every set (k = 1) or subset (k >= 2) of n points split k ways,
@@ -139,14 +167,72 @@ struct Placed {
   bool nested = false;  // in nested order (append_nested_sets)
 };
 
+// spp 1 with whole sets: one point, which every method makes alike (a store
+// cannot hold n = 1: its schema asks n >= 2). Shifted per pixel and
+// dimension (toroidally or keeping its one stratum, the whole square), the
+// point is uniform; that is the best one sample per pixel and dimension can
+// be without correlating pixels.
+void append_one_point_set(bool strata, std::vector<float>& table) {
+  table.push_back(0.5f);
+  table.push_back(0.5f);
+  if (strata) fpo::internal::append_stratum_bounds(1, table);
+}
+
+// Appends the sets that serve `sv` (n, flags chosen) at the table's end and
+// says where; strata sets are checked to be n-rooks in float32 and followed
+// by their stratum bounds.
+int place_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, const ServedSets& sv,
+               std::vector<float>& table, Placed& at) {
+  at = Placed{};
+  at.offset = static_cast<uint32_t>(table.size());
+  const bool strata = o.strata != FPO_STRATA_NONE;
+  if (sv.n == 1) {
+    append_one_point_set(strata, table);
+    at.sets = 1;
+    return FPO_OK;
+  }
+  if (k == 1 && (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0) {
+    if (const int rc = append_nested_sets(store, o, sv.n, table, at.sets)) return rc;
+    at.nested = at.sets > 0;
+    if (at.nested) return FPO_OK;
+  }
+  if (const int rc = append_sets(store, o, k, sv.n, table, at.sets)) return rc;
+  if (strata) {  // whole sets (n == spp): check them, then their stratum bounds follow them
+    std::string why;
+    if (!fpo::internal::sets_are_nrooks(&table[at.offset], sv.n, at.sets, why))
+      return store_fail(store, FPO_NOT_FOUND,
+                        "strata: the " + sets_text(sv.n, 1, o.method) + " are not n-rooks in float32: " + why);
+    fpo::internal::append_stratum_bounds(sv.n, table);
+  }
+  return FPO_OK;
+}
+
+// The method a sampler serves: the one named, else the default for its
+// strata setting (n-rooks sets keep their strata under the shift; plain FPO
+// sets are the best without).
+const char* served_method(const fpo_sampler_options& o) {
+  if (o.method != nullptr) return o.method;
+  return o.strata != FPO_STRATA_NONE ? "fpo-nrooks" : "fpo-global";
+}
+
+void write_entry(float* b, const ServedSets& sv, uint32_t offset) {
+  b[0] = static_cast<float>(sv.spp);
+  b[1] = static_cast<float>(sv.n);
+  b[2] = static_cast<float>(sv.sets);
+  b[3] = static_cast<float>(offset);
+  b[4] = 1.0f / static_cast<float>(sv.spp);
+  b[5] = static_cast<float>(sv.flags);
+}
+
 }  // namespace
 
 namespace fpo::internal {
 
 int check_sampler_options(fpo_store* store, const fpo_sampler_options* options) {
   if (options == nullptr) return invalid_argument(store, "sampler options are NULL");
-  if (options->missing_spp != FPO_MISSING_SPP_PREFIX && options->missing_spp != FPO_MISSING_SPP_FAIL)
-    return invalid_argument(store, "unknown missing_spp policy");
+  if (options->missing_spp != FPO_MISSING_SPP_PREFIX && options->missing_spp != FPO_MISSING_SPP_FAIL &&
+      options->missing_spp != FPO_MISSING_SPP_ROUND_UP)
+    return invalid_argument(store, "unknown missing_spp policy (FPO_MISSING_SPP_ROUND_UP, _PREFIX or _FAIL)");
   if (options->strata != FPO_STRATA_NONE && options->strata != FPO_STRATA_PIXEL && options->strata != FPO_STRATA_ALL)
     return invalid_argument(store, "unknown strata mode (FPO_STRATA_NONE, _PIXEL or _ALL)");
   if (options->strata != FPO_STRATA_NONE && options->k >= 2)
@@ -163,54 +249,49 @@ int check_spp(fpo_store* store, uint32_t spp) {
 
 int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, const std::vector<uint32_t>& spp_list,
                        std::vector<float>& table, std::vector<ServedSets>& served) {
-  // Strata serve n-rooks sets: method fpo-nrooks unless another is named.
   fpo_sampler_options options = requested;
+  options.method = served_method(requested);
   const bool strata = options.strata != FPO_STRATA_NONE;
-  if (strata && options.method == nullptr) options.method = "fpo-nrooks";
   const uint32_t strata_flag = options.strata == FPO_STRATA_ALL     ? FPO_SAMPLE_FLAG_STRATA_ALL
                                : options.strata == FPO_STRATA_PIXEL ? FPO_SAMPLE_FLAG_STRATA_PIXEL
                                                                     : 0u;
   const uint32_t k = options.k < 2 ? 1 : options.k;
   if (uint64_t{FPO_SAMPLER_MAX_SPP} * k >= FPO_SAMPLE_MAX_WORDS)
     return store_fail(store, FPO_INVALID_ARGUMENT, "k " + std::to_string(k) + " is too large");
-  const size_t dir = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * spp_list.size();
-  table.assign(dir, 0.0f);
+  // What serves each requested spp; rounded up, several may share one entry
+  // (the served spp ascend with the requested ones).
+  fpo_catalog* raw = nullptr;
+  if (const int rc = fpo_store_catalog(store, &raw)) return rc;
+  const Catalog cat(raw, fpo_catalog_destroy);
   served.assign(spp_list.size(), ServedSets{});
-  // (stored n, nested order wanted) -> where its sets lie; a prefix entry
-  // wants the nested order, an exact one the stored order.
-  std::map<std::pair<uint32_t, bool>, Placed> placed;
+  std::vector<size_t> entries;  // index into served of each table entry
   for (size_t e = 0; e < spp_list.size(); ++e) {
-    const uint32_t spp = spp_list[e];
     ServedSets& sv = served[e];
-    uint32_t n = 0;
-    if (const int rc = choose_n(store, options, k, spp, n, sv.flags)) return rc;
-    if (strata && n != spp)
-      return store_fail(store, FPO_NOT_FOUND,
-                        "strata: the store has no " + sets_text(spp, 1, options.method) + " (the next larger is n = " +
-                            std::to_string(n) + "; a prefix of a larger n-rooks set is not n-rooks)");
-    const bool want_nested = k == 1 && (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
-    auto it = placed.find({n, want_nested});
+    if (k == 1 && spp_list[e] == 1) {
+      sv.spp = sv.n = 1;
+    } else if (const int rc = choose_n(store, cat.get(), options, k, spp_list[e], sv)) {
+      return rc;
+    }
+    if (entries.empty() || served[entries.back()].spp != sv.spp) entries.push_back(e);
+  }
+  table.assign(FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * entries.size(), 0.0f);
+  // (stored n, prefix) -> where its sets lie: a prefix entry wants the
+  // nested order, a whole one the stored order.
+  std::map<std::pair<uint32_t, bool>, Placed> placed;
+  for (size_t slot = 0; slot < entries.size(); ++slot) {
+    ServedSets& sv = served[entries[slot]];
+    const bool prefix = (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
+    auto it = placed.find({sv.n, prefix});
     if (it == placed.end()) {
       Placed at;
-      at.offset = static_cast<uint32_t>(table.size());
-      if (want_nested) {
-        if (const int rc = append_nested_sets(store, options, n, table, at.sets)) return rc;
-        at.nested = at.sets > 0;
-      }
-      if (!at.nested) {  // no nested order: the stored order, shared with an exact entry of n
-        const auto plain = placed.find({n, false});
+      if (const int rc = place_sets(store, options, k, sv, table, at)) return rc;
+      if (!at.nested) {  // the stored order: shared by every entry that serves these sets
+        const auto plain = placed.find({sv.n, false});
         if (plain != placed.end()) {
+          table.resize(at.offset);
           at = plain->second;
         } else {
-          if (const int rc = append_sets(store, options, k, n, table, at.sets)) return rc;
-          if (strata) {  // n == spp here: check the sets, then their stratum bounds follow them
-            std::string why;
-            if (!sets_are_nrooks(&table[at.offset], n, at.sets, why))
-              return store_fail(
-                  store, FPO_NOT_FOUND,
-                  "strata: the " + sets_text(spp, 1, options.method) + " are not n-rooks in float32: " + why);
-            append_stratum_bounds(n, table);
-          }
+          placed.emplace(std::make_pair(sv.n, false), at);
         }
       }
       if (table.size() >= FPO_SAMPLE_MAX_WORDS)
@@ -219,25 +300,23 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, c
       if (at.sets > FPO_SAMPLE_MAX_SETS)
         return store_fail(store, FPO_INVALID_ARGUMENT,
                           std::to_string(at.sets) + " sets exceed the table's 65536; use fewer seeds");
-      it = placed.emplace(std::make_pair(n, want_nested), at).first;
+      it = placed.emplace(std::make_pair(sv.n, prefix), at).first;
     }
-    sv.n = n / k;
+    sv.n /= k;
     sv.k = k;
     sv.sets = it->second.sets;
     if (it->second.nested) sv.flags |= FPO_SAMPLE_FLAG_NESTED;
     if (k >= 2) sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
     sv.flags |= strata_flag;
-    float* b = &table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e];
-    b[0] = static_cast<float>(spp);
-    b[1] = static_cast<float>(sv.n);
-    b[2] = static_cast<float>(sv.sets);
-    b[3] = static_cast<float>(it->second.offset);
-    b[4] = 1.0f / static_cast<float>(spp);
-    b[5] = static_cast<float>(sv.flags);
+    write_entry(&table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * slot], sv, it->second.offset);
+  }
+  for (ServedSets& sv : served) {  // the requests that share an entry get its record
+    for (size_t slot : entries)
+      if (served[slot].spp == sv.spp) sv = served[slot];
   }
   table[0] = strata ? 2.0f : 1.0f;  // version 2 only where a version-1 reader would serve other samples
   table[1] = static_cast<float>(table.size());
-  table[2] = static_cast<float>(spp_list.size());
+  table[2] = static_cast<float>(entries.size());
   table[3] = FPO_SAMPLE_ENTRY_WORDS;
   if (fpo_sample_table_check(table.data(), table.size()) != 0)
     return store_fail(store, FPO_INTERNAL, "the sampler table fails its own check");

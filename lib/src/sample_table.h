@@ -12,6 +12,7 @@ namespace fpo::internal {
 
 // What the table's entry for one spp serves.
 struct ServedSets {
+  uint32_t spp = 0;    // samples the entry serves: the spp asked for, or more when rounded up
   uint32_t n = 0;      // points per set in the table (the stride)
   uint32_t k = 1;      // subsets per stored set
   uint32_t sets = 0;   // S
@@ -19,7 +20,8 @@ struct ServedSets {
 };
 
 // Builds the table for `spp_list` (ascending, distinct, each valid) into
-// `table`; `served` gets one record per spp. Errors as documented for
+// `table`; `served` gets one record per requested spp (requests rounded up
+// to the same stored size share one table entry). Errors as documented for
 // fpo_store_sample_table(), with the message on the store.
 int build_sample_table(fpo_store* store, const fpo_sampler_options& options, const std::vector<uint32_t>& spp_list,
                        std::vector<float>& table, std::vector<ServedSets>& served);

@@ -37,8 +37,9 @@ extern "C" void fpo_sampler_options_init(fpo_sampler_options* out_options, uint3
   *out_options = fpo_sampler_options{};
   out_options->spp = spp;
   out_options->k = 1;
-  out_options->missing_spp = FPO_MISSING_SPP_PREFIX;
-  out_options->strata = FPO_STRATA_NONE;
+  out_options->method = nullptr;  // the default method of the strata setting
+  out_options->missing_spp = FPO_MISSING_SPP_ROUND_UP;
+  out_options->strata = FPO_STRATA_ALL;
 }
 
 extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler) {
@@ -55,7 +56,8 @@ extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* o
           return rc;
         s->entry = fpo_sample_entry_at(s->table.data(), 0);
         s->seed_key = fpo_sample_seed_key(options->seed);
-        s->info.spp = options->spp;
+        s->info.spp = served[0].spp;
+        s->info.requested_spp = options->spp;
         s->info.n = served[0].n;
         s->info.k = served[0].k;
         s->info.sets = served[0].sets;

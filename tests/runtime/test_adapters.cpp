@@ -148,7 +148,7 @@ class AdapterTest : public testing::Test {
 };
 
 TEST_F(AdapterTest, PbrtFlowGivesThePixelSamplersSamplesUnbiased) {
-  const fpo::Sampler sampler(store_, fpo::SamplerOptions(16).seed(2));
+  const fpo::Sampler sampler(store_, fpo::SamplerOptions(16).seed(2).strata(FPO_STRATA_NONE));
   FpoPbrtSampler pbrt_sampler(sampler);
   FpoPbrtSampler clone = pbrt_sampler.Clone();
   fpo::PixelSampler reference(sampler);
@@ -177,7 +177,7 @@ TEST_F(AdapterTest, PbrtFlowGivesThePixelSamplersSamplesUnbiased) {
 }
 
 TEST_F(AdapterTest, MitsubaFlowCountsDimensionsAndSamples) {
-  const fpo::Sampler sampler(store_, fpo::SamplerOptions(16));
+  const fpo::Sampler sampler(store_, fpo::SamplerOptions(16).strata(FPO_STRATA_NONE));
   std::unique_ptr<mitsuba_standin::Sampler> s = std::make_unique<FpoMitsubaSampler>(sampler, 9);
   fpo_test::Stats product;
   const float* table = sampler.table().first;

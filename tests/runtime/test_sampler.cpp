@@ -22,6 +22,17 @@ namespace {
 
 using fpo_test::Stats;
 
+// These tests serve plain FPO sets (strata none) and cover the prefix rule
+// for a missing spp: the options that were the defaults before n-rooks sets
+// with strata and round-up became them (test_default_store.cpp tests those).
+void old_defaults(fpo_sampler_options& o) {
+  o.strata = FPO_STRATA_NONE;
+  o.missing_spp = FPO_MISSING_SPP_PREFIX;
+}
+fpo::SamplerOptions plain(uint32_t spp) {
+  return fpo::SamplerOptions(spp).strata(FPO_STRATA_NONE).missing_spp(FPO_MISSING_SPP_PREFIX);
+}
+
 // Sets of n = 4, 8, 16, 24, 32, 64, 100 (3 seeds); n = 32 split into 2 and
 // n = 64 into 2 and 4 for every seed; n = 48 stored but never split.
 class SamplerTest : public testing::Test {
@@ -45,6 +56,7 @@ class SamplerTest : public testing::Test {
   fpo_sampler* make(uint32_t spp, uint32_t k = 1, int missing = FPO_MISSING_SPP_PREFIX, uint32_t seed = 3) {
     fpo_sampler_options o;
     fpo_sampler_options_init(&o, spp);
+    old_defaults(o);
     o.k = k;
     o.missing_spp = missing;
     o.seed = seed;
@@ -56,6 +68,7 @@ class SamplerTest : public testing::Test {
   int create_rc(uint32_t spp, uint32_t k, int missing) {
     fpo_sampler_options o;
     fpo_sampler_options_init(&o, spp);
+    old_defaults(o);
     o.k = k;
     o.missing_spp = missing;
     fpo_sampler* s = nullptr;
@@ -83,6 +96,7 @@ TEST_F(SamplerTest, HeaderAndLibraryAgreeBitForBit) {
   for (uint32_t spp = 1; spp <= 64; ++spp) all.push_back(spp);
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 1);
+  old_defaults(o);
   size_t words = 0;
   ASSERT_EQ(fpo_store_sample_table(store_.handle(), &o, all.data(), all.size(), nullptr, 0, &words),
             FPO_BUFFER_TOO_SMALL);
@@ -125,7 +139,7 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
       {4, 1, 4, 3, 0},
       {24, 1, 24, 3, 0},
       {100, 1, 100, 3, 0},
-      {1, 1, 4, 3, FPO_SAMPLE_FLAG_PREFIX},
+      {1, 1, 1, 1, 0},  // one point serves spp 1, whatever the store holds
       {5, 1, 8, 3, FPO_SAMPLE_FLAG_PREFIX},
       {65, 1, 100, 3, FPO_SAMPLE_FLAG_PREFIX},
       {16, 2, 16, 6, FPO_SAMPLE_FLAG_SUBSETS},
@@ -149,7 +163,7 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
     size_t w = 0;
     ASSERT_EQ(fpo_sampler_table(s, &t, &w), FPO_OK);
     const fpo_sample_entry e = fpo_sample_entry_at(t, 0);
-    for (uint32_t seed_index = 0; seed_index < 3; ++seed_index) {
+    for (uint32_t seed_index = 0; seed_index < 3 && c.n > 1; ++seed_index) {
       const fpo::PointSet set = store_.lookup(fpo::Query(c.n * c.k).subsets(c.k).seed(seed_index));
       const float* first = t + e.offset + 2 * size_t{seed_index} * c.k * c.n;
       EXPECT_EQ(std::memcmp(first, set.data_f32(), 2 * set.size() * sizeof(float)), 0);
@@ -171,6 +185,7 @@ TEST_F(SamplerTest, MissingSppFailsWhenAskedOrWhenNothingIsLarger) {
   // A method without the sizes: "lloyd" has only n = 12.
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 12);
+  old_defaults(o);
   o.method = "lloyd";
   fpo_sampler* s = nullptr;
   ASSERT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_OK);
@@ -184,6 +199,7 @@ TEST_F(SamplerTest, MissingSppFailsWhenAskedOrWhenNothingIsLarger) {
 TEST_F(SamplerTest, SeedsOptionCapsTheSets) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 16);
+  old_defaults(o);
   o.seeds = 2;
   o.k = 4;
   fpo_sampler* s = nullptr;
@@ -218,6 +234,7 @@ TEST_F(SamplerTest, DeterministicAndSeeded) {
 TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 16);
+  old_defaults(o);
   fpo_sampler* s = reinterpret_cast<fpo_sampler*>(&o);  // must be reset to NULL
   EXPECT_EQ(fpo_sampler_create(nullptr, &o, &s), FPO_INVALID_HANDLE);
   EXPECT_EQ(s, nullptr);
@@ -259,6 +276,7 @@ TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   const uint32_t list[] = {4, 0};
   size_t words = 0;
   fpo_sampler_options_init(&o, 1);
+  old_defaults(o);
   EXPECT_EQ(fpo_store_sample_table(nullptr, &o, list, 1, nullptr, 0, &words), FPO_INVALID_HANDLE);
   EXPECT_EQ(fpo_store_sample_table(store_.handle(), &o, list, 2, nullptr, 0, &words),
             FPO_INVALID_ARGUMENT);  // spp 0
@@ -286,7 +304,7 @@ TEST_F(SamplerTest, SamplerOutlivesItsStore) {
 // get_1d / get_2d take dimensions 0, 1, 2, ... in call order, get_pixel_2d
 // the reserved dimension without moving the counter.
 TEST_F(SamplerTest, PixelSamplerFollowsTheDimensionCounter) {
-  const fpo::Sampler sampler(store_, fpo::SamplerOptions(16).seed(9));
+  const fpo::Sampler sampler(store_, plain(16).seed(9));
   fpo::PixelSampler ps(sampler);
   EXPECT_EQ(ps.samples_per_pixel(), 16u);
   for (uint32_t i = 0; i < 16; ++i) {
@@ -303,9 +321,9 @@ TEST_F(SamplerTest, PixelSamplerFollowsTheDimensionCounter) {
     EXPECT_EQ(ps.get_2d(), sampler.sample_2d(7, 8, i, 10));
   }
   EXPECT_FALSE(sampler.serves_prefix());
-  EXPECT_TRUE(fpo::Sampler(store_, fpo::SamplerOptions(6)).serves_prefix());
+  EXPECT_TRUE(fpo::Sampler(store_, plain(6)).serves_prefix());
   try {
-    fpo::Sampler(store_, fpo::SamplerOptions(6).fail_on_missing_spp());
+    fpo::Sampler(store_, plain(6).fail_on_missing_spp());
     FAIL() << "no exception";
   } catch (const fpo::Error& e) {
     EXPECT_EQ(e.code(), FPO_NOT_FOUND);
@@ -323,7 +341,7 @@ TEST_F(SamplerTest, PixelSamplerCacheKeepsTheSamplersBits) {
   const uint32_t dims = fpo::PixelSampler::kCachedDimensions + 5;
   const uint32_t pixels[][2] = {{0, 0}, {1, 0}, {0, 0}, {0, 1}, {5, 9}, {5, 9}, {1, 0}, {0xffffffffu, 3}};
   for (uint32_t spp : {16u, 24u}) {
-    const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(3));
+    const fpo::Sampler sampler(store_, plain(spp).seed(3));
     fpo::PixelSampler ps(sampler);
     for (const auto& p : pixels)
       for (uint32_t i = 0; i < spp; i += 3) {
@@ -355,7 +373,7 @@ TEST_F(SamplerTest, PixelSamplerCacheKeepsTheSamplersBits) {
 // across them lies within 3 standard errors of the exact value.
 TEST_F(SamplerTest, PixelSamplerEstimatesAreUnbiased) {
   for (uint32_t spp : {4u, 24u}) {
-    const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(1));
+    const fpo::Sampler sampler(store_, plain(spp).seed(1));
     fpo::PixelSampler ps(sampler);
     Stats pixel_x, lens_xy, light_1d, pixel_times_lens, lens_times_1d, dims_1d;
     for (uint32_t py = 0; py < 80; ++py)

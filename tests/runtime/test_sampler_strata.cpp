@@ -314,7 +314,38 @@ TEST_F(StrataTest, FailsClearlyWithoutNRooksSetsOfSpp) {
   EXPECT_EQ(create(options(16, 3), &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(create(options(16, -1), &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(s, nullptr);
-  EXPECT_THROW(fpo::Sampler(store_, fpo::SamplerOptions(32).strata(FPO_STRATA_ALL)), fpo::Error);
+  EXPECT_THROW(fpo::Sampler(store_, fpo::SamplerOptions(32).strata(FPO_STRATA_ALL).fail_on_missing_spp()), fpo::Error);
+  EXPECT_THROW(fpo::Sampler(store_, fpo::SamplerOptions(32).missing_spp(FPO_MISSING_SPP_PREFIX)), fpo::Error);
+}
+
+// Rounded up (the default), a missing spp takes the next stored n-rooks
+// sets whole: spp becomes their n, and the samples keep their strata.
+TEST_F(StrataTest, RoundUpServesTheNextNRooksSetsWhole) {
+  const fpo::Sampler sampler(store_, fpo::SamplerOptions(32));
+  const fpo_sampler_info info = sampler.info();
+  EXPECT_EQ(info.spp, 64u);
+  EXPECT_EQ(info.requested_spp, 32u);
+  EXPECT_EQ(info.n, 64u);
+  EXPECT_TRUE(sampler.rounded_up());
+  EXPECT_EQ(info.flags & FPO_SAMPLE_FLAG_PREFIX, 0u);
+  EXPECT_NE(info.flags & FPO_SAMPLE_FLAG_STRATA_ALL, 0u);
+  for (uint32_t dim : {0u, 5u}) {
+    std::vector<int> cols(64), rows(64);
+    for (uint32_t i = 0; i < 64; ++i) {
+      const auto s = sampler.sample_2d(3, 4, i, dim);
+      ++cols[stratum(s.first, 64)], ++rows[stratum(s.second, 64)];
+    }
+    EXPECT_EQ(std::count(cols.begin(), cols.end(), 1), 64);
+    EXPECT_EQ(std::count(rows.begin(), rows.end(), 1), 64);
+  }
+  // No n-rooks sets this large at all: the message says what to generate.
+  fpo_sampler* s = nullptr;
+  fpo_sampler_options o = options(200, FPO_STRATA_ALL);
+  o.missing_spp = FPO_MISSING_SPP_ROUND_UP;
+  EXPECT_EQ(create(o, &s), FPO_NOT_FOUND);
+  const std::string msg = fpo_store_errmsg(store_.handle());
+  EXPECT_NE(msg.find("fpo generate"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--method fpo-nrooks --n 200"), std::string::npos) << msg;
 }
 
 // The table check knows strata entries: version 2, bounds exact.

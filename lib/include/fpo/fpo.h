@@ -188,6 +188,26 @@ FPO_API void fpo_open_options_init(fpo_open_options* out_options);
  * Flags other than the FPO_OPEN_* bits give FPO_INVALID_ARGUMENT. */
 FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store);
 
+/* The default store: the store the library ships (scripts/default-store.json
+ * lists its sets; fpo_sampler_options_init()'s defaults serve every spp from
+ * 1 to 4096 from it). fpo_store_open_default() opens, in this order:
+ *   1. the file $FPO_STORE names, when that variable is set and not empty
+ *      (that file only: if it fails to open, so does this call);
+ *   2. the installed store, <datadir>/fpotiles/default-store.fpo of the
+ *      prefix the library was installed to;
+ *   3. data/default-store.fpo of the source checkout the library was built
+ *      from.
+ * The first that exists is opened as fpo_store_open() does (`options` NULL:
+ * the defaults) and its errors are returned. None exists: FPO_NOT_FOUND,
+ * fpo_open_errmsg() naming the places looked at. NULL out_store:
+ * FPO_INVALID_ARGUMENT. */
+FPO_API int fpo_store_open_default(const fpo_open_options* options, fpo_store** out_store);
+
+/* The path fpo_store_open_default() would open ($FPO_STORE when set, else
+ * the first existing of the installed and the checkout's store), or NULL when
+ * there is none. Static storage, or the environment's string. */
+FPO_API const char* fpo_default_store_path(void);
+
 /* The old name of fpo_store_open(), the same function. (The old
  * fpo_store_open(path, flags, out) is fpo_store_open() with options whose
  * flags are set; its FPO_OPEN_DEFAULT form still compiles and means the
@@ -520,6 +540,13 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * dimensions are independent. 1D samples are stratified: one per stratum
  * [k/spp, (k+1)/spp), the stratum chosen by the permuted index.
  *
+ * The method. A sampler serves the sets of one method: `method`, or when it
+ * is NULL the default for the strata setting, "fpo-nrooks" (FPO sets that
+ * are also n-rooks) with strata and "fpo-global" (plain FPO) without. Sets
+ * of other methods in the store are never mixed in, so adding sets to a
+ * store does not change what an existing sampler serves unless they are of
+ * its method and size.
+ *
  * The sets. k = 0 or 1: the stored sets of n = spp points, one per stored
  * seed (as fpo_store_lookup() chooses them for seed index 0, 1, ...), at most
  * `seeds` of them (0: every stored seed). k >= 2: the k subsets of each
@@ -527,47 +554,65 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * subset is a well-spaced set of spp points), so there are k times as many
  * sets per seed.
  *
- * Missing spp. When the store has no such sets, FPO_MISSING_SPP_PREFIX (the
- * default) serves the first spp points of the sets of the smallest stored
- * size above: the smallest n > spp (k <= 1), or the smallest n = m * k with
- * m > spp that has a partition into k (k >= 2). With k <= 1, if sets of that
- * n have a stored nested order (fpo order, fpo generate --progressive), the
- * sets served are those, each in its nested order (exactly the points
- * fpo_store_lookup() with nested = 1 returns for seed index 0, 1, ...), so
- * the first spp points are a well-spaced spp-set; the flag
- * FPO_SAMPLE_FLAG_NESTED says so. Otherwise (no order, or k >= 2) they are
- * the first spp points in stored order, spaced like a random subset of the
- * set, not like an FPO set of spp points. Each sample is still uniform over
- * pixels either way, so estimates stay unbiased. The sampler reports it:
- * fpo_sampler_info() gives the n served and the FPO_SAMPLE_FLAG_PREFIX flag
- * (and NESTED). FPO_MISSING_SPP_FAIL fails instead
- * (FPO_NOT_FOUND, or FPO_PARTITION_NOT_FOUND when sets of n = spp * k exist
- * but none split into k), with a message naming what the store has.
+ * spp 1 (k <= 1) needs no stored set: a set of one point is the same for
+ * every method (and a store holds none, n >= 2), so the sampler serves one
+ * point, shifted per pixel and dimension as any set is: each pixel's sample
+ * of a dimension is uniform and independent of the other dimensions'. No
+ * stratification across pixels is made (a one-sample pixel has nothing to
+ * stratify within it).
  *
- * Strata. strata = FPO_STRATA_PIXEL or FPO_STRATA_ALL serves n-rooks sets
- * (each of the spp columns and rows of width 1/spp holds one point; method
- * "fpo-nrooks" unless `method` names another) and replaces the toroidal shift
- * by the stratum-keeping shift of fpo/sample.h, which keeps them n-rooks:
- * the spp 2D samples of one pixel and dimension are then exactly n-rooks.
- * FPO_STRATA_PIXEL does so for the pixel dimension FPO_SAMPLE_PIXEL_DIM
- * (0xffffffff, fpo::PixelSampler::get_pixel_2d()) alone, the other 2D
- * dimensions get the same sets with the toroidal shift; FPO_STRATA_ALL for
- * every 2D dimension. 1D samples are unchanged (already stratified).
- * Estimates stay unbiased (each sample is uniform; sample.h). The sets must
- * be of n = spp exactly and are checked to be n-rooks on their float32
- * points when the table is built: a store without such sets for spp gives
- * FPO_NOT_FOUND whatever missing_spp says (a prefix of a larger n-rooks set
- * is not n-rooks), and a message naming what was found. k >= 2 with strata
- * is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not n-rooks). */
+ * Missing spp. When the store has no such sets (n = spp, or n = spp * k
+ * split into k), missing_spp decides:
+ *   FPO_MISSING_SPP_ROUND_UP (the default) serves the whole sets of the
+ *     smallest stored size above, n > spp (k <= 1; or n = m * k, m > spp,
+ *     with a partition into k), as Mitsuba's and pbrt's samplers round their
+ *     counts: the sampler then takes n (m) samples per pixel, its spp
+ *     becomes n (m), and fpo_sampler_get_info() reports it (requested_spp
+ *     keeps the spp asked for). fpo_store_sample_table() gives such an spp
+ *     the entry of the size it rounds up to. With strata the sets are
+ *     n-rooks sets of n, stratified as exact ones.
+ *   FPO_MISSING_SPP_PREFIX serves the first spp points of the sets of that
+ *     next size, spp unchanged (never with strata: a prefix of a larger
+ *     n-rooks set is not n-rooks). With k <= 1, if sets of that n have a
+ *     stored nested order (fpo order, fpo generate --progressive), the sets
+ *     served are those, each in its nested order (exactly the points
+ *     fpo_store_lookup() with nested = 1 returns for seed index 0, 1, ...),
+ *     and the flag FPO_SAMPLE_FLAG_NESTED says so; otherwise (no order, or
+ *     k >= 2) they are the first spp points in stored order, spaced like a
+ *     random subset of the set, not like an FPO set of spp points. Each
+ *     sample is still uniform over pixels, so estimates stay unbiased, but a
+ *     prefix need not be balanced over the square (halves and quarters may
+ *     miss their share by more than random points do): prefer ROUND_UP.
+ *     fpo_sampler_get_info() gives the n served and FPO_SAMPLE_FLAG_PREFIX.
+ *   FPO_MISSING_SPP_FAIL serves exact sets only.
+ * When nothing serves spp the result is FPO_NOT_FOUND (or
+ * FPO_PARTITION_NOT_FOUND when sets of n = spp * k exist but none split into
+ * k), with a message naming the `fpo generate` command that makes the sets.
+ *
+ * Strata. strata = FPO_STRATA_ALL (the default) or FPO_STRATA_PIXEL serves
+ * n-rooks sets (each of the spp columns and rows of width 1/spp holds one
+ * point) and replaces the toroidal shift by the stratum-keeping shift of
+ * fpo/sample.h, which keeps them n-rooks: the spp 2D samples of one pixel
+ * and dimension are then exactly n-rooks. FPO_STRATA_PIXEL does so for the
+ * pixel dimension FPO_SAMPLE_PIXEL_DIM (0xffffffff,
+ * fpo::PixelSampler::get_pixel_2d()) alone, the other 2D dimensions get the
+ * same sets with the toroidal shift; FPO_STRATA_ALL for every 2D dimension.
+ * FPO_STRATA_NONE: toroidal shifts only. 1D samples are unchanged (already
+ * stratified). Estimates stay unbiased (each sample is uniform; sample.h).
+ * The sets served are checked to be n-rooks on their float32 points when
+ * the table is built (FPO_NOT_FOUND with a message if not). k >= 2 with
+ * strata is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not
+ * n-rooks). */
 
 typedef struct fpo_sampler fpo_sampler;
 
-#define FPO_MISSING_SPP_PREFIX 0 /* serve a prefix of the next larger sets */
-#define FPO_MISSING_SPP_FAIL 1   /* FPO_NOT_FOUND */
+#define FPO_MISSING_SPP_PREFIX 0   /* serve a prefix of the next larger sets */
+#define FPO_MISSING_SPP_FAIL 1     /* FPO_NOT_FOUND */
+#define FPO_MISSING_SPP_ROUND_UP 2 /* serve the next larger sets whole; spp becomes their n (the default) */
 
-#define FPO_STRATA_NONE 0  /* toroidal shifts only (the default) */
+#define FPO_STRATA_NONE 0  /* toroidal shifts only */
 #define FPO_STRATA_PIXEL 1 /* n-rooks sets; stratum-keeping shift on the pixel dimension */
-#define FPO_STRATA_ALL 2   /* n-rooks sets; stratum-keeping shift on every 2D dimension */
+#define FPO_STRATA_ALL 2   /* n-rooks sets; stratum-keeping shift on every 2D dimension (the default) */
 
 /* The most samples per pixel a sampler serves. */
 #define FPO_SAMPLER_MAX_SPP 65536
@@ -577,13 +622,15 @@ typedef struct fpo_sampler_options {
   uint32_t k;         /* 0 or 1: whole sets; >= 2: subsets of partitioned sets */
   uint32_t seeds;     /* the most stored seeds used; 0: all */
   uint32_t seed;      /* the sampler seed: each seed gives other patterns */
-  const char* method; /* set method; NULL: any FPO method */
-  int missing_spp;    /* FPO_MISSING_SPP_* */
+  const char* method; /* set method; NULL: "fpo-nrooks" with strata, "fpo-global" without */
+  int missing_spp;    /* FPO_MISSING_SPP_*: see "Missing spp" above */
   int strata;         /* FPO_STRATA_*: see "Strata" above */
 } fpo_sampler_options;
 
-/* Fills in spp and the defaults: k = 1, every stored seed, seed 0, any FPO
- * method, FPO_MISSING_SPP_PREFIX, FPO_STRATA_NONE. */
+/* Fills in spp and the defaults: k = 1, every stored seed, seed 0, method
+ * NULL (the strata setting's default method), FPO_MISSING_SPP_ROUND_UP,
+ * FPO_STRATA_ALL. With the default store (fpo_store_open_default()) these
+ * serve every spp from 1 to 4096. */
 FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
 
 /* Builds a sampler (the store may be closed afterwards). Errors:
@@ -591,7 +638,7 @@ FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t
  * out_sampler, spp 0 or above FPO_SAMPLER_MAX_SPP, an unknown missing_spp or
  * strata, strata with k >= 2, a table that would exceed
  * FPO_SAMPLE_MAX_WORDS), FPO_NOT_FOUND (no sets to serve spp: see "Missing
- * spp"; with strata: no n-rooks sets of n = spp, see "Strata"), FPO_PARTITION_NOT_FOUND, and the lookup
+ * spp"), FPO_PARTITION_NOT_FOUND, and the lookup
  * errors (FPO_CORRUPT, FPO_OUT_OF_MEMORY, FPO_INTERNAL); the message is on
  * the store (fpo_store_errmsg()). *out_sampler is NULL on failure. */
 FPO_API int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler);
@@ -612,15 +659,17 @@ FPO_API int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint3
 
 /* What a sampler serves. */
 typedef struct fpo_sampler_info {
-  uint32_t spp;   /* samples per pixel */
-  uint32_t n;     /* points per set served: spp, or more when flags has
-                     FPO_SAMPLE_FLAG_PREFIX */
-  uint32_t k;     /* subsets per stored set (1: whole sets) */
-  uint32_t sets;  /* sets the dimensions choose from */
-  uint32_t seed;  /* the sampler seed */
-  uint32_t flags; /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
-                     NESTED = 4 (a prefix in a stored nested order),
-                     STRATA_PIXEL = 8, STRATA_ALL = 16 */
+  uint32_t spp;           /* samples per pixel the sampler takes: the spp asked for,
+                             or the size it was rounded up to (FPO_MISSING_SPP_ROUND_UP) */
+  uint32_t n;             /* points per set served: spp, or more when flags has
+                             FPO_SAMPLE_FLAG_PREFIX */
+  uint32_t k;             /* subsets per stored set (1: whole sets) */
+  uint32_t sets;          /* sets the dimensions choose from */
+  uint32_t seed;          /* the sampler seed */
+  uint32_t flags;         /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
+                             NESTED = 4 (a prefix in a stored nested order),
+                             STRATA_PIXEL = 8, STRATA_ALL = 16 */
+  uint32_t requested_spp; /* the spp in the options it was built with */
 } fpo_sampler_info;
 
 FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);

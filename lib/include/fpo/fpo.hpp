@@ -163,6 +163,21 @@ class Store {
     return store;
   }
 
+  /* The default store (see fpo_store_open_default): $FPO_STORE, else the
+   * store installed with the library, else the source checkout's. */
+  static Store open_default(int flags = FPO_OPEN_DEFAULT, size_t cache_bytes = FPO_DEFAULT_CACHE_BYTES) {
+    fpo_open_options options;
+    fpo_open_options_init(&options);
+    options.flags = flags;
+    options.cache_bytes = cache_bytes;
+    fpo_store* s = nullptr;
+    const int rc = fpo_store_open_default(&options, &s);
+    detail::check(rc, "fpo::Store::open_default", fpo_open_errmsg());
+    Store store;
+    store.store_ = s;
+    return store;
+  }
+
   /* Any lookup (see fpo_store_lookup). */
   PointSet lookup(const Query& query) const {
     fpo_set* set = nullptr;
@@ -313,7 +328,9 @@ class Tile {
 };
 
 /* What a Sampler is built for (see fpo_sampler_options):
- * SamplerOptions(16).subsets(4).seed(7). */
+ * SamplerOptions(16).subsets(4).seed(7). The defaults are those of
+ * fpo_sampler_options_init(): n-rooks FPO sets with the stratum-keeping
+ * shift in every dimension, an spp the store lacks rounded up. */
 class SamplerOptions {
  public:
   explicit SamplerOptions(uint32_t spp) noexcept { fpo_sampler_options_init(&o_, spp); }
@@ -324,8 +341,11 @@ class SamplerOptions {
   SamplerOptions& method(const char* m) noexcept { return o_.method = m, *this; }
   /* FPO_STRATA_NONE, FPO_STRATA_PIXEL or FPO_STRATA_ALL (see fpo_sampler). */
   SamplerOptions& strata(int mode) noexcept { return o_.strata = mode, *this; }
+  /* FPO_MISSING_SPP_ROUND_UP (the default), _PREFIX or _FAIL (see fpo_sampler). */
+  SamplerOptions& missing_spp(int policy) noexcept { return o_.missing_spp = policy, *this; }
+  /* FPO_MISSING_SPP_FAIL; false: back to the default, FPO_MISSING_SPP_ROUND_UP. */
   SamplerOptions& fail_on_missing_spp(bool on = true) noexcept {
-    return o_.missing_spp = on ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX, *this;
+    return o_.missing_spp = on ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_ROUND_UP, *this;
   }
   const fpo_sampler_options& get() const noexcept { return o_; }
 
@@ -368,7 +388,12 @@ class Sampler {
     detail::check(fpo_sampler_get_info(sampler_, &i), "fpo::Sampler::info");
     return i;
   }
+  /* The samples per pixel it takes: the spp asked for, or the stored size
+   * it was rounded up to (FPO_MISSING_SPP_ROUND_UP). */
   uint32_t spp() const { return info().spp; }
+  /* True when the store lacked sets of the spp asked for and the sampler
+   * takes more samples, spp() > the requested spp. */
+  bool rounded_up() const { return info().spp != info().requested_spp; }
   /* True when the store lacked sets of spp points and a prefix of larger
    * sets is served (FPO_SAMPLE_FLAG_PREFIX). */
   bool serves_prefix() const { return (info().flags & FPO_SAMPLE_FLAG_PREFIX) != 0; }
