@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Installs fpo_runtime as the package `fpotiles`: headers, the library, a
-# CMake package config (target fpo::runtime) and a pkg-config file. Included
+# Installs fpo_runtime as the package `fpotiles`: headers, the library, the
+# default store, a CMake package config (target fpo::runtime) and a pkg-config file. Included
 # from lib/CMakeLists.txt, where the target is defined.
 include(CMakePackageConfigHelpers)
 
@@ -16,6 +16,13 @@ install(FILES
     ${PROJECT_SOURCE_DIR}/lib/include/fpo/fpo.hpp
     ${PROJECT_SOURCE_DIR}/lib/include/fpo/sample.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fpo)
+
+# The default store (fpo_store_open_default), read-only data beside the library.
+if(EXISTS ${FPO_DEFAULT_STORE_SOURCE})
+  install(FILES ${FPO_DEFAULT_STORE_SOURCE} DESTINATION ${CMAKE_INSTALL_DATADIR}/fpotiles)
+else()
+  message(WARNING "${FPO_DEFAULT_STORE_SOURCE} is missing: the package installs no default store")
+endif()
 
 install(EXPORT fpotilesTargets NAMESPACE fpo:: DESTINATION ${FPO_CMAKE_DIR})
 # The same targets for find_package() straight from this build tree.

@@ -14,6 +14,7 @@ add_library(fpo_runtime
   src/cache.cpp
   src/catalog.cpp
   src/decode.cpp
+  src/default_store.cpp
   src/errors.cpp
   src/hash.cpp
   src/lookup.cpp
@@ -26,6 +27,17 @@ add_library(fpo_runtime
   src/store.cpp
   src/tile.cpp)
 add_library(fpo::runtime ALIAS fpo_runtime)
+
+# Where fpo_store_open_default() looks (fpo.h): the installed store, where
+# the install rules put it (none when this build installs nothing), and the
+# checkout's tracked file.
+set(FPO_DEFAULT_STORE_SOURCE ${PROJECT_SOURCE_DIR}/data/default-store.fpo)
+set(fpo_installed_store "")
+if(FPO_INSTALL)
+  set(fpo_installed_store ${CMAKE_INSTALL_FULL_DATADIR}/fpotiles/default-store.fpo)
+endif()
+set_property(SOURCE src/default_store.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  "FPO_INSTALLED_STORE_PATH=\"${fpo_installed_store}\"" "FPO_SOURCE_STORE_PATH=\"${FPO_DEFAULT_STORE_SOURCE}\"")
 
 # The one internal header the generator shares with the runtime (a store
 # path as an SQLite file: URI). Build tree only: never installed or exported.
@@ -41,6 +53,9 @@ target_link_libraries(fpo_runtime PRIVATE SQLite::SQLite3 Threads::Threads)
 # The warnings are build-only: taken as options, not linked, so the exported
 # targets (install and build tree) never name fpo_warnings.
 target_compile_options(fpo_runtime PRIVATE $<TARGET_PROPERTY:fpo_warnings,INTERFACE_COMPILE_OPTIONS>)
+# fpo/sample.h is specified in IEEE binary32 arithmetic without contraction:
+# no FMA where a target has one (every build of the runtime, Python's too).
+target_compile_options(fpo_runtime PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
 # Only the FPO_API functions of fpo.h are exported from a shared build.
 set_target_properties(fpo_runtime PROPERTIES
   CXX_VISIBILITY_PRESET hidden

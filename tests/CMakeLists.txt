@@ -39,8 +39,12 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_api_names.cpp
     runtime/test_tile_estimator.cpp
     runtime/test_adapters.cpp
+    runtime/test_default_store.cpp
     runtime/sample_c99.c
   LIBS fpo::runtime SQLite::SQLite3 Threads::Threads)
+# The shipped store, which test_default_store.cpp checks.
+target_compile_definitions(fpo_runtime_tests PRIVATE
+  FPO_DEFAULT_STORE_FILE="${PROJECT_SOURCE_DIR}/data/default-store.fpo")
 # The sampler header must build as C99 too (runtime/sample_c99.c).
 set_target_properties(fpo_runtime_tests PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF)
@@ -90,6 +94,25 @@ add_test(NAME package.embedded
     -DGENERATOR=${CMAKE_GENERATOR} -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/embed/run.cmake)
 set_tests_properties(package.embedded PROPERTIES TIMEOUT 300 LABELS package)
+
+# A runtime-only build where the generator's and the tests' dependencies are
+# hidden from find_package, installed to a fresh prefix with the default
+# store, which tests/consumer then opens with no path (package/).
+add_test(NAME package.runtime_only_build
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/runtime-only-work
+    -DGENERATOR=${CMAKE_GENERATOR} -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/runtime_only.cmake)
+set_tests_properties(package.runtime_only_build PROPERTIES TIMEOUT 600 LABELS package)
+
+# The Python package from its sdist alone, in a fresh venv (package/python_sdist.sh; skipped
+# without PyPI).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME package.python_sdist
+    COMMAND ${CMAKE_COMMAND} -E env PYTHON=${Python3_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/package/python_sdist.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.python_sdist PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
 
 # The runtime renderers link must not reach CGAL or OpenEXR (licences, weight).
 get_target_property(fpo_runtime_links fpo_runtime LINK_LIBRARIES)
@@ -159,6 +182,11 @@ if(FPO_BUILD_GENERATOR)
               ${CMAKE_CURRENT_BINARY_DIR}/dask-work ${PROJECT_BINARY_DIR})
     set_tests_properties(dask.local_cluster_equals_single_process PROPERTIES
       LABELS dask SKIP_RETURN_CODE 77 TIMEOUT 600)
+    # The tracked default store is what scripts/make-default-store makes with this fpo, set for set.
+    add_test(NAME package.default_store_reproducible
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/regenerate_default_store.sh $<TARGET_FILE:fpo>
+              ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/default-store-work)
+    set_tests_properties(package.default_store_reproducible PROPERTIES LABELS package TIMEOUT 600)
   endif()
 endif()
 

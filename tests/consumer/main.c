@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /* The C API from C99: open a store, list it, look every kind of set up,
- * shift, hash and tile. Exits 0 only if everything works. */
+ * shift, hash and tile; without a store argument, open the default store and
+ * sample it with the default options. Exits 0 only if everything works. */
 #include <fpo/fpo.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,22 +31,22 @@ static int use_set(fpo_set* set) {
   return 0;
 }
 
-/* The sampler, and the header-only specification over its table. */
-static int use_sampler(fpo_store* store) {
-  fpo_sampler_options o;
+/* The sampler, and the header-only specification over its table: spp 7
+ * with the given options; `served` is the spp it must take. */
+static int use_sampler(fpo_store* store, const fpo_sampler_options* o, uint32_t served) {
   fpo_sampler* sampler = NULL;
+  fpo_sampler_info info;
   const float* table = NULL;
   size_t words = 0;
   uint32_t i;
-  fpo_sampler_options_init(&o, 7); /* not stored: a prefix of larger sets */
-  o.seed = 5;
-  CHECK(fpo_sampler_create(store, &o, &sampler) == FPO_OK, "fpo_sampler_create");
+  CHECK(fpo_sampler_create(store, o, &sampler) == FPO_OK, "fpo_sampler_create");
+  CHECK(fpo_sampler_get_info(sampler, &info) == FPO_OK && info.spp == served, "the sampler's spp");
   CHECK(fpo_sampler_table(sampler, &table, &words) == FPO_OK, "fpo_sampler_table");
   CHECK(fpo_sample_table_check(table, words) == 0, "fpo_sample_table_check");
-  for (i = 0; i < 7; ++i) {
+  for (i = 0; i < info.spp; ++i) {
     float a[2], b[2];
     CHECK(fpo_sampler_sample_2d(sampler, 3, 4, i, 2, a) == FPO_OK, "fpo_sampler_sample_2d");
-    fpo_sample_2d(table, 0, 3, 4, i, 2, 5, b);
+    fpo_sample_2d(table, 0, 3, 4, i, 2, o->seed, b);
     CHECK(a[0] == b[0] && a[1] == b[1], "library and header agree");
     CHECK(a[0] >= 0.0f && a[0] < 1.0f && a[1] >= 0.0f && a[1] < 1.0f, "sample in [0,1)");
   }
@@ -53,15 +54,43 @@ static int use_sampler(fpo_store* store) {
   return 0;
 }
 
+/* The default store with the default options: every spp it is asked for is
+ * served, an spp it lacks rounded up to the next stored size. */
+static int use_default_store(void) {
+  static const uint32_t spp[] = {1, 2, 7, 16, 100, 256, 300, 4096};
+  static const uint32_t served[] = {1, 2, 7, 16, 100, 256, 512, 4096};
+  fpo_store* store = NULL;
+  fpo_sampler_options o;
+  size_t i;
+  const char* path = fpo_default_store_path();
+  const int rc = fpo_store_open_default(NULL, &store);
+  if (rc != FPO_OK) {
+    CHECK(path == NULL && store == NULL, "no default store, no path");
+    fprintf(stderr, "consumer_c: %s: %s\n", fpo_errstr(rc), fpo_open_errmsg());
+    return 1;
+  }
+  CHECK(path != NULL, "fpo_default_store_path");
+  for (i = 0; i < sizeof spp / sizeof spp[0]; ++i) {
+    fpo_sampler_options_init(&o, spp[i]);
+    o.seed = 5;
+    if (use_sampler(store, &o, served[i]) != 0) return 1;
+  }
+  fpo_store_close(store);
+  printf("consumer_c: fpo %s, the default store %s serves spp 1 .. 4096 OK\n", fpo_version(), path);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   fpo_store* store = NULL;
   fpo_catalog* cat = NULL;
+  fpo_sampler_options o;
   size_t i, plain = 0, split = 0;
-  if (argc != 2) {
-    fprintf(stderr, "usage: consumer_c STORE\n");
+  if (argc > 2) {
+    fprintf(stderr, "usage: consumer_c [STORE]\n");
     return 2;
   }
   CHECK(fpo_version_number() == FPO_VERSION_NUMBER, "header and library versions agree");
+  if (argc == 1) return use_default_store();
   if (fpo_store_open(argv[1], NULL, &store) != FPO_OK) {
     fprintf(stderr, "consumer_c: %s\n", fpo_open_errmsg());
     return 1;
@@ -88,7 +117,12 @@ int main(int argc, char** argv) {
   }
   fpo_catalog_destroy(cat);
   CHECK(plain > 0, "the store lists plain sets");
-  if (use_sampler(store) != 0) return 1;
+  /* Plain FPO sets, spp 7 not stored: a prefix of the next larger sets. */
+  fpo_sampler_options_init(&o, 7);
+  o.seed = 5;
+  o.strata = FPO_STRATA_NONE;
+  o.missing_spp = FPO_MISSING_SPP_PREFIX;
+  if (use_sampler(store, &o, 7) != 0) return 1;
   fpo_store_close(store);
   printf("consumer_c: fpo %s, %zu plain and %zu partitioned entries OK\n", fpo_version(), plain, split);
   return 0;

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # The package test: install the build into a fresh prefix, check the
-# installed headers, build tests/consumer against it with find_package and
-# with pkg-config, and run both on real stores. `cmake -P` with:
+# installed headers and the default store, build tests/consumer against it
+# with find_package and with pkg-config, and run both on real stores and on
+# the default store. `cmake -P` with:
 #   BUILD_DIR, CONFIG, WORK, SOURCE, LIBDIR, GENERATOR, C_COMPILER, CXX_COMPILER,
 #   MAKE_STORE (writes a store with partitions), FPO_EXE (optional),
 #   SANITIZE_FLAGS (optional, for sanitizer builds).
@@ -27,7 +28,7 @@ foreach(h ${headers})
     endif()
   endforeach()
 endforeach()
-foreach(f ${LIBDIR}/cmake/fpotiles/fpotilesConfig.cmake
+foreach(f share/fpotiles/default-store.fpo ${LIBDIR}/cmake/fpotiles/fpotilesConfig.cmake
           ${LIBDIR}/cmake/fpotiles/fpotilesConfigVersion.cmake ${LIBDIR}/pkgconfig/fpotiles.pc)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")
@@ -52,13 +53,16 @@ run(${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -G ${GENERATOR} -DCMAKE_BUILD
     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_C_COMPILER=${C_COMPILER}
     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} ${flags})
 run(${CMAKE_COMMAND} --build ${WORK}/build --config ${CONFIG})
-foreach(store ${stores})
-  foreach(exe consumer_c consumer_cpp)
-    file(GLOB_RECURSE bin ${WORK}/build/${exe} ${WORK}/build/*/${exe} ${WORK}/build/${exe}.exe)
-    list(GET bin 0 bin)
+foreach(exe consumer_c consumer_cpp)
+  file(GLOB_RECURSE bin ${WORK}/build/${exe} ${WORK}/build/*/${exe} ${WORK}/build/${exe}.exe)
+  list(GET bin 0 bin)
+  foreach(store ${stores})
     run(${bin} ${store})
     message(STATUS "${run_output}")
   endforeach()
+  # No path: the default store (fpo_store_open_default), whatever FPO_STORE the caller has.
+  run(${CMAKE_COMMAND} -E env --unset=FPO_STORE ${bin})
+  message(STATUS "${run_output}")
 endforeach()
 
 # pkg-config, where there is one: compile the C consumer by hand with its flags.
