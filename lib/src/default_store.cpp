@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The default store: the one the library ships (installed beside it, or in
 // the source checkout it was built from), or the file $FPO_STORE names.
+#include <sys/stat.h>
+
 #include <cstdlib>
 #include <string>
-#include <sys/stat.h>
 
 #include "internal.h"
 

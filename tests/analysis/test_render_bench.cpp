@@ -201,7 +201,8 @@ TEST(RenderSamplers, LibraryStrataRowTakesTheLibrarysStratifiedSamples) {
 TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
   const auto row = library_sampler("fpo-sampler", library_store(), "fpo-global").make(16, 7);
   const fpo::Store store = fpo::Store::open(library_store().c_str());
-  const fpo::Sampler sampler(store, fpo::SamplerOptions(16).seed(7).method("fpo-global").fail_on_missing_spp());
+  const fpo::Sampler sampler(
+      store, fpo::SamplerOptions(16).seed(7).method("fpo-global").strata(FPO_STRATA_NONE).fail_on_missing_spp());
   fpo::PixelSampler ps(sampler);
   for (std::uint32_t i = 0; i < 16; ++i) {
     ps.start_pixel_sample(3, 5, i);
@@ -228,7 +229,9 @@ TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
   // With missing_prefix an spp the store lacks (8) is the library's default: a prefix of n = 16.
   const auto prefix =
       library_sampler("fpo-sampler", library_store(), "fpo-global", LibraryStrata::None, true).make(8, 2);
-  const fpo::Sampler prefix_sampler(store, fpo::SamplerOptions(8).seed(2).method("fpo-global"));
+  const fpo::Sampler prefix_sampler(
+      store,
+      fpo::SamplerOptions(8).seed(2).method("fpo-global").strata(FPO_STRATA_NONE).missing_spp(FPO_MISSING_SPP_PREFIX));
   EXPECT_TRUE(prefix_sampler.serves_prefix());
   for (std::uint32_t i = 0; i < 8; ++i) {
     const auto q = prefix_sampler.sample_2d(6, 1, i, 0);

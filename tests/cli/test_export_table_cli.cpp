@@ -63,6 +63,8 @@ TEST_F(ExportTableCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
     fpo_sampler_options o;
     fpo_sampler_options_init(&o, spp);
     o.seed = seed;
+    o.strata = FPO_STRATA_NONE;  // what fpo export --format table serves without --strata
+    o.missing_spp = FPO_MISSING_SPP_PREFIX;
     fpo_sampler* sampler = nullptr;
     ASSERT_EQ(fpo_sampler_create(s, &o, &sampler), FPO_OK) << fpo_store_errmsg(s);
     const int32_t e = fpo_sample_find(table.data(), spp);
@@ -163,6 +165,7 @@ TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
       fpo_sampler_options_init(&o, spp);
       o.seed = 4;
       o.strata = std::strcmp(mode, "all") == 0 ? FPO_STRATA_ALL : FPO_STRATA_PIXEL;
+      o.missing_spp = FPO_MISSING_SPP_PREFIX;  // fpo export's rule without --fail-missing
       fpo_sampler* sampler = nullptr;
       ASSERT_EQ(fpo_sampler_create(s, &o, &sampler), FPO_OK) << fpo_store_errmsg(s);
       const int32_t e = fpo_sample_find(table.data(), spp);

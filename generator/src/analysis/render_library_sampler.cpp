@@ -62,8 +62,9 @@ SamplerSpec library_sampler(const std::string& name, const std::string& path, co
             options.method = method.empty() ? nullptr : method.c_str();
             options.missing_spp = missing_prefix ? FPO_MISSING_SPP_PREFIX : FPO_MISSING_SPP_FAIL;
 #ifdef FPO_STRATA_ALL
-            if (strata != LibraryStrata::None)
-              options.strata = strata == LibraryStrata::All ? FPO_STRATA_ALL : FPO_STRATA_PIXEL;
+            options.strata = strata == LibraryStrata::All     ? FPO_STRATA_ALL
+                             : strata == LibraryStrata::Pixel ? FPO_STRATA_PIXEL
+                                                              : FPO_STRATA_NONE;  // not the library's default
 #endif
             fpo_sampler* raw = nullptr;
             if (fpo_sampler_create(store.get(), &options, &raw) != FPO_OK)
