@@ -196,10 +196,8 @@ LookupArgs lookup_args(uint32_t n, uint32_t seed_index, uint32_t k, std::optiona
 
 // The path the C runtime's default-store rule gives, None when there is none.
 std::optional<std::string> c_default_store_path() {
-#if FPOTILES_HAVE_DEFAULT_STORE
   const char* path = fpo_default_store_path();
   if (path != nullptr) return std::string(path);
-#endif
   return std::nullopt;
 }
 

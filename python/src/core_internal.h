@@ -13,11 +13,6 @@
 
 #include "fpo/fpo.h"
 
-// 1 once the runtime has fpo_default_store_path() / fpo_store_open_default()
-// (the shipped default store); until then Store() finds the store bundled in
-// the package or $FPO_STORE alone.
-#define FPOTILES_HAVE_DEFAULT_STORE 0
-
 namespace fpotiles {
 
 // A failed C call, raised in Python as fpotiles.Error(code, message).

@@ -31,11 +31,7 @@ struct Named {
   int value;
 };
 constexpr Named kMissingSpp[] = {
-#ifdef FPO_MISSING_SPP_ROUND_UP
-    {"round-up", FPO_MISSING_SPP_ROUND_UP},
-#endif
-    {"prefix", FPO_MISSING_SPP_PREFIX},
-    {"fail", FPO_MISSING_SPP_FAIL}};
+    {"round-up", FPO_MISSING_SPP_ROUND_UP}, {"prefix", FPO_MISSING_SPP_PREFIX}, {"fail", FPO_MISSING_SPP_FAIL}};
 constexpr Named kStrata[] = {{"none", FPO_STRATA_NONE}, {"pixel", FPO_STRATA_PIXEL}, {"all", FPO_STRATA_ALL}};
 
 template <size_t N>
@@ -129,9 +125,7 @@ class CSampler {
     d["sets"] = i.sets;
     d["seed"] = i.seed;
     d["flags"] = i.flags;
-#ifdef FPO_MISSING_SPP_ROUND_UP  // the same runtime release added the field
     d["requested_spp"] = i.requested_spp;
-#endif
     return d;
   }
   // A copy: the table outlives the sampler in Python.

@@ -268,15 +268,12 @@ def test_default_store_path_order(store_path, tmp_path, monkeypatch):
             fpotiles.Store()
 
 
-def test_sampler_defaults_are_the_runtimes(store_path):
-    """Store.sampler() without options is fpo_sampler_options_init's sampler."""
+def test_sampler_defaults_are_the_runtimes():
+    """Store.sampler() without options, on the default store, is fpo_sampler_options_init's sampler."""
     d = fpotiles.SAMPLER_DEFAULTS
     assert d["missing"] in d["missing_names"] and d["strata"] in d["strata_names"]
-    with fpotiles.Store(store_path) as store:
-        try:
-            default = store.sampler(16)
-        except fpotiles.NotFoundError:
-            pytest.skip("the runtime's default sets are not in this store")
+    with fpotiles.Store() as store:
+        default = store.sampler(16)
         c = fpotiles._core.CSampler(store._store, 16)
         assert default.info == c.info() and default.spp == c.info()["spp"]
         explicit = store.sampler(16, seed=d["seed"], k=d["k"], seeds=d["seeds"], method=d["method"],

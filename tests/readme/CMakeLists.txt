@@ -25,12 +25,11 @@ add_test(NAME readme.markers
 set_tests_properties(readme.markers PROPERTIES LABELS readme)
 
 if(FPO_BUILD_GENERATOR)
-  # The default store, as scripts/quickstart makes it, once for all examples.
+  # The default store the README speaks of: the tracked data/default-store.fpo (that it is what
+  # scripts/make-default-store makes is package.default_store_reproducible's to show).
   add_test(NAME readme.default_store
-    COMMAND ${Python3_EXECUTABLE} ${harness} build-store ${PROJECT_SOURCE_DIR}/README.md
-            --fpo $<TARGET_FILE:fpo> --store ${store}
-            --make-script ${PROJECT_SOURCE_DIR}/scripts/make-default-store --jobs 2)
-  set_tests_properties(readme.default_store PROPERTIES FIXTURES_SETUP readme_store TIMEOUT 900 LABELS readme)
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/data/default-store.fpo ${store})
+  set_tests_properties(readme.default_store PROPERTIES FIXTURES_SETUP readme_store LABELS readme)
 endif()
 
 # One file's examples: its tests are readme.PREFIX.NAME (readme.NAME for the README itself).

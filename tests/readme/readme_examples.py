@@ -575,17 +575,6 @@ def cmd_run_python(args):
     return 0
 
 
-def cmd_build_store(args):
-    """The default store, afresh, as scripts/quickstart makes it (scripts/make-default-store)."""
-    os.makedirs(os.path.dirname(args.store), exist_ok=True)
-    for suffix in ("", "-journal"):
-        if os.path.exists(args.store + suffix):
-            os.remove(args.store + suffix)
-    command = ["bash", args.make_script, args.fpo, args.store, str(args.jobs), "--quiet"]
-    print("+ " + " ".join(command), flush=True)
-    return subprocess.run(command).returncode
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = p.add_subparsers(dest="command", required=True)
@@ -610,8 +599,6 @@ def main():
             "c-compiler", "cxx-compiler", "datadir")
     s.add_argument("--sanitize-flags", default="")
     add("run-python", cmd_run_python, "block", "work", "build-dir")
-    s = add("build-store", cmd_build_store, "fpo", "store", "make-script")
-    s.add_argument("--jobs", type=int, default=2)
     args = p.parse_args()
     return args.func(args)
 
