@@ -209,3 +209,29 @@ def test_the_library_sampler_gives_the_same_bits_for_every_index(store_path):
                         assert j >= spp  # a library that still refuses an index >= spp
                         continue
                     assert got == tuple(vec.sample_2d(px, 2, j, dim)), (spp, j)
+
+
+@pytest.fixture(scope="module")
+def spp_to_1024_table(tmp_path_factory, fpo_exe):
+    """Entries for every spp 1 .. 1024: the sets of n = 1024 and prefixes of them."""
+    from conftest import run
+    store = tmp_path_factory.mktemp("spec1024") / "all.sqlite"
+    run(fpo_exe, "generate", "--store", store, "--n", "1024", "--seeds", "0", "--quiet")
+    with fpotiles.Store(store) as s:
+        return s.sample_table(list(range(1, 1025)), **PLAIN)
+
+
+@needs_fold
+def test_every_index_up_to_4_spp_returns_for_every_spp_to_1024(spp_to_1024_table):
+    """Vectorized: every index 0 .. 4 spp of every spp 1 .. 1024 returns a sample in [0,1) that is the
+    sample of the folded index (the header's rule), for pixels and dimensions of several keys."""
+    for spp in range(1, 1025):
+        sampler = fpotiles.Sampler(spp_to_1024_table, spp, seed=spp)
+        px, j, d = np.meshgrid(np.array([0, 3, 1000]), np.arange(4 * spp + 1, dtype=np.uint32),
+                               np.array([0, 7, numpy_sampler.PIXEL_DIM], np.uint32), indexing="ij")
+        xy, x = sampler.sample_2d(px, px, j, d), sampler.sample_1d(px, px, j, d)
+        assert np.all((xy >= 0) & (xy < 1)) and np.all((x >= 0) & (x < 1)), spp
+        m = (1 << int(spp - 1).bit_length()) - 1
+        folded = np.where((j & m) >= spp, (j & m) - spp, j & m)
+        assert np.array_equal(sampler.sample_2d(px, px, folded, d), xy), spp
+        assert np.array_equal(sampler.sample_1d(px, px, folded, d), x), spp
