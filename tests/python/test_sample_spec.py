@@ -170,14 +170,18 @@ def all_indices_equal_the_header(sampler: fpotiles.Sampler, seed: int) -> None:
     assert np.array_equal(sampler.sample_1d(px, py, folded, d), x)
 
 
-@pytest.fixture(scope="module")
-def every_spp_table(tmp_path_factory, fpo_exe):
-    """Entries for spp 1 .. 64: the sets of n = 64 and prefixes of them."""
+def plain_table_to(n, seeds, tmp_path_factory, fpo_exe):
+    """Entries for every spp 1 .. n: the plain FPO sets of n points and prefixes of them."""
     from conftest import run
     store = tmp_path_factory.mktemp("spec") / "all.sqlite"
-    run(fpo_exe, "generate", "--store", store, "--n", "64", "--seeds", "0-1", "--quiet")
+    run(fpo_exe, "generate", "--store", store, "--n", n, "--seeds", seeds, "--quiet")
     with fpotiles.Store(store) as s:
-        return s.sample_table(list(range(1, 65)), **PLAIN)
+        return s.sample_table(list(range(1, n + 1)), **PLAIN)
+
+
+@pytest.fixture(scope="module")
+def every_spp_table(tmp_path_factory, fpo_exe):
+    return plain_table_to(64, "0-1", tmp_path_factory, fpo_exe)
 
 
 @needs_fold
@@ -213,12 +217,7 @@ def test_the_library_sampler_gives_the_same_bits_for_every_index(store_path):
 
 @pytest.fixture(scope="module")
 def spp_to_1024_table(tmp_path_factory, fpo_exe):
-    """Entries for every spp 1 .. 1024: the sets of n = 1024 and prefixes of them."""
-    from conftest import run
-    store = tmp_path_factory.mktemp("spec1024") / "all.sqlite"
-    run(fpo_exe, "generate", "--store", store, "--n", "1024", "--seeds", "0", "--quiet")
-    with fpotiles.Store(store) as s:
-        return s.sample_table(list(range(1, 1025)), **PLAIN)
+    return plain_table_to(1024, "0", tmp_path_factory, fpo_exe)
 
 
 @needs_fold
