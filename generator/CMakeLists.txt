@@ -33,7 +33,7 @@ add_library(fpo_torus STATIC
   src/torus/random_points.cpp
   src/torus/spatial_order.cpp)
 target_include_directories(fpo_torus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(fpo_torus PUBLIC fpo::runtime PRIVATE fpo::warnings)
+target_link_libraries(fpo_torus PUBLIC fpo::runtime fpo_shared_internal PRIVATE fpo::warnings)
 
 # analysis/: the render benchmark, baselines/ (the comparison sets) and
 # measures/ (spectra, zone plate, stratification, EXR I/O). It links the torus
@@ -118,7 +118,7 @@ add_library(fpo_generator_core STATIC
   ${FPO_SCHEMA_CPP})
 target_link_libraries(fpo_generator_core
   PUBLIC fpo_torus fpo::runtime SQLite::SQLite3 Threads::Threads
-  PRIVATE fpo_analysis fpo_cgal fpo_file_uri fpo::warnings)
+  PRIVATE fpo_analysis fpo_cgal fpo_shared_internal fpo::warnings)
 
 add_executable(fpo src/cmd/main.cpp)
 target_link_libraries(fpo PRIVATE fpo_generator_core fpo::warnings)

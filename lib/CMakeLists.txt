@@ -27,10 +27,12 @@ add_library(fpo_runtime
   src/tile.cpp)
 add_library(fpo::runtime ALIAS fpo_runtime)
 
-# The one internal header the generator shares with the runtime (a store
-# path as an SQLite file: URI). Build tree only: never installed or exported.
-add_library(fpo_file_uri INTERFACE)
-target_include_directories(fpo_file_uri INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/uri)
+# The internal headers the generator shares with the runtime (src/shared/: a
+# store path as an SQLite file: URI, the BLOB codecs, the store's identity
+# check, the toroidal distance), so that neither keeps a copy. Build tree
+# only: never installed or exported.
+add_library(fpo_shared_internal INTERFACE)
+target_include_directories(fpo_shared_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/shared)
 
 target_include_directories(fpo_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -4,7 +4,6 @@
 #ifndef FPO_SRC_INTERNAL_H
 #define FPO_SRC_INTERNAL_H
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -13,6 +12,7 @@
 #include <string>
 
 #include "fpo/fpo.h"
+#include "shared/torus_distance.h"
 
 namespace fpo::internal {
 
@@ -62,16 +62,9 @@ inline double reduce_unit(double u) noexcept {
   return r < 1.0 ? r : 0.0;
 }
 
-// The toroidal squared distance every part of the library (and its tests)
-// uses. Keeping one formula is what makes the grid measure bit-identical to a
-// brute-force loop.
-inline double torus_dist2(double xa, double ya, double xb, double yb) noexcept {
-  double dx = std::fabs(xa - xb);
-  double dy = std::fabs(ya - yb);
-  dx = std::min(dx, 1.0 - dx);
-  dy = std::min(dy, 1.0 - dy);
-  return dx * dx + dy * dy;
-}
+// The toroidal squared distance of the measure (shared/torus_distance.h:
+// the generator's too, so the statistics it stores are the library's bits).
+using fpo::detail::torus_dist2;
 
 }  // namespace fpo::internal
 

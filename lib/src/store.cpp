@@ -12,8 +12,9 @@
 #include <string>
 #include <system_error>
 
+#include "shared/fpo_file_uri.h"
+#include "shared/store_identity.h"
 #include "sql.h"
-#include "uri/fpo_file_uri.h"
 
 namespace {
 
@@ -229,68 +230,40 @@ struct StoreCloser {
   void operator()(fpo_store* store) const noexcept { close_store(store); }
 };
 
-// Opens and checks; throws OpenError (or std::bad_alloc) on failure.
-std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, int flags, size_t cache_bytes) {
-  if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
-  const std::string reason = unreadable_reason(path);
-  if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
+// The store's application id and schema version (shared/store_identity.h
+// words each refusal as the generator does). Returns the version.
+int check_identity(sqlite3* db, const std::string& path) {
+  using fpo::detail::StoreIdentity;
+  const long long app_id = query_int(db, "PRAGMA application_id", path);
+  // Read before the tables are: another version may have other tables.
+  const long long version = query_int(db, "PRAGMA user_version", path);
+  const StoreIdentity identity = fpo::detail::store_identity(app_id, version);
+  if (identity != StoreIdentity::ours)
+    throw OpenError{identity == StoreIdentity::foreign ? FPO_NOT_A_STORE : FPO_UNSUPPORTED_VERSION,
+                    quoted(path) + " " + fpo::detail::store_identity_problem(app_id, version, "this library")};
+  return static_cast<int>(version);
+}
 
-  if (flags & FPO_OPEN_IMMUTABLE) check_file_is_whole_store(path);
-
-  std::unique_ptr<fpo_store, StoreCloser> store(new fpo_store(cache_bytes));
-  store->path = path;
-  // The store's mutex serializes every use of the connection.
-  const int rc = sqlite3_open_v2(file_uri(path, flags).c_str(), &store->db,
-                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
-  if (rc != SQLITE_OK) {
-    const int code = from_sqlite(rc);
-    throw OpenError{
-        code == FPO_INTERNAL ? FPO_CANNOT_OPEN : code,
-        "cannot open " + quoted(path) + ": " + (store->db ? sqlite3_errmsg(store->db) : sqlite3_errstr(rc))};
-  }
-  sqlite3_busy_timeout(store->db, 5000);  // a writer may briefly hold a lock
-
-  const std::string not_a_store = quoted(path) + " is not an fpo-tiles store";
-  // Every check reads one snapshot; a failure closes the connection, which
-  // ends the transaction.
-  exec_open(store->db, "BEGIN", path);
-  check_length(store->db, path);
-  const long long app_id = query_int(store->db, "PRAGMA application_id", path);
-  if (app_id != FPO_STORE_APPLICATION_ID)
-    throw OpenError{FPO_NOT_A_STORE, not_a_store + " (application_id " + std::to_string(app_id) + ")"};
-
-  // Before the table check: another version may have other tables.
-  const long long version = query_int(store->db, "PRAGMA user_version", path);
-  if (version > FPO_STORE_SCHEMA_VERSION)
-    throw OpenError{FPO_UNSUPPORTED_VERSION, quoted(path) + ": store schema version " + std::to_string(version) +
-                                                 " is newer than this library supports (" +
-                                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
-  if (version < 1)
-    throw OpenError{FPO_UNSUPPORTED_VERSION, quoted(path) + ": store schema version " + std::to_string(version) +
-                                                 " is not a valid version (this library supports 1 to " +
-                                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
-  store->schema_version = static_cast<int>(version);
-
-  if (query_int(store->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'", path) != 1)
-    throw OpenError{FPO_NOT_A_STORE, not_a_store + " (no point_set table)"};
-  // Every table the version defines, even those lookups do not read: a store
-  // missing one was damaged or hand-edited, and its other contents are suspect.
+// Every table the version defines, even those lookups do not read: a store
+// missing one was damaged or hand-edited, and its other contents are suspect.
+void check_tables(sqlite3* db, const std::string& path, int version) {
+  if (query_int(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'", path) != 1)
+    throw OpenError{FPO_NOT_A_STORE, quoted(path) + " is not an fpo-tiles store (no point_set table)"};
   const char* const tables[] = {"store_info",       "point_partition", "partition_subset", "spectrum_summary",
                                 "zoneplate_result", "point_order",     "order_prefix"};
-  const size_t version_tables = store->schema_version >= 4   ? 7u
-                                : store->schema_version >= 3 ? 5u
-                                : store->schema_version >= 2 ? 3u
-                                                             : 1u;
+  const size_t version_tables = version >= 4 ? 7u : version >= 3 ? 5u : version >= 2 ? 3u : 1u;
   for (size_t i = 0; i < version_tables; ++i) {
     const std::string sql =
         std::string("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = '") + tables[i] + "'";
-    if (query_int(store->db, sql.c_str(), path) != 1)
-      throw OpenError{FPO_CORRUPT, quoted(path) + ": schema version " + std::to_string(store->schema_version) +
+    if (query_int(db, sql.c_str(), path) != 1)
+      throw OpenError{FPO_CORRUPT, quoted(path) + ": schema version " + std::to_string(version) +
                                        " store without its " + tables[i] + " table"};
   }
+}
 
-  check_column_types(store->db, path, store->schema_version);
-  // Preparing checks the tables and columns the lookups need.
+// Preparing checks the tables and columns the lookups need.
+void prepare_lookups(fpo_store* store) {
+  const std::string& path = store->path;
   store->find_stmt = prepare(store->db, sql::kFindSql, path);
   store->count_stmt = prepare(store->db, sql::kCountSql, path);
   store->nearest_stmt = prepare(store->db, sql::kNearestSql, path);
@@ -304,8 +277,51 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, in
     store->nested_stmt = prepare(store->db, sql::kNestedSql, path);
     store->nested_above_stmt = prepare(store->db, sql::kNestedAboveSql, path);
   }
+}
+
+// Opens and checks; throws OpenError (or std::bad_alloc) on failure.
+std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, const fpo_open_options& options) {
+  if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
+  const std::string reason = unreadable_reason(path);
+  if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
+
+  if (options.flags & FPO_OPEN_IMMUTABLE) check_file_is_whole_store(path);
+
+  std::unique_ptr<fpo_store, StoreCloser> store(new fpo_store(options.cache_bytes));
+  store->path = path;
+  // The store's mutex serializes every use of the connection.
+  const int rc = sqlite3_open_v2(file_uri(path, options.flags).c_str(), &store->db,
+                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    const int code = from_sqlite(rc);
+    throw OpenError{
+        code == FPO_INTERNAL ? FPO_CANNOT_OPEN : code,
+        "cannot open " + quoted(path) + ": " + (store->db ? sqlite3_errmsg(store->db) : sqlite3_errstr(rc))};
+  }
+  // How long a read (this open's, and each lookup's) waits for a writer's
+  // lock; 0 clears SQLite's busy handler: a locked store fails at once.
+  sqlite3_busy_timeout(store->db, options.busy_timeout_ms);
+
+  // Every check reads one snapshot; a failure closes the connection, which
+  // ends the transaction.
+  exec_open(store->db, "BEGIN", path);
+  check_length(store->db, path);
+  store->schema_version = check_identity(store->db, path);
+  check_tables(store->db, path, store->schema_version);
+  check_column_types(store->db, path, store->schema_version);
+  prepare_lookups(store.get());
   exec_open(store->db, "COMMIT", path);
   return store;
+}
+
+// Why `options` cannot be used, or "".
+std::string options_problem(const fpo_open_options& options) {
+  if ((options.flags & ~FPO_OPEN_IMMUTABLE) != 0)
+    return "fpo_store_open: unknown flags " + std::to_string(options.flags);
+  if (options.busy_timeout_ms < 0)
+    return "fpo_store_open: busy_timeout_ms is " + std::to_string(options.busy_timeout_ms) +
+           " (0 fails at once on a locked store, more waits that many milliseconds)";
+  return "";
 }
 
 }  // namespace
@@ -314,6 +330,7 @@ extern "C" void fpo_open_options_init(fpo_open_options* out_options) {
   if (out_options == nullptr) return;
   out_options->flags = FPO_OPEN_DEFAULT;
   out_options->cache_bytes = FPO_DEFAULT_CACHE_BYTES;
+  out_options->busy_timeout_ms = FPO_DEFAULT_BUSY_TIMEOUT_MS;
 }
 
 extern "C" int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store) {
@@ -327,12 +344,12 @@ extern "C" int fpo_store_open(const char* path, const fpo_open_options* options,
   fpo_open_options opts;
   fpo_open_options_init(&opts);
   if (options != nullptr) opts = *options;
-  if ((opts.flags & ~FPO_OPEN_IMMUTABLE) != 0) {
-    set_open_error("fpo_store_open: unknown flags " + std::to_string(opts.flags));
-    return FPO_INVALID_ARGUMENT;
-  }
   try {
-    *out_store = open_checked(path, opts.flags, opts.cache_bytes).release();
+    if (const std::string problem = options_problem(opts); !problem.empty()) {
+      set_open_error(problem);
+      return FPO_INVALID_ARGUMENT;
+    }
+    *out_store = open_checked(path, opts).release();
     return FPO_OK;
   } catch (const OpenError& e) {
     set_open_error(e.message);

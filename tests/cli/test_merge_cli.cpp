@@ -142,7 +142,7 @@ TEST_F(MergeCli, DamagedShardContentsAreRefused) {
        "not a finite number"},
       {"UPDATE point_set SET points = substr(points, 1, length(points) - 16), "
        "n = n WHERE set_id = (SELECT max(set_id) FROM point_set)",
-       "bytes of points"},
+       "bytes, expected"},
       {"UPDATE point_partition SET permutation = zeroblob(length(permutation)) "
        "WHERE partition_id = (SELECT min(partition_id) FROM point_partition)",
        "damaged"}};

@@ -1,17 +1,23 @@
 // SPDX-License-Identifier: MIT
 // The generator's store: lossless point BLOBs, creation, refusal of files that
-// are not stores, and writes that never touch what is already there; and its
-// output files, which appear whole or not at all.
+// are not stores, and writes that never touch what is already there; the
+// codec, identity check and lock wait it shares with the runtime library; and
+// its output files, which appear whole or not at all.
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <numeric>
+#include <random>
 
+#include "store/merge.h"
 #include "store/store.h"
 #include "support/test_helpers.h"
 #include "torus/random_points.h"
 #include "util/output_file.h"
+#include "util/printable.h"
 
 using namespace fpo::gen;
 using fpo_test::read_file;
@@ -38,6 +44,39 @@ void run_sql(const std::string& path, const char* sql) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_close(db);
+}
+
+// 0..n-1 in an order of `seed`.
+Permutation shuffled(std::uint32_t n, unsigned seed) {
+  Permutation permutation(n);
+  std::iota(permutation.begin(), permutation.end(), 0u);
+  std::shuffle(permutation.begin(), permutation.end(), std::mt19937(seed));
+  return permutation;
+}
+
+// Runs `sql` with ?1 bound to `blob`, as a damaged writer would.
+void set_blob(const std::string& path, const char* sql, const std::string& blob) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  sqlite3_exec(db, "PRAGMA ignore_check_constraints = ON", nullptr, nullptr, nullptr);  // the schema's length checks
+  sqlite3_stmt* stmt = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_bind_blob(stmt, 1, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
+  EXPECT_EQ(sqlite3_step(stmt), SQLITE_DONE) << sqlite3_errmsg(db);
+  sqlite3_finalize(stmt);
+  sqlite3_close(db);
+}
+
+// Runs `sql` with ?1 bound to `text` (any bytes) as TEXT.
+void set_text(const std::string& path, const char* sql, const std::string& text) {
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  sqlite3_stmt* stmt = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+  sqlite3_bind_text(stmt, 1, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
+  EXPECT_EQ(sqlite3_step(stmt), SQLITE_DONE) << sqlite3_errmsg(db);
+  sqlite3_finalize(stmt);
   sqlite3_close(db);
 }
 
@@ -124,6 +163,207 @@ TEST(Store, RefusesANewerSchemaVersion) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
   EXPECT_TRUE(read_file(path) == before);
+}
+
+// The generator and the library share one codec (lib/src/shared/blob_codec.h):
+// what the generator writes, the library serves bit for bit, as points, as a
+// partition's subsets and as a nested order.
+TEST(SharedCodec, TheLibraryServesTheGeneratorsBlobsBitForBit) {
+  TempDir dir;
+  const std::string path = dir.file("s.fpo");
+  const SetRecord set = sample_record(96, 5);
+  PartitionRecord partition;
+  partition.k = 4;
+  partition.method = "greedy";
+  partition.permutation = shuffled(96, 1);
+  partition.quality = measure_partition(set.points, partition.permutation, 4);
+  OrderRecord order;
+  order.method = "greedy";
+  order.permutation = shuffled(96, 2);
+  order.prefixes = measure_prefixes(set.points, order.permutation);
+  Store::open(path, Store::Mode::CreateOrOpen).insert(set, {partition}, {order});
+
+  fpo_store* store = nullptr;
+  ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &store), FPO_OK) << fpo_open_errmsg();
+  // The points the library serves for a query, in its order, as Point2s.
+  const auto served = [&](std::uint32_t k, int nested, Permutation* permutation) {
+    fpo_query query;
+    fpo_query_init(&query, 96);
+    query.k = k;
+    query.nested = nested;
+    fpo_set* found = nullptr;
+    EXPECT_EQ(fpo_store_lookup(store, &query, &found), FPO_OK) << fpo_store_errmsg(store);
+    PointList points(fpo_set_size(found));
+    const double* xy = fpo_set_points(found);
+    for (std::size_t i = 0; i < points.size(); ++i) points[i] = {xy[2 * i], xy[2 * i + 1]};
+    if (permutation != nullptr && fpo_set_permutation(found) != nullptr)
+      permutation->assign(fpo_set_permutation(found), fpo_set_permutation(found) + points.size());
+    fpo_set_release(found);
+    return points;
+  };
+  const auto in_order = [&](const Permutation& permutation) {
+    PointList points;
+    for (const std::uint32_t i : permutation) points.push_back(set.points[i]);
+    return points;
+  };
+  EXPECT_EQ(served(1, 0, nullptr), set.points);  // Point2's == compares the doubles exactly
+  Permutation permutation;
+  EXPECT_EQ(served(4, 0, &permutation), in_order(partition.permutation));
+  EXPECT_EQ(permutation, partition.permutation);
+  EXPECT_EQ(served(1, 1, nullptr), in_order(order.permutation));
+  fpo_store_close(store);
+}
+
+// A damaged BLOB is refused by the generator for the reason the library gives.
+TEST(SharedCodec, BothSidesRefuseADamagedBlobForTheSameReason) {
+  PointList outside = uniform_random_points(64, 3);
+  outside[7].y = 1.5;
+  PointList not_a_number = uniform_random_points(64, 3);
+  not_a_number[0].x = std::nan("");
+  Permutation twice = shuffled(64, 4);
+  twice[9] = twice[10];
+  Permutation too_large = shuffled(64, 4);
+  too_large[3] = 64;
+  const struct {
+    const char* what;
+    std::string points, permutation;  // "" keeps the stored one
+  } cases[] = {
+      {"short points", encode_points(uniform_random_points(63, 3)), ""},
+      {"a coordinate 1.5", encode_points(outside), ""},
+      {"a NaN", encode_points(not_a_number), ""},
+      {"short permutation", "", encode_permutation(shuffled(63, 4))},
+      {"an index twice", "", encode_permutation(twice)},
+      {"an index of n", "", encode_permutation(too_large)},
+  };
+  for (const auto& c : cases) {
+    TempDir dir;
+    const std::string path = dir.file("s.fpo");
+    PartitionRecord partition;
+    partition.k = 2;
+    partition.method = "greedy";
+    partition.permutation = shuffled(64, 4);
+    partition.quality.subsets.resize(2);
+    const std::int64_t id = Store::open(path, Store::Mode::CreateOrOpen).insert(sample_record(64, 3), {partition});
+    if (!c.points.empty()) set_blob(path, "UPDATE point_set SET points = ?1", c.points);
+    if (!c.permutation.empty()) set_blob(path, "UPDATE point_partition SET permutation = ?1", c.permutation);
+
+    fpo_store* store = nullptr;
+    ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &store), FPO_OK) << fpo_open_errmsg();
+    fpo_query query;
+    fpo_query_init(&query, 64);
+    query.k = c.points.empty() ? 2 : 1;
+    fpo_set* found = nullptr;
+    EXPECT_EQ(fpo_store_lookup(store, &query, &found), FPO_CORRUPT) << c.what;
+    const std::string library = fpo_store_errmsg(store);
+    fpo_store_close(store);
+
+    const Store reader = Store::open(path, Store::Mode::ReadOnly);
+    try {
+      if (!c.points.empty())
+        reader.find(id);
+      else
+        reader.find_partition(id, 2, "");
+      ADD_FAILURE() << c.what << ": the generator read a damaged BLOB";
+    } catch (const StoreError& e) {
+      const std::string generator = e.what();
+      const std::string reason = generator.substr(generator.find(": ") + 2);
+      EXPECT_GT(reason.size(), 10u) << generator;
+      EXPECT_NE(library.find(reason), std::string::npos)
+          << c.what << "\n  library:   " << library << "\n  generator: " << generator;
+    }
+  }
+}
+
+// One application-id and schema-version check: the library's open and the
+// generator, in every mode, refuse the same files in the same words (each
+// names itself), and a refused write leaves the file as it was.
+TEST(StoreIdentity, BothSidesRefuseForeignAndUnknownVersionsInOneWording) {
+  const struct {
+    const char* pragma;
+    int library_code;
+  } cases[] = {
+      {"PRAGMA application_id = 42", FPO_NOT_A_STORE},       {"PRAGMA application_id = 0", FPO_NOT_A_STORE},
+      {"PRAGMA user_version = 99", FPO_UNSUPPORTED_VERSION}, {"PRAGMA user_version = 0", FPO_UNSUPPORTED_VERSION},
+      {"PRAGMA user_version = -3", FPO_UNSUPPORTED_VERSION},
+  };
+  for (const auto& c : cases) {
+    TempDir dir;
+    const std::string path = dir.file("s.fpo");
+    Store::open(path, Store::Mode::CreateOrOpen).insert(sample_record(16, 0));
+    run_sql(path, c.pragma);
+    const std::string before = read_file(path);
+
+    fpo_store* store = nullptr;
+    EXPECT_EQ(fpo_store_open(path.c_str(), nullptr, &store), c.library_code) << c.pragma;
+    std::string expected = fpo_open_errmsg();
+    if (const auto at = expected.find("this library"); at != std::string::npos) expected.replace(at, 12, "this fpo");
+    ASSERT_EQ(expected.rfind("'" + path + "' ", 0), 0u) << expected;
+
+    for (const Store::Mode mode : {Store::Mode::ReadOnly, Store::Mode::Inspect, Store::Mode::CreateOrOpen,
+                                   Store::Mode::CreateOrOpenDeferUpgrade}) {
+      try {
+        Store::open(path, mode);
+        ADD_FAILURE() << c.pragma << ": opened in mode " << static_cast<int>(mode);
+      } catch (const StoreError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(expected, 0), 0u)
+            << c.pragma << "\n  library:   " << expected << "\n  generator: " << e.what();
+      }
+    }
+    EXPECT_TRUE(read_file(path) == before) << c.pragma;
+  }
+}
+
+// One rule for stored names (lib/src/shared/utf8.h): a set method the library
+// will not hand out (empty, a NUL inside, not well-formed UTF-8), fpo merge
+// refuses to copy, for the same reason.
+TEST(StoredNames, MergeRefusesTheNamesTheLibraryRefusesForTheSameReason) {
+  const std::string names[] = {std::string(),  std::string("fpo-\0x", 6), "fpo-\xff",
+                               "fpo-\xc0\x80", "fpo-\xed\xa0\x80",        "fpo-\xf4\x90\x80\x80"};
+  for (const std::string& name : names) {
+    TempDir dir;
+    const std::string path = dir.file("s.fpo");
+    Store::open(path, Store::Mode::CreateOrOpen).insert(sample_record(16, 0));
+    set_text(path, "UPDATE point_set SET method = ?1", name);
+
+    fpo_store* store = nullptr;
+    ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &store), FPO_OK) << fpo_open_errmsg();
+    fpo_catalog* catalog = nullptr;
+    EXPECT_EQ(fpo_store_catalog(store, &catalog), FPO_CORRUPT) << printable(name);
+    const std::string library = fpo_store_errmsg(store);
+    fpo_store_close(store);
+
+    const Store shard = Store::open(path, Store::Mode::ReadOnly);
+    const std::vector<std::string> problems = damaged_store_contents(shard.db(), "main");
+    ASSERT_EQ(problems.size(), 1u) << printable(name);
+    const std::string reason = problems[0].substr(problems[0].find(" that ") + 6);
+    EXPECT_NE(library.find("method " + reason), std::string::npos)
+        << printable(name) << "\n  library: " << library << "\n  merge:   " << problems[0];
+  }
+  // A well-formed name of every sequence length passes both.
+  TempDir dir;
+  const std::string path = dir.file("s.fpo");
+  Store::open(path, Store::Mode::CreateOrOpen).insert(sample_record(16, 0));
+  set_text(path, "UPDATE point_set SET method = ?1", "fpo-\xc3\xa9\xe2\x82\xac\xf0\x9f\x99\x82");
+  const Store shard = Store::open(path, Store::Mode::ReadOnly);
+  EXPECT_TRUE(damaged_store_contents(shard.db(), "main").empty());
+  fpo_store* store = nullptr;
+  ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &store), FPO_OK) << fpo_open_errmsg();
+  fpo_catalog* catalog = nullptr;
+  EXPECT_EQ(fpo_store_catalog(store, &catalog), FPO_OK) << fpo_store_errmsg(store);
+  fpo_catalog_destroy(catalog);
+  fpo_store_close(store);
+}
+
+// One lock wait: the generator waits for another writer's lock as long as the
+// library's open does by default.
+TEST(Store, WaitsForLocksAsLongAsTheLibrarysDefault) {
+  TempDir dir;
+  const Store store = Store::open(dir.file("s.fpo"), Store::Mode::CreateOrOpen);
+  sqlite3_stmt* timeout = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(store.db(), "PRAGMA busy_timeout", -1, &timeout, nullptr), SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(timeout), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(timeout, 0), FPO_DEFAULT_BUSY_TIMEOUT_MS);
+  sqlite3_finalize(timeout);
 }
 
 // A store argument is a path: "" and ":memory:" (SQLite's temporary and

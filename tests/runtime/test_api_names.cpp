@@ -1,15 +1,25 @@
 // SPDX-License-Identifier: MIT
 // The C API's naming conventions (fpo.h, "Conventions"): constants are
-// macros, and the old names kept for source compatibility still work.
+// macros, and the old names kept for source compatibility still work; fpo.hpp
+// leaves no macro of its own behind.
 #include <gtest/gtest.h>
 
 #include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
 #include "support/runtime_store_builder.h"
 #include "support/test_helpers.h"
 
 // Constants are macros: usable by the preprocessor.
 #if !defined(FPO_OK) || FPO_OK != 0 || FPO_BUFFER_TOO_SMALL != 11 || !defined(FPO_OPEN_DEFAULT) || \
     !defined(FPO_MISSING_SPP_PREFIX)
+#error "fpo.h constants must be macros"
+#endif
+
+// fpo.hpp's helper macros end with the class that uses them.
+#if defined(FPO_HPP_INLINE) || defined(FPO_HPP_NOINLINE)
+#error "fpo.hpp leaks FPO_HPP_INLINE / FPO_HPP_NOINLINE"
+#endif
+#if !defined(FPO_DEFAULT_BUSY_TIMEOUT_MS)
 #error "fpo.h constants must be macros"
 #endif
 

@@ -344,7 +344,7 @@ TEST_F(StoreTest, ForeignSqliteDatabaseIsNotAStore) {
 TEST_F(StoreTest, NewerSchemaVersionIsUnsupported) {
   make_store(path("v99.fpo"), standard_rows(), "PRAGMA user_version = 99");
   const std::string msg = open_fails(path("v99.fpo"), FPO_UNSUPPORTED_VERSION);
-  EXPECT_TRUE(contains(msg, "store schema version 99 is newer than this library supports (" +
+  EXPECT_TRUE(contains(msg, "has store schema version 99, newer than this library supports (" +
                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"))
       << msg;
   make_store(path("v0.fpo"), standard_rows(), "PRAGMA user_version = 0");

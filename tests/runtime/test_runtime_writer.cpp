@@ -17,8 +17,10 @@
 #include <map>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "fpo/fpo.h"
+#include "fpo/fpo.hpp"
 #include "support/runtime_store_builder.h"
 #include "support/test_helpers.h"
 
@@ -196,6 +198,126 @@ TEST(StoreBeingWritten, ImmutableOpenRefusesCommitsOnlyInTheWal) {
   fpo_store_close(store);
   ASSERT_EQ(open_with(path, FPO_OPEN_DEFAULT, &store), FPO_OK) << fpo_open_errmsg();
   fpo_store_close(store);
+}
+
+// A writer in another connection holding the store's exclusive lock (a
+// commit in progress), until release().
+class LockHolder {
+ public:
+  explicit LockHolder(const std::string& path) {
+    EXPECT_EQ(sqlite3_open(path.c_str(), &db_), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db_, "PRAGMA journal_mode = DELETE; BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK)
+        << sqlite3_errmsg(db_);
+  }
+  void release() {
+    if (db_ != nullptr) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    sqlite3_close(db_);
+    db_ = nullptr;
+  }
+  ~LockHolder() { release(); }
+  LockHolder(const LockHolder&) = delete;
+  LockHolder& operator=(const LockHolder&) = delete;
+
+ private:
+  sqlite3* db_ = nullptr;
+};
+
+// An open with busy_timeout_ms; its result, and how long it took in seconds.
+std::pair<int, double> timed_open(const std::string& path, int busy_timeout_ms, fpo_store** store) {
+  fpo_open_options o;
+  fpo_open_options_init(&o);
+  o.busy_timeout_ms = busy_timeout_ms;
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = fpo_store_open(path.c_str(), &o, store);
+  return {rc, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+}
+
+std::string one_set_store(const fpo_test::TempDir& dir) {
+  const std::string path = dir.file("locked.sqlite");
+  fpo_rt::StoreBuilder b(path);
+  b.add_set(fpo_rt::SetRow{"fpo-global", 64, 0});
+  b.add_set(fpo_rt::SetRow{"fpo-global", 96, 0});
+  return path;
+}
+
+// The busy timeout is an open option: an open of a store a writer holds
+// locked waits about that long, then gives FPO_BUSY with one line; 0 fails
+// at once. (The upper bounds leave room for a loaded machine.)
+TEST(BusyTimeout, AnOpenWaitsTheTimeoutThenSaysBusyAndZeroFailsAtOnce) {
+  fpo_test::TempDir dir;
+  const std::string path = one_set_store(dir);
+  fpo_open_options defaults;
+  fpo_open_options_init(&defaults);
+  EXPECT_EQ(defaults.busy_timeout_ms, FPO_DEFAULT_BUSY_TIMEOUT_MS);
+
+  LockHolder writer(path);
+  fpo_store* store = nullptr;
+  const auto [waited_rc, waited] = timed_open(path, 400, &store);
+  EXPECT_EQ(waited_rc, FPO_BUSY) << fpo_open_errmsg();
+  EXPECT_EQ(store, nullptr);
+  EXPECT_GE(waited, 0.38);
+  EXPECT_LT(waited, 3.0);
+  const std::string message = fpo_open_errmsg();
+  EXPECT_NE(message.find("is being written"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+
+  const auto [at_once_rc, at_once] = timed_open(path, 0, &store);
+  EXPECT_EQ(at_once_rc, FPO_BUSY) << fpo_open_errmsg();
+  EXPECT_LT(at_once, 0.2);
+  EXPECT_LT(at_once, waited / 2);
+
+  // The C++ wrapper passes the option through.
+  try {
+    fpo::Store::open(path, FPO_OPEN_DEFAULT, FPO_DEFAULT_CACHE_BYTES, 0);
+    ADD_FAILURE() << "opened a locked store";
+  } catch (const fpo::Error& e) {
+    EXPECT_EQ(e.code(), FPO_BUSY) << e.what();
+  }
+}
+
+// The open really waits: a writer that lets go within the timeout is waited
+// for, and the open succeeds.
+TEST(BusyTimeout, AWriterThatFinishesWithinTheTimeoutIsWaitedFor) {
+  fpo_test::TempDir dir;
+  const std::string path = one_set_store(dir);
+  LockHolder writer(path);
+  std::thread release([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    writer.release();
+  });
+  fpo_store* store = nullptr;
+  const auto [rc, seconds] = timed_open(path, 20000, &store);
+  release.join();
+  EXPECT_EQ(rc, FPO_OK) << fpo_open_errmsg();
+  EXPECT_GE(seconds, 0.15);
+  fpo_store_close(store);
+}
+
+// The timeout holds for the store's later reads too, and a negative one is
+// refused.
+TEST(BusyTimeout, LookupsWaitTheSameTimeoutAndANegativeOneIsInvalid) {
+  fpo_test::TempDir dir;
+  const std::string path = one_set_store(dir);
+  fpo_store* store = nullptr;
+  ASSERT_EQ(timed_open(path, 300, &store).first, FPO_OK) << fpo_open_errmsg();
+  {
+    LockHolder writer(path);
+    fpo_set* set = nullptr;
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(fpo_store_find(store, nullptr, 96, 0, &set), FPO_BUSY) << fpo_store_errmsg(store);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_GE(seconds, 0.28);
+    EXPECT_LT(seconds, 3.0);
+    EXPECT_EQ(set, nullptr);
+  }
+  fpo_set* set = nullptr;
+  EXPECT_EQ(fpo_store_find(store, nullptr, 96, 0, &set), FPO_OK) << fpo_store_errmsg(store);
+  fpo_set_release(set);
+  fpo_store_close(store);
+
+  EXPECT_EQ(timed_open(path, -1, &store).first, FPO_INVALID_ARGUMENT);
+  EXPECT_EQ(store, nullptr);
+  EXPECT_NE(std::string(fpo_open_errmsg()).find("busy_timeout_ms is -1"), std::string::npos) << fpo_open_errmsg();
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "fpo_file_uri.h"
 #include "store/sqlite_statement.h"
+#include "utf8.h"
 #include "util/printable.h"
 
 namespace fpo::gen {
@@ -44,22 +45,32 @@ constexpr const char* kSameSet =
     "shard.point_set AS s JOIN main.point_set AS t "
     "ON t.method = s.method AND t.n = s.n AND t.seed = s.seed AND t.params = s.params";
 
-// Whether `text` is well-formed UTF-8 without a NUL: what a stored name must
-// be for every reader (C, Python) to take it as text.
-bool is_clean_utf8(std::string_view text) {
-  for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = utf8_sequence_length(text, i);
-    if (length == 0 || text[i] == '\0') return false;
-    i += length;
-  }
-  return true;
-}
-
-// Why a stored name (a method) of SQLite type `type` cannot be one, or "".
+// Why a stored name (a method) of SQLite type `type` cannot be one, or "":
+// the runtime's rule (utf8.h), so every reader (C, Python) takes it as text.
 std::string name_problem(const std::string& type, const std::string& name, const char* what) {
   if (type != "text") return std::string(what) + " that is not text";
-  if (name.empty()) return std::string("an empty ") + what;
-  if (!is_clean_utf8(name)) return std::string(what) + " that is not clean UTF-8 text";
+  const std::string error =
+      fpo::detail::stored_name_error(reinterpret_cast<const unsigned char*>(name.data()), name.size());
+  return error.empty() ? "" : std::string(what) + " that " + error;
+}
+
+// Why a BLOB is not the points (permutation) of n points, or "": the
+// generator's decoding, with the runtime's reasons.
+std::string points_problem(std::string_view blob, std::int64_t n) {
+  try {
+    decode_points(blob, static_cast<std::uint32_t>(n));
+  } catch (const StoreError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string permutation_problem(std::string_view blob, std::int64_t n) {
+  try {
+    decode_permutation(blob, static_cast<std::uint32_t>(n));
+  } catch (const StoreError& e) {
+    return e.what();
+  }
   return "";
 }
 
@@ -80,11 +91,8 @@ void check_sets(sqlite3* db, const std::string& schema, std::vector<std::string>
     }
     if (sets.text(5) != "integer" || sets.int64(2) < 0) problems.push_back(what + ": seed is not an integer >= 0");
     if (sets.text(6) != "text") problems.push_back(what + ": params are not text");
-    try {
-      decode_points(sets.blob(3), static_cast<std::uint32_t>(sets.int64(1)));
-    } catch (const StoreError& e) {
-      problems.push_back(what + ": " + e.what());
-    }
+    if (problem = points_problem(sets.blob(3), sets.int64(1)); !problem.empty())
+      problems.push_back(what + ": " + problem);
   }
 }
 
@@ -113,13 +121,7 @@ void check_partitions(sqlite3* db, const std::string& schema, std::vector<std::s
       problem = "k is not an integer with 2 <= k <= n that divides n";
     if (problem.empty() && (partitions.int64(8) != k || partitions.int64(9) != k))
       problem = "not one statistics row per subset 0..k-1";
-    if (problem.empty()) {
-      try {
-        decode_permutation(partitions.blob(5), static_cast<std::uint32_t>(n));
-      } catch (const StoreError& e) {
-        problem = e.what();
-      }
-    }
+    if (problem.empty()) problem = permutation_problem(partitions.blob(5), n);
     if (!problem.empty()) problems.push_back(what + ": " + problem);
   }
 }
@@ -134,13 +136,7 @@ void check_orders(sqlite3* db, const std::string& schema, std::vector<std::strin
     const std::string what = "order of set " + printable(orders.text(0)) + " n=" + std::to_string(n) +
                              " seed=" + printable(orders.text(2)) + " " + printable(orders.text(3));
     std::string problem = name_problem(orders.text(5), orders.text(3), "an order method");
-    if (problem.empty()) {
-      try {
-        decode_permutation(orders.blob(4), static_cast<std::uint32_t>(n));
-      } catch (const StoreError& e) {
-        problem = e.what();
-      }
-    }
+    if (problem.empty()) problem = permutation_problem(orders.blob(4), n);
     if (!problem.empty()) problems.push_back(what + ": " + problem);
   }
 }

@@ -65,7 +65,6 @@ class Statement {
   double real(int column) const { return sqlite3_column_double(stmt_, column); }
   std::string text(int column) const;
   std::string_view blob(int column) const;
-  bool is_null(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
 
  private:
   sqlite3* db_;

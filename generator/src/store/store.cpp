@@ -16,11 +16,13 @@
 #include <stdexcept>
 #include <thread>
 
+#include "blob_codec.h"
 #include "fpo_file_uri.h"
 #include "store/schema_sql.h"
 #include "store/sqlite_statement.h"
 #include "store/utc_time.h"
 #include "store/version.h"
+#include "store_identity.h"
 #include "util/printable.h"
 
 namespace fpo::gen {
@@ -67,62 +69,27 @@ SetRecord read_record(const Statement& row, bool with_points) {
 }  // namespace
 
 std::string encode_points(const PointList& points) {
-  std::string blob(points.size() * 16, '\0');
-  auto put = [&](std::size_t offset, double value) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &value, sizeof bits);
-    for (int byte = 0; byte < 8; ++byte)
-      blob[offset + static_cast<std::size_t>(byte)] = static_cast<char>((bits >> (8 * byte)) & 0xff);
-  };
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    put(16 * i, points[i].x);
-    put(16 * i + 8, points[i].y);
-  }
-  return blob;
+  return fpo::detail::encode_points(interleaved(points), 2 * points.size());
 }
 
 PointList decode_points(std::string_view blob, std::uint32_t n) {
-  if (blob.size() != 16 * static_cast<std::size_t>(n))
-    throw StoreError("damaged set: " + std::to_string(blob.size()) + " bytes of points for n = " + std::to_string(n));
-  auto get = [&](std::size_t offset) {
-    std::uint64_t bits = 0;
-    for (int byte = 0; byte < 8; ++byte)
-      bits |= static_cast<std::uint64_t>(static_cast<unsigned char>(blob[offset + static_cast<std::size_t>(byte)]))
-              << (8 * byte);
-    double value;
-    std::memcpy(&value, &bits, sizeof value);
-    if (!std::isfinite(value)) throw StoreError("damaged set: a coordinate that is not a finite number");
-    if (!(value >= 0 && value < 1)) throw StoreError("damaged set: a coordinate outside [0,1)");
-    return value;
-  };
-  PointList points(n);
-  for (std::size_t i = 0; i < n; ++i) points[i] = {get(16 * i), get(16 * i + 8)};
+  PointList points(blob.size() == fpo::detail::points_blob_bytes(n) ? n : 0);
+  const std::string problem = fpo::detail::decode_points(
+      reinterpret_cast<const unsigned char*>(blob.data()), blob.size(), n,
+      [&](std::size_t i, double c) { (i % 2 == 0 ? points[i / 2].x : points[i / 2].y) = c; });
+  if (!problem.empty()) throw StoreError("damaged set: " + problem);
   return points;
 }
 
 std::string encode_permutation(const Permutation& permutation) {
-  std::string blob(permutation.size() * 4, '\0');
-  for (std::size_t i = 0; i < permutation.size(); ++i)
-    for (int byte = 0; byte < 4; ++byte)
-      blob[4 * i + static_cast<std::size_t>(byte)] = static_cast<char>((permutation[i] >> (8 * byte)) & 0xff);
-  return blob;
+  return fpo::detail::encode_permutation(permutation.data(), permutation.size());
 }
 
 Permutation decode_permutation(std::string_view blob, std::uint32_t n) {
-  if (blob.size() != 4 * static_cast<std::size_t>(n))
-    throw StoreError("damaged partition: " + std::to_string(blob.size()) +
-                     " bytes of permutation for n = " + std::to_string(n));
-  Permutation permutation(n);
-  std::vector<bool> seen(n, false);
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t index = 0;
-    for (int byte = 0; byte < 4; ++byte)
-      index |= static_cast<std::uint32_t>(static_cast<unsigned char>(blob[4 * i + static_cast<std::size_t>(byte)]))
-               << (8 * byte);
-    if (index >= n || seen[index]) throw StoreError("damaged partition: not a permutation of the set's points");
-    seen[index] = true;
-    permutation[i] = index;
-  }
+  Permutation permutation;
+  const std::string problem =
+      fpo::detail::decode_permutation(reinterpret_cast<const unsigned char*>(blob.data()), blob.size(), n, permutation);
+  if (!problem.empty()) throw StoreError("damaged partition or order: " + problem);
   return permutation;
 }
 
@@ -175,7 +142,8 @@ sqlite3* open_connection(const std::string& path, int flags, const std::string& 
     sqlite3_close(db);
     throw StoreError(failure + ": " + reason);
   }
-  sqlite3_busy_timeout(db, 10000);
+  // A writer waits for another's lock as long as a reader of the library does.
+  sqlite3_busy_timeout(db, FPO_DEFAULT_BUSY_TIMEOUT_MS);
   sqlite3_extended_result_codes(db, 1);
   return db;
 }
@@ -264,7 +232,7 @@ Store Store::open(const std::string& path, Mode mode) {
       if (sqlite3_db_readonly(db, "main") == 1)
         throw StoreError("store " + shown(path) +
                          " is read-only (write-protected file or file system); fpo needs to write to it");
-      store->leave_wal(2000);
+      store->leave_wal(0);  // finish() waits for the other connections
       store->initialize_or_upgrade(mode == Mode::CreateOrOpen);
     }
   } catch (const SqliteError& e) {
@@ -285,27 +253,21 @@ Store Store::open(const std::string& path, Mode mode) {
 void Store::check_readable(bool any_version) const {
   const auto app_id = query_int(db_, "PRAGMA application_id");
   const auto version = query_int(db_, "PRAGMA user_version");
-  if (app_id != FPO_STORE_APPLICATION_ID)
-    throw StoreError(shown(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
-                     ")");
-  if (version > FPO_STORE_SCHEMA_VERSION)
-    throw StoreError(shown(path_) + " has store schema version " + std::to_string(version) +
-                     ", newer than this fpo supports (" + std::to_string(FPO_STORE_SCHEMA_VERSION) + ")");
-  if (version < 1) throw StoreError(shown(path_) + " is a damaged fpo-tiles store (schema version 0)");
+  if (const std::string problem = fpo::detail::store_identity_problem(app_id, version, "this fpo"); !problem.empty())
+    throw StoreError(shown(path_) + " " + problem);
   if (version < FPO_STORE_SCHEMA_VERSION && !any_version)
     throw StoreError(shown(path_) + " has the older store schema version " + std::to_string(version) +
                      "; upgrade it with: fpo upgrade --store " + printable(path_));
 }
 
 void Store::check_writable(std::int64_t app_id, std::int64_t version) const {
-  if (app_id != FPO_STORE_APPLICATION_ID)
-    throw StoreError(shown(path_) + " is not an fpo-tiles store (SQLite application_id " + std::to_string(app_id) +
-                     "); refusing to write to it");
-  if (version > FPO_STORE_SCHEMA_VERSION)
-    throw StoreError(shown(path_) + " has store schema version " + std::to_string(version) +
-                     ", newer than this fpo supports (" + std::to_string(FPO_STORE_SCHEMA_VERSION) +
-                     "); use a newer fpo");
-  if (version < 1) throw StoreError(shown(path_) + " is a damaged fpo-tiles store (schema version 0)");
+  using fpo::detail::StoreIdentity;
+  const StoreIdentity identity = fpo::detail::store_identity(app_id, version);
+  if (identity == StoreIdentity::ours) return;
+  const char* advice = identity == StoreIdentity::foreign         ? "; refusing to write to it"
+                       : identity == StoreIdentity::newer_version ? "; use a newer fpo"
+                                                                  : "";
+  throw StoreError(shown(path_) + " " + fpo::detail::store_identity_problem(app_id, version, "this fpo") + advice);
 }
 
 void Store::initialize_or_upgrade(bool upgrade) {
@@ -340,6 +302,20 @@ void Store::upgrade_in_transaction() {
     throw StoreError("internal error: migrations of " + shown(path_) + " did not reach the current version");
 }
 
+namespace {
+
+// Whether the store is in WAL mode. Never throws: the destructor asks too.
+bool in_wal_mode(sqlite3* db) {
+  sqlite3_stmt* mode = nullptr;
+  sqlite3_prepare_v2(db, "PRAGMA journal_mode", -1, &mode, nullptr);
+  const unsigned char* name = sqlite3_step(mode) == SQLITE_ROW ? sqlite3_column_text(mode, 0) : nullptr;
+  const bool wal = name != nullptr && std::strcmp(reinterpret_cast<const char*>(name), "wal") == 0;
+  sqlite3_finalize(mode);
+  return wal;
+}
+
+}  // namespace
+
 bool Store::leave_wal(int wait_ms) {
   // Stores are written with a rollback journal: every commit leaves one
   // self-contained file, whoever else has it open. A store in WAL mode (from
@@ -347,20 +323,11 @@ bool Store::leave_wal(int wait_ms) {
   // needs every other connection closed (a WAL reader holds the file), so it
   // is retried for a while and otherwise left to finish().
   for (int waited = 0;; waited += 50) {
-    sqlite3_stmt* mode = nullptr;
-    sqlite3_prepare_v2(db_, "PRAGMA journal_mode", -1, &mode, nullptr);
-    const bool wal = sqlite3_step(mode) == SQLITE_ROW &&
-                     std::strcmp(reinterpret_cast<const char*>(sqlite3_column_text(mode, 0)), "wal") == 0;
-    sqlite3_finalize(mode);
-    wal_ = wal;
-    if (!wal) return true;
+    wal_ = in_wal_mode(db_);
+    if (!wal_) return true;
     sqlite3_exec(db_, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
     if (waited >= wait_ms) {
-      sqlite3_stmt* again = nullptr;
-      sqlite3_prepare_v2(db_, "PRAGMA journal_mode", -1, &again, nullptr);
-      wal_ = sqlite3_step(again) == SQLITE_ROW &&
-             std::strcmp(reinterpret_cast<const char*>(sqlite3_column_text(again, 0)), "wal") == 0;
-      sqlite3_finalize(again);
+      wal_ = in_wal_mode(db_);
       return !wal_;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -372,7 +339,7 @@ void Store::prepare_to_write() {
 }
 
 std::string Store::finish() {
-  if (!wal_ || leave_wal(2000)) return "";
+  if (!wal_ || leave_wal(FPO_DEFAULT_BUSY_TIMEOUT_MS)) return "";
   return "store " + quoted(path_) +
          " is still in WAL mode: another process has it open (a renderer, fpo export, ...), " +
          "so its newest writes are only in " + quoted(path_ + "-wal") +
@@ -446,16 +413,22 @@ std::uint32_t Store::stored_set_size(std::int64_t set_id) const {
   return static_cast<std::uint32_t>(size.int64(0));
 }
 
-std::size_t Store::insert_partitions(std::int64_t set_id, const std::vector<PartitionRecord>& partitions) {
-  if (partitions.empty()) return 0;  // and the file stays untouched
+template <class Record>
+std::size_t Store::add_to_set(std::int64_t set_id, const std::vector<Record>& records, const char* count_sql,
+                              void (Store::*write)(std::int64_t, std::uint32_t, const std::vector<Record>&)) {
+  if (records.empty()) return 0;  // and the file stays untouched
   prepare_to_write();
   Transaction transaction(db_);
   const std::uint32_t n = stored_set_size(set_id);
-  const std::int64_t before = query_int(db_, "SELECT count(*) FROM point_partition");
-  write_partitions(set_id, n, partitions);
-  const std::int64_t after = query_int(db_, "SELECT count(*) FROM point_partition");
+  const std::int64_t before = query_int(db_, count_sql);
+  (this->*write)(set_id, n, records);
+  const std::int64_t after = query_int(db_, count_sql);
   transaction.commit();
   return static_cast<std::size_t>(after - before);
+}
+
+std::size_t Store::insert_partitions(std::int64_t set_id, const std::vector<PartitionRecord>& partitions) {
+  return add_to_set(set_id, partitions, "SELECT count(*) FROM point_partition", &Store::write_partitions);
 }
 
 // Inside the caller's transaction.
@@ -536,15 +509,7 @@ bool Store::contains_order(std::int64_t set_id, const std::string& method, const
 }
 
 std::size_t Store::insert_orders(std::int64_t set_id, const std::vector<OrderRecord>& orders) {
-  if (orders.empty()) return 0;  // and the file stays untouched
-  prepare_to_write();
-  Transaction transaction(db_);
-  const std::uint32_t n = stored_set_size(set_id);
-  const std::int64_t before = query_int(db_, "SELECT count(*) FROM point_order");
-  write_orders(set_id, n, orders);
-  const std::int64_t after = query_int(db_, "SELECT count(*) FROM point_order");
-  transaction.commit();
-  return static_cast<std::size_t>(after - before);
+  return add_to_set(set_id, orders, "SELECT count(*) FROM point_order", &Store::write_orders);
 }
 
 // Inside the caller's transaction.

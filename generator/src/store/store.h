@@ -76,15 +76,17 @@ struct OrderRecord {
   Permutation permutation;
 };
 
+// The BLOBs through the runtime's codec (lib/src/shared/blob_codec.h).
 // Points as the store keeps them: n x (x, y) little-endian float64.
 std::string encode_points(const PointList& points);
-// Throws StoreError if the size is not 16 * n or a value is not finite or lies
-// outside [0,1).
+// Throws StoreError, with the runtime's reason, if the size is not 16 * n or
+// a value lies outside [0,1) (NaN included).
 PointList decode_points(std::string_view blob, std::uint32_t n);
 
 // Permutations as the store keeps them: n x uint32 little-endian.
 std::string encode_permutation(const Permutation& permutation);
-// Throws StoreError unless the size is 4 * n and every index below n occurs once.
+// Throws StoreError, with the runtime's reason, unless the size is 4 * n and
+// every index below n occurs once.
 Permutation decode_permutation(std::string_view blob, std::uint32_t n);
 
 class Store {
@@ -170,12 +172,18 @@ class Store {
   // can write.
   void check_writable(std::int64_t app_id, std::int64_t version) const;
   const char* set_columns() const;
-  // Switches a WAL-mode store to a rollback journal, retrying up to wait_ms;
-  // true when it is (or already was) out of WAL mode.
+  // Switches a WAL-mode store to a rollback journal, retrying up to wait_ms
+  // (finish() waits FPO_DEFAULT_BUSY_TIMEOUT_MS, the one lock wait); true
+  // when it is (or already was) out of WAL mode.
   bool leave_wal(int wait_ms);
   void check_readable(bool any_version) const;
   // The n of a stored set; throws StoreError naming the store if there is none.
   std::uint32_t stored_set_size(std::int64_t set_id) const;
+  // Writes `records` of a stored set in one transaction with `write`;
+  // returns how many rows they added (count_sql counts the table's rows).
+  template <class Record>
+  std::size_t add_to_set(std::int64_t set_id, const std::vector<Record>& records, const char* count_sql,
+                         void (Store::*write)(std::int64_t, std::uint32_t, const std::vector<Record>&));
   void write_partitions(std::int64_t set_id, std::uint32_t n, const std::vector<PartitionRecord>& partitions);
   void write_orders(std::int64_t set_id, std::uint32_t n, const std::vector<OrderRecord>& orders);
 

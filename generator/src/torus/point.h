@@ -6,6 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "torus_distance.h"
+
 namespace fpo::gen {
 
 struct Point2 {
@@ -28,16 +30,8 @@ inline double wrap01(double x) {
   return x < 1.0 ? x : kOneMinusEpsilon;
 }
 
-// Squared toroidal distance: dx = min(|ax - bx|, 1 - |ax - bx|), likewise dy.
-// (The runtime's exact measure, lib/src/measure.cpp, keeps its own copy: the
-// runtime depends on SQLite alone and links nothing of the generator.)
-inline double torus_distance2(const Point2& a, const Point2& b) {
-  double dx = std::fabs(a.x - b.x);
-  double dy = std::fabs(a.y - b.y);
-  dx = std::min(dx, 1 - dx);
-  dy = std::min(dy, 1 - dy);
-  return dx * dx + dy * dy;
-}
+// Squared toroidal distance: the runtime's exact measure's formula.
+inline double torus_distance2(const Point2& a, const Point2& b) { return fpo::detail::torus_dist2(a.x, a.y, b.x, b.y); }
 
 inline const double* interleaved(const PointList& points) { return &points.data()->x; }
 

@@ -4,28 +4,19 @@
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <string_view>
 
+#include "utf8.h"
+
 namespace fpo::gen {
 
 // The length of the well-formed UTF-8 sequence starting at text[i] (shortest
-// form, no surrogate, at most U+10FFFF), or 0 if none starts there.
+// form, no surrogate, at most U+10FFFF), or 0 if none starts there: the
+// runtime's UTF-8 (utf8.h).
 inline std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
-  const auto c = static_cast<unsigned char>(text[i]);
-  const std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
-  if (length == 0 || i + length > text.size()) return 0;
-  std::uint32_t code = length == 1 ? c : c & (0x7fu >> length);
-  for (std::size_t j = 1; j < length; ++j) {
-    const auto next = static_cast<unsigned char>(text[i + j]);
-    if ((next >> 6) != 0x2) return 0;
-    code = (code << 6) | (next & 0x3fu);
-  }
-  constexpr std::uint32_t kShortest[] = {0, 0, 0x80, 0x800, 0x10000};
-  if (code < kShortest[length] || code > 0x10ffff || (code >= 0xd800 && code <= 0xdfff)) return 0;
-  return length;
+  return fpo::detail::utf8_sequence_length(reinterpret_cast<const unsigned char*>(text.data()), text.size(), i);
 }
 
 // `text` with every control byte (NUL, newline, escape, DEL, ...) and every

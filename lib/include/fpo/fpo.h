@@ -151,8 +151,9 @@ FPO_API int fpo_version_number(void);
         by that order method) */
 #define FPO_BUSY                                     \
   13 /* a writer held the store locked past the busy \
-        timeout (5 s), or a killed writer left it    \
-        mid-write: retry, or let fpo recover it */
+        timeout (fpo_open_options.busy_timeout_ms),  \
+        or a killed writer left it mid-write: retry, \
+        or let fpo recover it */
 
 /* A short, static description of a result code ("not found", ...). Unknown
  * codes give "unknown result code". Never NULL. */
@@ -175,13 +176,24 @@ typedef struct fpo_store fpo_store;
  * 40 sets of n = 4096 (a set costs 24 bytes per point, 28 with k > 1). */
 #define FPO_DEFAULT_CACHE_BYTES ((size_t)4 << 20)
 
+/* The default busy timeout in milliseconds: how long a read of a store waits
+ * for a writer holding it locked (fpo commits in well under a second). The
+ * fpo command waits as long for the locks it needs. */
+#define FPO_DEFAULT_BUSY_TIMEOUT_MS 5000
+
 typedef struct fpo_open_options {
   int flags;          /* FPO_OPEN_* bits */
   size_t cache_bytes; /* bound of the decoded-set cache; 0 disables it */
+  /* How long the open, and each later read of the store, waits for a writer
+   * that holds the store locked before it gives FPO_BUSY, in milliseconds;
+   * 0 gives FPO_BUSY at once, a negative value FPO_INVALID_ARGUMENT.
+   * FPO_OPEN_IMMUTABLE takes no locks, so it never waits. */
+  int busy_timeout_ms;
 } fpo_open_options;
 
-/* Fills in the defaults: FPO_OPEN_DEFAULT, FPO_DEFAULT_CACHE_BYTES. Call it
- * before setting fields, so that fields added later get their defaults. */
+/* Fills in the defaults: FPO_OPEN_DEFAULT, FPO_DEFAULT_CACHE_BYTES,
+ * FPO_DEFAULT_BUSY_TIMEOUT_MS. Call it before setting fields, so that fields
+ * added later get their defaults. */
 FPO_API void fpo_open_options_init(fpo_open_options* out_options);
 
 /* Opens the store at `path` read-only (SQLite `mode=ro`): the store file is
@@ -205,7 +217,10 @@ FPO_API void fpo_open_options_init(fpo_open_options* out_options);
  *                            version requires is missing or wrong (a column
  *                            missing, or declared with another type, e.g. n
  *                            as TEXT)
- * Flags other than the FPO_OPEN_* bits give FPO_INVALID_ARGUMENT. */
+ *   FPO_BUSY                 a writer held the store locked past
+ *                            options->busy_timeout_ms, or left it mid-write
+ * Flags other than the FPO_OPEN_* bits, or a negative busy_timeout_ms, give
+ * FPO_INVALID_ARGUMENT. */
 FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store);
 
 /* The old name of fpo_store_open(), the same function. (The old

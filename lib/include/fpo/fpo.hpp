@@ -149,12 +149,13 @@ class Store {
   Store& operator=(const Store&) = delete;
   ~Store() { fpo_store_close(store_); }
 
-  static Store open(const std::string& path, int flags = FPO_OPEN_DEFAULT,
-                    size_t cache_bytes = FPO_DEFAULT_CACHE_BYTES) {
+  static Store open(const std::string& path, int flags = FPO_OPEN_DEFAULT, size_t cache_bytes = FPO_DEFAULT_CACHE_BYTES,
+                    int busy_timeout_ms = FPO_DEFAULT_BUSY_TIMEOUT_MS) {
     fpo_open_options options;
     fpo_open_options_init(&options);
     options.flags = flags;
     options.cache_bytes = cache_bytes;
+    options.busy_timeout_ms = busy_timeout_ms;
     fpo_store* s = nullptr;
     const int rc = fpo_store_open(path.c_str(), &options, &s);
     detail::check(rc, "fpo::Store::open", fpo_open_errmsg());
@@ -482,6 +483,9 @@ class PixelSampler {
   // Dimensions 0 .. kCachedDimensions-1, the pixel dimension, one scratch slot.
   fpo_sample_dim_state slots_[kCachedDimensions + 2] = {};
 };
+
+#undef FPO_HPP_INLINE
+#undef FPO_HPP_NOINLINE
 
 /* Toroidal shift of n points (see fpo_shift); out may equal in. */
 inline void shift(const double* in, size_t n, double u, double v, double* out) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The one internal header the runtime shares with the generator (CMake target
-// fpo_file_uri; not installed): a store path as an SQLite file: URI.
+// A store path as an SQLite file: URI, for the runtime and the generator
+// (shared/: the internal headers both build on; not installed).
 #pragma once
 
 #include <string>
