@@ -55,29 +55,29 @@ Permutation shuffled(std::uint32_t n, unsigned seed) {
   return permutation;
 }
 
-// Runs `sql` with ?1 bound to `blob`, as a damaged writer would.
-void set_blob(const std::string& path, const char* sql, const std::string& blob) {
+// Runs `sql` with ?1 bound to `bytes` (as a BLOB, or as TEXT of any bytes),
+// checks off, as a damaged writer would.
+void bind_and_run(const std::string& path, const char* sql, const std::string& bytes, bool as_text) {
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
   sqlite3_exec(db, "PRAGMA ignore_check_constraints = ON", nullptr, nullptr, nullptr);  // the schema's length checks
   sqlite3_stmt* stmt = nullptr;
   ASSERT_EQ(sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
-  sqlite3_bind_blob(stmt, 1, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT);
+  const int size = static_cast<int>(bytes.size());
+  if (as_text)
+    sqlite3_bind_text(stmt, 1, bytes.data(), size, SQLITE_TRANSIENT);
+  else
+    sqlite3_bind_blob(stmt, 1, bytes.data(), size, SQLITE_TRANSIENT);
   EXPECT_EQ(sqlite3_step(stmt), SQLITE_DONE) << sqlite3_errmsg(db);
   sqlite3_finalize(stmt);
   sqlite3_close(db);
 }
 
-// Runs `sql` with ?1 bound to `text` (any bytes) as TEXT.
+void set_blob(const std::string& path, const char* sql, const std::string& blob) {
+  bind_and_run(path, sql, blob, false);
+}
 void set_text(const std::string& path, const char* sql, const std::string& text) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  sqlite3_stmt* stmt = nullptr;
-  ASSERT_EQ(sqlite3_prepare_v2(db, sql, -1, &stmt, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
-  sqlite3_bind_text(stmt, 1, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
-  EXPECT_EQ(sqlite3_step(stmt), SQLITE_DONE) << sqlite3_errmsg(db);
-  sqlite3_finalize(stmt);
-  sqlite3_close(db);
+  bind_and_run(path, sql, text, true);
 }
 
 }  // namespace

@@ -54,24 +54,24 @@ std::string name_problem(const std::string& type, const std::string& name, const
   return error.empty() ? "" : std::string(what) + " that " + error;
 }
 
-// Why a BLOB is not the points (permutation) of n points, or "": the
-// generator's decoding, with the runtime's reasons.
-std::string points_problem(std::string_view blob, std::int64_t n) {
+// Why `decode` (a BLOB's decoding) throws, or "": the generator's decoding,
+// with the runtime's reasons.
+template <class Decode>
+std::string decode_problem(Decode&& decode) {
   try {
-    decode_points(blob, static_cast<std::uint32_t>(n));
+    decode();
   } catch (const StoreError& e) {
     return e.what();
   }
   return "";
 }
 
+std::string points_problem(std::string_view blob, std::int64_t n) {
+  return decode_problem([&] { decode_points(blob, static_cast<std::uint32_t>(n)); });
+}
+
 std::string permutation_problem(std::string_view blob, std::int64_t n) {
-  try {
-    decode_permutation(blob, static_cast<std::uint32_t>(n));
-  } catch (const StoreError& e) {
-    return e.what();
-  }
-  return "";
+  return decode_problem([&] { decode_permutation(blob, static_cast<std::uint32_t>(n)); });
 }
 
 void check_sets(sqlite3* db, const std::string& schema, std::vector<std::string>& problems) {
