@@ -39,10 +39,12 @@ endif()
 set_property(SOURCE src/default_store.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   "FPO_INSTALLED_STORE_PATH=\"${fpo_installed_store}\"" "FPO_SOURCE_STORE_PATH=\"${FPO_DEFAULT_STORE_SOURCE}\"")
 
-# The one internal header the generator shares with the runtime (a store
-# path as an SQLite file: URI). Build tree only: never installed or exported.
-add_library(fpo_file_uri INTERFACE)
-target_include_directories(fpo_file_uri INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/uri)
+# The internal headers the generator shares with the runtime (src/shared/: a
+# store path as an SQLite file: URI, the BLOB codecs, the store's identity
+# check, the toroidal distance), so that neither keeps a copy. Build tree
+# only: never installed or exported.
+add_library(fpo_shared_internal INTERFACE)
+target_include_directories(fpo_shared_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/shared)
 
 target_include_directories(fpo_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
