@@ -17,7 +17,7 @@
 
 namespace fpo::gen {
 
-// Restarts apply to sets of at most this many points (the small-n
+// Restarts apply to sets of at most this many points (the small-n
 // range); larger sets run one attempt, as before.
 inline constexpr std::uint32_t kRestartMaxN = 256;
 
