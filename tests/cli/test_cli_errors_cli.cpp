@@ -56,15 +56,7 @@ std::set<std::string> listing(const std::string& dir) {
 // fpo run by the shell in `cwd` (stderr captured beside, in `err_dir`).
 CliRun run_in(const std::string& cwd, const std::string& args, const TempDir& err_dir) {
   const std::string err = err_dir.file("in-err.txt");
-  const std::string command = "cd '" + cwd + "' && " + std::string(FPO_EXE_PATH) + " " + args + " 2>" + err;
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  for (std::size_t got; (got = fread(buffer, 1, sizeof buffer, pipe)) > 0;) run.out.append(buffer, got);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.err = read_file(err);
-  return run;
+  return fpo_test::run_command("cd '" + cwd + "' && " + std::string(FPO_EXE_PATH) + " " + args + " 2>" + err, err);
 }
 
 // fpo under a file-size limit of `limit` bytes (setrlimit RLIMIT_FSIZE, as

@@ -20,13 +20,9 @@ struct CliRun {
   std::string err;
 };
 
-// `args` go through the shell; stderr is captured in a file of `dir`. With
-// `timeout_seconds` > 0 the command is killed after that long (exit 124). A
-// command killed by a signal exits 128 + the signal (the shell's report).
-inline CliRun run_fpo(const std::string& args, const TempDir& dir, int timeout_seconds = 0) {
-  const std::string err_path = dir.file("stderr.txt");
-  const std::string bound = timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : "";
-  const std::string command = bound + std::string(FPO_EXE_PATH) + " " + args + " 2>" + err_path;
+// A shell command whose stderr the command itself sends to err_path: its
+// stdout, exit code and that stderr.
+inline CliRun run_command(const std::string& command, const std::string& err_path) {
   CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return run;
@@ -36,6 +32,15 @@ inline CliRun run_fpo(const std::string& args, const TempDir& dir, int timeout_s
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   run.err = read_file(err_path);
   return run;
+}
+
+// `args` go through the shell; stderr is captured in a file of `dir`. With
+// `timeout_seconds` > 0 the command is killed after that long (exit 124). A
+// command killed by a signal exits 128 + the signal (the shell's report).
+inline CliRun run_fpo(const std::string& args, const TempDir& dir, int timeout_seconds = 0) {
+  const std::string err_path = dir.file("stderr.txt");
+  const std::string bound = timeout_seconds > 0 ? "timeout " + std::to_string(timeout_seconds) + " " : "";
+  return run_command(bound + std::string(FPO_EXE_PATH) + " " + args + " 2>" + err_path, err_path);
 }
 
 // The numbers of `fpo export`'s txt output (x y per line), in order.
