@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import os
 import pathlib
 import sys
@@ -36,6 +37,10 @@ def parse_args() -> argparse.Namespace:
                         "(none, pixel or all), e.g. fpo:fpo-nrooks:pixel")
     p.add_argument("--fpo-k", type=int, default=1, help="fpo: subsets k (>= 2: partitioned sets)")
     p.add_argument("--fpo-method", default="", help="fpo: the sets' method (default: any FPO method)")
+    p.add_argument("--seeds-above", default="", metavar="SPP:SEEDS",
+                   help="SEEDS render seeds from SPP on (e.g. 300:8 where a render takes minutes)")
+    p.add_argument("--results", default="", help="per-render results cache, JSON (default: CACHE/renders.json); "
+                   "renders already in it are not repeated (fpo's only while the store and the package are unchanged)")
     p.add_argument("--cache", default=os.path.join(os.environ.get("FPO_BUILD_DIR", "build"), "mitsuba-compare"))
     return p.parse_args()
 
@@ -70,67 +75,119 @@ def reference(mi, args) -> tuple[np.ndarray, float]:
     return mean, noise
 
 
-def main() -> int:
-    args = parse_args()
-    import mitsuba as mi
-    mi.set_variant(args.variant)
-    mi.set_log_level(mi.LogLevel.Error)
-    import fpotiles
-    import fpotiles.mitsuba
-    fpotiles.mitsuba.register()
+def parse_spps(text: str) -> list[int]:
+    return [int(s) for s in text.split(",")]
 
-    spps = [int(s) for s in args.spp.split(",")]
-    samplers = args.samplers.split(",")
-    ref, ref_noise = reference(mi, args)
-    luma = ref.max(axis=2)
-    light = luma > 1.0  # the emitter is far brighter than any lit surface
+
+def seeds_for(args, spp: int) -> int:
+    """--seeds, or --seeds-above's count from its threshold spp on."""
+    if args.seeds_above:
+        threshold, count = (int(v) for v in args.seeds_above.split(":"))
+        if spp >= threshold:
+            return count
+    return args.seeds
+
+
+def sampler_props(args, name: str, spp: int) -> dict:
+    kind, *fpo_opts = name.split(":")
+    props = {"type": kind, "sample_count": spp}
+    if kind == "fpo":
+        props.update(store=args.store, width=args.size)
+        if args.fpo_k > 1:
+            props["k"] = args.fpo_k
+        if args.fpo_method:
+            props["method"] = args.fpo_method
+        if len(fpo_opts) >= 1 and fpo_opts[0]:
+            props["method"] = fpo_opts[0]
+        if len(fpo_opts) >= 2:
+            props["strata"] = fpo_opts[1]
+    return props
+
+
+def file_digest(path) -> str:
+    h = hashlib.sha1()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()[:12]
+
+
+def fpo_fingerprint(args) -> str:
+    """What decides the fpo plugin's samples: the store's bytes and the package's code (so a cached fpo
+    render is reused only while neither changed)."""
+    import fpotiles
+    package = pathlib.Path(fpotiles.__file__).parent
+    parts = [file_digest(args.store)] + [file_digest(f) for f in sorted(package.rglob("*"))
+                                           if f.suffix in (".so", ".py", ".pyd")]
+    return hashlib.sha1(" ".join(parts).encode()).hexdigest()[:12]
+
+
+class RenderCache:
+    """Per-render results in a JSON file, so a long comparison can be resumed and runs combined."""
+
+    def __init__(self, path: pathlib.Path):
+        self.path = path
+        self.data = json.loads(path.read_text()) if path.exists() else {}
+
+    def get(self, key: str):
+        return self.data.get(key)
+
+    def put(self, key: str, value: dict) -> None:
+        self.data[key] = value
+        tmp = self.path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(self.data, indent=0, sort_keys=True))
+        os.replace(tmp, self.path)  # never a half-written cache
+
+
+def render_errors(mi, scene, seed: int, ref, ref_noise: float, edge) -> dict:
+    t0 = time.perf_counter()
+    img = np.array(mi.render(scene, seed=seed))
+    elapsed = time.perf_counter() - t0
+    sq = ((img - ref) ** 2).mean(axis=2) - ref_noise
+    return dict(mse=float(sq.mean()), edge=float(sq[edge].sum() / sq.size),  # the edge pixels' part of the MSE
+                rest=float(sq[~edge].mean()), time=elapsed, mean=float(img.mean()))
+
+
+def measure(mi, args, name: str, spp: int, ref, ref_noise, edge, cache: RenderCache, fingerprint: str) -> dict:
+    """Renders (or reads from the cache) every seed of one sampler at one spp; means and standard errors."""
+    props = sampler_props(args, name, spp)
+    scene = cornell(mi, props, args.size, args.max_depth)
+    taken = int(scene.sensors()[0].sampler().sample_count())
+    salt = fingerprint if props["type"] == "fpo" else ""
+    rows = []
+    for seed in range(seeds_for(args, spp)):
+        key = "|".join([args.variant, str(args.size), str(args.max_depth), str(args.ref_spp),
+                        json.dumps(props, sort_keys=True), str(seed), salt])
+        row = cache.get(key)
+        if row is None:
+            row = render_errors(mi, scene, seed, ref, ref_noise, edge)
+            cache.put(key, row)
+        rows.append(row)
+    col = {k: np.array([r[k] for r in rows]) for k in ("mse", "edge", "rest", "time", "mean")}
+    sd = lambda v: float(np.std(v, ddof=1) / np.sqrt(len(v))) if len(v) > 1 else 0.0  # noqa: E731
+    r = dict(mse=col["mse"].mean(), edge=col["edge"].mean(), rest=col["rest"].mean(),
+             mse_se=sd(col["mse"]), edge_se=sd(col["edge"]), rest_se=sd(col["rest"]),
+             time=float(np.median(col["time"][1:] if len(rows) > 1 else col["time"])), first=col["time"][0],
+             mean=col["mean"].mean(), mean_se=sd(col["mean"]), seeds=len(rows), taken=taken)
+    print(f"  {name:12s} spp {spp:4d} ({taken} taken, {len(rows)} seeds): MSE {r['mse']:.4e}", file=sys.stderr)
+    return r
+
+
+def light_edge_mask(ref):
+    light = ref.max(axis=2) > 1.0  # the emitter is far brighter than any lit surface
     edge = light.copy()  # and every pixel next to it: the light's edges
     for dy in (-1, 0, 1):
         for dx in (-1, 0, 1):
             edge |= np.roll(np.roll(light, dy, 0), dx, 1)
-    share = edge.mean()
+    return edge
 
-    results = {}
-    for spp in spps:
-        for name in samplers:
-            kind, *fpo_opts = name.split(":")
-            props = {"type": kind, "sample_count": spp}
-            if kind == "fpo":
-                props.update(store=args.store, width=args.size)
-                if args.fpo_k > 1:
-                    props["k"] = args.fpo_k
-                if args.fpo_method:
-                    props["method"] = args.fpo_method
-                if len(fpo_opts) >= 1 and fpo_opts[0]:
-                    props["method"] = fpo_opts[0]
-                if len(fpo_opts) >= 2:
-                    props["strata"] = fpo_opts[1]
-            scene = cornell(mi, props, args.size, args.max_depth)
-            err_all, err_edge, err_rest, times, means = [], [], [], [], []
-            for seed in range(args.seeds):
-                t0 = time.perf_counter()
-                img = np.array(mi.render(scene, seed=seed))
-                times.append(time.perf_counter() - t0)
-                sq = ((img - ref) ** 2).mean(axis=2) - ref_noise
-                err_all.append(sq.mean())
-                err_edge.append(sq[edge].sum() / sq.size)  # the edge pixels' part of the image MSE
-                err_rest.append(sq[~edge].mean())
-                means.append(img.mean())
-            sd = lambda v: np.std(v, ddof=1) / np.sqrt(len(v)) if len(v) > 1 else 0.0  # noqa: E731
-            results[(spp, name)] = dict(mse=np.mean(err_all), edge=np.mean(err_edge), rest=np.mean(err_rest),
-                                        mse_se=sd(err_all), edge_se=sd(err_edge), rest_se=sd(err_rest),
-                                        time=float(np.median(times[1:] if len(times) > 1 else times)),
-                                        first=times[0], mean=np.mean(means),
-                                        mean_se=np.std(means, ddof=1) / np.sqrt(len(means)) if len(means) > 1 else 0)
-            r = results[(spp, name)]
-            print(f"  {name:12s} spp {spp:3d}: MSE {r['mse']:.4e}  render {r['time']:.3f} s "
-                  f"(first {r['first']:.2f} s)", file=sys.stderr)
 
-    print(f"Cornell box {args.size}x{args.size}, path max_depth {args.max_depth}, box filter, {args.variant}; "
-          f"{args.seeds} seeds; reference {max(1, args.ref_spp // 1024) * 1024} spp independent "
-          f"(its noise, {ref_noise:.2e} per pixel, subtracted); light and light-edge pixels: "
-          f"{share * 100:.2f} %")
-    print()
+def ratio(r, b, key):
+    q = r[key] / b[key]
+    return q, q * np.sqrt((r[key + "_se"] / r[key]) ** 2 + (b[key + "_se"] / b[key]) ** 2)
+
+
+def print_ratio_tables(results, spps, samplers) -> None:
     print("MSE ratio to independent (all pixels):")
     print("| spp | " + " | ".join(samplers) + " |")
     print("|---|" + "---|" * len(samplers))
@@ -147,15 +204,23 @@ def main() -> int:
             f"{results[(spp, s)]['rest'] / base:.3f} / {100 * results[(spp, s)]['edge'] / results[(spp, s)]['mse']:.0f} %"
             for s in samplers) + " |")
     print()
+
+
+def difference_in_se(r, other) -> str:
+    """(MSE - other's MSE) in standard errors of the difference; per sample taken where the counts differ
+    (MSE times the count, as a variance per sample)."""
+    a, sa = r["mse"] * r["taken"], r["mse_se"] * r["taken"]
+    b, sb = other["mse"] * other["taken"], other["mse_se"] * other["taken"]
+    return f"{(a - b) / np.hypot(sa, sb):+.1f}" if sa or sb else "–"
+
+
+def print_se_table(results, spps, samplers) -> None:
     print("With standard errors (delta method over the seeds, both samplers' errors): MSE ratio all pixels | "
-          "edge pixels' part of the MSE, ratio to independent's | off the edges:")
-
-    def ratio(r, b, key):
-        q = r[key] / b[key]
-        return q, q * np.sqrt((r[key + "_se"] / r[key]) ** 2 + (b[key + "_se"] / b[key]) ** 2)
-
-    print("| spp | sampler | all pixels | light-edge pixels' part | off the light and its edges |")
-    print("|---|---|---|---|---|")
+          "edge pixels' part of the MSE, ratio to independent's | off the edges; samples taken; the difference "
+          "to multijitter and to ldsampler in standard errors (per sample taken; negative: lower MSE):")
+    print("| spp | sampler | seeds | taken | all pixels | light-edge pixels' part | off the light and its edges "
+          "| vs multijitter | vs ldsampler |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for spp in spps:
         base = results.get((spp, "independent"))
         if base is None:
@@ -163,8 +228,13 @@ def main() -> int:
         for s in samplers:
             r = results[(spp, s)]
             cells = [f"{q:.3f} +- {e:.3f}" for q, e in (ratio(r, base, k) for k in ("mse", "edge", "rest"))]
-            print(f"| {spp} | {s} | " + " | ".join(cells) + " |")
+            versus = [difference_in_se(r, results[(spp, o)]) if (spp, o) in results and o != s else "–"
+                      for o in ("multijitter", "ldsampler")]
+            print(f"| {spp} | {s} | {r['seeds']} | {r['taken']} | " + " | ".join(cells + versus) + " |")
     print()
+
+
+def print_time_table(results, spps, samplers) -> None:
     print("Render time, median over seeds after the first (kernel compiled), seconds; image mean +- standard error:")
     print("| spp | " + " | ".join(samplers) + " |")
     print("|---|" + "---|" * len(samplers))
@@ -172,12 +242,34 @@ def main() -> int:
         print(f"| {spp} | " + " | ".join(
             f"{results[(spp, s)]['time']:.3f} ({results[(spp, s)]['mean']:.5f} +- {results[(spp, s)]['mean_se']:.5f})"
             for s in samplers) + " |")
-    if "ldsampler" in samplers:
-        for s in samplers:
-            if s.split(":")[0] == "fpo":
-                for spp in spps:
-                    print(f"{s} / ldsampler render time at {spp} spp: "
-                          f"{results[(spp, s)]['time'] / results[(spp, 'ldsampler')]['time']:.2f}")
+
+
+def main() -> int:
+    args = parse_args()
+    import mitsuba as mi
+    mi.set_variant(args.variant)
+    mi.set_log_level(mi.LogLevel.Error)
+    import fpotiles
+    import fpotiles.mitsuba
+    fpotiles.mitsuba.register()
+
+    spps = parse_spps(args.spp)
+    samplers = args.samplers.split(",")
+    ref, ref_noise = reference(mi, args)
+    edge = light_edge_mask(ref)
+    cache = RenderCache(pathlib.Path(args.results or os.path.join(args.cache, "renders.json")))
+    fingerprint = fpo_fingerprint(args) if any(s.startswith("fpo") for s in samplers) else ""
+    results = {(spp, name): measure(mi, args, name, spp, ref, ref_noise, edge, cache, fingerprint)
+               for spp in spps for name in samplers}
+
+    print(f"Cornell box {args.size}x{args.size}, path max_depth {args.max_depth}, box filter, {args.variant}; "
+          f"seeds as in the table; reference {max(1, args.ref_spp // 1024) * 1024} spp independent "
+          f"(its noise, {ref_noise:.2e} per pixel, subtracted); light and light-edge pixels: "
+          f"{edge.mean() * 100:.2f} %")
+    print()
+    print_ratio_tables(results, spps, samplers)
+    print_se_table(results, spps, samplers)
+    print_time_table(results, spps, samplers)
     return 0
 
 
