@@ -8,7 +8,6 @@
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/optimize.h"
-#include "optimizer/small_n_engine.h"
 #include "optimizer/strip_pass.h"
 #include "optimizer/tiled_optimizer.h"
 #include "torus/random_points.h"
@@ -42,7 +41,7 @@ void pass(benchmark::State& state, SearchScope scope, VisitOrder order) {
   for (auto _ : state) {
     moved += order == VisitOrder::Index ? optimizer.run_pass() : optimizer.run_pass(hilbert_order(optimizer.points()));
   }
-  state.SetLabel(triangulation_name(optimizer.active()));
+  state.SetLabel(optimizer.backend_name());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * n);  // point moves tried
   state.counters["moved_per_pass"] = static_cast<double>(moved) / static_cast<double>(state.iterations());
   state.counters["ns_per_point"] = benchmark::Counter(static_cast<double>(state.iterations()) * n,
@@ -120,11 +119,11 @@ void BM_PassTiled(benchmark::State& state) {
   for (auto _ : state) moved += optimizer.run_pass();
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * n);
   state.counters["moved_per_pass"] = static_cast<double>(moved) / static_cast<double>(state.iterations());
-  const TiledCounters& counters = optimizer.counters();
+  const OptimizerCounters& counters = optimizer.counters();
   const double passes = static_cast<double>(kWarmupPasses) + static_cast<double>(state.iterations());
   const double tried = static_cast<double>(counters.moves_tried);
   state.counters["made_per_tried"] = tried == 0 ? 0.0 : static_cast<double>(counters.moves_made) / tried;
-  state.counters["rebuilds_per_pass"] = static_cast<double>(counters.rebuilds) / passes;
+  state.counters["rebuilds_per_pass"] = static_cast<double>(counters.full_rebuilds) / passes;
 }
 BENCHMARK(BM_PassTiled)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecond);
 
@@ -132,17 +131,18 @@ BENCHMARK(BM_PassTiled)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecon
 // flat triangulation where every circle is below radius 1/4, else the tiled engine.
 void BM_PassSmallN(benchmark::State& state) {
   const auto n = static_cast<std::uint32_t>(state.range(0));
-  SmallNEngine optimizer(uniform_random_points(n, 0));
+  FpoEngine optimizer(uniform_random_points(n, 0), Engine::SmallN);
   for (int i = 0; i < kWarmupPasses; ++i) optimizer.run_pass();
   std::size_t moved = 0;
   for (auto _ : state) moved += optimizer.run_pass();
   state.SetLabel(optimizer.on_flat() ? "flat" : "tiled");
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * n);
   state.counters["moved_per_pass"] = static_cast<double>(moved) / static_cast<double>(state.iterations());
-  const SmallNCounters& counters = optimizer.counters();
-  const double moves = static_cast<double>(counters.flat_moves + counters.tiled_moves);
-  state.counters["flat_share"] = moves == 0 ? 0.0 : static_cast<double>(counters.flat_moves) / moves;
-  state.counters["to_tiled"] = counters.to_tiled;
+  const OptimizerCounters counters = optimizer.counters();
+  const double moves = static_cast<double>(counters.moves_tried);
+  state.counters["flat_share"] =
+      moves == 0 ? 0.0 : static_cast<double>(counters.moves_tried - counters.fallback_moves) / moves;
+  state.counters["to_tiled"] = static_cast<double>(counters.from_flat);
 }
 BENCHMARK(BM_PassSmallN)->Arg(16)->Arg(64)->Arg(127)->Unit(benchmark::kMicrosecond);
 

@@ -46,6 +46,6 @@ int main(int argc, char** argv) {
   for (int i = 0; i < kWarmupPasses; ++i) engine.run_pass();
   const std::size_t moved = measured_passes(engine, passes);
   std::printf("%s n=%ld: %d passes, %zu moves made, triangulation %s\n", argv[1], n, passes, moved,
-              triangulation_name(engine.active()));
+              engine.backend_name());
   return 0;
 }

@@ -83,7 +83,6 @@ add_library(fpo_generator_core STATIC
   src/optimizer/farthest_point_optimizer.cpp
   src/optimizer/restarts.cpp
   src/optimizer/tiled_optimizer.cpp
-  src/optimizer/small_n_engine.cpp
   src/optimizer/flat_optimizer.cpp
   src/optimizer/fpo_engine.cpp
   src/optimizer/strip_pass.cpp

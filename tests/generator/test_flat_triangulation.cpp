@@ -223,21 +223,21 @@ INSTANTIATE_TEST_SUITE_P(Variants, SameSets,
 // Small sets leave the 1-sheeted covering now and then: the flat
 // triangulation hands the move over to CGAL, and the run stays the same.
 TEST(FpoEngine, HandsOverToCgalWithoutChangingTheRun) {
-  std::uint32_t handovers = 0, flat_starts = 0;
+  std::uint64_t handovers = 0, flat_starts = 0;
   for (const std::uint32_t n : {48u})
     for (std::uint64_t seed = 0; seed < 4; ++seed)
       for (const SearchScope scope : {SearchScope::Global, SearchScope::Local}) {
         const PointList start = uniform_random_points(n, seed);
         FpoEngine engine(start, scope, TriangulationKind::Flat);
         FarthestPointOptimizer cgal(start, scope);
-        flat_starts += engine.active() == TriangulationKind::Flat ? 1 : 0;
+        flat_starts += engine.on_flat() ? 1 : 0;
         for (int pass = 0; pass < 6; ++pass)
           for (std::uint32_t i = 0; i < n; ++i) {
             ASSERT_EQ(engine.move_point(i).moved, cgal.move_point(i).moved);
             ASSERT_EQ(engine.points(), cgal.points()) << "n=" << n << " seed=" << seed;
           }
         EXPECT_EQ(engine.check_invariants(), "");
-        handovers += engine.handovers();
+        handovers += engine.counters().from_flat;
       }
   EXPECT_GT(flat_starts, 0u);
   EXPECT_GT(handovers, 0u);  // the path is exercised
@@ -258,7 +258,7 @@ TEST(FlatOptimizer, SquareLatticeStaysValidAndFixed) {
     for (int j = 0; j < 16; ++j) lattice.push_back({(i + 0.5) / 16, (j + 0.5) / 16});
   for (const SearchScope scope : {SearchScope::Global, SearchScope::Local}) {
     FpoEngine engine(lattice, scope, TriangulationKind::Flat);
-    ASSERT_EQ(engine.active(), TriangulationKind::Flat);
+    ASSERT_TRUE(engine.on_flat());
     EXPECT_EQ(engine.run_pass(), 0u);
     EXPECT_EQ(engine.points(), lattice);
     EXPECT_EQ(engine.check_invariants(), "");

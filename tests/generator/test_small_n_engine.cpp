@@ -1,21 +1,23 @@
 // SPDX-License-Identifier: MIT
-// The small-n engine (optimizer/small_n_engine.h): the flat torus
+// The small-n engine (FpoEngine with Engine::SmallN, optimizer/fpo_engine.h): the flat torus
 // triangulation under its small-circle condition, with the tiled engine where
 // that does not hold. Delaunay after every move (exact local checks, and
 // empty circles by brute force), the tiled engine's moves, hand-overs both
 // ways, and refusals that change nothing.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/flat_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/optimize.h"
-#include "optimizer/small_n_engine.h"
 #include "optimizer/tiled_optimizer.h"
 #include "support/brute_force.h"
 #include "support/empty_circles.h"
@@ -53,7 +55,7 @@ TEST(SmallNEngine, EveryMoveIsDelaunayByBruteForce) {
   std::uint64_t flat_moves = 0;
   for (const std::uint32_t n : {8u, 10u, 12u, 16u, 17u, 24u, 32u})
     for (std::uint64_t seed = 0; seed < 2; ++seed) {
-      SmallNEngine engine(uniform_random_points(n, seed));
+      FpoEngine engine(uniform_random_points(n, seed), Engine::SmallN);
       ASSERT_EQ(engine.check_invariants(), "") << "n=" << n << " at the start";
       for (int pass = 0; pass < 8; ++pass) {
         for (std::uint32_t i = 0; i < n; ++i) {
@@ -70,7 +72,7 @@ TEST(SmallNEngine, EveryMoveIsDelaunayByBruteForce) {
         engine.run_pass(std::vector<std::uint32_t>{});
         ASSERT_EQ(engine.check_invariants(), "");
       }
-      flat_moves += engine.counters().flat_moves;
+      flat_moves += engine.counters().moves_tried - engine.counters().fallback_moves;
     }
   EXPECT_GT(flat_moves, 0u);
 }
@@ -81,7 +83,7 @@ TEST(SmallNEngine, MakesTheTiledEnginesMoves) {
   for (const std::uint32_t n : {10u, 12u, 16u, 24u, 48u, 100u, 127u})
     for (std::uint64_t seed = 0; seed < 2; ++seed) {
       const PointList start = uniform_random_points(n, seed);
-      SmallNEngine engine(start);
+      FpoEngine engine(start, Engine::SmallN);
       TiledFarthestPointOptimizer tiled(start);
       for (int pass = 0; pass < 4; ++pass) {
         for (std::uint32_t i = 0; i < n; ++i) {
@@ -95,7 +97,8 @@ TEST(SmallNEngine, MakesTheTiledEnginesMoves) {
         tiled.end_pass();
       }
       if (n >= 12) {
-        EXPECT_GT(engine.counters().flat_moves, 0u) << "n=" << n << " never ran on the flat triangulation";
+        EXPECT_GT(engine.counters().moves_tried - engine.counters().fallback_moves, 0u)
+            << "n=" << n << " never ran on the flat triangulation";
       }
       const EdgeMindists a = engine.edge_mindists(), b = tiled.edge_mindists();
       EXPECT_NEAR(a.d_min, b.d_min, 1e-12);
@@ -105,8 +108,8 @@ TEST(SmallNEngine, MakesTheTiledEnginesMoves) {
 
 // From n = 128 the default variant runs on the small-n engine
 // (choose_engine): it starts on the flat triangulation and makes
-// FpoEngine's moves bit for bit, so the sets are those of before.
-TEST(SmallNEngine, MakesFpoEnginesMovesFrom128To256) {
+// Engine::Fpo's moves bit for bit, so the sets are those of before.
+TEST(SmallNEngine, MakesTheFpoRulesMovesFrom128To256) {
   auto engine_for = [](std::size_t n, Variant variant) {
     OptimizeOptions options;
     options.variant = variant;
@@ -120,7 +123,7 @@ TEST(SmallNEngine, MakesFpoEnginesMovesFrom128To256) {
   for (const std::uint32_t n : {128u, 161u, 200u, 256u})
     for (std::uint64_t seed = 0; seed < 2; ++seed) {
       const PointList start = uniform_random_points(n, seed);
-      SmallNEngine engine(start);
+      FpoEngine engine(start, Engine::SmallN);
       FpoEngine reference(start, SearchScope::Global);
       ASSERT_TRUE(engine.on_flat()) << "n=" << n;
       for (int pass = 0; pass < 10; ++pass) {
@@ -136,7 +139,7 @@ TEST(SmallNEngine, MakesFpoEnginesMovesFrom128To256) {
           ASSERT_EQ(brute_force_empty_circles(engine.flat()->triangulation()), "") << "n=" << n << " pass " << pass;
         }
       }
-      EXPECT_EQ(engine.counters().to_tiled, 0u) << "n=" << n;
+      EXPECT_EQ(engine.counters().from_flat, 0u) << "n=" << n;
       EXPECT_EQ(engine.points(), reference.points());
     }
 }
@@ -146,12 +149,17 @@ TEST(SmallNEngine, MakesFpoEnginesMovesFrom128To256) {
 TEST(SmallNEngine, HandsOverToFlatOnceThePointsSpread) {
   PointList start = uniform_random_points(32, 4);
   for (Point2& p : start) p = {0.2 * p.x, 0.2 * p.y};
-  SmallNEngine engine(start);
+  FpoEngine engine(start, Engine::SmallN);
   EXPECT_FALSE(engine.on_flat());
-  for (int pass = 0; pass < 10 && !engine.on_flat(); ++pass) engine.run_pass();
+  std::uint64_t passes = 0;
+  for (; passes < 10 && !engine.on_flat(); ++passes) engine.run_pass();
   EXPECT_TRUE(engine.on_flat());
   EXPECT_EQ(engine.counters().to_flat, 1u);
-  for (int pass = 0; pass < 3; ++pass) engine.run_pass();
+  for (int pass = 0; pass < 3; ++pass, ++passes) engine.run_pass();
+  // The counters sum over both back-ends: every move tried, the tiled ones among them.
+  EXPECT_EQ(engine.counters().moves_tried, 32u * passes);
+  EXPECT_GT(engine.counters().fallback_moves, 0u);
+  EXPECT_LT(engine.counters().fallback_moves, engine.counters().moves_tried);
   EXPECT_EQ(engine.check_invariants(), "");
   EXPECT_EQ(brute_force_empty_circles(engine.flat()->triangulation()), "");
 }
@@ -159,18 +167,18 @@ TEST(SmallNEngine, HandsOverToFlatOnceThePointsSpread) {
 // Small n hands back to the tiled engine in the moves the flat triangulation
 // refuses; the runs stay valid and match a tiled run.
 TEST(SmallNEngine, HandsBackToTiledWhereFlatRefuses) {
-  std::uint32_t to_tiled = 0;
+  std::uint64_t to_tiled = 0;
   for (const std::uint32_t n : {9u, 10u, 11u})
     for (std::uint64_t seed = 0; seed < 8; ++seed) {
       const PointList start = uniform_random_points(n, seed);
-      SmallNEngine engine(start);
+      FpoEngine engine(start, Engine::SmallN);
       TiledFarthestPointOptimizer tiled(start);
       for (int pass = 0; pass < 10; ++pass) {
         engine.run_pass();
         tiled.run_pass();
         ASSERT_EQ(engine.check_invariants(), "") << "n=" << n << " seed " << seed << " pass " << pass;
       }
-      to_tiled += engine.counters().to_tiled;
+      to_tiled += engine.counters().from_flat;
       for (std::uint32_t i = 0; i < n; ++i) {
         EXPECT_NEAR(engine.points()[i].x, tiled.points()[i].x, 1e-9) << "n=" << n << " seed " << seed;
         EXPECT_NEAR(engine.points()[i].y, tiled.points()[i].y, 1e-9) << "n=" << n << " seed " << seed;
@@ -319,7 +327,7 @@ TEST(FlatStart, SmallNEngineStartsFlatFromPlainFaces) {
   for (const std::uint32_t n : {64u, 100u, 128u, 200u, 256u})
     for (std::uint64_t seed = 0; seed < 2; ++seed) {
       const PointList start = uniform_random_points(n, seed);
-      const SmallNEngine engine(start);
+      const FpoEngine engine(start, Engine::SmallN);
       ASSERT_TRUE(engine.on_flat()) << "n=" << n << " seed " << seed;
       EXPECT_EQ(engine.counters().to_flat, 1u);
       const FarthestPointOptimizer cgal(start, SearchScope::Global);
@@ -346,6 +354,24 @@ TEST(FlatStart, SmallNEngineStartsFlatFromPlainFaces) {
   EXPECT_TRUE(faces.empty());
   EXPECT_FALSE(plain_torus_faces(uniform_random_points(100, 1), 1.0, faces));
   // The engine still starts (tiled, which spreads the repeat) and hands over.
-  SmallNEngine engine(repeated);
+  FpoEngine engine(repeated, Engine::SmallN);
   EXPECT_EQ(engine.check_invariants(), "");
+}
+
+// operator+= adds every field: a field the sum leaves out fails here.
+TEST(OptimizerCounters, SumAddsEveryField) {
+  constexpr std::size_t kFields = sizeof(OptimizerCounters) / sizeof(std::uint64_t);
+  static_assert(sizeof(OptimizerCounters) == kFields * sizeof(std::uint64_t), "all fields are 64-bit counts");
+  static_assert(std::is_trivially_copyable_v<OptimizerCounters>);
+  std::array<std::uint64_t, kFields> a{}, b{};
+  for (std::size_t i = 0; i < kFields; ++i) {
+    a[i] = i + 1;
+    b[i] = 100 * (i + 1);
+  }
+  OptimizerCounters x, y;
+  std::memcpy(static_cast<void*>(&x), a.data(), sizeof x);
+  std::memcpy(static_cast<void*>(&y), b.data(), sizeof y);
+  x += y;
+  std::memcpy(a.data(), &x, sizeof x);
+  for (std::size_t i = 0; i < kFields; ++i) EXPECT_EQ(a[i], 101 * (i + 1)) << "field " << i;
 }

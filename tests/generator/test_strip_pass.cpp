@@ -47,7 +47,7 @@ TEST(StripPass, SameBitsOnEveryThreadCount) {
         engine->run_strip_pass(threads);
         ASSERT_EQ(engine->check_invariants(), "") << "n " << n << " threads " << threads << " pass " << pass;
       }
-      ASSERT_EQ(engine->active(), TriangulationKind::Flat);
+      ASSERT_TRUE(engine->on_flat());
       if (threads == 1)
         reference = engine->points();
       else

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The types every FPO back-end shares (the CGAL periodic one, the flat
-// triangulation, the tiled engine) and the engines that drive them: what a
+// triangulation, the tiled engine) and the engine that drives them: what a
 // move did, where a removed point may go, the mindists read off a
 // triangulation, and the counters.
 #pragma once
@@ -54,6 +54,10 @@ struct OptimizerCounters {
   std::uint64_t bound_moves = 0;       // flat, Global: moves made in bound mode
   std::uint64_t bound_scans = 0;       // ... and of these, the ones that scanned every face
   std::uint64_t stars_kept = 0;        // flat: moves that kept the point's neighbours (no removal)
+  // The engine's hand-overs (fpo_engine.h), 0 in a back-end's own counters.
+  std::uint64_t to_flat = 0;         // the flat back-end took over (at the start or after a pass)
+  std::uint64_t from_flat = 0;       // a move the flat back-end refused, replayed on the fallback
+  std::uint64_t fallback_moves = 0;  // moves tried on the fallback (CGAL periodic or tiled)
 
   // Every field: the counts of a back-end that handed over, carried on.
   OptimizerCounters& operator+=(const OptimizerCounters& c) {
@@ -67,6 +71,9 @@ struct OptimizerCounters {
     bound_moves += c.bound_moves;
     bound_scans += c.bound_scans;
     stars_kept += c.stars_kept;
+    to_flat += c.to_flat;
+    from_flat += c.from_flat;
+    fallback_moves += c.fallback_moves;
     return *this;
   }
 };

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "optimizer/engine_types.h"
+#include "optimizer/fpo_backend.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
@@ -24,19 +25,19 @@ struct TorusFace;
 // Each point, in turn, is removed and re-inserted at the farthest point of its
 // scope, if that circle's radius exceeds the point's current nearest-neighbour
 // distance; otherwise it goes back where it was.
-class FarthestPointOptimizer {
+class FarthestPointOptimizer final : public FpoBackend {
  public:
   // `start` holds n >= 2 points in [0,1)^2. Coincident points are allowed:
   // each repeat is placed at the (global) farthest point right away, so no
   // point is lost.
   explicit FarthestPointOptimizer(const PointList& start, SearchScope scope = SearchScope::Global);
-  ~FarthestPointOptimizer();
+  ~FarthestPointOptimizer() override;
   FarthestPointOptimizer(const FarthestPointOptimizer&) = delete;
   FarthestPointOptimizer& operator=(const FarthestPointOptimizer&) = delete;
 
   SearchScope scope() const;
   // Switching to Global builds the circle queue (O(n log n)); to Local frees it.
-  void set_scope(SearchScope scope);
+  void set_scope(SearchScope scope) override;
 
   // Moves every point once, in index order. Returns how many moved.
   std::size_t run_pass();
@@ -44,13 +45,14 @@ class FarthestPointOptimizer {
   std::size_t run_pass(const std::vector<std::uint32_t>& order);
 
   // Moves one point (0 <= index < size()).
-  MoveReport move_point(std::uint32_t index);
+  MoveReport move_point(std::uint32_t index) override;
 
-  std::size_t size() const;
+  std::size_t size() const override;
   // Current positions, indexed as the start points were.
-  const PointList& points() const;
-  const OptimizerCounters& counters() const;
-  EdgeMindists edge_mindists() const;
+  const PointList& points() const override;
+  const OptimizerCounters& counters() const override;
+  EdgeMindists edge_mindists() const override;
+  const char* name() const override { return "cgal"; }
 
   // The faces of the triangulation, corners counterclockwise with their
   // offsets, while it is in the 1-sheeted covering; false (and no faces) in
@@ -61,7 +63,7 @@ class FarthestPointOptimizer {
   // its recorded position in [0,1), and (Global scope) that the queue's top
   // is the true largest circumcircle. Returns "" when all hold, else what
   // failed. O(n).
-  std::string check_invariants() const;
+  std::string check_invariants() const override;
 
  private:
   struct Impl;

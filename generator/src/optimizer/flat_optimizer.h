@@ -15,12 +15,13 @@
 
 #include "optimizer/circle_queue.h"
 #include "optimizer/engine_types.h"
+#include "optimizer/fpo_backend.h"
 #include "torus/point.h"
 #include "triangulation/torus_triangulation.h"
 
 namespace fpo::gen {
 
-class FlatOptimizer {
+class FlatOptimizer final : public FpoBackend {
  public:
   // The move would leave the triangulation's validity condition (the
   // 1-sheeted covering, or with Validity::SmallCircles circles below 1/4).
@@ -39,12 +40,12 @@ class FlatOptimizer {
                 TorusTriangulation::Validity validity = TorusTriangulation::Validity::OneSheet);
 
   SearchScope scope() const { return scope_; }
-  void set_scope(SearchScope scope);
+  void set_scope(SearchScope scope) override;
 
   // Moves one point. After LeavesValidity the points are as before the move
   // and this optimizer must not be used again (its triangulation lost the
   // point's star).
-  MoveReport move_point(std::uint32_t index);
+  MoveReport move_point(std::uint32_t index) override;
 
   // ---- Zone moves (strip passes, optimizer/strip_pass.h) ----
   // One thread's scratch: its triangulation workspace, hole and star lists,
@@ -67,12 +68,13 @@ class FlatOptimizer {
 
   // A hint before moving point `index` soon (fpo_engine.cpp: two moves
   // ahead); changes nothing.
-  void prefetch(std::uint32_t index) const { triangulation_.prefetch_star(index); }
+  void prefetch(std::uint32_t index) const override { triangulation_.prefetch_star(index); }
 
-  std::size_t size() const { return triangulation_.number_of_vertices(); }
-  const PointList& points() const { return triangulation_.points(); }
-  const OptimizerCounters& counters() const { return counters_; }
-  EdgeMindists edge_mindists() const;
+  std::size_t size() const override { return triangulation_.number_of_vertices(); }
+  const PointList& points() const override { return triangulation_.points(); }
+  const OptimizerCounters& counters() const override { return counters_; }
+  EdgeMindists edge_mindists() const override;
+  const char* name() const override { return "flat"; }
   const TorusTriangulation& triangulation() const { return triangulation_; }
   // Global scope: an upper bound of the largest empty circle's radius^2, the
   // largest circle seen after the last removal (a re-insertion only shrinks
@@ -81,7 +83,7 @@ class FlatOptimizer {
 
   // The triangulation's check(), the points in [0,1), and (Global) the queue
   // top against the largest circle by brute force. "" when all hold.
-  std::string check_invariants() const;
+  std::string check_invariants() const override;
 
  private:
   using QueueEntry = CircleEntry<std::uint32_t>;

@@ -10,7 +10,6 @@
 #include "optimizer/farthest_point_optimizer.h"
 #include "optimizer/fpo_engine.h"
 #include "optimizer/restarts.h"
-#include "optimizer/small_n_engine.h"
 #include "torus/spatial_order.h"
 #include "util/json_writer.h"
 
@@ -102,11 +101,8 @@ fpo_quality measure_quality(const PointList& points) {
 
 namespace {
 
-// The periodic engine's scope for the variant; the tiled engine always
-// searches globally.
-void set_scope_for(FpoEngine& optimizer, SearchScope scope) { optimizer.set_scope(scope); }
-void set_scope_for(SmallNEngine&, SearchScope) {}
-
+// The pass schedule. The small-n engine runs global passes only
+// (check_engine_options), so Strips never reaches it.
 std::size_t run_one_pass(FpoEngine& optimizer, const OptimizeOptions& options) {
   switch (options.order) {
     case VisitOrder::Index:
@@ -117,11 +113,6 @@ std::size_t run_one_pass(FpoEngine& optimizer, const OptimizeOptions& options) {
       return optimizer.run_strip_pass(options.threads);
   }
   return optimizer.run_pass();
-}
-// The small-n engine runs global passes only (check_engine_options).
-std::size_t run_one_pass(SmallNEngine& optimizer, const OptimizeOptions& options) {
-  return options.order == VisitOrder::Hilbert ? optimizer.run_pass(hilbert_order(optimizer.points()))
-                                              : optimizer.run_pass();
 }
 
 // A run creeping towards a limit below the target: over the last three
@@ -164,8 +155,7 @@ class StallWatch {
   std::vector<double> history_;
 };
 
-template <class Engine>
-OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const OptimizeOptions& options,
+OptimizeResult run_passes(FpoEngine& optimizer, const StopRule& rule, const OptimizeOptions& options,
                           const std::function<void(const PassProgress&)>& on_pass,
                           std::chrono::steady_clock::time_point t0) {
   OptimizeResult result;
@@ -196,7 +186,7 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
       }
       const double previous_avg = progress.quality.delta_avg;
       if (options.variant == Variant::Hybrid && previous_avg >= options.hybrid_switch)
-        set_scope_for(optimizer, SearchScope::Local);
+        optimizer.set_scope(SearchScope::Local);
       progress.moved = run_one_pass(optimizer, options);
       ++progress.pass;
       read_quality();
@@ -238,7 +228,7 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
 Engine choose_engine(std::size_t n, const OptimizeOptions& options) {
   // The rule (optimize.h): below 128 points only the small-n engine is
   // fast; up to 256 it is the cheaper of two engines that make the same
-  // global moves (CGAL's triangulation, when asked for, runs on FpoEngine).
+  // global moves (CGAL's triangulation, when asked for, runs on Engine::Fpo).
   if (n < kSmallNEngineBelowN) return Engine::SmallN;
   if (options.variant == Variant::Global && options.triangulation == TriangulationKind::Flat &&
       n <= kSmallNEngineGlobalMaxN)
@@ -267,11 +257,8 @@ OptimizeResult optimize(const PointList& start, const StopRule& rule, const Opti
                         const std::function<void(const PassProgress&)>& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
   check_engine_options(start.size(), options);
-  if (choose_engine(start.size(), options) == Engine::SmallN) {
-    SmallNEngine optimizer(start);
-    return run_passes(optimizer, rule, options, on_pass, t0);
-  }
-  FpoEngine optimizer(start, options.variant == Variant::Local ? SearchScope::Local : SearchScope::Global,
+  FpoEngine optimizer(start, choose_engine(start.size(), options),
+                      options.variant == Variant::Local ? SearchScope::Local : SearchScope::Global,
                       options.triangulation);
   return run_passes(optimizer, rule, options, on_pass, t0);
 }

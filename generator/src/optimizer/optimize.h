@@ -106,23 +106,14 @@ struct OptimizeResult {
 // Measures points with the runtime library's exact measure; throws on failure.
 fpo_quality measure_quality(const PointList& points);
 
-// The two engines a set can run on (docs/internals/optimizer.md).
-enum class Engine {
-  // optimizer/small_n_engine.h: the flat triangulation under its small-circle
-  // condition, the tiled engine where that fails; global search only.
-  SmallN,
-  // optimizer/fpo_engine.h: the flat triangulation in CGAL's 1-sheeted
-  // covering, CGAL's periodic triangulation where it leaves it (or
-  // throughout, TriangulationKind::Cgal); every scope and visit order.
-  Fpo,
-};
 // Below this n only the small-n engine runs (CGAL's periodic triangulation
 // stays in its slow 9-sheeted covering there).
 inline constexpr std::size_t kSmallNEngineBelowN = 128;
 // Global-variant sets up to this n run on the small-n engine too: from
-// n = 128 it makes FpoEngine's moves bit for bit, at less cost.
+// n = 128 it makes Engine::Fpo's moves bit for bit, at less cost.
 inline constexpr std::size_t kSmallNEngineGlobalMaxN = 256;
-// Which engine optimizes a set of n points (the one place that decides):
+// Which hand-over rule (Engine, fpo_engine.h) optimizes a set of n points
+// (the one place that decides):
 //   n < 128                                          -> SmallN
 //   n <= 256, Variant::Global, TriangulationKind::Flat -> SmallN
 //   otherwise                                        -> Fpo

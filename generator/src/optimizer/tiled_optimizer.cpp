@@ -246,8 +246,7 @@ struct TiledFarthestPointOptimizer::Impl {
   double radius_bound = 1;
   CircleQueue<Face_handle> queue;
   std::uint64_t next_stamp = 1;
-  TiledCounters counters;
-  std::uint64_t stale_pops = 0;
+  OptimizerCounters counters;
 
   // Scratch for one removal: the faces around the hole, then the hole's faces.
   std::vector<HoleBoundaryEdge<Face_handle>> boundary;
@@ -351,11 +350,12 @@ void TiledFarthestPointOptimizer::Impl::rebuild_queue() {
 }
 
 const QueueEntry* TiledFarthestPointOptimizer::Impl::largest_circle() {
-  return queue.top([&](const QueueEntry& c) { return is_live(c); }, stale_pops, triangulation.tds().number_of_faces());
+  return queue.top([&](const QueueEntry& c) { return is_live(c); }, counters.stale_pops,
+                   triangulation.tds().number_of_faces());
 }
 
 void TiledFarthestPointOptimizer::Impl::build(const std::vector<std::uint32_t>& which, double new_margin) {
-  ++counters.rebuilds;
+  ++counters.full_rebuilds;
   margin = std::min(1.0, new_margin);
   triangulation.clear();
   for (auto& slots : copies) slots.fill(Vertex_handle());
@@ -497,6 +497,10 @@ std::size_t TiledFarthestPointOptimizer::run_pass(const std::vector<std::uint32_
 
 void TiledFarthestPointOptimizer::end_pass() { impl_->update_bound_and_margin(true); }
 
+void TiledFarthestPointOptimizer::set_scope(SearchScope scope) {
+  if (scope != SearchScope::Global) throw std::invalid_argument("the tiled engine searches globally only");
+}
+
 MoveReport TiledFarthestPointOptimizer::move_point(std::uint32_t index) {
   if (index >= impl_->points.size()) throw std::out_of_range("point index out of range");
   return impl_->move(index);
@@ -504,7 +508,7 @@ MoveReport TiledFarthestPointOptimizer::move_point(std::uint32_t index) {
 
 std::size_t TiledFarthestPointOptimizer::size() const { return impl_->points.size(); }
 const PointList& TiledFarthestPointOptimizer::points() const { return impl_->points; }
-const TiledCounters& TiledFarthestPointOptimizer::counters() const { return impl_->counters; }
+const OptimizerCounters& TiledFarthestPointOptimizer::counters() const { return impl_->counters; }
 double TiledFarthestPointOptimizer::margin() const { return impl_->margin; }
 double TiledFarthestPointOptimizer::largest_circle_radius() const { return impl_->radius_bound; }
 

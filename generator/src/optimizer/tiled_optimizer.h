@@ -21,19 +21,12 @@
 #include <vector>
 
 #include "optimizer/engine_types.h"
+#include "optimizer/fpo_backend.h"
 #include "torus/point.h"
 
 namespace fpo::gen {
 
 struct TorusFace;
-
-// Counters of the tiled engine over its lifetime.
-struct TiledCounters {
-  std::uint64_t moves_tried = 0;
-  std::uint64_t moves_made = 0;
-  std::uint64_t rebuilds = 0;          // triangulation rebuilt for a new margin
-  std::uint64_t start_duplicates = 0;  // coincident start points placed at the farthest point
-};
 
 // The margin rule (docs/internals/small-n.md): the engine keeps its margin at
 // kTiledMarginSlack times twice the largest empty circle R (the bound its
@@ -73,7 +66,7 @@ bool plain_torus_faces(const PointList& points, double margin, std::vector<Torus
 // Global FPO (every move goes to the largest empty circle of the torus) on
 // the unrolled torus. Valid for every n >= 2; made for small n (each point
 // has up to nine copies, and every copy moves with it).
-class TiledFarthestPointOptimizer {
+class TiledFarthestPointOptimizer final : public FpoBackend {
  public:
   // `start` holds n >= 2 points in [0,1)^2; coincident points are allowed
   // (each repeat goes to the farthest point at once). Throws
@@ -83,10 +76,10 @@ class TiledFarthestPointOptimizer {
   // at 1) instead of 1: cheaper when the caller knows an upper bound R of
   // the largest empty circle's radius (any margin >= R shows that circle, and
   // the engine then keeps its margin >= 2.1 R as usual, growing it at once if
-  // needed; it shrinks only after a pass). small_n_engine.h passes a multiple
+  // needed; it shrinks only after a pass). FpoEngine (Engine::SmallN) passes a multiple
   // of the flat triangulation's bound or of empty_circle_radius_bound().
   TiledFarthestPointOptimizer(const PointList& start, double margin);
-  ~TiledFarthestPointOptimizer();
+  ~TiledFarthestPointOptimizer() override;
   TiledFarthestPointOptimizer(const TiledFarthestPointOptimizer&) = delete;
   TiledFarthestPointOptimizer& operator=(const TiledFarthestPointOptimizer&) = delete;
 
@@ -94,17 +87,21 @@ class TiledFarthestPointOptimizer {
   std::size_t run_pass();
   // Moves the points in `order` (indices below size()) in that order.
   std::size_t run_pass(const std::vector<std::uint32_t>& order);
-  MoveReport move_point(std::uint32_t index);
+  MoveReport move_point(std::uint32_t index) override;
   // What run_pass does after its moves: shrinks the margin if it is more
   // than needed. For callers that run a pass by move_point.
-  void end_pass();
+  void end_pass() override;
+  // Global only: throws std::invalid_argument for SearchScope::Local.
+  void set_scope(SearchScope scope) override;
 
-  std::size_t size() const;
-  const PointList& points() const;
-  const TiledCounters& counters() const;
+  std::size_t size() const override;
+  const PointList& points() const override;
+  // full_rebuilds: the triangulation rebuilt for a new margin.
+  const OptimizerCounters& counters() const override;
   // Global and average nearest-neighbour distance, read off the Delaunay
   // edges of the original points.
-  EdgeMindists edge_mindists() const;
+  EdgeMindists edge_mindists() const override;
+  const char* name() const override { return "tiled"; }
   // The current margin m (1 means all nine copies of every point).
   double margin() const;
   // The largest empty circle's radius after the last move or pass.
@@ -121,7 +118,7 @@ class TiledFarthestPointOptimizer {
   // margin covers twice the largest empty circle, and that every original
   // point's mindist read off the triangulation equals brute force.
   // Returns "" when all hold, else what failed. O(n^2).
-  std::string check_invariants() const;
+  std::string check_invariants() const override;
 
  private:
   struct Impl;
