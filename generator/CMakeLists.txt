@@ -35,28 +35,45 @@ add_library(fpo_torus STATIC
 target_include_directories(fpo_torus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(fpo_torus PUBLIC fpo::runtime fpo_shared_internal PRIVATE fpo::warnings)
 
-# analysis/: the render benchmark, baselines/ (the comparison sets) and
-# measures/ (spectra, zone plate, stratification, EXR I/O). It links the torus
-# core and the runtime, never fpo_generator_core (which links it).
+# measures/: measuring sets (spectra, zone plates and their quadrature,
+# stratification and irregularity, EXR output, a nested order's prefix
+# statistics), for the set methods, the store, the analysis and the commands
+# alike; it reaches none of them.
+add_library(fpo_measures STATIC
+  src/measures/exr_image.cpp
+  src/measures/irregularity.cpp
+  src/measures/prefix_stats.cpp
+  src/measures/quadrature.cpp
+  src/measures/spectrum.cpp
+  src/measures/stratification.cpp
+  src/measures/zoneplate.cpp)
+target_link_libraries(fpo_measures
+  PUBLIC fpo_torus fpo::runtime
+  PRIVATE OpenEXR::OpenEXR fpo::warnings)
+
+# methods/baselines/: the comparison sets (jittered, Sobol-Owen, pmj02,
+# multi-jittered, Lloyd, ...) that `fpo generate` makes as set methods and
+# the render benchmark samples with.
+add_library(fpo_baselines STATIC
+  src/methods/baselines/baselines.cpp
+  src/methods/baselines/lloyd.cpp
+  src/methods/baselines/pmj02.cpp
+  src/methods/baselines/stratified_sets.cpp)
+target_link_libraries(fpo_baselines
+  PUBLIC fpo_torus fpo_measures fpo::runtime
+  PRIVATE fpo_cgal fpo::warnings)
+
+# analysis/: the render benchmark. It links the measures, the baselines, the
+# torus core and the runtime, never fpo_generator_core (which links it).
 add_library(fpo_analysis STATIC
-  src/analysis/baselines/baselines.cpp
   src/analysis/disc_square_area.cpp
-  src/analysis/measures/exr_image.cpp
-  src/analysis/measures/irregularity.cpp
-  src/analysis/baselines/lloyd.cpp
-  src/analysis/baselines/pmj02.cpp
-  src/analysis/quadrature.cpp
   src/analysis/render_bench.cpp
   src/analysis/render_integrands.cpp
   src/analysis/render_library_sampler.cpp
-  src/analysis/render_sampler.cpp
-  src/analysis/measures/spectrum.cpp
-  src/analysis/measures/stratification.cpp
-  src/analysis/baselines/stratified_sets.cpp
-  src/analysis/measures/zoneplate.cpp)
+  src/analysis/render_sampler.cpp)
 target_link_libraries(fpo_analysis
-  PUBLIC fpo_torus fpo::runtime
-  PRIVATE OpenEXR::OpenEXR fpo_cgal fpo::warnings)
+  PUBLIC fpo_measures fpo_baselines fpo_torus fpo::runtime
+  PRIVATE fpo::warnings)
 
 # Everything but main(), so tests link the same code the command runs.
 add_library(fpo_generator_core STATIC
@@ -116,8 +133,8 @@ add_library(fpo_generator_core STATIC
   src/util/npy_writer.cpp
   ${FPO_SCHEMA_CPP})
 target_link_libraries(fpo_generator_core
-  PUBLIC fpo_torus fpo::runtime SQLite::SQLite3 Threads::Threads
-  PRIVATE fpo_analysis fpo_cgal fpo_shared_internal fpo::warnings)
+  PUBLIC fpo_torus fpo_measures fpo::runtime SQLite::SQLite3 Threads::Threads
+  PRIVATE fpo_analysis fpo_baselines fpo_cgal fpo_shared_internal fpo::warnings)
 
 add_executable(fpo src/cmd/main.cpp)
 target_link_libraries(fpo PRIVATE fpo_generator_core fpo::warnings)

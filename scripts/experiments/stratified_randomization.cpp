@@ -7,14 +7,15 @@
 //   stratum shift+rejitter x' = ((col(x) + floor(u n)) mod n + w) / n, w uniform
 // Build and run from the repository root after scripts/build:
 //   g++ -O2 -std=c++17 -Igenerator/src -Ilib/include scripts/experiments/stratified_randomization.cpp \
-//     build/generator/libfpo_generator_core.a build/generator/libfpo_analysis.a build/generator/libfpo_torus.a \
+//     build/generator/libfpo_generator_core.a build/generator/libfpo_analysis.a build/generator/libfpo_baselines.a \
+//     build/generator/libfpo_measures.a build/generator/libfpo_torus.a \
 //     build/lib/libfpo_runtime.a -lgmp -lmpfr -lsqlite3 -lpthread -o /tmp/stratified_randomization
 //   /tmp/stratified_randomization
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/baselines/stratified_sets.h"
-#include "analysis/measures/stratification.h"
+#include "measures/stratification.h"
+#include "methods/baselines/stratified_sets.h"
 #include "methods/set_method.h"
 #include "torus/random_points.h"
 using namespace fpo::gen;

@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "analysis/baselines/baselines.h"
-#include "analysis/baselines/lloyd.h"
+#include "methods/baselines/baselines.h"
+#include "methods/baselines/lloyd.h"
 #include "methods/set_method.h"
 #include "optimizer/optimize.h"
 #include "support/brute_force.h"

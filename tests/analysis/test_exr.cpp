@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/baselines/baselines.h"
-#include "analysis/measures/exr_image.h"
-#include "analysis/measures/spectrum.h"
+#include "measures/exr_image.h"
+#include "measures/spectrum.h"
+#include "methods/baselines/baselines.h"
 #include "support/test_helpers.h"
 #include "torus/random_points.h"
 

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "analysis/baselines/owen_sobol.h"
-#include "analysis/baselines/pmj02.h"
-#include "analysis/baselines/stratified_sets.h"
-#include "analysis/measures/stratification.h"
+#include "measures/stratification.h"
+#include "methods/baselines/owen_sobol.h"
+#include "methods/baselines/pmj02.h"
+#include "methods/baselines/stratified_sets.h"
 
 namespace {
 

@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "analysis/baselines/multi_jittered.h"
 #include "analysis/disc_square_area.h"
-#include "analysis/index_permutation.h"
-#include "analysis/quadrature.h"
 #include "analysis/render_bench.h"
 #include "analysis/render_library_sampler.h"
+#include "measures/quadrature.h"
+#include "methods/baselines/index_permutation.h"
+#include "methods/baselines/multi_jittered.h"
 #include "store/store.h"
 #include "support/fpo_sets.h"
 #include "torus/random_points.h"

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/baselines/baselines.h"
-#include "analysis/measures/spectrum.h"
+#include "measures/spectrum.h"
+#include "methods/baselines/baselines.h"
 #include "support/fpo_sets.h"
 
 namespace {

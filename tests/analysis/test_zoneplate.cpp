@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/baselines/baselines.h"
-#include "analysis/measures/zoneplate.h"
-#include "analysis/quadrature.h"
+#include "measures/quadrature.h"
+#include "measures/zoneplate.h"
+#include "methods/baselines/baselines.h"
 #include "support/fpo_sets.h"
 
 namespace {

@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "analysis/measures/exr_image.h"
+#include "measures/exr_image.h"
 #include "support/cli_runner.h"
 #include "support/shared_store_suite.h"
 #include "support/sql_rows.h"

@@ -12,6 +12,7 @@
 #include <numeric>
 #include <random>
 
+#include "order/prefix_quality.h"
 #include "store/merge.h"
 #include "store/store.h"
 #include "support/test_helpers.h"

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdint>
 
-#include "analysis/baselines/baselines.h"
-#include "analysis/baselines/stratified_sets.h"
-#include "analysis/measures/irregularity.h"
-#include "analysis/measures/stratification.h"
+#include "measures/irregularity.h"
+#include "measures/stratification.h"
+#include "methods/baselines/baselines.h"
+#include "methods/baselines/stratified_sets.h"
 #include "methods/set_method.h"
 #include "methods/stratified_fpo.h"
 #include "optimizer/optimize.h"

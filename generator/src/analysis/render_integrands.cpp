@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "analysis/disc_square_area.h"
-#include "analysis/measures/zoneplate.h"
-#include "analysis/quadrature.h"
+#include "measures/quadrature.h"
+#include "measures/zoneplate.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen::analysis {

@@ -10,10 +10,10 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/baselines/multi_jittered.h"
-#include "analysis/baselines/owen_sobol.h"
-#include "analysis/baselines/pmj02.h"
-#include "analysis/index_permutation.h"
+#include "methods/baselines/index_permutation.h"
+#include "methods/baselines/multi_jittered.h"
+#include "methods/baselines/owen_sobol.h"
+#include "methods/baselines/pmj02.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen::analysis {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "analysis/measures/exr_image.h"
+#include "measures/exr_image.h"
 #include "store/store.h"
 #include "util/int_list.h"
 #include "util/output_file.h"

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo spectrum: the averaged periodogram of stored sets as an EXR image, the
 // radial spectrum as CSV, and the summary numbers into the store.
-#include "analysis/measures/spectrum.h"
+#include "measures/spectrum.h"
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/measures/exr_image.h"
 #include "cmd/cli.h"
+#include "measures/exr_image.h"
 #include "store/analysis_records.h"
 #include "util/output_file.h"
 

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo stratification: exact n-rooks / net flags and irregularity measures of
 // the stored sets, into table set_stratification (schema v4).
-#include "analysis/measures/stratification.h"
+#include "measures/stratification.h"
 
 #include <cstdio>
 #include <fstream>
 
-#include "analysis/measures/irregularity.h"
 #include "cmd/cli.h"
+#include "measures/irregularity.h"
 #include "store/sqlite_statement.h"
 #include "store/stratification_records.h"
 

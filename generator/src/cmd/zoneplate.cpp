@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fpo zoneplate: renders the zone plate with stored sets, writes the image and
 // its error as EXR, and stores the MSE of each reconstruction.
-#include "analysis/measures/zoneplate.h"
+#include "measures/zoneplate.h"
 
 #include <cstdio>
 #include <fstream>
 
-#include "analysis/measures/exr_image.h"
 #include "cmd/cli.h"
+#include "measures/exr_image.h"
 #include "store/analysis_records.h"
 #include "util/output_file.h"
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/baselines/baselines.h"
-#include "analysis/baselines/lloyd.h"
-#include "analysis/baselines/pmj02.h"
-#include "analysis/baselines/stratified_sets.h"
+#include "methods/baselines/baselines.h"
+#include "methods/baselines/lloyd.h"
+#include "methods/baselines/pmj02.h"
+#include "methods/baselines/stratified_sets.h"
 #include "torus/random_points.h"
 #include "util/json_writer.h"
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Every way `fpo generate` can make a set: FPO (three variants) and the
-// baselines it is compared against (analysis/baselines/baselines.h).
+// baselines it is compared against (methods/baselines/baselines.h).
 #pragma once
 
 #include <cstdint>

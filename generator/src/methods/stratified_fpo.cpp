@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/measures/stratification.h"
+#include "measures/stratification.h"
 #include "optimizer/move_rule.h"
 #include "torus/random_points.h"
 

@@ -7,6 +7,7 @@
 
 #include "optimizer/optimize.h"
 #include "order/lattice_start.h"
+#include "order/prefix_quality.h"
 #include "store/version.h"
 
 namespace fpo::gen {

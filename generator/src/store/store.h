@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "order/prefix_quality.h"
+#include "measures/prefix_stats.h"
 #include "partition/partition.h"
 #include "torus/point.h"
 

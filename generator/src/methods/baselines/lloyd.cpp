@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Lloyd relaxation on CGAL's periodic Delaunay triangulation (torus/cgal_periodic.h).
-#include "analysis/baselines/lloyd.h"
+#include "methods/baselines/lloyd.h"
 
 #include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/property_map.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <utility>
 
-#include "analysis/baselines/baselines.h"
+#include "methods/baselines/baselines.h"
 #include "torus/cgal_periodic.h"
 #include "torus/random_points.h"
 

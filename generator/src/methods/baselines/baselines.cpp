@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/baselines/baselines.h"
+#include "methods/baselines/baselines.h"
 
 #include <fpo/fpo.h>
 

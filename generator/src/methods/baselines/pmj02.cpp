@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/baselines/pmj02.h"
+#include "methods/baselines/pmj02.h"
 
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/measures/irregularity.h"
+#include "measures/irregularity.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "analysis/measures/spectrum.h"
+#include "measures/spectrum.h"
 
 namespace fpo::gen::analysis {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/baselines/stratified_sets.h"
+#include "methods/baselines/stratified_sets.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/baselines/owen_sobol.h"
-#include "analysis/measures/stratification.h"
+#include "measures/stratification.h"
+#include "methods/baselines/owen_sobol.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen::analysis {

@@ -17,7 +17,7 @@
 #include <iosfwd>
 #include <vector>
 
-#include "analysis/measures/exr_image.h"
+#include "measures/exr_image.h"
 #include "torus/point.h"
 
 namespace fpo::gen::analysis {

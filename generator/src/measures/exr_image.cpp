@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/measures/exr_image.h"
+#include "measures/exr_image.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/index_permutation.h"
+#include "methods/baselines/index_permutation.h"
 #include "torus/point.h"
 
 namespace fpo::gen::analysis {

@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "analysis/measures/exr_image.h"
+#include "measures/exr_image.h"
 #include "torus/point.h"
 
 namespace fpo::gen::analysis {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/measures/spectrum.h"
+#include "measures/spectrum.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/quadrature.h"
+#include "measures/quadrature.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/measures/stratification.h"
+#include "measures/stratification.h"
 
 #include <cmath>
 #include <vector>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "analysis/measures/zoneplate.h"
+#include "measures/zoneplate.h"
 
 #include <fpo/fpo.h>
 
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "analysis/quadrature.h"
+#include "measures/quadrature.h"
 
 namespace fpo::gen::analysis {
 namespace {
