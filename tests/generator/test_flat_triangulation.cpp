@@ -237,6 +237,9 @@ TEST(FpoEngine, HandsOverToCgalWithoutChangingTheRun) {
             ASSERT_EQ(engine.points(), cgal.points()) << "n=" << n << " seed=" << seed;
           }
         EXPECT_EQ(engine.check_invariants(), "");
+        // Every move counted once, on whichever back-end made it.
+        EXPECT_EQ(engine.counters().moves_tried, cgal.counters().moves_tried);
+        EXPECT_EQ(engine.counters().moves_made, cgal.counters().moves_made);
         handovers += engine.counters().from_flat;
       }
   EXPECT_GT(flat_starts, 0u);

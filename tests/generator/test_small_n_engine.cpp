@@ -358,6 +358,42 @@ TEST(FlatStart, SmallNEngineStartsFlatFromPlainFaces) {
   EXPECT_EQ(engine.check_invariants(), "");
 }
 
+// The small-n rule searches globally on the flat and tiled triangulations:
+// a local scope or CGAL's triangulation is refused, not ignored.
+TEST(SmallNEngine, RefusesWhatItCannotHonour) {
+  const PointList start = uniform_random_points(32, 0);
+  EXPECT_THROW(FpoEngine(start, Engine::SmallN, SearchScope::Local), std::invalid_argument);
+  EXPECT_THROW(FpoEngine(start, Engine::SmallN, SearchScope::Global, TriangulationKind::Cgal), std::invalid_argument);
+  FpoEngine engine(start, Engine::SmallN);
+  EXPECT_THROW(engine.set_scope(SearchScope::Local), std::invalid_argument);
+  EXPECT_GT(engine.run_pass(), 0u);
+  EXPECT_EQ(engine.check_invariants(), "");
+}
+
+// A back-end's counts survive its hand-over: coincident start points,
+// spread by the start back-end (the tiled engine, or CGAL's periodic one),
+// stay counted once the flat triangulation serves.
+TEST(FpoEngineCounters, CarryOverEveryHandOver) {
+  PointList clustered(60, Point2{0.5, 0.5});
+  clustered[1] = {0.25, 0.75};
+  // The flat start refuses repeats; the tiled engine spreads them (59 at one
+  // spot: 1 inserted, 58 repeats) and hands over once its circles are small.
+  FpoEngine small(clustered, Engine::SmallN);
+  EXPECT_EQ(small.counters().start_duplicates, 58u);
+  for (int pass = 0; pass < 20 && !small.on_flat(); ++pass) small.run_pass();
+  ASSERT_TRUE(small.on_flat());
+  EXPECT_EQ(small.counters().start_duplicates, 58u);
+  EXPECT_EQ(small.counters().to_flat, 1u);
+
+  PointList repeated = uniform_random_points(200, 3);
+  for (std::size_t i = 1; i <= 5; ++i) repeated[i] = repeated[0];
+  const FpoEngine periodic(repeated, SearchScope::Global);
+  ASSERT_TRUE(periodic.on_flat());  // CGAL's start spread the repeats, then handed over
+  EXPECT_EQ(periodic.counters().start_duplicates, 5u);
+  EXPECT_EQ(periodic.counters().to_flat, 1u);
+  EXPECT_EQ(periodic.check_invariants(), "");
+}
+
 // operator+= adds every field: a field the sum leaves out fails here.
 TEST(OptimizerCounters, SumAddsEveryField) {
   constexpr std::size_t kFields = sizeof(OptimizerCounters) / sizeof(std::uint64_t);

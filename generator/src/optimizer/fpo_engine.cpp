@@ -193,7 +193,9 @@ void FpoEngine::hand_over_from_flat() {
 }
 
 MoveReport FpoEngine::move_point(std::uint32_t index) {
-  if (index >= size()) throw std::out_of_range("point index out of range");
+  // The flat back-end is named by its own (final) type: its calls here are
+  // direct, the hot path of every pass.
+  if (index >= (flat_ ? flat_->size() : fallback_->size())) throw std::out_of_range("point index out of range");
   if (flat_) {
     try {
       return flat_->move_point(index);
