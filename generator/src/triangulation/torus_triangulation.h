@@ -16,7 +16,7 @@
 // and no vertex meets itself. Operations plan first and commit only if the
 // result keeps the condition; otherwise they return false and change nothing.
 //
-// A second condition serves small n (optimizer/small_n_engine.h), where
+// A second condition serves small n (optimizer/fpo_engine.h, Engine::SmallN), where
 // well-spread sets have edges beyond the covering criterion: every empty
 // circle's radius below 1/4 before a removal (Validity::SmallCircles; the
 // caller checks it, FlatOptimizer does). Then a vertex's star and the faces
