@@ -310,10 +310,8 @@ CREATE TABLE point_hierarchy (
   created_at        TEXT    NOT NULL,                    -- UTC, ISO 8601
   permutation       BLOB    NOT NULL CHECK (length(permutation) = 4 * tile * tile * spp),
                                                          -- n x uint32, little-endian: position i holds point permutation[i]
-  UNIQUE (set_id, tile, spp, method, params)
+  UNIQUE (set_id, tile, spp, method, params)  -- its index also serves a set's hierarchies
 );
-
-CREATE INDEX point_hierarchy_by_set ON point_hierarchy (set_id);
 
 -- Exact statistics (fpo_measure) of the blocks of each level with at least 2
 -- points, normalized by d_max of block_points points.
