@@ -368,7 +368,11 @@ def make_samplers(store, T, spp):
         sys.exit(f"screen_space.py: no fpo-global set of n = {spp} in {store}")
     if not hier:
         sys.exit(f"screen_space.py: no hierarchy for tile {T}, spp {spp} in {store} (run fpo hierarchy)")
-    return {
+    framed = {
+        f"tile-frames{k}": (lambda k: lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f, True, None, k))(k)
+        for k in range(1, T.bit_length() - 1)
+    }
+    return framed | {
         "current": lambda W, s, d, f=0: sampler_current(small, W, spp, s, d, f),
         "tile": lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f),
         "tile-frames": lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f, complementary=True),
@@ -376,7 +380,6 @@ def make_samplers(store, T, spp):
         "tile-fast-frames": lambda W, s, d, f=0: sampler_tile(
             hier, W, T, spp, s, d, f, complementary=True, scramble=scramble_fast
         ),
-        "tile-frames1": lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f, complementary=True, frame_level=1),
         "zsobol": lambda W, s, d, f=0: sampler_zsobol(W, spp, s, d, f),
         "owen-sobol": lambda W, s, d, f=0: sampler_owen_sobol(W, spp, s, d, f),
     }
@@ -416,7 +419,7 @@ def run(args):
             if spp not in (1, 4):
                 continue
             framed = ["current"] + [f for n in names if n.startswith("tile") for f in (n, n + "-frames")]
-            framed += ["tile-frames1"] if "tile" in names else []
+            framed += [f"tile-frames{k}" for k in range(1, T.bit_length() - 1)] if "tile" in names else []
             for name in dict.fromkeys(framed):
                 errors = [error_image(integrand, samplers[name], W, s, frames=8) for s in range(args.seeds)]
                 results["frames"][f"{integrand}/{spp}/{name}"] = summary([measures(e) for e in errors])
