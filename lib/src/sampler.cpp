@@ -37,8 +37,9 @@ extern "C" void fpo_sampler_options_init(fpo_sampler_options* out_options, uint3
   *out_options = fpo_sampler_options{};
   out_options->spp = spp;
   out_options->k = 1;
-  out_options->missing_spp = FPO_MISSING_SPP_PREFIX;
-  out_options->strata = FPO_STRATA_NONE;
+  out_options->method = nullptr;  // the default method of the strata setting
+  out_options->missing_spp = FPO_MISSING_SPP_ROUND_UP;
+  out_options->strata = FPO_STRATA_ALL;
 }
 
 extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler) {
@@ -55,7 +56,8 @@ extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* o
           return rc;
         s->entry = fpo_sample_entry_at(s->table.data(), 0);
         s->seed_key = fpo_sample_seed_key(options->seed);
-        s->info.spp = options->spp;
+        s->info.spp = served[0].spp;
+        s->info.requested_spp = options->spp;
         s->info.n = served[0].n;
         s->info.k = served[0].k;
         s->info.sets = served[0].sets;
@@ -71,6 +73,7 @@ extern "C" void fpo_sampler_destroy(fpo_sampler* sampler) { delete sampler; }
 
 extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_xy) {
+  if (out_xy != nullptr) out_xy[0] = out_xy[1] = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_xy == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);
@@ -80,6 +83,7 @@ extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, ui
 
 extern "C" int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_x) {
+  if (out_x != nullptr) *out_x = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_x == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);

@@ -4,6 +4,7 @@
 
 #include <sqlite3.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -11,8 +12,9 @@
 #include <string>
 #include <system_error>
 
+#include "shared/fpo_file_uri.h"
+#include "shared/store_identity.h"
 #include "sql.h"
-#include "uri/fpo_file_uri.h"
 
 namespace {
 
@@ -139,6 +141,71 @@ void exec_open(sqlite3* db, const char* sql, const std::string& path) {
   if (rc != SQLITE_OK) throw open_failure(db, rc, path);
 }
 
+// SQLite's type affinity of a declared column type (its five rules, in order).
+char affinity_of(std::string declared) {
+  for (char& c : declared) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const auto has = [&](const char* word) { return declared.find(word) != std::string::npos; };
+  if (has("INT")) return 'i';
+  if (has("CHAR") || has("CLOB") || has("TEXT")) return 't';
+  if (declared.empty() || has("BLOB")) return 'b';
+  if (has("REAL") || has("FLOA") || has("DOUB")) return 'r';
+  return 'n';
+}
+
+// A column a lookup or the catalogue reads, with the affinity the format
+// declares for it (i INTEGER, t TEXT, r REAL, b BLOB), from a schema version on.
+struct ReadColumn {
+  const char* table;
+  const char* column;
+  char affinity;
+  int since_version;
+};
+
+constexpr ReadColumn kReadColumns[] = {
+    {"point_set", "set_id", 'i', 1},
+    {"point_set", "method", 't', 1},
+    {"point_set", "n", 'i', 1},
+    {"point_set", "seed", 'i', 1},
+    {"point_set", "delta_avg", 'r', 1},
+    {"point_set", "points", 'b', 1},
+    {"point_partition", "partition_id", 'i', 2},
+    {"point_partition", "set_id", 'i', 2},
+    {"point_partition", "k", 'i', 2},
+    {"point_partition", "method", 't', 2},
+    {"point_partition", "subset_delta_min_min", 'r', 2},
+    {"point_partition", "permutation", 'b', 2},
+    {"point_order", "order_id", 'i', 4},
+    {"point_order", "set_id", 'i', 4},
+    {"point_order", "method", 't', 4},
+    {"point_order", "worst_prefix_delta_min", 'r', 4},
+    {"point_order", "permutation", 'b', 4},
+};
+
+// A column whose declared type was changed (e.g. n declared TEXT through
+// writable_schema) makes SQLite compare and convert its values by other
+// rules: lookups would miss stored sets or find wrong ones. Such a schema
+// breaks the format. (A column that is missing is left to prepare(), below.)
+void check_column_types(sqlite3* db, const std::string& path, int version) {
+  sqlite3_stmt* raw = nullptr;
+  int rc = sqlite3_prepare_v2(db, "SELECT type FROM pragma_table_info(?1) WHERE name = ?2", -1, &raw, nullptr);
+  std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
+  if (rc != SQLITE_OK) throw open_failure(db, rc, path);
+  for (const ReadColumn& c : kReadColumns) {
+    if (version < c.since_version) continue;
+    sqlite3_reset(raw);
+    sqlite3_bind_text(raw, 1, c.table, -1, SQLITE_STATIC);
+    sqlite3_bind_text(raw, 2, c.column, -1, SQLITE_STATIC);
+    rc = sqlite3_step(raw);
+    if (rc == SQLITE_DONE) continue;
+    if (rc != SQLITE_ROW) throw open_failure(db, rc, path);
+    const unsigned char* type = sqlite3_column_text(raw, 0);
+    const std::string declared = type ? reinterpret_cast<const char*>(type) : "";
+    if (affinity_of(declared) != c.affinity)
+      throw OpenError{FPO_CORRUPT, quoted(path) + ": column " + c.table + "." + c.column + " is declared '" + declared +
+                                       "', which the format does not allow"};
+  }
+}
+
 sqlite3_stmt* prepare(sqlite3* db, const char* sql, const std::string& path) {
   sqlite3_stmt* stmt = nullptr;
   const int rc = sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr);
@@ -163,67 +230,40 @@ struct StoreCloser {
   void operator()(fpo_store* store) const noexcept { close_store(store); }
 };
 
-// Opens and checks; throws OpenError (or std::bad_alloc) on failure.
-std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, int flags, size_t cache_bytes) {
-  if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
-  const std::string reason = unreadable_reason(path);
-  if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
+// The store's application id and schema version (shared/store_identity.h
+// words each refusal as the generator does). Returns the version.
+int check_identity(sqlite3* db, const std::string& path) {
+  using fpo::detail::StoreIdentity;
+  const long long app_id = query_int(db, "PRAGMA application_id", path);
+  // Read before the tables are: another version may have other tables.
+  const long long version = query_int(db, "PRAGMA user_version", path);
+  const StoreIdentity identity = fpo::detail::store_identity(app_id, version);
+  if (identity != StoreIdentity::ours)
+    throw OpenError{identity == StoreIdentity::foreign ? FPO_NOT_A_STORE : FPO_UNSUPPORTED_VERSION,
+                    quoted(path) + " " + fpo::detail::store_identity_problem(app_id, version, "this library")};
+  return static_cast<int>(version);
+}
 
-  if (flags & FPO_OPEN_IMMUTABLE) check_file_is_whole_store(path);
-
-  std::unique_ptr<fpo_store, StoreCloser> store(new fpo_store(cache_bytes));
-  store->path = path;
-  // The store's mutex serializes every use of the connection.
-  const int rc = sqlite3_open_v2(file_uri(path, flags).c_str(), &store->db,
-                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
-  if (rc != SQLITE_OK) {
-    const int code = from_sqlite(rc);
-    throw OpenError{
-        code == FPO_INTERNAL ? FPO_CANNOT_OPEN : code,
-        "cannot open " + quoted(path) + ": " + (store->db ? sqlite3_errmsg(store->db) : sqlite3_errstr(rc))};
-  }
-  sqlite3_busy_timeout(store->db, 5000);  // a writer may briefly hold a lock
-
-  const std::string not_a_store = quoted(path) + " is not an fpo-tiles store";
-  // Every check reads one snapshot; a failure closes the connection, which
-  // ends the transaction.
-  exec_open(store->db, "BEGIN", path);
-  check_length(store->db, path);
-  const long long app_id = query_int(store->db, "PRAGMA application_id", path);
-  if (app_id != FPO_STORE_APPLICATION_ID)
-    throw OpenError{FPO_NOT_A_STORE, not_a_store + " (application_id " + std::to_string(app_id) + ")"};
-
-  // Before the table check: another version may have other tables.
-  const long long version = query_int(store->db, "PRAGMA user_version", path);
-  if (version > FPO_STORE_SCHEMA_VERSION)
-    throw OpenError{FPO_UNSUPPORTED_VERSION, quoted(path) + ": store schema version " + std::to_string(version) +
-                                                 " is newer than this library supports (" +
-                                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
-  if (version < 1)
-    throw OpenError{FPO_UNSUPPORTED_VERSION, quoted(path) + ": store schema version " + std::to_string(version) +
-                                                 " is not a valid version (this library supports 1 to " +
-                                                 std::to_string(FPO_STORE_SCHEMA_VERSION) + ")"};
-  store->schema_version = static_cast<int>(version);
-
-  if (query_int(store->db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'", path) != 1)
-    throw OpenError{FPO_NOT_A_STORE, not_a_store + " (no point_set table)"};
-  // Every table the version defines, even those lookups do not read: a store
-  // missing one was damaged or hand-edited, and its other contents are suspect.
+// Every table the version defines, even those lookups do not read: a store
+// missing one was damaged or hand-edited, and its other contents are suspect.
+void check_tables(sqlite3* db, const std::string& path, int version) {
+  if (query_int(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'", path) != 1)
+    throw OpenError{FPO_NOT_A_STORE, quoted(path) + " is not an fpo-tiles store (no point_set table)"};
   const char* const tables[] = {"store_info",       "point_partition", "partition_subset", "spectrum_summary",
                                 "zoneplate_result", "point_order",     "order_prefix"};
-  const size_t version_tables = store->schema_version >= 4   ? 7u
-                                : store->schema_version >= 3 ? 5u
-                                : store->schema_version >= 2 ? 3u
-                                                             : 1u;
+  const size_t version_tables = version >= 4 ? 7u : version >= 3 ? 5u : version >= 2 ? 3u : 1u;
   for (size_t i = 0; i < version_tables; ++i) {
     const std::string sql =
         std::string("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = '") + tables[i] + "'";
-    if (query_int(store->db, sql.c_str(), path) != 1)
-      throw OpenError{FPO_CORRUPT, quoted(path) + ": schema version " + std::to_string(store->schema_version) +
+    if (query_int(db, sql.c_str(), path) != 1)
+      throw OpenError{FPO_CORRUPT, quoted(path) + ": schema version " + std::to_string(version) +
                                        " store without its " + tables[i] + " table"};
   }
+}
 
-  // Preparing checks the tables and columns the lookups need.
+// Preparing checks the tables and columns the lookups need.
+void prepare_lookups(fpo_store* store) {
+  const std::string& path = store->path;
   store->find_stmt = prepare(store->db, sql::kFindSql, path);
   store->count_stmt = prepare(store->db, sql::kCountSql, path);
   store->nearest_stmt = prepare(store->db, sql::kNearestSql, path);
@@ -237,8 +277,51 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, in
     store->nested_stmt = prepare(store->db, sql::kNestedSql, path);
     store->nested_above_stmt = prepare(store->db, sql::kNestedAboveSql, path);
   }
+}
+
+// Opens and checks; throws OpenError (or std::bad_alloc) on failure.
+std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, const fpo_open_options& options) {
+  if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
+  const std::string reason = unreadable_reason(path);
+  if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
+
+  if (options.flags & FPO_OPEN_IMMUTABLE) check_file_is_whole_store(path);
+
+  std::unique_ptr<fpo_store, StoreCloser> store(new fpo_store(options.cache_bytes));
+  store->path = path;
+  // The store's mutex serializes every use of the connection.
+  const int rc = sqlite3_open_v2(file_uri(path, options.flags).c_str(), &store->db,
+                                 SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    const int code = from_sqlite(rc);
+    throw OpenError{
+        code == FPO_INTERNAL ? FPO_CANNOT_OPEN : code,
+        "cannot open " + quoted(path) + ": " + (store->db ? sqlite3_errmsg(store->db) : sqlite3_errstr(rc))};
+  }
+  // How long a read (this open's, and each lookup's) waits for a writer's
+  // lock; 0 clears SQLite's busy handler: a locked store fails at once.
+  sqlite3_busy_timeout(store->db, options.busy_timeout_ms);
+
+  // Every check reads one snapshot; a failure closes the connection, which
+  // ends the transaction.
+  exec_open(store->db, "BEGIN", path);
+  check_length(store->db, path);
+  store->schema_version = check_identity(store->db, path);
+  check_tables(store->db, path, store->schema_version);
+  check_column_types(store->db, path, store->schema_version);
+  prepare_lookups(store.get());
   exec_open(store->db, "COMMIT", path);
   return store;
+}
+
+// Why `options` cannot be used, or "".
+std::string options_problem(const fpo_open_options& options) {
+  if ((options.flags & ~FPO_OPEN_IMMUTABLE) != 0)
+    return "fpo_store_open: unknown flags " + std::to_string(options.flags);
+  if (options.busy_timeout_ms < 0)
+    return "fpo_store_open: busy_timeout_ms is " + std::to_string(options.busy_timeout_ms) +
+           " (0 fails at once on a locked store, more waits that many milliseconds)";
+  return "";
 }
 
 }  // namespace
@@ -247,6 +330,7 @@ extern "C" void fpo_open_options_init(fpo_open_options* out_options) {
   if (out_options == nullptr) return;
   out_options->flags = FPO_OPEN_DEFAULT;
   out_options->cache_bytes = FPO_DEFAULT_CACHE_BYTES;
+  out_options->busy_timeout_ms = FPO_DEFAULT_BUSY_TIMEOUT_MS;
 }
 
 extern "C" int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store) {
@@ -260,12 +344,12 @@ extern "C" int fpo_store_open(const char* path, const fpo_open_options* options,
   fpo_open_options opts;
   fpo_open_options_init(&opts);
   if (options != nullptr) opts = *options;
-  if ((opts.flags & ~FPO_OPEN_IMMUTABLE) != 0) {
-    set_open_error("fpo_store_open: unknown flags " + std::to_string(opts.flags));
-    return FPO_INVALID_ARGUMENT;
-  }
   try {
-    *out_store = open_checked(path, opts.flags, opts.cache_bytes).release();
+    if (const std::string problem = options_problem(opts); !problem.empty()) {
+      set_open_error(problem);
+      return FPO_INVALID_ARGUMENT;
+    }
+    *out_store = open_checked(path, opts).release();
     return FPO_OK;
   } catch (const OpenError& e) {
     set_open_error(e.message);
@@ -292,6 +376,7 @@ extern "C" void fpo_store_close(fpo_store* store) {
 }
 
 extern "C" int fpo_store_schema_version(const fpo_store* store, int* out_version) {
+  if (out_version != nullptr) *out_version = 0;
   if (store == nullptr) return FPO_INVALID_HANDLE;
   if (out_version == nullptr)
     return fpo::internal::invalid_argument(store, "fpo_store_schema_version: out_version is NULL");

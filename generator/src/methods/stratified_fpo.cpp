@@ -9,19 +9,13 @@
 #include <vector>
 
 #include "analysis/measures/stratification.h"
+#include "optimizer/move_rule.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen {
 namespace {
 
 constexpr double kEps = 1e-12;  // relative gain below which a move is noise
-
-double torus_d2(const Point2& p, const Point2& q) {
-  double dx = std::fabs(p.x - q.x), dy = std::fabs(p.y - q.y);
-  dx = std::min(dx, 1 - dx);
-  dy = std::min(dy, 1 - dy);
-  return dx * dx + dy * dy;
-}
 
 // Point positions in a bucket grid with moves, for exact nearest-neighbour
 // distances of single points.
@@ -54,7 +48,7 @@ class MovableGrid {
     double best = std::numeric_limits<double>::infinity();
     auto scan = [&](int x, int y) {
       for (const std::uint32_t j : buckets_[static_cast<std::size_t>(wrap(y)) * cells_ + wrap(x)])
-        if (j != i) best = std::min(best, torus_d2(q, points_[j]));
+        if (j != i) best = std::min(best, torus_distance2(q, points_[j]));
     };
     for (int r = 0;; ++r) {
       if (2 * r + 1 >= cells_) {  // the ring would wrap onto itself: scan all
@@ -97,7 +91,7 @@ struct GroupSpacing {
 // Local maximin: the moved group's smallest mindist grows, or stays and the
 // mean grows.
 bool better(const GroupSpacing& after, const GroupSpacing& before) {
-  if (after.min2 > before.min2 * (1 + 2 * kEps)) return true;
+  if (gains_by(after.min2, before.min2, 2 * kEps)) return true;
   return after.min2 >= before.min2 && after.sum > before.sum * (1 + kEps);
 }
 

@@ -118,7 +118,7 @@ std::size_t run_one_pass(FpoEngine& optimizer, const OptimizeOptions& options) {
   }
   return optimizer.run_pass();
 }
-// The small-n engine's passes are global: strips visit in index order.
+// The small-n engine runs global passes only (check_engine_options).
 std::size_t run_one_pass(SmallNEngine& optimizer, const OptimizeOptions& options) {
   return options.order == VisitOrder::Hilbert ? optimizer.run_pass(hilbert_order(optimizer.points()))
                                               : optimizer.run_pass();
@@ -137,6 +137,32 @@ bool projected_short(const std::vector<double>& history, std::uint32_t window, d
   const double q = g1 / g2;
   return history[p] + g1 * q / (1 - q) < target;
 }
+
+// The stall rule (StopRule::stall_passes): delta_X and the pass at which it
+// last rose by kStallGain, and delta_X after every pass, for its projection.
+class StallWatch {
+ public:
+  StallWatch(const StopRule& rule, double start_delta_min)
+      : rule_(rule), mark_(start_delta_min), history_{start_delta_min} {}
+  // After each pass: true once the run stalled.
+  bool stalled(const PassProgress& progress) {
+    if (!rule_.stall_passes) return false;
+    history_.push_back(progress.quality.delta_min);
+    if (progress.quality.delta_min >= mark_ + StopRule::kStallGain) {
+      mark_ = progress.quality.delta_min;
+      mark_pass_ = progress.pass;
+    } else if (progress.pass - mark_pass_ >= *rule_.stall_passes) {
+      return true;
+    }
+    return rule_.min_delta && projected_short(history_, *rule_.stall_passes, *rule_.min_delta);
+  }
+
+ private:
+  const StopRule& rule_;
+  double mark_;
+  std::uint32_t mark_pass_ = 0;
+  std::vector<double> history_;
+};
 
 template <class Engine>
 OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const OptimizeOptions& options,
@@ -159,11 +185,7 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
     progress.quality = measure_quality(optimizer.points());
     return progress.quality.delta_min >= *rule.min_delta;
   };
-  // The stall rule's mark: delta_X and the pass at which it last rose by
-  // kStallGain; and delta_X after every pass, for its projection.
-  double stall_mark = progress.quality.delta_min;
-  std::uint32_t stall_mark_pass = 0;
-  std::vector<double> history{progress.quality.delta_min};
+  StallWatch stall(rule, progress.quality.delta_min);
   if (reached_mindist()) {
     result.reason = StopReason::MindistReached;
   } else {
@@ -188,19 +210,9 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
         result.reason = StopReason::FixedPoint;
         break;
       }
-      if (rule.stall_passes) {
-        history.push_back(progress.quality.delta_min);
-        if (progress.quality.delta_min >= stall_mark + StopRule::kStallGain) {
-          stall_mark = progress.quality.delta_min;
-          stall_mark_pass = progress.pass;
-        } else if (progress.pass - stall_mark_pass >= *rule.stall_passes) {
-          result.reason = StopReason::Stalled;
-          break;
-        }
-        if (rule.min_delta && projected_short(history, *rule.stall_passes, *rule.min_delta)) {
-          result.reason = StopReason::Stalled;
-          break;
-        }
+      if (stall.stalled(progress)) {
+        result.reason = StopReason::Stalled;
+        break;
       }
       if (rule.converged_eps) {
         const double change = std::fabs(progress.quality.delta_avg - previous_avg) / previous_avg;
@@ -223,15 +235,39 @@ OptimizeResult run_passes(Engine& optimizer, const StopRule& rule, const Optimiz
 
 }  // namespace
 
-bool uses_tiled_engine(std::size_t n) { return n < kTiledEngineBelowN; }
-bool uses_small_n_engine(std::size_t n, Variant variant) {
-  return uses_tiled_engine(n) || (variant == Variant::Global && n <= kSmallNEngineGlobalMaxN);
+Engine choose_engine(std::size_t n, const OptimizeOptions& options) {
+  // The rule (optimize.h): below 128 points only the small-n engine is
+  // fast; up to 256 it is the cheaper of two engines that make the same
+  // global moves (CGAL's triangulation, when asked for, runs on FpoEngine).
+  if (n < kSmallNEngineBelowN) return Engine::SmallN;
+  if (options.variant == Variant::Global && options.triangulation == TriangulationKind::Flat &&
+      n <= kSmallNEngineGlobalMaxN)
+    return Engine::SmallN;
+  return Engine::Fpo;
+}
+
+void check_engine_options(std::size_t n, const OptimizeOptions& options) {
+  if (options.order == VisitOrder::Strips && options.variant == Variant::Global)
+    throw std::invalid_argument(
+        "--order strips orders local passes: use it with --variant local or hybrid (global passes run in index "
+        "order)");
+  if (choose_engine(n, options) != Engine::SmallN) return;
+  const std::string below = "below n = " + std::to_string(kSmallNEngineBelowN) + " (n = " + std::to_string(n) + ")";
+  if (options.variant != Variant::Global)
+    throw std::invalid_argument(options.method() + " " + below +
+                                ": the small-n engine searches globally only; use --variant global "
+                                "(docs/internals/small-n.md)");
+  if (options.triangulation == TriangulationKind::Cgal)
+    throw std::invalid_argument("--triangulation cgal " + below +
+                                ": the small-n engine runs on the flat triangulation and the tiled engine "
+                                "(docs/internals/small-n.md)");
 }
 
 OptimizeResult optimize(const PointList& start, const StopRule& rule, const OptimizeOptions& options,
                         const std::function<void(const PassProgress&)>& on_pass) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (uses_small_n_engine(start.size(), options.variant)) {
+  check_engine_options(start.size(), options);
+  if (choose_engine(start.size(), options) == Engine::SmallN) {
     SmallNEngine optimizer(start);
     return run_passes(optimizer, rule, options, on_pass, t0);
   }

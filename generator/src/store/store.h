@@ -27,6 +27,14 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A store argument is a file path, and SQLite never sees it as anything
+// else: throws StoreError for "" (SQLite's temporary database) and
+// ":memory:" (its in-memory one), which would write nothing.
+void check_store_path(const std::string& path);
+
+// The reason `path` cannot be a store path, or "" if it can.
+std::string store_path_problem(const std::string& path);
+
 struct SetRecord {
   std::int64_t set_id = 0;  // assigned by the store
   std::string method;
@@ -68,15 +76,17 @@ struct OrderRecord {
   Permutation permutation;
 };
 
+// The BLOBs through the runtime's codec (lib/src/shared/blob_codec.h).
 // Points as the store keeps them: n x (x, y) little-endian float64.
 std::string encode_points(const PointList& points);
-// Throws StoreError if the size is not 16 * n or a value is not finite or lies
-// outside [0,1).
+// Throws StoreError, with the runtime's reason, if the size is not 16 * n or
+// a value lies outside [0,1) (NaN included).
 PointList decode_points(std::string_view blob, std::uint32_t n);
 
 // Permutations as the store keeps them: n x uint32 little-endian.
 std::string encode_permutation(const Permutation& permutation);
-// Throws StoreError unless the size is 4 * n and every index below n occurs once.
+// Throws StoreError, with the runtime's reason, unless the size is 4 * n and
+// every index below n occurs once.
 Permutation decode_permutation(std::string_view blob, std::uint32_t n);
 
 class Store {
@@ -85,6 +95,11 @@ class Store {
     ReadOnly,      // an existing store of the current version, never written
     Inspect,       // an existing store of any version this fpo reads, never written
     CreateOrOpen,  // created if missing, upgraded if older
+    // Created if missing (at the current version), but an older store is
+    // left at its version: the caller upgrades it inside its own
+    // transaction (upgrade_in_transaction), so a refused write leaves it as
+    // it was (fpo merge).
+    CreateOrOpenDeferUpgrade,
   };
   static Store open(const std::string& path, Mode mode);
   ~Store();
@@ -96,6 +111,10 @@ class Store {
   // The connection, for modules that keep tables of their own (analysis_store.h).
   sqlite3* db() const { return db_; }
   const std::string& path() const { return path_; }
+
+  // Runs the migrations an older store needs inside the caller's open
+  // transaction (Mode::CreateOrOpenDeferUpgrade); nothing for a current one.
+  void upgrade_in_transaction();
 
   // Stores are written with a rollback journal, so each commit leaves one
   // self-contained file. The writers below call this: a store found in WAL
@@ -147,14 +166,24 @@ class Store {
 
  private:
   Store(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
-  void initialize_or_upgrade();
+  static void create_file(const std::string& path);
+  void initialize_or_upgrade(bool upgrade);
+  // Throws StoreError unless the store is fpo-tiles' at a version this fpo
+  // can write.
+  void check_writable(std::int64_t app_id, std::int64_t version) const;
   const char* set_columns() const;
-  // Switches a WAL-mode store to a rollback journal, retrying up to wait_ms;
-  // true when it is (or already was) out of WAL mode.
+  // Switches a WAL-mode store to a rollback journal, retrying up to wait_ms
+  // (finish() waits FPO_DEFAULT_BUSY_TIMEOUT_MS, the one lock wait); true
+  // when it is (or already was) out of WAL mode.
   bool leave_wal(int wait_ms);
   void check_readable(bool any_version) const;
   // The n of a stored set; throws StoreError naming the store if there is none.
   std::uint32_t stored_set_size(std::int64_t set_id) const;
+  // Writes `records` of a stored set in one transaction with `write`;
+  // returns how many rows they added (count_sql counts the table's rows).
+  template <class Record>
+  std::size_t add_to_set(std::int64_t set_id, const std::vector<Record>& records, const char* count_sql,
+                         void (Store::*write)(std::int64_t, std::uint32_t, const std::vector<Record>&));
   void write_partitions(std::int64_t set_id, std::uint32_t n, const std::vector<PartitionRecord>& partitions);
   void write_orders(std::int64_t set_id, std::uint32_t n, const std::vector<OrderRecord>& orders);
 

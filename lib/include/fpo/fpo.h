@@ -13,7 +13,8 @@
  *   - Every function that can fail returns an int result code: FPO_OK (0) on
  *     success, a positive FPO_* code otherwise. fpo_errstr() names a code;
  *     fpo_store_errmsg() gives the detailed message of a store's last failure,
- *     fpo_open_errmsg() that of a failed open.
+ *     fpo_open_errmsg() that of a failed open. A message is one line: a
+ *     control byte in it (SQLite quoting a damaged schema) becomes a space.
  *   - Handles are opaque, and each kind of object ends one way:
  *       a store is opened and closed        fpo_store_open / fpo_store_close
  *       a reference-counted set is retained and released
@@ -24,9 +25,19 @@
  *                                           fpo_store_catalog)
  *     Closing, releasing or destroying NULL is a no-op.
  *   - Options come in a struct with an fpo_*_init() function that fills in
- *     the defaults; there is one function per job, no _v2 variants.
- *   - Parameters a function writes through are named out_*. Output pointers
- *     are set on every path: the result on success, NULL or 0 on failure.
+ *     the defaults, so that a struct grows without a new function: there is
+ *     one function per job. Two old names stay for one release, deprecated
+ *     (FPO_DEPRECATED makes the compiler warn where they are used), each the
+ *     same function as its new name: fpo_store_open_v2 (fpo_store_open) and
+ *     fpo_catalog_release (fpo_catalog_destroy).
+ *   - Parameters a function writes through are named out_*. Each that
+ *     receives a value (a handle, a pointer, a count, a struct, the one or
+ *     two floats of a sample) is set on every path where it is not NULL: the
+ *     result on success; NULL, 0 or all zeros on failure. Arrays whose size
+ *     the caller gives (out_points of fpo_shift() and of the tile calls,
+ *     out_indices, out_table, out_local_mindist) are written on success
+ *     only, unless the function describes a partial write
+ *     (FPO_BUFFER_TOO_SMALL).
  *   - Constants are macros, FPO_UPPER_CASE, grouped by a common prefix
  *     (FPO_OPEN_*, FPO_MISSING_N_*, ...).
  *   - Points are 2D, in [0,1)^2, interleaved: x0 y0 x1 y1 ... Counts are
@@ -140,8 +151,9 @@ FPO_API int fpo_version_number(void);
         by that order method) */
 #define FPO_BUSY                                     \
   13 /* a writer held the store locked past the busy \
-        timeout (5 s), or a killed writer left it    \
-        mid-write: retry, or let fpo recover it */
+        timeout (fpo_open_options.busy_timeout_ms),  \
+        or a killed writer left it mid-write: retry, \
+        or let fpo recover it */
 
 /* A short, static description of a result code ("not found", ...). Unknown
  * codes give "unknown result code". Never NULL. */
@@ -164,18 +176,36 @@ typedef struct fpo_store fpo_store;
  * 40 sets of n = 4096 (a set costs 24 bytes per point, 28 with k > 1). */
 #define FPO_DEFAULT_CACHE_BYTES ((size_t)4 << 20)
 
+/* The default busy timeout in milliseconds: how long a read of a store waits
+ * for a writer holding it locked (fpo commits in well under a second). The
+ * fpo command waits as long for the locks it needs. */
+#define FPO_DEFAULT_BUSY_TIMEOUT_MS 5000
+
 typedef struct fpo_open_options {
   int flags;          /* FPO_OPEN_* bits */
   size_t cache_bytes; /* bound of the decoded-set cache; 0 disables it */
+  /* How long the open, and each later read of the store, waits for a writer
+   * that holds the store locked before it gives FPO_BUSY, in milliseconds;
+   * 0 gives FPO_BUSY at once, a negative value FPO_INVALID_ARGUMENT.
+   * FPO_OPEN_IMMUTABLE takes no locks, so it never waits. */
+  int busy_timeout_ms;
 } fpo_open_options;
 
-/* Fills in the defaults: FPO_OPEN_DEFAULT, FPO_DEFAULT_CACHE_BYTES. Call it
- * before setting fields, so that fields added later get their defaults. */
+/* Fills in the defaults: FPO_OPEN_DEFAULT, FPO_DEFAULT_CACHE_BYTES,
+ * FPO_DEFAULT_BUSY_TIMEOUT_MS. Call it before setting fields, so that fields
+ * added later get their defaults. */
 FPO_API void fpo_open_options_init(fpo_open_options* out_options);
 
-/* Opens the store at `path` read-only (SQLite `mode=ro`; nothing is ever
- * written, no journal is created) and checks its application id, its schema
- * version and that its tables match that version. `options` NULL means the
+/* Opens the store at `path` read-only (SQLite `mode=ro`): the store file is
+ * never written and no journal is created. A store in WAL mode (fpo writes
+ * none; another tool may) is the one exception beside it: SQLite reads such
+ * a store through its `-wal` and `-shm` files, so when they are missing it
+ * creates them (an empty `-wal`, and a `-shm` index), and a read-only
+ * connection cannot remove them at close; the store file is unchanged.
+ * (`fpo upgrade --store S` makes it one file again; FPO_OPEN_IMMUTABLE
+ * creates nothing.) The open checks the store's application id, its schema
+ * version, that its tables match that version and that the columns the
+ * lookups read have their declared types. `options` NULL means the
  * defaults. On success *out_store is a new handle; on failure it is NULL and
  * fpo_open_errmsg() describes the failure:
  *   FPO_CANNOT_OPEN          missing, a directory, unreadable
@@ -184,9 +214,34 @@ FPO_API void fpo_open_options_init(fpo_open_options* out_options);
  *                            below 1
  *   FPO_CORRUPT              SQLite reports corruption, the file is shorter
  *                            than its header says (truncated), or a table the
- *                            version requires is missing or wrong
- * Flags other than the FPO_OPEN_* bits give FPO_INVALID_ARGUMENT. */
+ *                            version requires is missing or wrong (a column
+ *                            missing, or declared with another type, e.g. n
+ *                            as TEXT)
+ *   FPO_BUSY                 a writer held the store locked past
+ *                            options->busy_timeout_ms, or left it mid-write
+ * Flags other than the FPO_OPEN_* bits, or a negative busy_timeout_ms, give
+ * FPO_INVALID_ARGUMENT. */
 FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store);
+
+/* The default store: the store the library ships (scripts/default-store.json
+ * lists its sets; fpo_sampler_options_init()'s defaults serve every spp from
+ * 1 to 4096 from it). fpo_store_open_default() opens, in this order:
+ *   1. the file $FPO_STORE names, when that variable is set and not empty
+ *      (that file only: if it fails to open, so does this call);
+ *   2. the installed store, <datadir>/fpotiles/default-store.fpo of the
+ *      prefix the library was installed to;
+ *   3. data/default-store.fpo of the source checkout the library was built
+ *      from.
+ * The first that exists is opened as fpo_store_open() does (`options` NULL:
+ * the defaults) and its errors are returned. None exists: FPO_NOT_FOUND,
+ * fpo_open_errmsg() naming the places looked at. NULL out_store:
+ * FPO_INVALID_ARGUMENT. */
+FPO_API int fpo_store_open_default(const fpo_open_options* options, fpo_store** out_store);
+
+/* The path fpo_store_open_default() would open ($FPO_STORE when set, else
+ * the first existing of the installed and the checkout's store), or NULL when
+ * there is none. Static storage, or the environment's string. */
+FPO_API const char* fpo_default_store_path(void);
 
 /* The old name of fpo_store_open(), the same function. (The old
  * fpo_store_open(path, flags, out) is fpo_store_open() with options whose
@@ -208,7 +263,8 @@ FPO_API void fpo_store_close(fpo_store* store);
  * Never NULL. */
 FPO_API const char* fpo_store_errmsg(const fpo_store* store);
 
-/* The store's schema version (PRAGMA user_version), 1 .. FPO_STORE_SCHEMA_VERSION. */
+/* The store's schema version (PRAGMA user_version), 1 ..
+ * FPO_STORE_SCHEMA_VERSION; 0 on failure (a NULL store). */
 FPO_API int fpo_store_schema_version(const fpo_store* store, int* out_version);
 
 /* ---- The decoded-set cache ---------------------------------------------- */
@@ -300,7 +356,11 @@ FPO_API void fpo_query_init(fpo_query* out_query, uint32_t n);
  * Errors: FPO_INVALID_HANDLE (NULL store), FPO_INVALID_ARGUMENT (NULL query
  * or out_set, unknown missing_n), FPO_CORRUPT (the chosen set's BLOBs break
  * the format: wrong length, a coordinate outside [0,1) or NaN, a permutation
- * that is not one of 0..n-1), FPO_OUT_OF_MEMORY, FPO_INTERNAL.
+ * that is not one of 0..n-1; its method, partition method or order method is
+ * NULL, empty, holds a NUL byte or is not UTF-8; a negative seed; the next
+ * larger n, nested or not, is not an integer from 2 to 4294967295 (never
+ * truncated into another n); the store counts the seed index but holds no
+ * set for it: its index and table disagree), FPO_OUT_OF_MEMORY, FPO_INTERNAL.
  *
  * On success *out_set is a new reference owned by the caller (release it with
  * fpo_set_release()); on failure it is NULL. The strings in `query` are only
@@ -337,9 +397,14 @@ typedef struct fpo_catalog fpo_catalog;
 /* Lists what the store holds: one entry per (method, n, k), ordered by
  * method, n and k, every method included (also non-FPO ones). For k = 1,
  * `seeds` is fpo_store_count() of that method; for k >= 2 it counts the
- * seeds with at least one such partition. The catalogue is a snapshot that
- * owns its strings (destroy it with fpo_catalog_destroy()); *out_catalog is
- * NULL on failure. */
+ * seeds with at least one such partition. It lists only what a lookup can
+ * serve: a stored partition whose k does not divide n is left out (a lookup
+ * of that k gives FPO_PARTITION_NOT_FOUND). A store whose rows break the
+ * format where a lookup would refuse them gives FPO_CORRUPT: an n or k that
+ * is not an integer from 2 to 4294967295, a set or partition method that is
+ * NULL, empty, holds a NUL byte or is not UTF-8. The catalogue is a snapshot
+ * that owns its strings (destroy it with fpo_catalog_destroy()); *out_catalog
+ * is NULL on failure. */
 FPO_API int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog);
 FPO_API void fpo_catalog_destroy(fpo_catalog* catalog);
 /* The old name of fpo_catalog_destroy(). */
@@ -433,7 +498,8 @@ FPO_API uint64_t fpo_hash(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed)
  *   u = (mix(h ^ (4G)) >> 11) * 2^-53,  v = (mix(h ^ (4G + 1)) >> 11) * 2^-53
  * each in [0,1) with 53 random bits. Over pixels (or seeds) the offsets are
  * uniform, so fpo_shift() by them gives unbiased per-pixel estimates with
- * decorrelated patterns. NULL outputs give FPO_INVALID_ARGUMENT. */
+ * decorrelated patterns. A NULL output gives FPO_INVALID_ARGUMENT (the
+ * other, when not NULL, is set to 0). */
 FPO_API int fpo_pixel_offset(uint32_t px, uint32_t py, uint32_t dim, uint64_t seed, double* out_u, double* out_v);
 
 /* ---- Image-plane tiles -------------------------------------------------- */
@@ -520,6 +586,13 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * dimensions are independent. 1D samples are stratified: one per stratum
  * [k/spp, (k+1)/spp), the stratum chosen by the permuted index.
  *
+ * The method. A sampler serves the sets of one method: `method`, or when it
+ * is NULL the default for the strata setting, "fpo-nrooks" (FPO sets that
+ * are also n-rooks) with strata and "fpo-global" (plain FPO) without. Sets
+ * of other methods in the store are never mixed in, so adding sets to a
+ * store does not change what an existing sampler serves unless they are of
+ * its method and size.
+ *
  * The sets. k = 0 or 1: the stored sets of n = spp points, one per stored
  * seed (as fpo_store_lookup() chooses them for seed index 0, 1, ...), at most
  * `seeds` of them (0: every stored seed). k >= 2: the k subsets of each
@@ -527,47 +600,65 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * subset is a well-spaced set of spp points), so there are k times as many
  * sets per seed.
  *
- * Missing spp. When the store has no such sets, FPO_MISSING_SPP_PREFIX (the
- * default) serves the first spp points of the sets of the smallest stored
- * size above: the smallest n > spp (k <= 1), or the smallest n = m * k with
- * m > spp that has a partition into k (k >= 2). With k <= 1, if sets of that
- * n have a stored nested order (fpo order, fpo generate --progressive), the
- * sets served are those, each in its nested order (exactly the points
- * fpo_store_lookup() with nested = 1 returns for seed index 0, 1, ...), so
- * the first spp points are a well-spaced spp-set; the flag
- * FPO_SAMPLE_FLAG_NESTED says so. Otherwise (no order, or k >= 2) they are
- * the first spp points in stored order, spaced like a random subset of the
- * set, not like an FPO set of spp points. Each sample is still uniform over
- * pixels either way, so estimates stay unbiased. The sampler reports it:
- * fpo_sampler_info() gives the n served and the FPO_SAMPLE_FLAG_PREFIX flag
- * (and NESTED). FPO_MISSING_SPP_FAIL fails instead
- * (FPO_NOT_FOUND, or FPO_PARTITION_NOT_FOUND when sets of n = spp * k exist
- * but none split into k), with a message naming what the store has.
+ * spp 1 (k <= 1) needs no stored set: a set of one point is the same for
+ * every method (and a store holds none, n >= 2), so the sampler serves one
+ * point, shifted per pixel and dimension as any set is: each pixel's sample
+ * of a dimension is uniform and independent of the other dimensions'. No
+ * stratification across pixels is made (a one-sample pixel has nothing to
+ * stratify within it).
  *
- * Strata. strata = FPO_STRATA_PIXEL or FPO_STRATA_ALL serves n-rooks sets
- * (each of the spp columns and rows of width 1/spp holds one point; method
- * "fpo-nrooks" unless `method` names another) and replaces the toroidal shift
- * by the stratum-keeping shift of fpo/sample.h, which keeps them n-rooks:
- * the spp 2D samples of one pixel and dimension are then exactly n-rooks.
- * FPO_STRATA_PIXEL does so for the pixel dimension FPO_SAMPLE_PIXEL_DIM
- * (0xffffffff, fpo::PixelSampler::get_pixel_2d()) alone, the other 2D
- * dimensions get the same sets with the toroidal shift; FPO_STRATA_ALL for
- * every 2D dimension. 1D samples are unchanged (already stratified).
- * Estimates stay unbiased (each sample is uniform; sample.h). The sets must
- * be of n = spp exactly and are checked to be n-rooks on their float32
- * points when the table is built: a store without such sets for spp gives
- * FPO_NOT_FOUND whatever missing_spp says (a prefix of a larger n-rooks set
- * is not n-rooks), and a message naming what was found. k >= 2 with strata
- * is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not n-rooks). */
+ * Missing spp. When the store has no such sets (n = spp, or n = spp * k
+ * split into k), missing_spp decides:
+ *   FPO_MISSING_SPP_ROUND_UP (the default) serves the whole sets of the
+ *     smallest stored size above, n > spp (k <= 1; or n = m * k, m > spp,
+ *     with a partition into k), as Mitsuba's and pbrt's samplers round their
+ *     counts: the sampler then takes n (m) samples per pixel, its spp
+ *     becomes n (m), and fpo_sampler_get_info() reports it (requested_spp
+ *     keeps the spp asked for). fpo_store_sample_table() gives such an spp
+ *     the entry of the size it rounds up to. With strata the sets are
+ *     n-rooks sets of n, stratified as exact ones.
+ *   FPO_MISSING_SPP_PREFIX serves the first spp points of the sets of that
+ *     next size, spp unchanged (never with strata: a prefix of a larger
+ *     n-rooks set is not n-rooks). With k <= 1, if sets of that n have a
+ *     stored nested order (fpo order, fpo generate --progressive), the sets
+ *     served are those, each in its nested order (exactly the points
+ *     fpo_store_lookup() with nested = 1 returns for seed index 0, 1, ...),
+ *     and the flag FPO_SAMPLE_FLAG_NESTED says so; otherwise (no order, or
+ *     k >= 2) they are the first spp points in stored order, spaced like a
+ *     random subset of the set, not like an FPO set of spp points. Each
+ *     sample is still uniform over pixels, so estimates stay unbiased, but a
+ *     prefix need not be balanced over the square (halves and quarters may
+ *     miss their share by more than random points do): prefer ROUND_UP.
+ *     fpo_sampler_get_info() gives the n served and FPO_SAMPLE_FLAG_PREFIX.
+ *   FPO_MISSING_SPP_FAIL serves exact sets only.
+ * When nothing serves spp the result is FPO_NOT_FOUND (or
+ * FPO_PARTITION_NOT_FOUND when sets of n = spp * k exist but none split into
+ * k), with a message naming the `fpo generate` command that makes the sets.
+ *
+ * Strata. strata = FPO_STRATA_ALL (the default) or FPO_STRATA_PIXEL serves
+ * n-rooks sets (each of the spp columns and rows of width 1/spp holds one
+ * point) and replaces the toroidal shift by the stratum-keeping shift of
+ * fpo/sample.h, which keeps them n-rooks: the spp 2D samples of one pixel
+ * and dimension are then exactly n-rooks. FPO_STRATA_PIXEL does so for the
+ * pixel dimension FPO_SAMPLE_PIXEL_DIM (0xffffffff,
+ * fpo::PixelSampler::get_pixel_2d()) alone, the other 2D dimensions get the
+ * same sets with the toroidal shift; FPO_STRATA_ALL for every 2D dimension.
+ * FPO_STRATA_NONE: toroidal shifts only. 1D samples are unchanged (already
+ * stratified). Estimates stay unbiased (each sample is uniform; sample.h).
+ * The sets served are checked to be n-rooks on their float32 points when
+ * the table is built (FPO_NOT_FOUND with a message if not). k >= 2 with
+ * strata is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not
+ * n-rooks). */
 
 typedef struct fpo_sampler fpo_sampler;
 
-#define FPO_MISSING_SPP_PREFIX 0 /* serve a prefix of the next larger sets */
-#define FPO_MISSING_SPP_FAIL 1   /* FPO_NOT_FOUND */
+#define FPO_MISSING_SPP_PREFIX 0   /* serve a prefix of the next larger sets */
+#define FPO_MISSING_SPP_FAIL 1     /* FPO_NOT_FOUND */
+#define FPO_MISSING_SPP_ROUND_UP 2 /* serve the next larger sets whole; spp becomes their n (the default) */
 
-#define FPO_STRATA_NONE 0  /* toroidal shifts only (the default) */
+#define FPO_STRATA_NONE 0  /* toroidal shifts only */
 #define FPO_STRATA_PIXEL 1 /* n-rooks sets; stratum-keeping shift on the pixel dimension */
-#define FPO_STRATA_ALL 2   /* n-rooks sets; stratum-keeping shift on every 2D dimension */
+#define FPO_STRATA_ALL 2   /* n-rooks sets; stratum-keeping shift on every 2D dimension (the default) */
 
 /* The most samples per pixel a sampler serves. */
 #define FPO_SAMPLER_MAX_SPP 65536
@@ -577,13 +668,15 @@ typedef struct fpo_sampler_options {
   uint32_t k;         /* 0 or 1: whole sets; >= 2: subsets of partitioned sets */
   uint32_t seeds;     /* the most stored seeds used; 0: all */
   uint32_t seed;      /* the sampler seed: each seed gives other patterns */
-  const char* method; /* set method; NULL: any FPO method */
-  int missing_spp;    /* FPO_MISSING_SPP_* */
+  const char* method; /* set method; NULL: "fpo-nrooks" with strata, "fpo-global" without */
+  int missing_spp;    /* FPO_MISSING_SPP_*: see "Missing spp" above */
   int strata;         /* FPO_STRATA_*: see "Strata" above */
 } fpo_sampler_options;
 
-/* Fills in spp and the defaults: k = 1, every stored seed, seed 0, any FPO
- * method, FPO_MISSING_SPP_PREFIX, FPO_STRATA_NONE. */
+/* Fills in spp and the defaults: k = 1, every stored seed, seed 0, method
+ * NULL (the strata setting's default method), FPO_MISSING_SPP_ROUND_UP,
+ * FPO_STRATA_ALL. With the default store (fpo_store_open_default()) these
+ * serve every spp from 1 to 4096. */
 FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
 
 /* Builds a sampler (the store may be closed afterwards). Errors:
@@ -591,7 +684,7 @@ FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t
  * out_sampler, spp 0 or above FPO_SAMPLER_MAX_SPP, an unknown missing_spp or
  * strata, strata with k >= 2, a table that would exceed
  * FPO_SAMPLE_MAX_WORDS), FPO_NOT_FOUND (no sets to serve spp: see "Missing
- * spp"; with strata: no n-rooks sets of n = spp, see "Strata"), FPO_PARTITION_NOT_FOUND, and the lookup
+ * spp"), FPO_PARTITION_NOT_FOUND, and the lookup
  * errors (FPO_CORRUPT, FPO_OUT_OF_MEMORY, FPO_INTERNAL); the message is on
  * the store (fpo_store_errmsg()). *out_sampler is NULL on failure. */
 FPO_API int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler);
@@ -601,26 +694,31 @@ FPO_API void fpo_sampler_destroy(fpo_sampler* sampler);
  * out_xy[0], out_xy[1] in [0,1), exactly fpo_sample_2d() of fpo/sample.h
  * over fpo_sampler_table() with the sampler's seed. Any px, py and dim. A
  * NULL sampler gives FPO_INVALID_HANDLE, NULL out_xy or index >= spp
- * FPO_INVALID_ARGUMENT (out_xy then untouched). */
+ * FPO_INVALID_ARGUMENT; on failure out_xy (when not NULL) is 0, 0. The
+ * header's fpo_sample_2d() has no error path: it folds an index >= spp into
+ * [0, spp) (sample.h, "The permutation") and returns that index's sample. */
 FPO_API int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                   float* out_xy);
 
 /* 1D sample `index` of pixel (px, py) in dimension `dim`, in [0,1): exactly
- * fpo_sample_1d(), x = (permute(index) + u) / spp. Errors as above. */
+ * fpo_sample_1d(), x = (permute(index) + u) / spp. Errors as above; on
+ * failure *out_x (when not NULL) is 0. */
 FPO_API int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                   float* out_x);
 
 /* What a sampler serves. */
 typedef struct fpo_sampler_info {
-  uint32_t spp;   /* samples per pixel */
-  uint32_t n;     /* points per set served: spp, or more when flags has
-                     FPO_SAMPLE_FLAG_PREFIX */
-  uint32_t k;     /* subsets per stored set (1: whole sets) */
-  uint32_t sets;  /* sets the dimensions choose from */
-  uint32_t seed;  /* the sampler seed */
-  uint32_t flags; /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
-                     NESTED = 4 (a prefix in a stored nested order),
-                     STRATA_PIXEL = 8, STRATA_ALL = 16 */
+  uint32_t spp;           /* samples per pixel the sampler takes: the spp asked for,
+                             or the size it was rounded up to (FPO_MISSING_SPP_ROUND_UP) */
+  uint32_t n;             /* points per set served: spp, or more when flags has
+                             FPO_SAMPLE_FLAG_PREFIX */
+  uint32_t k;             /* subsets per stored set (1: whole sets) */
+  uint32_t sets;          /* sets the dimensions choose from */
+  uint32_t seed;          /* the sampler seed */
+  uint32_t flags;         /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
+                             NESTED = 4 (a prefix in a stored nested order),
+                             STRATA_PIXEL = 8, STRATA_ALL = 16 */
+  uint32_t requested_spp; /* the spp in the options it was built with */
 } fpo_sampler_info;
 
 FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);
@@ -643,7 +741,9 @@ FPO_API int fpo_store_sample_table(fpo_store* store, const fpo_sampler_options* 
 /* ---- Quality measure ---------------------------------------------------- */
 
 /* Mindist statistics under the toroidal metric on [0,1)^2, computed exactly
- * (every nearest neighbour is found; grid-accelerated, O(n) expected). */
+ * (every nearest neighbour is found; grid-accelerated, O(n) expected, and
+ * O(n) for coincident points too: a point stops at its first coincident
+ * neighbour). */
 typedef struct fpo_quality {
   double d_min;     /* global mindist d_X: the smallest pairwise distance */
   double d_avg;     /* average mindist: the mean over points of the distance
@@ -659,7 +759,8 @@ typedef struct fpo_quality {
  * Distances are sqrt(dx^2 + dy^2) with dx = min(|xa - xb|, 1 - |xa - xb|)
  * (likewise dy); d_avg sums the local mindists in index order. NULL pointers,
  * n < 2, or a coordinate outside [0,1) (NaN included) give
- * FPO_INVALID_ARGUMENT. */
+ * FPO_INVALID_ARGUMENT; on failure *out_quality (when not NULL) is all
+ * zeros and out_local_mindist is not written. */
 FPO_API int fpo_measure(const double* points, size_t n, fpo_quality* out_quality, double* out_local_mindist);
 
 /* sqrt(2 / (sqrt(3) n)); 0 for n == 0. */
