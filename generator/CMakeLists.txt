@@ -50,6 +50,8 @@ add_library(fpo_analysis STATIC
   src/analysis/render_integrands.cpp
   src/analysis/render_library_sampler.cpp
   src/analysis/render_sampler.cpp
+  src/analysis/render_screen.cpp
+  src/analysis/render_screen_keys.cpp
   src/analysis/measures/spectrum.cpp
   src/analysis/measures/stratification.cpp
   src/analysis/baselines/stratified_sets.cpp

@@ -190,6 +190,7 @@ if(FPO_BUILD_GENERATOR)
       analysis/test_exr.cpp
       analysis/test_nets.cpp
       analysis/test_render_bench.cpp
+      analysis/test_render_screen.cpp
       analysis/test_spectrum.cpp
       analysis/test_zoneplate.cpp
     LIBS fpo_analysis fpo_generator_core fpo::runtime)
