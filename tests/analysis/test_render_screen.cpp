@@ -224,13 +224,39 @@ TEST(ScreenKeys, OptimisedKeysLowerTheHeldOutBlurredError) {
   EXPECT_THROW(optimise_screen_keys(sets, options), std::invalid_argument);
 }
 
-TEST(ScreenKeys, EverySampleIsUniformOverSeeds) {
+TEST(ScreenKeys, TheDigitalShiftKeepsNets) {
+  const auto sampler = zsobol_sampler(4).make(16, 3);
+  std::vector<Point2> net;
+  for (std::uint32_t i = 0; i < 16; ++i) net.push_back(sampler->sample(0, 0, 0, i));
+  ASSERT_TRUE(is_net(net));
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int t = 0; t < 20; ++t) {
+    const Point2 offset{unit(rng), unit(rng)};
+    std::vector<Point2> shifted, toroidal;
+    for (const Point2& p : net) {
+      shifted.push_back(apply_screen_shift(ScreenKeyShift::Xor, p, offset));
+      toroidal.push_back(apply_screen_shift(ScreenKeyShift::Toroidal, p, offset));
+      EXPECT_NEAR(toroidal.back().x, std::fmod(p.x + offset.x, 1.0), 1e-15);
+    }
+    EXPECT_TRUE(is_net(shifted));
+    // XOR twice with the same digits is the identity.
+    for (std::size_t i = 0; i < net.size(); ++i)
+      EXPECT_NEAR(apply_screen_shift(ScreenKeyShift::Xor, shifted[i], offset).x, net[i].x, 1e-15);
+  }
+}
+
+class ScreenKeysUniform : public ::testing::TestWithParam<ScreenKeyShift> {};
+INSTANTIATE_TEST_SUITE_P(Shifts, ScreenKeysUniform, ::testing::Values(ScreenKeyShift::Toroidal, ScreenKeyShift::Xor));
+
+TEST_P(ScreenKeysUniform, EverySampleIsUniformOverSeeds) {
   auto sets = std::make_shared<SetsBySpp>();
   (*sets)[4] = small_sets();
   ScreenKeysOptions options;
   options.tile = 8;
   options.integrands = 32;
   options.sweeps = 5;
+  options.shift = GetParam();
   const SamplerSpec spec = screen_keys_sampler(sets, options);
   EXPECT_THROW(spec.make(8, 0), std::invalid_argument);  // no sets of n = 8
   for (const std::uint32_t spp : {1u, 4u}) {

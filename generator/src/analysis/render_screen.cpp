@@ -157,8 +157,9 @@ class ZSobolSampler final : public RenderSampler {
 class ScreenKeysSampler final : public RenderSampler {
  public:
   ScreenKeysSampler(std::shared_ptr<const std::vector<PointList>> sets,
-                    std::shared_ptr<const std::vector<ScreenKey>> keys, std::uint32_t tile, std::uint64_t seed)
-      : sets_(std::move(sets)), keys_(std::move(keys)), tile_(tile), seed_(seed) {}
+                    std::shared_ptr<const std::vector<ScreenKey>> keys, std::uint32_t tile, std::uint64_t seed,
+                    ScreenKeyShift shift)
+      : sets_(std::move(sets)), keys_(std::move(keys)), tile_(tile), seed_(seed), shift_(shift) {}
   Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
     const std::uint64_t look = splitmix_finalize(std::uint64_t{dim} * 0x9e3779b97f4a7c15ull ^ 0x10c);
     const std::uint32_t lx = (px + static_cast<std::uint32_t>(look)) % tile_;
@@ -168,8 +169,8 @@ class ScreenKeysSampler final : public RenderSampler {
     const std::uint32_t n = static_cast<std::uint32_t>(set.size());
     const Point2& p = set[permute_index(index, n, sampler_key(fpo_hash(px, py, dim, seed_), 2))];
     const std::uint64_t tile_hash = fpo_hash(px / tile_, py / tile_, dim, seed_ ^ 0x5cee5cee5cee5ceeull);
-    return {wrap01(p.x + key.offset.x + hashed_unit(tile_hash, 0, 0)),
-            wrap01(p.y + key.offset.y + hashed_unit(tile_hash, 0, 1))};
+    const Point2 g{hashed_unit(tile_hash, 0, 0), hashed_unit(tile_hash, 0, 1)};
+    return apply_screen_shift(shift_, apply_screen_shift(shift_, p, key.offset), g);
   }
 
  private:
@@ -177,6 +178,7 @@ class ScreenKeysSampler final : public RenderSampler {
   std::shared_ptr<const std::vector<ScreenKey>> keys_;
   std::uint32_t tile_;
   std::uint64_t seed_;
+  ScreenKeyShift shift_;
 };
 
 // The keys of each spp, optimised once and shared by every image seed.
@@ -299,7 +301,8 @@ SamplerSpec screen_keys_sampler(std::shared_ptr<const SetsBySpp> sets, const Scr
   auto cache = std::make_shared<ScreenKeysCache>();
   cache->sets = std::move(sets);
   cache->options = options;
-  return {"screen-keys", [cache](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
+  const std::string name = options.shift == ScreenKeyShift::Xor ? "screen-keys+xor" : "screen-keys";
+  return {name, [cache](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
             const std::lock_guard<std::mutex> lock(cache->mutex);
             auto it = cache->by_spp.find(spp);
             if (it == cache->by_spp.end()) {
@@ -317,7 +320,8 @@ SamplerSpec screen_keys_sampler(std::shared_ptr<const SetsBySpp> sets, const Scr
                                                std::make_shared<const std::vector<ScreenKey>>(std::move(keys))))
                        .first;
             }
-            return std::make_unique<ScreenKeysSampler>(it->second.first, it->second.second, cache->options.tile, seed);
+            return std::make_unique<ScreenKeysSampler>(it->second.first, it->second.second, cache->options.tile, seed,
+                                                       cache->options.shift);
           }};
 }
 

@@ -45,6 +45,9 @@
 //                key's set, point permute_index(i, spp, key(h, 2)), shifted
 //                by the key's offset plus one uniform shift per
 //                (tile, dimension, seed) on the torus. Every sample uniform.
+//   screen-keys+xor  the same with the digital shift (ScreenKeyShift::Xor)
+//                for offsets and the uniform shift: over (0,m,2)-nets (e.g.
+//                fpo-net sets) every pixel's points stay a net.
 #pragma once
 
 #include <cstdint>
@@ -76,6 +79,7 @@ SamplerSpec zsobol_sampler(int width);
 // Keys optimised on first use per spp (options.seed fixed: the keys are the
 // sampler's precomputed data, the same for every image seed). `sets` holds
 // sets of n = spp for every spp >= 2 served.
+// Named screen-keys, or screen-keys+xor for options.shift = Xor.
 SamplerSpec screen_keys_sampler(std::shared_ptr<const SetsBySpp> sets, const ScreenKeysOptions& options);
 
 struct ScreenCell {

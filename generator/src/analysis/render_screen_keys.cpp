@@ -10,12 +10,19 @@ namespace fpo::gen::analysis {
 namespace {
 
 // One test integrand: a half-plane of the square seen through a toroidal shift.
+double xor_digits(double x, double o) {
+  const double scaled = x * 0x1p32, offset = o * 0x1p32;
+  const auto bits = static_cast<std::uint32_t>(scaled);
+  const double below = scaled - static_cast<double>(bits);
+  return wrap01((static_cast<double>(bits ^ static_cast<std::uint32_t>(offset)) + below) * 0x1p-32);
+}
+
 struct TestEdge {
   Point2 q, n, shift;
   double integral = 0;
-  double value(double x, double y) const {
-    const double sx = wrap01(x + shift.x) - q.x, sy = wrap01(y + shift.y) - q.y;
-    return sx * n.x + sy * n.y < 0 ? 1.0 : 0.0;
+  double value(ScreenKeyShift how, Point2 p) const {
+    const Point2 s = apply_screen_shift(how, p, shift);
+    return (s.x - q.x) * n.x + (s.y - q.y) * n.y < 0 ? 1.0 : 0.0;
   }
 };
 
@@ -75,6 +82,7 @@ class KeyState {
  public:
   KeyState(const std::vector<PointList>& sets, std::vector<ScreenKey> keys, const ScreenKeysOptions& options)
       : sets_(sets),
+        shift_(options.shift),
         bank_(make_bank(options.integrands, options.seed)),
         taps_(blur_autocorrelation(options.tile, options.sigma)),
         tile_(options.tile),
@@ -99,7 +107,7 @@ class KeyState {
     const double inv = 1.0 / static_cast<double>(points.size());
     for (std::size_t k = 0; k < bank_.size(); ++k) {
       double sum = 0;
-      for (const Point2& p : points) sum += bank_[k].value(p.x + key.offset.x, p.y + key.offset.y);
+      for (const Point2& p : points) sum += bank_[k].value(shift_, apply_screen_shift(shift_, p, key.offset));
       out[k] = sum * inv - bank_[k].integral;
     }
   }
@@ -161,6 +169,7 @@ class KeyState {
   }
 
   const std::vector<PointList>& sets_;
+  ScreenKeyShift shift_;
   std::vector<TestEdge> bank_;
   Taps taps_;
   std::uint32_t tile_;
@@ -188,6 +197,11 @@ ScreenKey random_key(std::mt19937_64& rng, std::size_t sets) {
 }
 
 }  // namespace
+
+Point2 apply_screen_shift(ScreenKeyShift shift, Point2 point, Point2 offset) {
+  if (shift == ScreenKeyShift::Xor) return {xor_digits(point.x, offset.x), xor_digits(point.y, offset.y)};
+  return {wrap01(point.x + offset.x), wrap01(point.y + offset.y)};
+}
 
 double half_plane_square_area(Point2 q, Point2 n) {
   // Clip the square's polygon by (y - q) . n < 0, then the shoelace formula.

@@ -30,6 +30,17 @@
 
 namespace fpo::gen::analysis {
 
+// How a key's offset and the uniform shift g act on a point:
+//   Toroidal  x + o mod 1 per coordinate
+//   Xor       a digital shift: the 32 leading binary digits of each coordinate
+//             XORed with o's (the digits below kept), a bijection mapping every
+//             dyadic interval onto one, so (0,m,2)-nets stay nets; XOR with
+//             uniform digits is uniform.
+enum class ScreenKeyShift { Toroidal, Xor };
+
+// `point` moved by `offset` (both in [0,1)^2).
+Point2 apply_screen_shift(ScreenKeyShift shift, Point2 point, Point2 offset);
+
 struct ScreenKey {
   std::uint32_t set = 0;  // which of the candidate sets
   Point2 offset;          // toroidal offset in [0,1)^2
@@ -41,6 +52,7 @@ struct ScreenKeysOptions {
   std::uint32_t integrands = 256;  // test half-planes in the bank
   double sweeps = 100;             // proposals per pixel
   std::uint64_t seed = 0;
+  ScreenKeyShift shift = ScreenKeyShift::Toroidal;
 };
 
 struct ScreenKeysResult {

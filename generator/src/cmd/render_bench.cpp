@@ -6,7 +6,9 @@
 #include "analysis/render_bench.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -17,10 +19,12 @@
 
 #include "analysis/render_library_sampler.h"
 #include "analysis/render_sampler.h"
+#include "analysis/render_screen.h"
 #include "cmd/cli.h"
 #include "order/nested_order.h"
 #include "store/analysis_records.h"
 #include "store/render_bench_records.h"
+#include "util/output_file.h"
 
 namespace fpo::gen {
 
@@ -140,6 +144,9 @@ constexpr const char* kHelp = R"(usage: fpo render-bench --store PATH [--spp LIS
                         [--integrands LIST] [--samplers LIST] [--method M]
                         [--set-seeds LIST] [--prefix-n N] [--missing-spp P]
                         [--scene-seed S] [--quiet]
+       fpo render-bench --store PATH --screen DIR [--spp LIST] [--seeds K]
+                        [--size W] [--samplers LIST] [--method M]
+                        [--key-tile T] [--key-integrands K] [--key-sweeps S]
 
 Estimates integrals of the kinds a renderer meets, per pixel of a W x W
 image, with each sampler at each spp, and compares every estimate with the
@@ -211,6 +218,28 @@ samplers (per pixel and dimension, decorrelated by fpo_hash):
   NAME+d4      NAME with a random symmetry of the square per pixel and dimension
   NAME+baker   NAME with the baker's (tent) transform of each coordinate
 
+screen-space mode (--screen DIR; nothing is written to the store): the
+error image of each (integrand, spp, sampler) over screen-coherent integrands
+(screen-light: a light behind an occluder edge that moves slowly over the
+screen; screen-disc: pixel footprints over a disc; screen-smooth: pixel
+footprints over a smooth product of sines): its MSE, the MSE after a periodic
+Gaussian blur of sigma = 1 and 2 px, each +- standard error and as a ratio to
+the fpo row, and the radially averaged power spectrum; writes DIR/screen.txt
+(the table), DIR/screen-spectrum.csv and DIR/screen-errors-INTEGRAND-SPP.pgm
+(seed 0's error images of every sampler side by side, one grey scale).
+Samplers (default fpo,owen-sobol,zsobol,screen-keys): those above, and
+  zsobol       Ahmed and Wonka 2020: Morton-ordered pixels with seeded base-4
+               digit permutations take consecutive blocks of one Owen-scrambled
+               Sobol sequence (spp a power of two)
+  screen-keys[:METHOD][+xor]
+               a T x T tile of per-pixel keys (a stored set of n = spp of
+               METHOD, an offset) optimised so that neighbouring pixels'
+               errors on random edges cancel, plus one uniform shift per tile
+               and dimension (every sample uniform); the keys are optimised at
+               the start, per spp. Offsets and shift toroidal, METHOD by
+               default fpo-global; with +xor digital (XOR of the binary
+               digits, nets stay nets), METHOD by default fpo-net
+
 options:
   --store PATH        an existing store (upgraded if older); FPO sets are read
                       from it and the table written to it
@@ -233,6 +262,11 @@ options:
                       order, of the next larger stored sets)
   --scene-seed S      seed of the integrands' per-pixel parameters (default 0)
   --quiet             no progress lines on stderr
+  --screen DIR        the screen-space mode (above); defaults there: --spp
+                      1,2,4,8,16, --size 128
+  --key-tile T        screen-keys' tile, a power of two 4 to 256 (default 64)
+  --key-integrands K  screen-keys' test edges, 16 to 65536 (default 512)
+  --key-sweeps S      screen-keys' proposals per pixel, 1 to 10000 (default 100)
   --help              this text
 
 Exit codes: 0 success; 2 bad arguments, a missing store, no stored set of
@@ -550,6 +584,190 @@ std::vector<analysis::SamplerSpec> checked_samplers(const RenderBenchRequest& re
   return samplers;
 }
 
+// ---------------------------------------------------------------- screen-space mode
+
+// screen-keys[:METHOD][+xor]: the stored method and the shift.
+std::pair<std::string, analysis::ScreenKeyShift> screen_keys_source(const std::string& name) {
+  std::string rest = name.substr(std::string("screen-keys").size());
+  const bool xor_shift = has_suffix(name, "+xor");
+  if (xor_shift) rest.resize(rest.size() - 4);
+  std::string method = xor_shift ? "fpo-net" : "fpo-global";
+  if (!rest.empty()) {
+    if (rest[0] != ':' || rest.size() < 2) throw UsageError("unknown sampler '" + name + "'");
+    method = stored_method_name(rest.substr(1));
+  }
+  return {method, xor_shift ? analysis::ScreenKeyShift::Xor : analysis::ScreenKeyShift::Toroidal};
+}
+
+struct ScreenRequest {
+  std::string path, dir, method;
+  std::vector<std::uint32_t> spps = {1, 2, 4, 8, 16};
+  std::uint32_t seeds = 8;
+  int width = 128;
+  std::vector<std::string> samplers;
+  analysis::ScreenKeysOptions keys;
+  SamplerContext context;
+  bool quiet = false;
+};
+
+std::uint64_t bounded_uint(const Options& options, const char* name, std::uint64_t fallback, std::uint64_t low,
+                           std::uint64_t high) {
+  const std::uint64_t value = options.get_uint(name, fallback);
+  if (value < low || value > high)
+    throw UsageError(std::string("--") + name + " must be between " + std::to_string(low) + " and " +
+                     std::to_string(high));
+  return value;
+}
+
+ScreenRequest parse_screen(const Options& options) {
+  ScreenRequest r;
+  r.path = options.required("store");
+  check_store_path(r.path);
+  r.dir = options.required("screen");
+  if (r.dir.empty()) throw UsageError("--screen needs a directory");
+  if (options.has("spp")) {
+    r.spps.clear();
+    for (const std::uint64_t spp : options.get_list("spp")) {
+      if (spp < 1 || spp > 4096) throw UsageError("--spp values must be between 1 and 4096 with --screen");
+      r.spps.push_back(static_cast<std::uint32_t>(spp));
+    }
+  }
+  r.seeds = static_cast<std::uint32_t>(bounded_uint(options, "seeds", 8, 2, 100000));
+  r.width = static_cast<int>(bounded_uint(options, "size", 128, 8, 1024));
+  r.method = stored_method_name(options.get("method").value_or("fpo-global"));
+  const std::uint64_t tile = bounded_uint(options, "key-tile", 64, 4, 256);
+  if ((tile & (tile - 1)) != 0) throw UsageError("--key-tile must be a power of two");
+  r.keys.tile = static_cast<std::uint32_t>(tile);
+  r.keys.integrands = static_cast<std::uint32_t>(bounded_uint(options, "key-integrands", 512, 16, 65536));
+  r.keys.sweeps = static_cast<double>(bounded_uint(options, "key-sweeps", 100, 1, 10000));
+  r.samplers = split_names(options.get("samplers").value_or("fpo,owen-sobol,zsobol,screen-keys"), "samplers");
+  r.context.fpo_method = r.method;
+  r.context.store_path = r.path;
+  for (const std::string& name : r.samplers) {
+    if (name == "zsobol") {
+      for (const std::uint32_t spp : r.spps)
+        if ((spp & (spp - 1)) != 0) throw UsageError("zsobol needs spp a power of two, not " + std::to_string(spp));
+    } else if (name.rfind("screen-keys", 0) != 0) {
+      make_sampler(name, r.context);
+    } else {
+      screen_keys_source(name);
+    }
+  }
+  r.quiet = options.has("quiet");
+  if (!std::ifstream(r.path)) throw StoreError("no store at '" + r.path + "'");
+  return r;
+}
+
+std::vector<analysis::SamplerSpec> screen_samplers(const ScreenRequest& r, const Store& store, SetsByMethod& stored) {
+  RenderBenchRequest others;
+  others.path = r.path;
+  others.bench.spp = r.spps;
+  others.fpo_method = r.method;
+  others.prefix_n = *std::max_element(r.spps.begin(), r.spps.end());
+  others.context = r.context;
+  for (const std::string& name : r.samplers)
+    if (name != "zsobol" && name.rfind("screen-keys", 0) != 0) others.sampler_names.push_back(name);
+  load_sampler_sets(store, others, stored);
+  std::vector<analysis::SamplerSpec> built = checked_samplers(others, stored);
+  std::vector<analysis::SamplerSpec> samplers;
+  std::size_t next_other = 0;
+  for (const std::string& name : r.samplers) {
+    if (name == "zsobol") {
+      samplers.push_back(analysis::zsobol_sampler(r.width));
+    } else if (name.rfind("screen-keys", 0) == 0) {
+      const auto [method, shift] = screen_keys_source(name);
+      std::vector<std::uint32_t> set_spps;
+      for (const std::uint32_t spp : r.spps)
+        if (spp >= 2) set_spps.push_back(spp);
+      auto sets = std::make_shared<analysis::SetsBySpp>();
+      if (!set_spps.empty()) sets = load_stored_sets(store, method, {}, set_spps).sets;
+      analysis::ScreenKeysOptions keys = r.keys;
+      keys.shift = shift;
+      analysis::SamplerSpec spec = analysis::screen_keys_sampler(sets, keys);
+      spec.name = name;
+      samplers.push_back(spec);
+    } else {
+      samplers.push_back(built[next_other++]);
+    }
+  }
+  return samplers;
+}
+
+// Seed 0's error images of one (integrand, spp), every sampler side by side
+// on one grey scale (mid grey 0, black and white +-3 times the largest RMS),
+// cropped to at most 64 x 64 around where the integrand has its detail.
+std::string error_crops_pgm(const std::vector<const analysis::ScreenCell*>& row, int width) {
+  const int crop = std::min(width, 64), gap = 2;
+  int x0 = 0, y0 = 0;
+  if (row.front()->integrand == "screen-disc") {  // the disc's left edge
+    x0 = std::clamp(static_cast<int>(0.19 * width) - crop / 2, 0, width - crop);
+    y0 = std::clamp(static_cast<int>(0.47 * width) - crop / 2, 0, width - crop);
+  }
+  double rms = 0;
+  for (const analysis::ScreenCell* c : row) rms = std::max(rms, std::sqrt(c->mse));
+  const double scale = rms > 0 ? 127.0 / (3 * rms) : 0.0;
+  const int total = static_cast<int>(row.size()) * (crop + gap) - gap;
+  std::string out = "P5\n" + std::to_string(total) + " " + std::to_string(crop) + "\n255\n";
+  for (int y = 0; y < crop; ++y)
+    for (int x = 0; x < total; ++x) {
+      const std::size_t which = static_cast<std::size_t>(x / (crop + gap));
+      const int cx = x % (crop + gap);
+      if (cx >= crop) {
+        out += static_cast<char>(255);
+        continue;
+      }
+      const double e = row[which]->first_error[static_cast<std::size_t>(y0 + y) * width + (x0 + cx)];
+      out += static_cast<char>(static_cast<unsigned char>(std::clamp(128.0 + scale * e, 0.0, 255.0)));
+    }
+  return out;
+}
+
+void write_whole(const std::string& path, const std::string& bytes) {
+  OutputFile file(path);
+  file.write(bytes);
+  file.commit();
+}
+
+void write_screen_outputs(const ScreenRequest& r, const std::vector<analysis::ScreenCell>& cells,
+                          const std::string& table) {
+  std::error_code error;
+  std::filesystem::create_directories(r.dir, error);
+  if (error) throw std::runtime_error("cannot create '" + r.dir + "': " + error.message());
+  write_whole(r.dir + "/screen.txt", table);
+  write_whole(r.dir + "/screen-spectrum.csv", analysis::screen_spectrum_csv(cells, r.width));
+  std::map<std::pair<std::string, std::uint32_t>, std::vector<const analysis::ScreenCell*>> rows;
+  for (const analysis::ScreenCell& c : cells) rows[{c.integrand, c.spp}].push_back(&c);
+  for (const auto& [key, row] : rows)
+    write_whole(r.dir + "/screen-errors-" + key.first + "-" + std::to_string(key.second) + ".pgm",
+                error_crops_pgm(row, r.width));
+}
+
+int run_screen_mode(const Options& options) {
+  const ScreenRequest r = parse_screen(options);
+  std::vector<analysis::SamplerSpec> samplers;
+  {
+    const Store store = Store::open(r.path, Store::Mode::Inspect);
+    SetsByMethod stored;
+    samplers = screen_samplers(r, store, stored);
+  }
+  std::vector<std::unique_ptr<analysis::RenderIntegrand>> integrands;
+  for (const std::string& name : analysis::screen_integrand_names())
+    integrands.push_back(analysis::make_screen_integrand(name, r.width));
+  const std::vector<analysis::ScreenCell> cells =
+      analysis::run_screen_bench(integrands, samplers, r.spps, r.seeds, [&](const analysis::ScreenCell& c) {
+        if (!r.quiet)
+          std::fprintf(stderr, "%s spp=%u %s: MSE %.4e, blurred %.4e\n", c.integrand.c_str(), c.spp, c.sampler.c_str(),
+                       c.mse, c.blur1);
+      });
+  const std::string table = "screen-space error, " + std::to_string(r.width) + "x" + std::to_string(r.width) +
+                            " pixels, " + std::to_string(r.seeds) + " images per cell; ratios to fpo\n" +
+                            analysis::format_screen_bench(cells, "fpo");
+  std::fputs(table.c_str(), stdout);
+  write_screen_outputs(r, cells, table);
+  std::printf("wrote %s/screen.txt, screen-spectrum.csv and screen-errors-*.pgm\n", r.dir.c_str());
+  return kExitOk;
+}
+
 }  // namespace
 
 int run_render_bench(const std::vector<std::string>& args) {
@@ -564,11 +782,18 @@ int run_render_bench(const std::vector<std::string>& args) {
                                {"scene-seed", true},
                                {"prefix-n", true},
                                {"missing-spp", true},
-                               {"quiet", false}});
+                               {"quiet", false},
+                               {"screen", true},
+                               {"key-tile", true},
+                               {"key-integrands", true},
+                               {"key-sweeps", true}});
   if (options.help()) {
     std::fputs(kHelp, stdout);
     return kExitOk;
   }
+  if (options.has("screen")) return run_screen_mode(options);
+  for (const char* name : {"key-tile", "key-integrands", "key-sweeps"})
+    if (options.has(name)) throw UsageError(std::string("--") + name + " needs --screen");
   const RenderBenchRequest request = parse_render_bench(options);
   const analysis::RenderBenchOptions& bench = request.bench;
   Store store = Store::open(request.path, Store::Mode::CreateOrOpen);
