@@ -16,6 +16,11 @@ Samplers, each giving every pixel `spp` points of [0,1)^2 for one 2D dimension:
                higher digits), consecutive blocks of one Owen-scrambled Sobol
                sequence (Ahmed & Wonka 2020)
   owen-sobol   independent Owen-scrambled Sobol points per pixel
+  keys         per T x T tile: per-pixel keys (stored set, toroidal offset)
+               optimised offline (screen_keys_main.cpp) so that the blurred
+               error of random half-planes is least; plus one uniform shift
+               per (dimension, seed, frame) for the whole image (unbiased)
+  keys-tile    the same keys, the uniform shift drawn per tile instead
 
 Usage: screen_space.py --store S [--width 128] [--tile 8] [--seeds 8] [--out DIR]
 The store needs fpo-global sets of n = spp (spp >= 2) and of n = T^2 * spp with
@@ -251,6 +256,49 @@ def sampler_zsobol(W, spp, seed, dim, frame=0):
     return np.stack([ux, uy], -1)
 
 
+def sampler_keys(sets, keys, W, spp, seed, dim, frame=0, per_tile=False):
+    """Pixel p reads the key of tile pixel (p + lookup) mod T: stored set s and
+    offset o; its samples are set s + o + g on the torus, g uniform per
+    (dimension, seed, frame), or per tile with per_tile."""
+    T = keys["set"].shape[0]
+    y, x = np.mgrid[0:W, 0:W]
+    look = hash_of(0x10C, dim)
+    lx = (x + int(look % np.uint64(T))) % T
+    ly = (y + int((look >> np.uint64(32)) % np.uint64(T))) % T
+    tile = (y // T) * (W // T) + (x // T) if per_tile else np.zeros_like(x)
+    key = hash_of(seed, dim, frame, 0x5CEE, tile)
+    g = np.stack([unit_float(hash_of(key, 1)), unit_float(hash_of(key, 2))], -1)
+    base = np.stack(sets)[keys["set"][ly, lx]]  # W, W, spp, 2
+    offset = keys["offset"][ly, lx] + g
+    return (base + offset[:, :, None, :]) % 1.0
+
+
+def optimised_keys(sets, T, sigma, integrands, sweeps, out):
+    """Runs the C++ key optimiser (built here with the system compiler) on the
+    candidate sets; returns {"set": T x T ints, "offset": T x T x 2}."""
+    import subprocess
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(os.path.dirname(here))
+    exe = os.path.join(out, "screen_keys")
+    if not os.path.exists(exe):
+        sources = [os.path.join(here, "screen_keys_main.cpp"), os.path.join(root, "generator/src/analysis/render_screen_keys.cpp")]
+        subprocess.run(["c++", "-O2", "-std=c++17", "-I" + os.path.join(root, "generator/src"),
+                        "-I" + os.path.join(root, "lib/src/shared"), "-o", exe] + sources, check=True)
+    n = len(sets[0])
+    sets_file = os.path.join(out, f"sets-{n}.bin")
+    with open(sets_file, "wb") as f:
+        f.write(np.array([len(sets), n], dtype="<u4").tobytes())
+        f.write(np.ascontiguousarray(np.stack(sets), dtype="<f8").tobytes())
+    keys_file = os.path.join(out, f"keys-{n}-T{T}-s{sigma}.bin")
+    run = subprocess.run([exe, sets_file, keys_file, str(T), str(sigma), str(integrands), str(sweeps), "0"],
+                         check=True, capture_output=True, text=True)
+    print(f"keys spp {n}: {run.stdout.strip()}", file=sys.stderr)
+    raw = np.fromfile(keys_file, dtype=np.dtype([("set", "<u4"), ("x", "<f8"), ("y", "<f8")]))
+    return {"set": raw["set"].astype(np.int64).reshape(T, T),
+            "offset": np.stack([raw["x"], raw["y"]], -1).reshape(T, T, 2)}
+
+
 def sampler_owen_sobol(W, spp, seed, dim, frame=0):
     y, x = np.mgrid[0:W, 0:W]
     key = hash_of(seed, dim, frame, y * W + x)[..., None]
@@ -361,27 +409,39 @@ def mean_se(values):
 # ---------------------------------------------------------------- runs
 
 
-def make_samplers(store, T, spp):
+def make_samplers(store, T, spp, args):
     small = read_sets(store, spp) if spp >= 2 else []
-    hier = read_hierarchies(store, T, spp)
     if spp >= 2 and not small:
         sys.exit(f"screen_space.py: no fpo-global set of n = {spp} in {store}")
+    keyed = {}
+    if any(n.startswith("keys") for n in args.samplers.split(",")):
+        candidates = small if spp >= 2 else [np.zeros((1, 2))]
+        keys = optimised_keys(candidates, args.key_tile, args.key_sigma, args.key_integrands, args.key_sweeps, args.out)
+        keyed = {
+            "keys": lambda W, s, d, f=0: sampler_keys(candidates, keys, W, spp, s, d, f),
+            "keys-tile": lambda W, s, d, f=0: sampler_keys(candidates, keys, W, spp, s, d, f, per_tile=True),
+        }
+    base = keyed | {
+        "current": lambda W, s, d, f=0: sampler_current(small, W, spp, s, d, f),
+        "zsobol": lambda W, s, d, f=0: sampler_zsobol(W, spp, s, d, f),
+        "owen-sobol": lambda W, s, d, f=0: sampler_owen_sobol(W, spp, s, d, f),
+    }
+    if not any(n.startswith("tile") for n in args.samplers.split(",")):
+        return base
+    hier = read_hierarchies(store, T, spp)
     if not hier:
         sys.exit(f"screen_space.py: no hierarchy for tile {T}, spp {spp} in {store} (run fpo hierarchy)")
     framed = {
         f"tile-frames{k}": (lambda k: lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f, True, None, k))(k)
         for k in range(1, T.bit_length() - 1)
     }
-    return framed | {
-        "current": lambda W, s, d, f=0: sampler_current(small, W, spp, s, d, f),
+    return base | framed | {
         "tile": lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f),
         "tile-frames": lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f, complementary=True),
         "tile-fast": lambda W, s, d, f=0: sampler_tile(hier, W, T, spp, s, d, f, scramble=scramble_fast),
         "tile-fast-frames": lambda W, s, d, f=0: sampler_tile(
             hier, W, T, spp, s, d, f, complementary=True, scramble=scramble_fast
         ),
-        "zsobol": lambda W, s, d, f=0: sampler_zsobol(W, spp, s, d, f),
-        "owen-sobol": lambda W, s, d, f=0: sampler_owen_sobol(W, spp, s, d, f),
     }
 
 
@@ -410,7 +470,7 @@ def run(args):
     names = args.samplers.split(",")
     results = {"width": W, "tile": T, "seeds": args.seeds, "single": {}, "frames": {}, "raps": {}}
     for spp in [int(v) for v in args.spps.split(",")]:
-        samplers = make_samplers(args.store, T, spp)
+        samplers = make_samplers(args.store, T, spp, args)
         for integrand in INTEGRANDS:
             for name in names:
                 errors = [error_image(integrand, samplers[name], W, s) for s in range(args.seeds)]
@@ -418,7 +478,8 @@ def run(args):
                 results["raps"][f"{integrand}/{spp}/{name}"] = np.mean([raps(e) for e in errors], axis=0).tolist()
             if spp not in (1, 4):
                 continue
-            framed = ["current"] + [f for n in names if n.startswith("tile") for f in (n, n + "-frames")]
+            framed = ["current"] + [n for n in names if n.startswith("keys")]
+            framed += [f for n in names if n.startswith("tile") for f in (n, n + "-frames")]
             framed += [f"tile-frames{k}" for k in range(1, T.bit_length() - 1)] if "tile" in names else []
             for name in dict.fromkeys(framed):
                 errors = [error_image(integrand, samplers[name], W, s, frames=8) for s in range(args.seeds)]
@@ -457,7 +518,7 @@ def plot_spectra(results, out):
     for r, integrand in enumerate(INTEGRANDS):
         for c, spp in enumerate((1, 4, 16)):
             ax = axes[r][c]
-            for name in ("current", "tile", "zsobol", "owen-sobol"):
+            for name in ("current", "tile", "keys", "zsobol", "owen-sobol"):
                 if f"{integrand}/{spp}/{name}" not in results["raps"]:
                     continue
                 spectrum = results["raps"][f"{integrand}/{spp}/{name}"]
@@ -482,6 +543,10 @@ def main():
     parser.add_argument("--out", default=".")
     parser.add_argument("--spps", default=",".join(str(v) for v in SPPS))
     parser.add_argument("--samplers", default="current,tile,tile-fast,zsobol,owen-sobol")
+    parser.add_argument("--key-tile", type=int, default=64)
+    parser.add_argument("--key-sigma", type=float, default=1.0)
+    parser.add_argument("--key-integrands", type=int, default=512)
+    parser.add_argument("--key-sweeps", type=float, default=100)
     args = parser.parse_args()
     if args.width % args.tile or args.tile & (args.tile - 1) or args.width & (args.width - 1):
         sys.exit("screen_space.py: --width and --tile must be powers of two, the tile dividing the width")
