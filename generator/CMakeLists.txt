@@ -70,7 +70,9 @@ add_library(fpo_analysis STATIC
   src/analysis/render_bench.cpp
   src/analysis/render_integrands.cpp
   src/analysis/render_library_sampler.cpp
-  src/analysis/render_sampler.cpp)
+  src/analysis/render_sampler.cpp
+  src/analysis/render_screen.cpp
+  src/analysis/render_screen_keys.cpp)
 target_link_libraries(fpo_analysis
   PUBLIC fpo_measures fpo_baselines fpo_torus fpo::runtime
   PRIVATE fpo::warnings)
@@ -87,6 +89,7 @@ add_library(fpo_generator_core STATIC
   src/cmd/generate.cpp
   src/cmd/merge.cpp
   src/cmd/order.cpp
+  src/cmd/hierarchy.cpp
   src/cmd/partition.cpp
   src/cmd/prefixes.cpp
   src/cmd/render_bench.cpp
@@ -114,6 +117,7 @@ add_library(fpo_generator_core STATIC
   src/order/progressive_relax.cpp
   src/partition/conflict_repair.cpp
   src/partition/greedy.cpp
+  src/partition/hierarchy.cpp
   src/partition/neighbour_lists.cpp
   src/partition/options.cpp
   src/partition/partition.cpp
@@ -122,6 +126,7 @@ add_library(fpo_generator_core STATIC
   src/partition/spacing_polish.cpp
   src/partition/subset_labelling.cpp
   src/store/analysis_records.cpp
+  src/store/hierarchy_records.cpp
   src/store/merge.cpp
   src/store/render_bench_records.cpp
   src/store/sqlite_statement.cpp

@@ -158,6 +158,7 @@ if(FPO_BUILD_GENERATOR)
       generator/test_partition.cpp
       generator/test_stratified.cpp
       generator/test_nested_order.cpp
+      generator/test_hierarchy.cpp
       generator/test_torus_grid.cpp
     LIBS fpo_generator_core fpo_analysis fpo::runtime SQLite::SQLite3)
 
@@ -169,7 +170,9 @@ if(FPO_BUILD_GENERATOR)
       cli/test_batch_cli.cpp
       cli/test_merge_cli.cpp
       cli/test_partition_cli.cpp
+      cli/test_hierarchy_cli.cpp
       cli/test_render_bench_cli.cpp
+      cli/test_render_screen_cli.cpp
       cli/test_small_n_cli.cpp
       cli/test_stratification_cli.cpp
       cli/test_progressive_cli.cpp
@@ -188,6 +191,7 @@ if(FPO_BUILD_GENERATOR)
       analysis/test_exr.cpp
       analysis/test_nets.cpp
       analysis/test_render_bench.cpp
+      analysis/test_render_screen.cpp
       analysis/test_spectrum.cpp
       analysis/test_zoneplate.cpp
     LIBS fpo_analysis fpo_generator_core fpo::runtime)
