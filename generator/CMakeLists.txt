@@ -89,7 +89,6 @@ add_library(fpo_generator_core STATIC
   src/cmd/generate.cpp
   src/cmd/merge.cpp
   src/cmd/order.cpp
-  src/cmd/hierarchy.cpp
   src/cmd/partition.cpp
   src/cmd/prefixes.cpp
   src/cmd/render_bench.cpp
@@ -117,7 +116,6 @@ add_library(fpo_generator_core STATIC
   src/order/progressive_relax.cpp
   src/partition/conflict_repair.cpp
   src/partition/greedy.cpp
-  src/partition/hierarchy.cpp
   src/partition/neighbour_lists.cpp
   src/partition/options.cpp
   src/partition/partition.cpp
@@ -126,7 +124,6 @@ add_library(fpo_generator_core STATIC
   src/partition/spacing_polish.cpp
   src/partition/subset_labelling.cpp
   src/store/analysis_records.cpp
-  src/store/hierarchy_records.cpp
   src/store/merge.cpp
   src/store/render_bench_records.cpp
   src/store/sqlite_statement.cpp

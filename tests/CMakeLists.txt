@@ -158,7 +158,6 @@ if(FPO_BUILD_GENERATOR)
       generator/test_partition.cpp
       generator/test_stratified.cpp
       generator/test_nested_order.cpp
-      generator/test_hierarchy.cpp
       generator/test_torus_grid.cpp
     LIBS fpo_generator_core fpo_analysis fpo::runtime SQLite::SQLite3)
 
@@ -170,7 +169,6 @@ if(FPO_BUILD_GENERATOR)
       cli/test_batch_cli.cpp
       cli/test_merge_cli.cpp
       cli/test_partition_cli.cpp
-      cli/test_hierarchy_cli.cpp
       cli/test_render_bench_cli.cpp
       cli/test_render_screen_cli.cpp
       cli/test_small_n_cli.cpp

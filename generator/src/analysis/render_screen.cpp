@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "methods/baselines/owen_sobol.h"
 #include "analysis/disc_square_area.h"
 #include "methods/baselines/index_permutation.h"
+#include "methods/baselines/owen_sobol.h"
 #include "torus/random_points.h"
 
 namespace fpo::gen::analysis {

@@ -97,7 +97,6 @@ class Store;
 int finish_writing(Store& store, const char* command, int code);
 
 int run_generate(const std::vector<std::string>& args);
-int run_hierarchy(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
 // fpo export --format table | c-header (export_table.cpp).
 bool export_wants_sample_table(const std::vector<std::string>& args);

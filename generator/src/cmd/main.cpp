@@ -26,7 +26,6 @@ commands:
   generate   optimize point sets and write them to a store
   partition  split stored sets into k equal, well-distributed subsets
   order      add nested (progressive) orders to stored sets
-  hierarchy  hierarchical partitions of stored sets for screen-space sampling
   prefixes   measure every prefix of the stored nested orders
   merge      merge shard stores (fpo generate --shard) into one store
   export     write one stored set or subset (txt, csv, json or npy), or the
@@ -76,7 +75,6 @@ int main(int argc, char** argv) {
     if (command == "generate") return fpo::gen::run_generate(args);
     if (command == "partition") return fpo::gen::run_partition(args);
     if (command == "order") return fpo::gen::run_order(args);
-    if (command == "hierarchy") return fpo::gen::run_hierarchy(args);
     if (command == "prefixes") return fpo::gen::run_prefixes(args);
     if (command == "merge") return fpo::gen::run_merge(args);
     if (command == "export") return fpo::gen::run_export(args);
