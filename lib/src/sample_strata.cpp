@@ -75,6 +75,37 @@ bool sets_are_nrooks(const float* points, uint32_t n, uint32_t sets, std::string
   return true;
 }
 
+bool sets_are_nets(const float* points, uint32_t n, uint32_t sets, std::string& why) {
+  uint32_t w = 0;
+  while ((uint32_t{1} << w) < n) ++w;
+  if ((uint32_t{1} << w) != n) {
+    why = std::to_string(n) + " points: a base-2 net has a power of two";
+    return false;
+  }
+  std::vector<uint8_t> seen(n);
+  std::vector<uint32_t> col(n), row(n);
+  for (uint32_t s = 0; s < sets; ++s) {
+    for (uint32_t i = 0; i < n; ++i) {
+      const float* p = points + 2 * (size_t{s} * n + i);
+      col[i] = fpo_sample_stratum_of(static_cast<uint32_t>(p[0] * 16777216.0f), n);
+      row[i] = fpo_sample_stratum_of(static_cast<uint32_t>(p[1] * 16777216.0f), n);
+    }
+    // Level a: boxes 2^-a wide and 2^-(w-a) high, numbered column-major.
+    for (uint32_t a = 0; a <= w; ++a) {
+      std::fill(seen.begin(), seen.end(), uint8_t{0});
+      for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t box = ((col[i] >> (w - a)) << (w - a)) | (row[i] >> a);
+        if (seen[box]++ != 0) {
+          why = "set " + std::to_string(s) + ": not a (0," + std::to_string(w) + ",2)-net: a box of 2^" +
+                std::to_string(a) + " wide and 2^-" + std::to_string(w - a) + " high holds two points";
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 void append_stratum_bounds(uint32_t n, std::vector<float>& table) {
   float lo = 0.0f;
   for (uint32_t k = 0; k < n; ++k) {

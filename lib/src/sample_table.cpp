@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "sample_strata.h"
@@ -70,7 +71,7 @@ void stored_sizes(const fpo_catalog* cat, const char* method, uint32_t k, uint32
 // or its first spp points (prefix, never with strata). out.spp is the
 // samples the entry serves.
 int choose_n(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options& o, uint32_t k, uint32_t spp,
-             ServedSets& out) {
+             const std::string& note, ServedSets& out) {
   Sizes sz;
   stored_sizes(cat, o.method, k, spp, sz);
   const bool strata = o.strata != FPO_STRATA_NONE;
@@ -90,7 +91,7 @@ int choose_n(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options
     out.flags = FPO_SAMPLE_FLAG_PREFIX;
     return FPO_OK;
   }
-  std::string msg = (strata ? "strata: the store has no " : "the store has no ") + sets_text(spp, k, o.method);
+  std::string msg = (strata ? "strata: the store has no " : "the store has no ") + sets_text(spp, k, o.method) + note;
   if (sz.exact_unsplit) msg += " (the sets exist, but none has a partition into " + std::to_string(k) + ")";
   if (sz.above == 0) {
     msg += o.missing_spp == FPO_MISSING_SPP_FAIL ? "" : " and none larger";
@@ -202,17 +203,38 @@ int place_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, const
     if (!fpo::internal::sets_are_nrooks(&table[at.offset], sv.n, at.sets, why))
       return store_fail(store, FPO_NOT_FOUND,
                         "strata: the " + sets_text(sv.n, 1, o.method) + " are not n-rooks in float32: " + why);
+    if ((sv.flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0 &&
+        !fpo::internal::sets_are_nets(&table[at.offset], sv.n, at.sets, why))
+      return store_fail(store, FPO_NOT_FOUND,
+                        "strata: the " + sets_text(sv.n, 1, o.method) + " are not base-2 nets in float32: " + why);
     fpo::internal::append_stratum_bounds(sv.n, table);
   }
   return FPO_OK;
 }
 
-// The method a sampler serves: the one named, else the default for its
-// strata setting (n-rooks sets keep their strata under the shift; plain FPO
-// sets are the best without).
-const char* served_method(const fpo_sampler_options& o) {
+bool is_power_of_two(uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
+
+// The defaults, in this one place (C, C++, Python and Mitsuba all leave the
+// method unset): the method named, else without strata plain FPO (the best
+// sets under the toroidal shift); with strata at a power-of-two spp >= 2
+// the base-2 net sets, whose XOR shift keeps them nets (stratified at every
+// dyadic level, not only in columns and rows); at any other spp the n-rooks
+// sets with the stratum-keeping shift.
+const char* served_method(const fpo_sampler_options& o, uint32_t spp) {
   if (o.method != nullptr) return o.method;
-  return o.strata != FPO_STRATA_NONE ? "fpo-nrooks" : "fpo-global";
+  if (o.strata == FPO_STRATA_NONE) return "fpo-global";
+  return spp >= 2 && is_power_of_two(spp) ? "fpo-net" : "fpo-nrooks";
+}
+
+// Whether strata entries of `method` take the XOR shift: the shift is the
+// one that keeps the sets' structure, the digital shift for base-2 nets
+// (fpo-net, n = 2^w), the stratum-keeping one for every other n-rooks set.
+bool takes_xor_shift(const char* method) { return std::strcmp(method, "fpo-net") == 0; }
+
+// The note for a sampler whose method is the default: what else serves it.
+std::string default_method_note(const fpo_sampler_options& requested, const char* method) {
+  if (requested.method != nullptr || !takes_xor_shift(method)) return "";
+  return " (the default method with strata at a power-of-two spp; method 'fpo-nrooks' serves n-rooks sets instead)";
 }
 
 void write_entry(float* b, const ServedSets& sv, uint32_t offset) {
@@ -224,6 +246,83 @@ void write_entry(float* b, const ServedSets& sv, uint32_t offset) {
   b[5] = static_cast<float>(sv.flags);
 }
 
+// What serves each requested spp (its method, n and flags) into `served`,
+// and the requests whose records become the table's entries, one per served
+// spp, ascending. Rounded up, several requests may share one entry; when one
+// of them asks for that spp exactly, its sets serve the entry (with the
+// default method a request rounded up to a power of two shares the net sets
+// of that size).
+int choose_entries(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options& requested, uint32_t k,
+                   const std::vector<uint32_t>& spp_list, std::vector<ServedSets>& served,
+                   std::vector<size_t>& entries) {
+  const bool strata = requested.strata != FPO_STRATA_NONE;
+  served.assign(spp_list.size(), ServedSets{});
+  std::map<uint32_t, size_t> entry_of;  // served spp -> index into served
+  for (size_t e = 0; e < spp_list.size(); ++e) {
+    ServedSets& sv = served[e];
+    fpo_sampler_options o = requested;
+    o.method = sv.method = served_method(requested, spp_list[e]);
+    if (k == 1 && spp_list[e] == 1) {
+      sv.spp = sv.n = 1;
+    } else if (const int rc = choose_n(store, cat, o, k, spp_list[e], default_method_note(requested, o.method), sv)) {
+      return rc;
+    }
+    if (strata && sv.n >= 2 && takes_xor_shift(sv.method)) sv.flags |= FPO_SAMPLE_FLAG_STRATA_XOR;
+    const auto it = entry_of.emplace(sv.spp, e).first;
+    if (spp_list[e] == sv.spp) it->second = e;
+  }
+  entries.clear();
+  for (const auto& kv : entry_of) entries.push_back(kv.second);
+  return FPO_OK;
+}
+
+// Places the sets of every entry (shared where two entries serve the same
+// stored sets in the same order) and writes the entries' words.
+int place_entries(fpo_store* store, const fpo_sampler_options& requested, uint32_t k,
+                  const std::vector<size_t>& entries, std::vector<ServedSets>& served, std::vector<float>& table) {
+  const uint32_t strata_flag = requested.strata == FPO_STRATA_ALL     ? FPO_SAMPLE_FLAG_STRATA_ALL
+                               : requested.strata == FPO_STRATA_PIXEL ? FPO_SAMPLE_FLAG_STRATA_PIXEL
+                                                                      : 0u;
+  // (method, stored n, prefix) -> where its sets lie: a prefix entry wants
+  // the nested order, a whole one the stored order.
+  using Key = std::tuple<std::string, uint32_t, bool>;
+  std::map<Key, Placed> placed;
+  for (size_t slot = 0; slot < entries.size(); ++slot) {
+    ServedSets& sv = served[entries[slot]];
+    fpo_sampler_options o = requested;
+    o.method = sv.method;
+    const bool prefix = (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
+    auto it = placed.find({sv.method, sv.n, prefix});
+    if (it == placed.end()) {
+      Placed at;
+      if (const int rc = place_sets(store, o, k, sv, table, at)) return rc;
+      if (!at.nested) {  // the stored order: shared by every entry that serves these sets
+        const auto plain = placed.find({sv.method, sv.n, false});
+        if (plain != placed.end()) {
+          table.resize(at.offset);
+          at = plain->second;
+        } else {
+          placed.emplace(Key{sv.method, sv.n, false}, at);
+        }
+      }
+      if (table.size() >= FPO_SAMPLE_MAX_WORDS)
+        return store_fail(store, FPO_INVALID_ARGUMENT,
+                          "the table would exceed 2^24 words; use fewer seeds or spp values");
+      if (at.sets > FPO_SAMPLE_MAX_SETS)
+        return store_fail(store, FPO_INVALID_ARGUMENT,
+                          std::to_string(at.sets) + " sets exceed the table's 65536; use fewer seeds");
+      it = placed.emplace(Key{sv.method, sv.n, prefix}, at).first;
+    }
+    sv.n /= k;
+    sv.k = k;
+    sv.sets = it->second.sets;
+    if (it->second.nested) sv.flags |= FPO_SAMPLE_FLAG_NESTED;
+    if (k >= 2) sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
+    sv.flags |= strata_flag;
+    write_entry(&table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * slot], sv, it->second.offset);
+  }
+  return FPO_OK;
+}
 }  // namespace
 
 namespace fpo::internal {
@@ -249,72 +348,25 @@ int check_spp(fpo_store* store, uint32_t spp) {
 
 int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, const std::vector<uint32_t>& spp_list,
                        std::vector<float>& table, std::vector<ServedSets>& served) {
-  fpo_sampler_options options = requested;
-  options.method = served_method(requested);
-  const bool strata = options.strata != FPO_STRATA_NONE;
-  const uint32_t strata_flag = options.strata == FPO_STRATA_ALL     ? FPO_SAMPLE_FLAG_STRATA_ALL
-                               : options.strata == FPO_STRATA_PIXEL ? FPO_SAMPLE_FLAG_STRATA_PIXEL
-                                                                    : 0u;
-  const uint32_t k = options.k < 2 ? 1 : options.k;
+  const uint32_t k = requested.k < 2 ? 1 : requested.k;
   if (uint64_t{FPO_SAMPLER_MAX_SPP} * k >= FPO_SAMPLE_MAX_WORDS)
     return store_fail(store, FPO_INVALID_ARGUMENT, "k " + std::to_string(k) + " is too large");
-  // What serves each requested spp; rounded up, several may share one entry
-  // (the served spp ascend with the requested ones).
   fpo_catalog* raw = nullptr;
   if (const int rc = fpo_store_catalog(store, &raw)) return rc;
   const Catalog cat(raw, fpo_catalog_destroy);
-  served.assign(spp_list.size(), ServedSets{});
-  std::vector<size_t> entries;  // index into served of each table entry
-  for (size_t e = 0; e < spp_list.size(); ++e) {
-    ServedSets& sv = served[e];
-    if (k == 1 && spp_list[e] == 1) {
-      sv.spp = sv.n = 1;
-    } else if (const int rc = choose_n(store, cat.get(), options, k, spp_list[e], sv)) {
-      return rc;
-    }
-    if (entries.empty() || served[entries.back()].spp != sv.spp) entries.push_back(e);
-  }
+  std::vector<size_t> entries;
+  if (const int rc = choose_entries(store, cat.get(), requested, k, spp_list, served, entries)) return rc;
   table.assign(FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * entries.size(), 0.0f);
-  // (stored n, prefix) -> where its sets lie: a prefix entry wants the
-  // nested order, a whole one the stored order.
-  std::map<std::pair<uint32_t, bool>, Placed> placed;
-  for (size_t slot = 0; slot < entries.size(); ++slot) {
-    ServedSets& sv = served[entries[slot]];
-    const bool prefix = (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
-    auto it = placed.find({sv.n, prefix});
-    if (it == placed.end()) {
-      Placed at;
-      if (const int rc = place_sets(store, options, k, sv, table, at)) return rc;
-      if (!at.nested) {  // the stored order: shared by every entry that serves these sets
-        const auto plain = placed.find({sv.n, false});
-        if (plain != placed.end()) {
-          table.resize(at.offset);
-          at = plain->second;
-        } else {
-          placed.emplace(std::make_pair(sv.n, false), at);
-        }
-      }
-      if (table.size() >= FPO_SAMPLE_MAX_WORDS)
-        return store_fail(store, FPO_INVALID_ARGUMENT,
-                          "the table would exceed 2^24 words; use fewer seeds or spp values");
-      if (at.sets > FPO_SAMPLE_MAX_SETS)
-        return store_fail(store, FPO_INVALID_ARGUMENT,
-                          std::to_string(at.sets) + " sets exceed the table's 65536; use fewer seeds");
-      it = placed.emplace(std::make_pair(sv.n, prefix), at).first;
-    }
-    sv.n /= k;
-    sv.k = k;
-    sv.sets = it->second.sets;
-    if (it->second.nested) sv.flags |= FPO_SAMPLE_FLAG_NESTED;
-    if (k >= 2) sv.flags |= FPO_SAMPLE_FLAG_SUBSETS;
-    sv.flags |= strata_flag;
-    write_entry(&table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * slot], sv, it->second.offset);
-  }
-  for (ServedSets& sv : served) {  // the requests that share an entry get its record
+  if (const int rc = place_entries(store, requested, k, entries, served, table)) return rc;
+  for (size_t e = 0; e < served.size(); ++e) {  // the requests that share an entry get its record
     for (size_t slot : entries)
-      if (served[slot].spp == sv.spp) sv = served[slot];
+      if (served[slot].spp == served[e].spp) served[e] = served[slot];
   }
-  table[0] = strata ? 2.0f : 1.0f;  // version 2 only where a version-1 reader would serve other samples
+  bool xor_shift = false;
+  for (size_t slot : entries) xor_shift |= (served[slot].flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0;
+  // The oldest version that reads the table the same: a reader of an older
+  // one would serve other samples (no strata, or no XOR shift).
+  table[0] = xor_shift ? 3.0f : requested.strata != FPO_STRATA_NONE ? 2.0f : 1.0f;
   table[1] = static_cast<float>(table.size());
   table[2] = static_cast<float>(entries.size());
   table[3] = FPO_SAMPLE_ENTRY_WORDS;

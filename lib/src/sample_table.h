@@ -12,11 +12,12 @@ namespace fpo::internal {
 
 // What the table's entry for one spp serves.
 struct ServedSets {
-  uint32_t spp = 0;    // samples the entry serves: the spp asked for, or more when rounded up
-  uint32_t n = 0;      // points per set in the table (the stride)
-  uint32_t k = 1;      // subsets per stored set
-  uint32_t sets = 0;   // S
-  uint32_t flags = 0;  // FPO_SAMPLE_FLAG_*
+  uint32_t spp = 0;              // samples the entry serves: the spp asked for, or more when rounded up
+  uint32_t n = 0;                // points per set in the table (the stride)
+  uint32_t k = 1;                // subsets per stored set
+  uint32_t sets = 0;             // S
+  uint32_t flags = 0;            // FPO_SAMPLE_FLAG_*
+  const char* method = nullptr;  // the sets' method (the default's, or the one named)
 };
 
 // Builds the table for `spp_list` (ascending, distinct, each valid) into

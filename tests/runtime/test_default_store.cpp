@@ -180,6 +180,9 @@ TEST_F(ShippedStore, DefaultSamplerServesEverySpp) {
     ASSERT_EQ(info.n, info.spp) << "spp " << spp << ": whole sets";
     ASSERT_EQ(info.flags & (FPO_SAMPLE_FLAG_PREFIX | FPO_SAMPLE_FLAG_NESTED), 0u) << spp;
     ASSERT_NE(info.flags & FPO_SAMPLE_FLAG_STRATA_ALL, 0u) << spp;
+    // The net sets with the XOR shift at a power of two, n-rooks sets otherwise.
+    const bool power_of_two = spp >= 2 && (spp & (spp - 1)) == 0;
+    ASSERT_EQ((info.flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, power_of_two) << spp;
     ASSERT_EQ(sampler.rounded_up(), info.spp != spp);
   }
 }
@@ -206,6 +209,7 @@ TEST_F(ShippedStore, EveryServedSizeIsBalanced) {
     const fpo_sample_entry entry = fpo_sample_entry_at(table.data(), e);
     ASSERT_EQ(entry.n, entry.spp);
     ASSERT_EQ(entry.flags & FPO_SAMPLE_FLAG_PREFIX, 0u);
+    ASSERT_EQ((entry.flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, entry.spp >= 2 && (entry.spp & (entry.spp - 1)) == 0);
     const double bound = std::max(random_bound(entry.spp), 1.0);
     xy.resize(2 * size_t{entry.spp});
     for (uint32_t pattern = 0; pattern < 8; ++pattern) {

@@ -124,7 +124,10 @@ TEST(SampleSpec, TableCheckNamesEachBrokenRule) {
     b[word] = value;
     return fpo_sample_table_check(b.data(), b.size());
   };
-  EXPECT_EQ(broken(0, 3.0f), 2);  // versions 1 and 2 are read (2: strata entries; see test_sampler_strata.cpp)
+  // Versions 1, 2 and 3 are read (2: strata entries, see test_sampler_strata.cpp; 3: XOR entries, see
+  // test_sampler_xor.cpp).
+  EXPECT_EQ(broken(0, 4.0f), 2);
+  EXPECT_EQ(broken(0, 2.5f), 2);
   EXPECT_EQ(broken(0, 0.0f), 2);
   EXPECT_EQ(broken(1, static_cast<float>(t.size() + 1)), 3);
   EXPECT_EQ(fpo_sample_table_check(t.data(), t.size() - 1), 3);

@@ -81,6 +81,7 @@ class StrataTest : public testing::Test {
     fpo_sampler_options_init(&o, spp);
     o.strata = strata;
     o.seed = seed;
+    o.method = "fpo-nrooks";  // the additive shift (the default at a power of two is fpo-net's XOR shift)
     return o;
   }
   int create(const fpo_sampler_options& o, fpo_sampler** s) { return fpo_sampler_create(store_.handle(), &o, s); }
@@ -91,6 +92,7 @@ class StrataTest : public testing::Test {
 fpo_test::TempDir* StrataTest::dir_ = nullptr;
 
 constexpr uint32_t kPixelDim = FPO_SAMPLE_PIXEL_DIM;
+constexpr const char* kNRooks = "fpo-nrooks";
 
 // Every pixel of a 32 x 32 block: the spp samples of each stratified
 // dimension hold every column and every row once, exactly.
@@ -178,7 +180,7 @@ TEST_F(StrataTest, TheShiftIsToroidalButForTheWrappedPoints) {
 // through the pbrt-style flow.
 TEST_F(StrataTest, EstimatesAreUnbiasedAndDimensionsIndependent) {
   const uint32_t spp = 16, dims = 3, side = 96;
-  const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(21).strata(FPO_STRATA_ALL));
+  const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(21).strata(FPO_STRATA_ALL).method(kNRooks));
   fpo::PixelSampler ps(sampler);
   const double pi = 3.14159265358979323846;
   auto f0 = [](double x, double) { return x; };
@@ -243,7 +245,7 @@ TEST_F(StrataTest, HeaderAndLibraryAgreeBitForBit) {
     ASSERT_EQ(fpo_sample_table_check(exported.data(), exported.size()), 0);
     EXPECT_EQ(exported[0], 2.0f);  // strata tables are version 2
     for (uint32_t spp : list) {
-      const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(9).strata(mode));
+      const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(9).strata(mode).method(kNRooks));
       fpo::PixelSampler ps(sampler);
       const auto own = sampler.table();
       ASSERT_EQ(fpo_sample_table_check(own.first, own.second), 0);
@@ -314,14 +316,16 @@ TEST_F(StrataTest, FailsClearlyWithoutNRooksSetsOfSpp) {
   EXPECT_EQ(create(options(16, 3), &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(create(options(16, -1), &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(s, nullptr);
-  EXPECT_THROW(fpo::Sampler(store_, fpo::SamplerOptions(32).strata(FPO_STRATA_ALL).fail_on_missing_spp()), fpo::Error);
+  EXPECT_THROW(
+      fpo::Sampler(store_, fpo::SamplerOptions(32).strata(FPO_STRATA_ALL).method(kNRooks).fail_on_missing_spp()),
+      fpo::Error);
   EXPECT_THROW(fpo::Sampler(store_, fpo::SamplerOptions(32).missing_spp(FPO_MISSING_SPP_PREFIX)), fpo::Error);
 }
 
 // Rounded up (the default), a missing spp takes the next stored n-rooks
 // sets whole: spp becomes their n, and the samples keep their strata.
 TEST_F(StrataTest, RoundUpServesTheNextNRooksSetsWhole) {
-  const fpo::Sampler sampler(store_, fpo::SamplerOptions(32));
+  const fpo::Sampler sampler(store_, fpo::SamplerOptions(32).method(kNRooks));
   const fpo_sampler_info info = sampler.info();
   EXPECT_EQ(info.spp, 64u);
   EXPECT_EQ(info.requested_spp, 32u);

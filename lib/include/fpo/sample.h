@@ -23,9 +23,14 @@
  * a table is below 2^24 (so is W); read them with a float-to-uint32
  * conversion.
  *
- *   t[0] = 1 or 2               table format version: 2 when any entry has a
- *                               STRATA flag (a version-1 reader, which knows
- *                               no strata, must refuse it), else 1
+ *   t[0] = 1, 2 or 3            table format version: 3 when any entry has
+ *                               FPO_SAMPLE_FLAG_STRATA_XOR (a version-2
+ *                               reader, which knows no XOR shift, must
+ *                               refuse it: it would serve other samples),
+ *                               else 2 when any entry has a STRATA flag (a
+ *                               version-1 reader, which knows no strata, must
+ *                               refuse it), else 1. The words are laid out
+ *                               alike in all three.
  *   t[1] = W                    total words, header included
  *   t[2] = E                    number of entries, E >= 1
  *   t[3] = 6                    words per entry (FPO_SAMPLE_ENTRY_WORDS)
@@ -64,6 +69,10 @@
  * stratum-keeping shift below instead of the toroidal one.
  * FPO_SAMPLE_FLAG_STRATA_ALL — the same for the 2D samples of every
  * dimension. At most one of the two is set.
+ * FPO_SAMPLE_FLAG_STRATA_XOR (with _PIXEL or _ALL, which keep their scope;
+ * spp = 2^w) — every set is also a base-2 (0,w,2)-net, and the
+ * stratum-keeping shift moves stratum indices by XOR instead of addition
+ * mod spp (the digital shift below), which keeps the net.
  *
  * ---- The hash ---------------------------------------------------------------
  *
@@ -141,6 +150,7 @@
  *         U = a >> 8                     (u = U 2^-24, as above)
  *         Z = uint32(z0 * 16777216.0f)   (z0 on the 2^-24 grid, exact product)
  *         k = col(Z) + col(U);  if k >= l: k = k - l
+ *             (with FPO_SAMPLE_FLAG_STRATA_XOR: k = col(Z) XOR col(U))
  *         R = (frac(Z) + frac(U)) & 0xffffff
  *         z = ((float)k + (float)R * 2^-24) * t[b+4]       (float32)
  *         z = min(max(z, lo[k]), hi[k])
@@ -162,6 +172,21 @@
  *       in every set, col(uint32(x0 * 2^24)) equals floor(x0 l) in real
  *       arithmetic for every point and is a permutation of [0, l); the same
  *       for y0.
+ *   The XOR shift (FPO_SAMPLE_FLAG_STRATA_XOR, l = 2^w): col(Z) is then the
+ *       w high bits of Z's 24, and floor(z0 2^a) for a <= w is the a high
+ *       bits of col(Z). XOR by the fixed col(U) is a bijection of [0, l)
+ *       that flips the same high bits of every stratum index, so it maps
+ *       the dyadic intervals [c 2^-a, (c+1) 2^-a) of every level a <= w onto
+ *       dyadic intervals of that level; the offset R stays inside its
+ *       stratum. A set that is a (0,w,2)-net (every box of 2^a columns by
+ *       2^(w-a) rows, a = 0 .. w, of area 1/l holds one point) therefore
+ *       stays one: the spp samples of a pixel and dimension are a
+ *       (0,w,2)-net, so n-rooks too (a = w and a = 0). Unbiased as the
+ *       additive shift: col(U) uniform makes k uniform. The net check (done
+ *       by the library when it builds the table, besides the n-rooks check):
+ *       in every set, for every a = 0 .. w, the points' pairs
+ *       (col(X) >> (w - a), col(Y) >> a), X and Y the Z of x0 and y0, are
+ *       all different (a bijection onto [0, 2^a) x [0, 2^(w-a))).
  *   1D: x = min((float(j) + u) * t[b+4], 0x1.fffffep-1), in float32:
  *       the spp samples of a pixel fall one in each stratum [k/spp, (k+1)/spp)
  *       (up to rounding at a stratum's edge), shifted together by u.
@@ -196,8 +221,9 @@
 #endif
 #endif
 
-/* The newest table format version this header reads (it reads 1 and 2). */
-#define FPO_SAMPLE_TABLE_VERSION 2
+/* The newest table format version this header reads (it reads 1, 2 and 3;
+ * 3 only in that a table with an XOR entry says so). */
+#define FPO_SAMPLE_TABLE_VERSION 3
 #define FPO_SAMPLE_HEADER_WORDS 4
 #define FPO_SAMPLE_ENTRY_WORDS 6
 /* Table words (and so every integer field) stay below this. */
@@ -212,6 +238,9 @@
 #define FPO_SAMPLE_FLAG_STRATA_PIXEL 8u
 #define FPO_SAMPLE_FLAG_STRATA_ALL 16u
 #define FPO_SAMPLE_FLAG_STRATA (FPO_SAMPLE_FLAG_STRATA_PIXEL | FPO_SAMPLE_FLAG_STRATA_ALL)
+/* With _PIXEL or _ALL: the strata shift uses XOR of the stratum indices
+ * instead of addition mod spp (spp a power of two, net sets). */
+#define FPO_SAMPLE_FLAG_STRATA_XOR 32u
 
 /* The pixel (film position) dimension: fpo::PixelSampler::get_pixel_2d(). */
 #define FPO_SAMPLE_PIXEL_DIM 0xffffffffu
@@ -476,6 +505,18 @@ FPO_HOST_DEVICE static inline void fpo_sample_2d_keyed(const float* table, fpo_s
   fpo_sample_2d_state(table, ent, &d, index, out_xy);
 }
 
+/* The stratum that stratum c goes to under a shift by ucol = col(U)
+ * strata: c + ucol mod spp, or c XOR ucol for an XOR entry (the digital
+ * shift, which maps dyadic intervals onto dyadic intervals and so keeps a
+ * net a net; both are bijections of the strata). */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_strata_move(fpo_sample_entry ent, uint32_t c,
+                                                                                uint32_t ucol) {
+  uint32_t k;
+  if (ent.flags & FPO_SAMPLE_FLAG_STRATA_XOR) return c ^ ucol;
+  k = c + ucol;
+  return k >= ent.spp ? k - ent.spp : k;
+}
+
 /* The stratum-keeping shift of one coordinate z0 (see "2D with strata")
  * given the shift's parts col(U) and U l (mod 2^32): entry `ent`, stratum
  * bounds at `bounds`. */
@@ -483,10 +524,9 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_strata_shift_by
                                                                                  fpo_sample_entry ent, float z0,
                                                                                  uint32_t ucol, uint32_t ul) {
   const uint32_t l = ent.spp, z = (uint32_t)(z0 * 16777216.0f);
-  uint32_t k = fpo_sample_stratum_of(z, l) + ucol;
+  const uint32_t k = fpo_sample_strata_move(ent, fpo_sample_stratum_of(z, l), ucol);
   const uint32_t r = ((z * l) + ul) & 0xffffffu;
   float x, lo, hi;
-  if (k >= l) k -= l;
   x = ((float)k + (float)r * (1.0f / 16777216.0f)) * ent.inv_spp;
   lo = bounds[2u * k];
   hi = bounds[2u * k + 1u];
@@ -576,8 +616,9 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e
 
 /* Checks a table of `words` floats before use (a file, a GPU upload):
  * 0 if valid, else the number of the first broken rule:
- *   1 NULL or fewer than 4 + 6 words     2 t[0] is not 1 or 2, or is 1 in
- *                                          a table with a STRATA flag
+ *   1 NULL or fewer than 4 + 6 words     2 t[0] is not 1, 2 or 3, is 1 in
+ *                                          a table with a STRATA flag, or
+ *                                          below 3 in one with STRATA_XOR
  *   3 t[1] != words or words >= 2^24     4 E < 1 or t[3] != 6, or the
  *                                          entries do not fit
  *   5 a field is not a non-negative integer below 2^24, spp, n or S is 0,
@@ -589,14 +630,15 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e
  *  10 a strata entry with both STRATA flags, n != spp, or its stratum
  *     bounds outside the table or not exact (lo[0] = 0, hi[spp-1] =
  *     0x1.fffffep-1, floor(z spp) = k for z = lo[k] and hi[k] in double
- *     arithmetic, hi[k] and lo[k+1] adjacent floats)
- * Reads every point once. The n-rooks property of a strata entry's sets is
- * not checked here (it needs memory): the library checks it when it builds
- * the table. */
+ *     arithmetic, hi[k] and lo[k+1] adjacent floats); or STRATA_XOR on an
+ *     entry without a STRATA flag or whose spp is not a power of two
+ * Reads every point once. The n-rooks and net properties of a strata
+ * entry's sets are not checked here (they need memory): the library checks
+ * them when it builds the table. */
 FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, size_t words) {
   uint32_t e, count, prev = 0, dir_end;
   if (table == NULL || words < FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS) return 1;
-  if (!(table[0] == 1.0f || table[0] == 2.0f)) return 2;
+  if (!(table[0] == 1.0f || table[0] == 2.0f || table[0] == 3.0f)) return 2;
   if (words >= FPO_SAMPLE_MAX_WORDS || !(table[1] == (float)words)) return 3;
   if (!(table[2] >= 1.0f && table[2] < (float)FPO_SAMPLE_MAX_WORDS) || table[2] != (float)(uint32_t)table[2] ||
       !(table[3] == (float)FPO_SAMPLE_ENTRY_WORDS))
@@ -626,9 +668,13 @@ FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, siz
     if (first < dir_end || last > words) return 8;
     for (w = first; w < last; ++w)
       if (!(table[w] >= 0.0f && table[w] < 1.0f)) return 9;
+    if (ent.flags & FPO_SAMPLE_FLAG_STRATA_XOR) {
+      if (table[0] != 3.0f) return 2;
+      if ((ent.flags & FPO_SAMPLE_FLAG_STRATA) == 0 || (ent.spp & (ent.spp - 1u)) != 0) return 10;
+    }
     if (ent.flags & FPO_SAMPLE_FLAG_STRATA) {
       uint32_t k;
-      if (table[0] != 2.0f) return 2;
+      if (table[0] == 1.0f) return 2;
       if ((ent.flags & FPO_SAMPLE_FLAG_STRATA) == FPO_SAMPLE_FLAG_STRATA || ent.n != ent.spp) return 10;
       if (last + (size_t)2 * ent.spp > words) return 10;
       for (k = 0; k < ent.spp; ++k) {
