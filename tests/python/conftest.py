@@ -55,10 +55,12 @@ def store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib.Path) 
 @pytest.fixture(scope="session")
 def strata_store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib.Path) -> pathlib.Path:
     """n-rooks sets (fpo-nrooks) of n = 16 and 64 (seeds 0-1) and 24 (seed 0),
-    and plain FPO sets of n = 16 (not n-rooks)."""
+    base-2 net sets (fpo-net, the default with strata at powers of two) of
+    n = 16 and 64 (seeds 0-1), and plain FPO sets of n = 16 (not n-rooks)."""
     path = tmp_path_factory.mktemp("strata") / "strata.sqlite"
     run(fpo_exe, "generate", "--store", path, "--n", "16,64", "--seeds", "0-1", "--method", "fpo-nrooks", "--quiet")
     run(fpo_exe, "generate", "--store", path, "--n", "24", "--seeds", "0", "--method", "fpo-nrooks", "--quiet")
+    run(fpo_exe, "generate", "--store", path, "--n", "16,64", "--seeds", "0-1", "--method", "fpo-net", "--quiet")
     run(fpo_exe, "generate", "--store", path, "--n", "16", "--seeds", "0", "--quiet")
     return path
 

@@ -101,10 +101,11 @@ def test_scalar_calls_are_the_library_samples(scalar, store_path):
 
 
 @pytest.mark.parametrize("strata", ["pixel", "all"])
-def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, strata):
+@pytest.mark.parametrize("spp", [24, 16])  # 24: n-rooks sets, cycle walking; 16: net sets, the XOR shift
+def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, strata, spp):
     """With strata the first call (Mitsuba's film position) is the pixel dimension."""
-    from fpotiles.sampler import PIXEL_DIM
-    spp, width, height, seed, render_seed = 24, 5, 3, 4, 2  # 24: cycle walking
+    from fpotiles.sampler import FLAG_STRATA_XOR, PIXEL_DIM
+    width, height, seed, render_seed = 5, 3, 4, 2
     sampler = make_sampler({"store": str(strata_store_path), "sample_count": spp, "seed": seed, "width": width,
                             "strata": strata, "samples_per_pass": spp})
     lanes = width * height * spp
@@ -114,6 +115,7 @@ def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, stra
     pixel, j = lane // spp, lane % spp
     with fpotiles.Store(strata_store_path) as store:
         ref = store.sampler(spp, seed=seed + render_seed, strata=strata)
+    assert bool(ref.flags & FLAG_STRATA_XOR) == (spp == 16)
     for dim, got in zip([PIXEL_DIM, 0, 1, 2], calls):
         if dim == 0:
             assert np.array_equal(np.array(got), ref.sample_1d(pixel % width, pixel // width, j, dim))

@@ -55,10 +55,24 @@ def test_constants_are_the_headers():
     assert numpy_sampler.PIXEL_DIM == c_int(d["FPO_SAMPLE_PIXEL_DIM"])
     assert numpy_sampler.TABLE_VERSION == c_int(d["FPO_SAMPLE_TABLE_VERSION"])
     flags = {name: c_int(d[f"FPO_SAMPLE_FLAG_{name}"]) for name in ("PREFIX", "SUBSETS", "NESTED", "STRATA_PIXEL",
-                                                                      "STRATA_ALL")}
+                                                                      "STRATA_ALL", "STRATA_XOR")}
     assert flags == {"PREFIX": numpy_sampler.FLAG_PREFIX, "SUBSETS": numpy_sampler.FLAG_SUBSETS,
                      "NESTED": numpy_sampler.FLAG_NESTED, "STRATA_PIXEL": numpy_sampler.FLAG_STRATA_PIXEL,
-                     "STRATA_ALL": numpy_sampler.FLAG_STRATA_ALL}
+                     "STRATA_ALL": numpy_sampler.FLAG_STRATA_ALL, "STRATA_XOR": numpy_sampler.FLAG_STRATA_XOR}
+    assert port.FLAG_STRATA_XOR == numpy_sampler.FLAG_STRATA_XOR  # the Dr.Jit port reads the same flag
+
+
+def test_strata_move_is_the_headers():
+    """The Dr.Jit port's two stratum moves (_jit_strata) are the header's
+    fpo_sample_strata_move: XOR with the flag, else addition mod spp."""
+    import inspect
+    from fpotiles import mitsuba as port
+    body = " ".join(statements(function_body("fpo_sample_strata_move")))
+    assert "if (ent.flags & FPO_SAMPLE_FLAG_STRATA_XOR) return c ^ ucol" in body
+    assert "k = c + ucol" in body and "return k >= ent.spp ? k - ent.spp : k" in body
+    src = inspect.getsource(port._FpoSampler._jit_strata)
+    assert 'if row["flags"] & FLAG_STRATA_XOR:' in src and "k = col(z) ^ col(u)" in src
+    assert "k = col(z) + col(u)" in src and "k = dr.select(k >= l, k - l, k)" in src
 
 
 def test_key_chain_is_the_headers():

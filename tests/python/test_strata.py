@@ -20,7 +20,8 @@ def test_equals_library_sampler_bit_for_bit(strata_store_path, strata, spp, seed
         sampler = store.sampler(spp, seed=seed, strata=strata)
         c = _core.CSampler(store._store, spp, seed=seed, missing="prefix", strata=strata)
     assert sampler.info == c.info() and sampler.info["n"] == spp
-    assert sampler.flags == (8 if strata == "pixel" else 16)
+    # The default method: net sets with the XOR shift (32) at the powers of two 16 and 64, n-rooks at 24.
+    assert sampler.flags == (8 if strata == "pixel" else 16) | (32 if spp in (16, 64) else 0)
     rng = np.random.default_rng(spp + seed)
     n = 3000
     px, py = rng.integers(0, 2**32, n, dtype=np.uint32), rng.integers(0, 2**32, n, dtype=np.uint32)
@@ -48,13 +49,40 @@ def test_a_pixels_samples_are_n_rooks(strata_store_path, strata):
             assert (np.sort(strata_of[..., axis], axis=-1) == np.arange(spp)).all(), (dim, axis)
 
 
+def is_net(xy, spp):
+    """Whether each row of spp points (..., spp, 2) is a base-2 (0,w,2)-net:
+    every box 2^-a wide and 2^-(w-a) high, a = 0 .. w, holds one point."""
+    w = spp.bit_length() - 1
+    for a in range(w + 1):
+        box = np.floor(xy[..., 0] * 2.0 ** a) * 2 ** (w - a) + np.floor(xy[..., 1] * 2.0 ** (w - a))
+        if not (np.sort(box, axis=-1) == np.arange(spp)).all():
+            return False
+    return True
+
+
+@pytest.mark.parametrize("strata", ["pixel", "all"])
+@pytest.mark.parametrize("spp", [16, 64])
+def test_a_pixels_samples_of_net_sets_are_nets(strata_store_path, strata, spp):
+    """The default at a power of two: the XOR shift keeps the fpo-net sets
+    nets in every pixel; the additive shift of the n-rooks sets does not."""
+    with fpotiles.Store(strata_store_path) as store:
+        sampler = store.sampler(spp, seed=6, strata=strata)
+        nrooks = store.sampler(spp, seed=6, strata=strata, method="fpo-nrooks")
+    assert sampler.flags & fpotiles.sampler.FLAG_STRATA_XOR and not nrooks.flags & fpotiles.sampler.FLAG_STRATA_XOR
+    px, py, j = np.arange(16)[:, None, None], np.arange(16)[None, :, None], np.arange(spp)[None, None, :]
+    for dim in ([PIXEL_DIM] if strata == "pixel" else [PIXEL_DIM, 0, 3]):
+        assert is_net(sampler.sample_2d(px, py, j, dim).astype(np.float64), spp), dim
+    assert not is_net(nrooks.sample_2d(px, py, j, PIXEL_DIM).astype(np.float64), spp)
+
+
 def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
     out = tmp_path / "strata.bin"
     run(fpo_exe, "export", "--store", strata_store_path, "--format", "table", "--spp", "16,24,64", "--strata", "all",
         "--out", out)
     with fpotiles.Store(strata_store_path) as store:
         table = store.sample_table([16, 24, 64], strata="all")
-        assert fpotiles.read_table(out).tobytes() == table.tobytes() and table[0] == 2
+        assert fpotiles.read_table(out).tobytes() == table.tobytes() and table[0] == 3  # 3: XOR entries (16, 64)
+        assert store.sample_table([24], strata="all")[0] == 2
         from_file = fpotiles.Sampler(out, 24, seed=4)
         px, j = np.arange(20)[:, None], np.arange(24)
         assert np.array_equal(from_file.sample_2d(px, 3, j, PIXEL_DIM),

@@ -587,11 +587,16 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * [k/spp, (k+1)/spp), the stratum chosen by the permuted index.
  *
  * The method. A sampler serves the sets of one method: `method`, or when it
- * is NULL the default for the strata setting, "fpo-nrooks" (FPO sets that
- * are also n-rooks) with strata and "fpo-global" (plain FPO) without. Sets
- * of other methods in the store are never mixed in, so adding sets to a
- * store does not change what an existing sampler serves unless they are of
- * its method and size.
+ * is NULL the default for the strata setting and spp: with strata,
+ * "fpo-net" (FPO sets that are base-2 (0,m,2)-nets) when spp is a power of
+ * two >= 2, served with the XOR shift that keeps them nets (see "Strata"),
+ * and "fpo-nrooks" (FPO sets that are also n-rooks) at any other spp;
+ * without strata "fpo-global" (plain FPO). Sets of other methods in the
+ * store are never mixed in, so adding sets to a store does not change what
+ * an existing sampler serves unless they are of its method and size. A
+ * table of several spp (fpo_store_sample_table) takes each spp's default;
+ * a request rounded up to a size that another spp of the list serves
+ * exactly shares that entry.
  *
  * The sets. k = 0 or 1: the stored sets of n = spp points, one per stored
  * seed (as fpo_store_lookup() chooses them for seed index 0, 1, ...), at most
@@ -645,8 +650,13 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * same sets with the toroidal shift; FPO_STRATA_ALL for every 2D dimension.
  * FPO_STRATA_NONE: toroidal shifts only. 1D samples are unchanged (already
  * stratified). Estimates stay unbiased (each sample is uniform; sample.h).
- * The sets served are checked to be n-rooks on their float32 points when
- * the table is built (FPO_NOT_FOUND with a message if not). k >= 2 with
+ * Sets of method "fpo-net" are served with the XOR shift instead (entry
+ * flag FPO_SAMPLE_FLAG_STRATA_XOR, the same scope): stratum indices move by
+ * XOR with the shift's, which maps dyadic intervals onto dyadic intervals,
+ * so a pixel's samples of such a dimension are a (0,m,2)-net, and n-rooks.
+ * The sets served are checked to be n-rooks (and fpo-net sets to be base-2
+ * nets) on their float32 points when the table is built (FPO_NOT_FOUND
+ * with a message if not). k >= 2 with
  * strata is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not
  * n-rooks). */
 
@@ -657,8 +667,8 @@ typedef struct fpo_sampler fpo_sampler;
 #define FPO_MISSING_SPP_ROUND_UP 2 /* serve the next larger sets whole; spp becomes their n (the default) */
 
 #define FPO_STRATA_NONE 0  /* toroidal shifts only */
-#define FPO_STRATA_PIXEL 1 /* n-rooks sets; stratum-keeping shift on the pixel dimension */
-#define FPO_STRATA_ALL 2   /* n-rooks sets; stratum-keeping shift on every 2D dimension (the default) */
+#define FPO_STRATA_PIXEL 1 /* n-rooks (or net) sets; stratum-keeping shift on the pixel dimension */
+#define FPO_STRATA_ALL 2   /* n-rooks (or net) sets; stratum-keeping shift on every 2D dimension (the default) */
 
 /* The most samples per pixel a sampler serves. */
 #define FPO_SAMPLER_MAX_SPP 65536
@@ -668,13 +678,15 @@ typedef struct fpo_sampler_options {
   uint32_t k;         /* 0 or 1: whole sets; >= 2: subsets of partitioned sets */
   uint32_t seeds;     /* the most stored seeds used; 0: all */
   uint32_t seed;      /* the sampler seed: each seed gives other patterns */
-  const char* method; /* set method; NULL: "fpo-nrooks" with strata, "fpo-global" without */
+  const char* method; /* set method; NULL: with strata "fpo-net" at spp 2^m >= 2, else "fpo-nrooks";
+                         "fpo-global" without (see "The method") */
   int missing_spp;    /* FPO_MISSING_SPP_*: see "Missing spp" above */
   int strata;         /* FPO_STRATA_*: see "Strata" above */
 } fpo_sampler_options;
 
 /* Fills in spp and the defaults: k = 1, every stored seed, seed 0, method
- * NULL (the strata setting's default method), FPO_MISSING_SPP_ROUND_UP,
+ * NULL (the default method of the strata setting and spp: "fpo-net" with
+ * the XOR shift at powers of two, "fpo-nrooks" otherwise), FPO_MISSING_SPP_ROUND_UP,
  * FPO_STRATA_ALL. With the default store (fpo_store_open_default()) these
  * serve every spp from 1 to 4096. */
 FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
@@ -717,7 +729,8 @@ typedef struct fpo_sampler_info {
   uint32_t seed;          /* the sampler seed */
   uint32_t flags;         /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
                              NESTED = 4 (a prefix in a stored nested order),
-                             STRATA_PIXEL = 8, STRATA_ALL = 16 */
+                             STRATA_PIXEL = 8, STRATA_ALL = 16, STRATA_XOR = 32
+                             (with 8 or 16: the XOR shift of net sets) */
   uint32_t requested_spp; /* the spp in the options it was built with */
 } fpo_sampler_info;
 

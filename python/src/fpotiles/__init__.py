@@ -229,7 +229,8 @@ class Store:
                 stored sets of n = spp * k split into k.
             seeds: use at most this many stored seeds (0: all).
             method: set method; None: the default for the strata setting
-                (``"fpo-nrooks"`` with strata, plain FPO without).
+                (with strata ``"fpo-net"`` at a power-of-two spp >= 2, with
+                the XOR shift, else ``"fpo-nrooks"``; plain FPO without).
             missing: what a spp the store lacks gets: ``"round-up"``: the
                 whole sets of the smallest stored n > spp (the entry serves
                 that n); ``"prefix"``: the first spp points of the next larger

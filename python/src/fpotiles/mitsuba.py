@@ -57,8 +57,8 @@ import types
 from typing import Any, Dict, Optional, Tuple
 
 from . import _args
-from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, PIXEL_DIM, SAMPLER_DEFAULTS, Sampler as _NumpySampler,
-                      read_table, table_entries)
+from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, FLAG_STRATA_XOR, PIXEL_DIM, SAMPLER_DEFAULTS,
+                      Sampler as _NumpySampler, read_table, table_entries)
 
 # ---- sample.h's constants, as data (tests/python/test_sample_spec.py parses
 # the header and compares) -----------------------------------------------------
@@ -368,7 +368,9 @@ class _FpoSampler:
         return self.tables.jit_table(self._v.Float, self.numpy_sampler)
 
     def _jit_strata(self, z0, word):
-        """sample.h's fpo_sample_strata_shift on Dr.Jit arrays."""
+        """sample.h's fpo_sample_strata_shift on Dr.Jit arrays: the stratum
+        moves by XOR with col(u) for an XOR entry (fpo_sample_strata_move),
+        else by addition mod l."""
         dr, Float, UInt32 = self._v.dr, self._v.Float, self._v.UInt32
         row = self.row
         l = row["spp"]
@@ -378,8 +380,11 @@ class _FpoSampler:
 
         u = word >> _UNIT_SHIFT
         z = UInt32(z0 * 16777216.0)
-        k = col(z) + col(u)
-        k = dr.select(k >= l, k - l, k)
+        if row["flags"] & FLAG_STRATA_XOR:
+            k = col(z) ^ col(u)
+        else:
+            k = col(z) + col(u)
+            k = dr.select(k >= l, k - l, k)
         r = ((z * l) + (u * l)) & 0xFFFFFF
         x = (Float(k) + Float(r) * (2.0 ** -24)) * row["inv_spp"]
         lo = dr.gather(Float, self._table(), row["bounds"] + 2 * k)

@@ -26,8 +26,8 @@ from ._errors import InvalidArgumentError
 SAMPLER_DEFAULTS: dict = _core.sampler_defaults()
 
 #: The newest table format version this build reads (``FPO_SAMPLE_TABLE_VERSION``;
-#: it reads 1 and 2, 2 being a table with strata entries).
-TABLE_VERSION = 2
+#: it reads 1, 2 and 3: 2 a table with strata entries, 3 one with XOR entries).
+TABLE_VERSION = 3
 
 #: The pixel (film position) dimension (``FPO_SAMPLE_PIXEL_DIM``): the one
 #: that ``strata="pixel"`` stratifies.
@@ -35,17 +35,21 @@ PIXEL_DIM = 0xFFFFFFFF
 
 #: Entry flags (``FPO_SAMPLE_FLAG_*``).
 FLAG_PREFIX, FLAG_SUBSETS, FLAG_NESTED, FLAG_STRATA_PIXEL, FLAG_STRATA_ALL = 1, 2, 4, 8, 16
+#: With FLAG_STRATA_PIXEL or _ALL: the strata shift XORs the stratum indices
+#: (base-2 net sets, spp a power of two) instead of adding them mod spp.
+FLAG_STRATA_XOR = 32
 
 _CHECK_RULES = {
     1: "shorter than its header and one entry",
-    2: "t[0] is not 1 or 2, or is 1 in a table with strata entries",
+    2: "t[0] is not 1, 2 or 3, is 1 in a table with strata entries, or below 3 in one with XOR entries",
     3: "t[1] is not the number of words (or the table has 2^24 words or more)",
     4: "the entry count or entry size is wrong, or the entries do not fit",
     5: "a field is not a non-negative integer below 2^24, spp, n or S is 0, or spp or S is above 65536",
     6: "spp not strictly ascending, or n < spp", 7: "t[b+4] is not 1.0f / spp",
     8: "a set's points reach outside the table or into its header",
     9: "a point coordinate is outside [0, 1)",
-    10: "a strata entry has both strata flags, n != spp, or its stratum bounds do not fit or are not exact",
+    10: "a strata entry has both strata flags, n != spp, or its stratum bounds do not fit or are not exact; "
+        "or an XOR entry has no strata flag or an spp that is not a power of two",
 }
 
 ArrayLikeU32 = Union[int, npt.ArrayLike]
@@ -156,7 +160,7 @@ class Sampler:
     def flags(self) -> int:
         """The entry's FPO_SAMPLE_FLAG_* bits (1: prefix of a larger set, 2: subsets,
         4: that prefix in a stored nested order, 8: strata on the pixel dimension,
-        16: strata on every 2D dimension)."""
+        16: strata on every 2D dimension, 32: with 8 or 16, the XOR shift of net sets)."""
         return self._row["flags"]
 
     @property
