@@ -169,22 +169,25 @@ class TestStore {
         EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
         store.insert(r);
       }
-    const std::shared_ptr<const SetsBySpp> n_rooks = n_rooks_sets();  // for the library's strata option
-    for (const auto& [n, sets] : *n_rooks)
-      for (std::size_t s = 0; s < sets.size(); ++s) {
-        fpo::gen::SetRecord r;
-        r.method = "fpo-nrooks";
-        r.n = n;
-        r.seed = s;
-        r.params = "{}";
-        r.generator_version = "test";
-        r.stop_reason = "test";
-        r.points = sets[s];
-        std::vector<double> flat;
-        for (const Point2& p : r.points) flat.insert(flat.end(), {p.x, p.y});
-        EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
-        store.insert(r);
-      }
+    // For the library's strata option: n-rooks sets, and net sets (its default at powers of two).
+    for (const auto& [method, by_spp] :
+         {std::pair<const char*, std::shared_ptr<const SetsBySpp>>{"fpo-nrooks", n_rooks_sets()},
+          {"fpo-net", net_sets()}})
+      for (const auto& [n, sets] : *by_spp)
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+          fpo::gen::SetRecord r;
+          r.method = method;
+          r.n = n;
+          r.seed = s;
+          r.params = "{}";
+          r.generator_version = "test";
+          r.stop_reason = "test";
+          r.points = sets[s];
+          std::vector<double> flat;
+          for (const Point2& p : r.points) flat.insert(flat.end(), {p.x, p.y});
+          EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
+          store.insert(r);
+        }
   }
   ~TestStore() { std::remove(path_.c_str()); }
   const std::string& path() const { return path_; }
@@ -276,9 +279,9 @@ TEST(RenderSamplers, LibrarySamplerRowTakesTheLibrarysSamples) {
   // Another seed is another image.
   EXPECT_NE(library_sampler("fpo-sampler", library_store(), "fpo-global").make(16, 8)->sample(3, 5, 1, 0).x,
             row->sample(3, 5, 1, 0).x);
-  // No stored set of n = 64, no other method: refused with the library's message.
+  // No stored set of n = 64, no sets of another method: refused with the library's message.
   EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-global").make(64, 0), std::invalid_argument);
-  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-net").make(16, 0), std::invalid_argument);
+  EXPECT_THROW(library_sampler("fpo-sampler", library_store(), "fpo-local").make(16, 0), std::invalid_argument);
   EXPECT_THROW(library_sampler("fpo-sampler", ::testing::TempDir() + "no-such-store.sqlite", "fpo-global"),
                std::invalid_argument);
   // With missing_prefix an spp the store lacks (8) is the library's default: a prefix of n = 16.

@@ -134,7 +134,8 @@ TEST_F(ExportTableCli, BadArgumentsFailWithOneLine) {
   EXPECT_EQ(missing.exit_code, 2);  // no store there: unusable, as for every command
 }
 
-// --strata: n-rooks sets (fpo-nrooks) with the stratum-keeping shift.
+// --strata: n-rooks sets (fpo-nrooks) with the stratum-keeping shift, and at
+// a power-of-two spp net sets (fpo-net) with its XOR form.
 class ExportStrataCli : public testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -142,6 +143,8 @@ class ExportStrataCli : public testing::Test {
     auto run = run_fpo("generate --store " + store() + " --n 16,24 --seeds 0-1 --method fpo-nrooks --quiet", *dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     run = run_fpo("generate --store " + store() + " --n 16 --seeds 0 --quiet", *dir_);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    run = run_fpo("generate --store " + store() + " --n 16 --seeds 0-1 --method fpo-net --quiet", *dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
   }
   static void TearDownTestSuite() { delete dir_; }
@@ -158,7 +161,7 @@ TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::vector<float> table = read_table(out);
     ASSERT_EQ(fpo_sample_table_check(table.data(), table.size()), 0);
-    EXPECT_EQ(table[0], 2.0f);
+    EXPECT_EQ(table[0], 3.0f);  // 3: an XOR entry (16)
     fpo_store* s = nullptr;
     ASSERT_EQ(fpo_store_open(store().c_str(), nullptr, &s), FPO_OK) << fpo_open_errmsg();
     for (uint32_t spp : {16u, 24u}) {
@@ -172,7 +175,8 @@ TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
       const int32_t e = fpo_sample_find(table.data(), spp);
       ASSERT_GE(e, 0);
       EXPECT_EQ(fpo_sample_entry_at(table.data(), static_cast<uint32_t>(e)).flags,
-                o.strata == FPO_STRATA_ALL ? FPO_SAMPLE_FLAG_STRATA_ALL : FPO_SAMPLE_FLAG_STRATA_PIXEL);
+                (o.strata == FPO_STRATA_ALL ? FPO_SAMPLE_FLAG_STRATA_ALL : FPO_SAMPLE_FLAG_STRATA_PIXEL) |
+                    (spp == 16 ? FPO_SAMPLE_FLAG_STRATA_XOR : 0u));
       for (uint32_t py = 0; py < 32; ++py)
         for (uint32_t px = 0; px < 32; ++px)
           for (uint32_t dim : {FPO_SAMPLE_PIXEL_DIM, 0u, 1u, 2u})

@@ -147,6 +147,8 @@ TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --max-passes 40 --quiet", *dir_).exit_code, 0);
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --method fpo-nrooks --quiet", *dir_).exit_code,
             0);
+  // The library's default with strata at spp 16 (a power of two).
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --method fpo-net --quiet", *dir_).exit_code, 0);
   const auto run = run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
                                "--integrands disc-edge,pixel-x-light --samplers fpo,fpo-sampler,fpo-sampler:fpo-nrooks",
                            *dir_);
@@ -157,7 +159,7 @@ TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
   EXPECT_EQ(query(store, "SELECT sets FROM render_bench_result WHERE sampler = 'fpo-sampler:fpo-nrooks'")[0][0],
             "fpo_sampler fpo-nrooks every stored seed");
 #ifdef FPO_STRATA_ALL
-  // The library's strata option: its n-rooks default, or the method named.
+  // The library's strata option: its default (fpo-net sets at 16 spp), or the method named.
   const auto strata =
       run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
                   "--integrands half-plane --samplers fpo-sampler+strata,fpo-sampler:fpo-nrooks+strata-pixel",
