@@ -74,7 +74,7 @@ int method_column(const fpo_store* store, sqlite3_stmt* stmt, const char* what, 
 // string, so each name is checked on its own first.
 int check_partition_methods(const fpo_store* store) {
   sqlite3_stmt* raw = nullptr;
-  int rc = sqlite3_prepare_v2(store->db, "SELECT DISTINCT method FROM point_partition", -1, &raw, nullptr);
+  int rc = sqlite3_prepare_v2(store->db, fpo::internal::kPartitionMethodsSql, -1, &raw, nullptr);
   std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
   std::string name;
   while (rc == SQLITE_OK || rc == SQLITE_ROW) {
@@ -116,6 +116,29 @@ int read_rows(const fpo_store* store, const char* sql, bool partitions, fpo_cata
                     std::string("catalogue: SQLite: ") + sqlite3_errmsg(store->db));
 }
 
+// Each plain entry (read from the table) against the count lookups read from
+// the index point_set_by_n: a difference means the index and the table
+// disagree (only damage does that), and a listed name would not be served.
+int check_against_index(const fpo_store* store, const fpo_catalog& cat) {
+  for (const fpo_catalog_entry& e : cat.entries) {
+    if (e.k != 1) continue;
+    fpo::internal::StatementUse use(store->count_stmt);
+    use.bind(1, e.n);
+    use.bind(2, e.method);
+    const int rc = sqlite3_step(use.get());
+    if (rc != SQLITE_ROW)
+      return store_fail(store, fpo::internal::from_sqlite(rc == SQLITE_DONE ? SQLITE_INTERNAL : rc),
+                        std::string("catalogue: SQLite: ") + sqlite3_errmsg(store->db));
+    const uint32_t indexed = count_column(use.get(), 0);
+    if (indexed != e.seeds)
+      return store_fail(store, FPO_CORRUPT,
+                        "catalogue: the table holds " + std::to_string(e.seeds) + " seeds of method '" + e.method +
+                            "' at n = " + std::to_string(e.n) + ", its index " + std::to_string(indexed) +
+                            ": the store's index and its table disagree");
+  }
+  return FPO_OK;
+}
+
 }  // namespace
 
 extern "C" int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog) {
@@ -125,6 +148,7 @@ extern "C" int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog) {
   return fpo::internal::with_db_locked(store, [&]() -> int {
     auto cat = std::make_unique<fpo_catalog>();
     if (const int rc = read_rows(store, fpo::internal::kCatalogSetsSql, false, *cat)) return rc;
+    if (const int rc = check_against_index(store, *cat)) return rc;
     if (store->has_partitions) {
       if (const int rc = check_partition_methods(store)) return rc;
       if (const int rc = read_rows(store, fpo::internal::kCatalogPartitionsSql, true, *cat)) return rc;

@@ -98,8 +98,26 @@ int n_missing(const fpo_store* store, const char* method, uint32_t n, uint32_t b
   return store_fail(store, FPO_NOT_FOUND, "no set with " + what(n, method) + " (" + detail + ")");
 }
 
-// Decodes the current row of the find statement into a new set.
-int read_set(const fpo_store* store, sqlite3_stmt* stmt, uint32_t n, std::unique_ptr<fpo_set>& out) {
+// The statements find a row through an index but read its columns from the
+// table; damage can make the two disagree on a name. A row whose name is not
+// the one asked for (method NULL: any "fpo-" method) is corrupt, never served.
+bool name_matches(const std::string& stored, const char* wanted, bool fpo_prefix_when_null) {
+  if (wanted != nullptr) return stored == wanted;
+  return !fpo_prefix_when_null || stored.rfind("fpo-", 0) == 0;
+}
+
+int name_disagrees(const fpo_store* store, const std::string& where, const char* what, const std::string& stored,
+                   const char* wanted) {
+  const std::string asked = wanted != nullptr ? "'" + std::string(wanted) + "'" : "an FPO method ('fpo-...')";
+  return store_fail(store, FPO_CORRUPT,
+                    where + ": its table row has " + what + " '" + stored + "' but the lookup asked for " + asked +
+                        ": the store's index and its table disagree");
+}
+
+// Decodes the current row of the find statement into a new set of `method`
+// (NULL: any FPO method).
+int read_set(const fpo_store* store, sqlite3_stmt* stmt, uint32_t n, const char* method,
+             std::unique_ptr<fpo_set>& out) {
   const long long set_id = sqlite3_column_int64(stmt, 0);
   const std::string where = "set " + std::to_string(set_id) + " (n = " + std::to_string(n) + ")";
 
@@ -112,6 +130,7 @@ int read_set(const fpo_store* store, sqlite3_stmt* stmt, uint32_t n, std::unique
   if (const std::string bad = fpo::internal::read_name(stmt, 2, set->method); !bad.empty())
     return sqlite3_errcode(store->db) == SQLITE_NOMEM ? store_fail(store, FPO_OUT_OF_MEMORY, "out of memory")
                                                       : store_fail(store, FPO_CORRUPT, where + ": method " + bad);
+  if (!name_matches(set->method, method, true)) return name_disagrees(store, where, "method", set->method, method);
 
   if (sqlite3_column_type(stmt, 3) != SQLITE_BLOB)
     return store_fail(store, FPO_CORRUPT, where + ": points is not a BLOB");
@@ -178,6 +197,9 @@ int attach_partition(const fpo_store* store, fpo_set& set, uint32_t k, const cha
   if (const std::string bad = fpo::internal::read_name(use.get(), 1, set.partition_method); !bad.empty())
     return sqlite3_errcode(store->db) == SQLITE_NOMEM ? store_fail(store, FPO_OUT_OF_MEMORY, "out of memory")
                                                       : store_fail(store, FPO_CORRUPT, pwhere + "method " + bad);
+  if (!name_matches(set.partition_method, partition_method, false))
+    return name_disagrees(store, where + ", partition " + std::to_string(partition_id), "partition method",
+                          set.partition_method, partition_method);
   if (sqlite3_column_type(use.get(), 2) != SQLITE_BLOB)
     return store_fail(store, FPO_CORRUPT, pwhere + "permutation is not a BLOB");
   const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(use.get(), 2));
@@ -208,7 +230,7 @@ int find_row(const fpo_store* store, const fpo_query& q, uint32_t n, std::unique
   use.bind(2, q.method);
   use.bind(3, q.seed_index);
   const int rc = sqlite3_step(use.get());
-  if (rc == SQLITE_ROW) return read_set(store, use.get(), n, out);
+  if (rc == SQLITE_ROW) return read_set(store, use.get(), n, q.method, out);
   return rc == SQLITE_DONE ? FPO_OK : sqlite_fail(store, rc);
 }
 
@@ -222,11 +244,14 @@ int find_nested(const fpo_store* store, const fpo_query& q, uint32_t n, std::uni
   const int rc = sqlite3_step(use.get());
   if (rc == SQLITE_DONE) return FPO_OK;
   if (rc != SQLITE_ROW) return sqlite_fail(store, rc);
-  if (const int read = read_set(store, use.get(), n, out)) return read;
+  if (const int read = read_set(store, use.get(), n, q.method, out)) return read;
   const std::string where = "set " + std::to_string(out->set_id) + " (n = " + std::to_string(n) + "), nested order: ";
   if (const std::string bad = fpo::internal::read_name(use.get(), 4, out->order_method); !bad.empty())
     return sqlite3_errcode(store->db) == SQLITE_NOMEM ? store_fail(store, FPO_OUT_OF_MEMORY, "out of memory")
                                                       : store_fail(store, FPO_CORRUPT, where + "method " + bad);
+  if (!name_matches(out->order_method, q.order_method, false))
+    return name_disagrees(store, "set " + std::to_string(out->set_id) + " (n = " + std::to_string(n) + ")",
+                          "order method", out->order_method, q.order_method);
   if (sqlite3_column_type(use.get(), 5) != SQLITE_BLOB)
     return store_fail(store, FPO_CORRUPT, where + "permutation is not a BLOB");
   const auto* blob = static_cast<const unsigned char*>(sqlite3_column_blob(use.get(), 5));

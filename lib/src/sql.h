@@ -80,12 +80,17 @@ inline constexpr char kPartitionsOfSetSql[] =
     "SELECT k, method FROM point_partition WHERE set_id = ?1"
     " GROUP BY k, method ORDER BY k, method";
 
-// The catalogue: plain sets, then (schema version 2) partitions.
-inline constexpr char kCatalogSetsSql[] = "SELECT method, n, count(DISTINCT seed) FROM point_set GROUP BY method, n";
+// The catalogue: plain sets, then (schema version 2) partitions. NOT INDEXED:
+// the names come from the tables' rows, which lookups hand out (an index may
+// hold other bytes in a damaged store; the catalogue checks its counts
+// against the index lookups search, see catalog.cpp).
+inline constexpr char kCatalogSetsSql[] =
+    "SELECT method, n, count(DISTINCT seed) FROM point_set NOT INDEXED GROUP BY method, n";
 inline constexpr char kCatalogPartitionsSql[] =
     "SELECT s.method, s.n, p.k, count(DISTINCT s.seed), group_concat(DISTINCT p.method)"
-    " FROM point_partition AS p JOIN point_set AS s USING (set_id)"
+    " FROM point_partition AS p NOT INDEXED CROSS JOIN point_set AS s NOT INDEXED ON s.set_id = p.set_id"
     " GROUP BY s.method, s.n, p.k";
+inline constexpr char kPartitionMethodsSql[] = "SELECT DISTINCT method FROM point_partition NOT INDEXED";
 
 // Resets a shared statement on every exit path so the next use starts clean.
 class StatementUse {

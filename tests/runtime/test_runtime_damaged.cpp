@@ -384,3 +384,116 @@ TEST_F(DamagedStore, HeaderBytesGiveCorruptOrNotAStoreNeverInternal) {
 }
 
 }  // namespace
+
+namespace {
+
+// Replaces the first `from` in the file's bytes that is followed, within a
+// few bytes, by `then` (a later column of the same record) with `to` (same
+// length): a table row's text changed behind its indexes' backs.
+std::string edit_record(std::string file, const std::string& from, const std::string& then, const std::string& to) {
+  for (size_t at = file.find(from); at != std::string::npos; at = file.find(from, at + 1)) {
+    const size_t next = file.find(then, at + from.size());
+    if (next != std::string::npos && next - at - from.size() <= 4) {
+      file.replace(at, to.size(), to);
+      return file;
+    }
+  }
+  ADD_FAILURE() << "no record with '" << from << "' before '" << then << "'";
+  return file;
+}
+
+struct Looked {
+  int rc = FPO_OK;
+  std::string method, partition_method, message;
+};
+
+Looked look(fpo_store* s, const char* method, uint32_t n, uint32_t index, uint32_t k = 1,
+            const char* partition_method = nullptr) {
+  fpo_query q;
+  fpo_query_init(&q, n);
+  q.method = method;
+  q.seed_index = index;
+  q.k = k;
+  q.partition_method = partition_method;
+  fpo_set* set = nullptr;
+  Looked out;
+  out.rc = fpo_store_lookup(s, &q, &set);
+  if (set != nullptr) {
+    out.method = fpo_set_method(set);
+    out.partition_method = fpo_set_partition_method(set);
+  }
+  out.message = out.rc == FPO_OK ? "" : fpo_store_errmsg(s);
+  fpo_set_release(set);
+  return out;
+}
+
+}  // namespace
+
+// A set row whose method no longer matches its index entry: the set's
+// columns come from the table, the lookup finds it through the index. No
+// lookup may hand out the table's name for another one asked for, and the
+// catalogue may not list a name a lookup would not serve.
+TEST_F(DamagedStore, IndexAndTableDisagreeingOnAMethodIsCorrupt) {
+  const std::string path = file("method.fpo");
+  // n = 64 is stored as the one byte '@'; seed 0 takes no byte; then params.
+  spit(path, edit_record(pristine_, "fpo-global@", "{}test", "fp'-global"));
+  fpo_store* s = nullptr;
+  ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &s), FPO_OK);
+  fpo_catalog* cat = nullptr;
+  const int crc = fpo_store_catalog(s, &cat);
+  EXPECT_EQ(crc, FPO_CORRUPT) << "the catalogue listed " << fpo_catalog_size(cat) << " entries";
+  EXPECT_NE(std::string(fpo_store_errmsg(s)).find("disagree"), std::string::npos) << fpo_store_errmsg(s);
+  fpo_catalog_destroy(cat);
+  bool damaged_seen = false;
+  for (const char* method : {static_cast<const char*>(nullptr), "fpo-global"})
+    for (uint32_t index = 0; index < 3; ++index) {
+      const Looked got = look(s, method, 64, index);
+      if (got.rc == FPO_OK) {
+        EXPECT_EQ(got.method, method ? method : got.method);
+        EXPECT_EQ(got.method.rfind("fpo-", 0), 0u) << got.method;
+      } else {
+        EXPECT_EQ(got.rc, FPO_CORRUPT) << got.message;
+        EXPECT_NE(got.message.find("fp'-global"), std::string::npos) << got.message;
+        EXPECT_EQ(got.message.find('\n'), std::string::npos);
+        damaged_seen = true;
+      }
+    }
+  EXPECT_TRUE(damaged_seen) << "no lookup met the damaged row";
+  // The other sets still serve.
+  EXPECT_EQ(look(s, "fpo-global", 256, 0).rc, FPO_OK);
+  fpo_store_close(s);
+}
+
+// A partition row whose method was changed: the catalogue lists the name the
+// lookups hand out (both read the table), and a lookup by name serves only
+// that name.
+TEST_F(DamagedStore, CatalogueListsThePartitionMethodsLookupsServe) {
+  const std::string path = file("partition.fpo");
+  spit(path, edit_record(pristine_, "refined", "{}test", "refine!"));
+  fpo_store* s = nullptr;
+  ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &s), FPO_OK);
+  fpo_catalog* cat = nullptr;
+  ASSERT_EQ(fpo_store_catalog(s, &cat), FPO_OK) << fpo_store_errmsg(s);
+  bool checked = false;
+  for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
+    const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
+    if (e->k == 1) continue;
+    const std::string listed = "," + std::string(e->partition_methods) + ",";
+    for (uint32_t index = 0; index < e->seeds; ++index) {
+      const Looked any = look(s, e->method, e->n, index, e->k);
+      ASSERT_EQ(any.rc, FPO_OK) << any.message;
+      EXPECT_NE(listed.find("," + any.partition_method + ","), std::string::npos)
+          << "served '" << any.partition_method << "', listed '" << e->partition_methods << "'";
+      for (const char* name : {"greedy", "refined", "refine!"}) {
+        const Looked by = look(s, e->method, e->n, index, e->k, name);
+        if (by.rc == FPO_OK) {
+          EXPECT_EQ(by.partition_method, name);
+        }
+      }
+      checked = true;
+    }
+  }
+  EXPECT_TRUE(checked);
+  fpo_catalog_destroy(cat);
+  fpo_store_close(s);
+}
