@@ -281,7 +281,6 @@ void prepare_lookups(fpo_store* store) {
 
 // Opens and checks; throws OpenError (or std::bad_alloc) on failure.
 std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, const fpo_open_options& options) {
-  if (path.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open '': the path is empty"};
   const std::string reason = unreadable_reason(path);
   if (!reason.empty()) throw OpenError{FPO_CANNOT_OPEN, "cannot open " + quoted(path) + ": " + reason};
 
@@ -312,6 +311,17 @@ std::unique_ptr<fpo_store, StoreCloser> open_checked(const std::string& path, co
   prepare_lookups(store.get());
   exec_open(store->db, "COMMIT", path);
   return store;
+}
+
+// Why `path` names no store file, or "": the empty path and ":memory:" are
+// SQLite's temporary and in-memory databases, which hold no store. (Every
+// other path, "file::memory:" too, is a file name: file_uri() encodes it.)
+std::string path_problem(const std::string& path) {
+  if (path.empty()) return "fpo_store_open: an empty store path (a store is a file: give its path)";
+  if (path == ":memory:")
+    return "fpo_store_open: ':memory:' names SQLite's in-memory database, not a file (for a file of that name give "
+           "./:memory:)";
+  return "";
 }
 
 // Why `options` cannot be used, or "".
@@ -345,6 +355,10 @@ extern "C" int fpo_store_open(const char* path, const fpo_open_options* options,
   fpo_open_options_init(&opts);
   if (options != nullptr) opts = *options;
   try {
+    if (const std::string problem = path_problem(path); !problem.empty()) {
+      set_open_error(problem);
+      return FPO_INVALID_ARGUMENT;
+    }
     if (const std::string problem = options_problem(opts); !problem.empty()) {
       set_open_error(problem);
       return FPO_INVALID_ARGUMENT;

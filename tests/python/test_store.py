@@ -139,6 +139,20 @@ def test_open_errors(tmp_path, store_path):
     assert store_path.stat().st_size > 8192
 
 
+def test_empty_and_memory_paths_are_invalid_arguments(tmp_path, monkeypatch):
+    # SQLite's temporary ("") and in-memory (":memory:") databases hold no
+    # store; the library itself refuses them, so the binding does too.
+    for bad in ("", ":memory:"):
+        with pytest.raises(fpotiles.InvalidArgumentError) as refused:
+            fpotiles.Store(bad)
+        assert refused.value.code == 2 and "\n" not in refused.value.message
+    # "file::memory:" is a file name like any other: here a missing file.
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(fpotiles.CannotOpenError):
+        fpotiles.Store("file::memory:")
+    assert not (tmp_path / "file::memory:").exists()
+
+
 def test_measure_equals_fpo_stats(store_path, fpo_exe, tmp_path):
     with fpotiles.Store(store_path) as store:
         for points in (store.find(64), store.find(256, 1), store.find(64, method="random")):

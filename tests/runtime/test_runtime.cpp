@@ -306,7 +306,25 @@ TEST_F(StoreTest, MissingPathCannotOpen) {
   EXPECT_TRUE(contains(msg, path("missing.fpo").string())) << msg;
   EXPECT_FALSE(fs::exists(path("missing.fpo")));  // read-only: nothing created
   EXPECT_TRUE(contains(open_fails(dir_, FPO_CANNOT_OPEN), "directory"));
-  EXPECT_EQ(open_fails("", FPO_CANNOT_OPEN), "cannot open '': the path is empty");
+}
+
+// "" and ":memory:" are SQLite's temporary and in-memory databases, never a
+// store: refused as arguments, with one line, before any file is looked at.
+// "file::memory:" stays a file name (a missing file here).
+TEST_F(StoreTest, EmptyAndMemoryPathsAreInvalidArguments) {
+  for (const char* bad : {"", ":memory:"}) {
+    fpo_store* s = reinterpret_cast<fpo_store*>(&s);  // must be reset to NULL
+    EXPECT_EQ(fpo_store_open(bad, nullptr, &s), FPO_INVALID_ARGUMENT) << "'" << bad << "'";
+    EXPECT_EQ(s, nullptr);
+    const std::string msg = fpo_open_errmsg();
+    EXPECT_TRUE(contains(msg, "fpo_store_open: ")) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_TRUE(contains(msg, *bad ? "in-memory" : "empty")) << msg;
+  }
+  ASSERT_FALSE(fs::exists("file::memory:"));
+  const std::string uri = open_fails("file::memory:", FPO_CANNOT_OPEN);
+  EXPECT_TRUE(contains(uri, "no such file")) << uri;
+  EXPECT_FALSE(fs::exists("file::memory:"));
 }
 
 TEST_F(StoreTest, NonSqliteFileIsNotAStore) {

@@ -219,8 +219,10 @@ FPO_API void fpo_open_options_init(fpo_open_options* out_options);
  *                            as TEXT)
  *   FPO_BUSY                 a writer held the store locked past
  *                            options->busy_timeout_ms, or left it mid-write
- * Flags other than the FPO_OPEN_* bits, or a negative busy_timeout_ms, give
- * FPO_INVALID_ARGUMENT. */
+ * Flags other than the FPO_OPEN_* bits, a negative busy_timeout_ms, or a
+ * path that names no file ("" and ":memory:", SQLite's temporary and
+ * in-memory databases) give FPO_INVALID_ARGUMENT. Every other path is a file
+ * name, never an SQLite URI ("file::memory:" names a file). */
 FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fpo_store** out_store);
 
 /* The default store: the store the library ships (scripts/default-store.json
