@@ -230,7 +230,7 @@ FPO_API int fpo_store_open(const char* path, const fpo_open_options* options, fp
  * 1 to 4096 from it). fpo_store_open_default() opens, in this order:
  *   1. the file $FPO_STORE names, when that variable is set and not empty
  *      (that file only: if it fails to open, so does this call);
- *   2. the installed store, <datadir>/fpotiles/default-store.fpo of the
+ *   2. the installed store, `<datadir>/fpotiles/default-store.fpo` of the
  *      prefix the library was installed to;
  *   3. data/default-store.fpo of the source checkout the library was built
  *      from.

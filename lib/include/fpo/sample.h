@@ -13,7 +13,7 @@
  * reproduces the samples bit for bit.
  *
  * Define FPO_HOST_DEVICE before including to qualify every function, e.g.
- *   #define FPO_HOST_DEVICE __host__ __device__
+ *   `#define FPO_HOST_DEVICE __host__ __device__`
  * for CUDA or HIP. It is empty by default.
  *
  * ---- The table --------------------------------------------------------------
