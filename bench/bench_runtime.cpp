@@ -46,7 +46,7 @@ void BM_CachedLookup(benchmark::State& state) {
   static fpo_store* store = open_store(FPO_DEFAULT_CACHE_BYTES);
   fpo_query q;
   fpo_query_init(&q, static_cast<uint32_t>(state.range(0)));
-  q.k = static_cast<uint32_t>(state.range(1));
+  q.subset_count = static_cast<uint32_t>(state.range(1));
   fpo_set_release(must_find(store, q));  // warm
   for (auto _ : state) {
     fpo_set* set = must_find(store, q);
@@ -61,7 +61,7 @@ void BM_ColdLookup(benchmark::State& state) {
   fpo_store* store = open_store(0);
   fpo_query q;
   fpo_query_init(&q, static_cast<uint32_t>(state.range(0)));
-  q.k = static_cast<uint32_t>(state.range(1));
+  q.subset_count = static_cast<uint32_t>(state.range(1));
   uint32_t i = 0;
   for (auto _ : state) {
     q.seed_index = i++ % 8;

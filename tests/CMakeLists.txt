@@ -65,6 +65,39 @@ target_compile_definitions(fpo_runtime_tests PRIVATE
 set_target_properties(fpo_runtime_tests PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF)
 
+# Every renamed name of fpo.h and fpo.hpp: its old name still compiles and
+# warns, naming the new one (runtime/deprecated_names.{c,cpp}; GCC and Clang
+# word the warning "... is deprecated: use NEW"). Case 0 uses the new names
+# only and must compile with every warning an error.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set(old_c_names "fpo_set_stored_seed" "subset_count" "subset_count" "seed_count")
+  set(old_cxx_names "stored_seed" "subset_count" "subset_count" "seed_index" "subset_count" "seed_count"
+      "subset_count" "seed_count")
+  set(api_include -I${PROJECT_SOURCE_DIR}/lib/include)
+  foreach(language c cxx)
+    if(language STREQUAL "c")
+      set(compile ${CMAKE_C_COMPILER} -std=c99 -Wall -Wextra -Wpedantic)
+      set(names ${old_c_names})
+    else()
+      set(compile ${CMAKE_CXX_COMPILER} -std=c++17 -Wall -Wextra -Wpedantic)
+      set(names ${old_cxx_names})
+    endif()
+    set(source ${CMAKE_CURRENT_SOURCE_DIR}/runtime/deprecated_names.$<IF:$<STREQUAL:${language},c>,c,cpp>)
+    add_test(NAME runtime.DeprecatedNames.${language}_new_names_only
+             COMMAND ${compile} -fsyntax-only -Werror ${api_include} -DFPO_OLD_NAME=0 ${source})
+    set_tests_properties(runtime.DeprecatedNames.${language}_new_names_only PROPERTIES LABELS runtime)
+    set(case 0)
+    foreach(new_name IN LISTS names)
+      math(EXPR case "${case} + 1")
+      set(test runtime.DeprecatedNames.${language}_old_name_${case}_warns_use_${new_name})
+      add_test(NAME ${test} COMMAND ${compile} -fsyntax-only ${api_include} -DFPO_OLD_NAME=${case} ${source})
+      set_tests_properties(${test} PROPERTIES LABELS runtime
+                           PASS_REGULAR_EXPRESSION "deprecated[^\n]*use ${new_name}"
+                           FAIL_REGULAR_EXPRESSION "error")
+    endforeach()
+  endforeach()
+endif()
+
 # ThreadSanitizer (scripts/test-sanitize) runs only the tests where threads or
 # another connection share a store; a binary of their files alone spares the
 # TSan build compiling every other test file (names: runtime_tsan.*).

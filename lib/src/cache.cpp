@@ -11,7 +11,7 @@ namespace fpo::internal {
 
 CacheKey::CacheKey(const fpo_query& q)
     : n(q.n),
-      k(q.k == 0 ? 1 : q.k),
+      k(q.subset_count == 0 ? 1 : q.subset_count),
       seed_index(q.seed_index),
       missing_n(q.missing_n),
       any_method(q.method == nullptr),

@@ -101,13 +101,13 @@ int read_rows(const fpo_store* store, const char* sql, bool partitions, fpo_cata
     if (!size_column(raw, 1, e.n))
       return store_fail(store, FPO_CORRUPT,
                         "catalogue: a set with n = " + text(raw, 1) + " (the format allows 2 to 4294967295)");
-    e.k = 1;
-    if (partitions && !size_column(raw, 2, e.k))
+    e.subset_count = 1;
+    if (partitions && !size_column(raw, 2, e.subset_count))
       return store_fail(store, FPO_CORRUPT,
                         "catalogue: a partition with k = " + text(raw, 2) + " (the format allows 2 to 4294967295)");
-    if (e.n % e.k != 0) continue;
+    if (e.n % e.subset_count != 0) continue;
     e.method = cat.keep(method);
-    e.seeds = count_column(raw, partitions ? 3 : 2);
+    e.seed_count = count_column(raw, partitions ? 3 : 2);
     e.partition_methods = cat.keep(partitions ? sorted_list(text(raw, 4)) : "");
     cat.entries.push_back(e);
   }
@@ -121,7 +121,7 @@ int read_rows(const fpo_store* store, const char* sql, bool partitions, fpo_cata
 // disagree (only damage does that), and a listed name would not be served.
 int check_against_index(const fpo_store* store, const fpo_catalog& cat) {
   for (const fpo_catalog_entry& e : cat.entries) {
-    if (e.k != 1) continue;
+    if (e.subset_count != 1) continue;
     fpo::internal::StatementUse use(store->count_stmt);
     use.bind(1, e.n);
     use.bind(2, e.method);
@@ -130,9 +130,9 @@ int check_against_index(const fpo_store* store, const fpo_catalog& cat) {
       return store_fail(store, fpo::internal::from_sqlite(rc == SQLITE_DONE ? SQLITE_INTERNAL : rc),
                         std::string("catalogue: SQLite: ") + sqlite3_errmsg(store->db));
     const uint32_t indexed = count_column(use.get(), 0);
-    if (indexed != e.seeds)
+    if (indexed != e.seed_count)
       return store_fail(store, FPO_CORRUPT,
-                        "catalogue: the table holds " + std::to_string(e.seeds) + " seeds of method '" + e.method +
+                        "catalogue: the table holds " + std::to_string(e.seed_count) + " seeds of method '" + e.method +
                             "' at n = " + std::to_string(e.n) + ", its index " + std::to_string(indexed) +
                             ": the store's index and its table disagree");
   }
@@ -155,7 +155,7 @@ extern "C" int fpo_store_catalog(fpo_store* store, fpo_catalog** out_catalog) {
     }
     std::sort(cat->entries.begin(), cat->entries.end(), [](const fpo_catalog_entry& a, const fpo_catalog_entry& b) {
       const int m = std::strcmp(a.method, b.method);
-      return m != 0 ? m < 0 : std::tie(a.n, a.k) < std::tie(b.n, b.k);
+      return m != 0 ? m < 0 : std::tie(a.n, a.subset_count) < std::tie(b.n, b.subset_count);
     });
     *out_catalog = cat.release();
     return FPO_OK;

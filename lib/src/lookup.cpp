@@ -323,7 +323,7 @@ int lookup_locked(const fpo_store* store, const fpo_query& q, std::unique_ptr<fp
       return seed_index_missing(store, q.method, n, count, q.seed_index);
     }
   }
-  const uint32_t k = q.k == 0 ? 1 : q.k;
+  const uint32_t k = q.subset_count == 0 ? 1 : q.subset_count;
   if (k > 1) return attach_partition(store, *out, k, q.partition_method);
   return FPO_OK;
 }
@@ -334,7 +334,7 @@ extern "C" void fpo_query_init(fpo_query* out_query, uint32_t n) {
   if (out_query == nullptr) return;
   *out_query = fpo_query{};
   out_query->n = n;
-  out_query->k = 1;
+  out_query->subset_count = 1;
   out_query->missing_n = FPO_MISSING_N_FAIL;
 }
 
@@ -346,7 +346,7 @@ extern "C" int fpo_store_lookup(fpo_store* store, const fpo_query* query, fpo_se
         store, query == nullptr ? "fpo_store_lookup: query is NULL" : "fpo_store_lookup: out_set is NULL");
   if (query->missing_n != FPO_MISSING_N_FAIL && query->missing_n != FPO_MISSING_N_NEAREST_ABOVE)
     return fpo::internal::invalid_argument(store, "fpo_store_lookup: unknown missing_n policy");
-  if (query->nested && query->k > 1)
+  if (query->nested && query->subset_count > 1)
     return fpo::internal::invalid_argument(store, "fpo_store_lookup: a nested order needs k = 1");
   return fpo::internal::guarded(
       [&]() -> int {

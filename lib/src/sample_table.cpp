@@ -54,9 +54,9 @@ void stored_sizes(const fpo_catalog* cat, const char* method, uint32_t k, uint32
   out = Sizes{};
   for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
     const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-    if (std::strcmp(method, e->method) != 0 || e->seeds == 0) continue;
-    if (k >= 2 && e->k == 1 && e->n == exact) out.exact_unsplit = true;
-    if (e->k != k || e->n % k != 0) continue;
+    if (std::strcmp(method, e->method) != 0 || e->seed_count == 0) continue;
+    if (k >= 2 && e->subset_count == 1 && e->n == exact) out.exact_unsplit = true;
+    if (e->subset_count != k || e->n % k != 0) continue;
     if (e->n == exact)
       out.exact = true;
     else if (e->n > exact && (out.above == 0 || e->n < out.above))
@@ -113,7 +113,7 @@ int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint
   for (uint32_t si = 0; si < count && (o.seeds == 0 || used < o.seeds); ++si) {
     fpo_query q;
     fpo_query_init(&q, n);
-    q.k = k;
+    q.subset_count = k;
     q.seed_index = si;
     q.method = o.method;
     fpo_set* set = nullptr;

@@ -20,6 +20,9 @@ extern "C" const float* fpo_set_points_f32(const fpo_set* set) {
   return set != nullptr ? set->points_f32.data() : nullptr;
 }
 
+extern "C" uint64_t fpo_set_stored_seed(const fpo_set* set) { return set != nullptr ? set->seed : 0; }
+
+// The deprecated old name.
 extern "C" uint64_t fpo_set_seed(const fpo_set* set) { return set != nullptr ? set->seed : 0; }
 
 extern "C" const char* fpo_set_method(const fpo_set* set) { return set != nullptr ? set->method.c_str() : ""; }

@@ -184,7 +184,7 @@ TEST_F(OrderStore, RuntimeServesTheNestedOrder) {
   q.order_method = "progressive";
   EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_ORDER_NOT_FOUND);
   q.order_method = nullptr;
-  q.k = 2;
+  q.subset_count = 2;
   EXPECT_EQ(fpo_store_lookup(store, &q, &set), FPO_INVALID_ARGUMENT);
   // Without nested the stored order, as before.
   fpo_query_init(&q, 64);

@@ -101,16 +101,16 @@ int main(int argc, char** argv) {
     fpo_query q;
     fpo_set* set = NULL;
     fpo_query_init(&q, e->n);
-    q.k = e->k;
+    q.subset_count = e->subset_count;
     q.method = e->method;
     if (fpo_store_lookup(store, &q, &set) != FPO_OK) {
       fprintf(stderr, "consumer_c: %s\n", fpo_store_errmsg(store));
       return 1;
     }
-    CHECK(fpo_set_size(set) == e->n && fpo_set_subset_count(set) == e->k, "lookup result");
+    CHECK(fpo_set_size(set) == e->n && fpo_set_subset_count(set) == e->subset_count, "lookup result");
     if (use_set(set) != 0) return 1;
     fpo_set_release(set);
-    if (e->k == 1)
+    if (e->subset_count == 1)
       ++plain;
     else
       ++split;

@@ -278,7 +278,7 @@ class Estimator : public testing::Test {
     // of our own, so that either way they are read back through the library.
     bool have = true;
     try {
-      store_->lookup(fpo::Query(128).subsets(kSplits));
+      store_->lookup(fpo::Query(128).subset_count(kSplits));
     } catch (const fpo::Error&) {
       have = false;
     }
@@ -312,7 +312,8 @@ class Estimator : public testing::Test {
 
   static std::vector<fpo::PointSet> sets(uint32_t n, uint32_t k) {
     const fpo::Store& s = (k > 1 && part_store_ != nullptr) ? *part_store_ : *store_;
-    return {s.lookup(fpo::Query(n).subsets(k).seed(0)), s.lookup(fpo::Query(n).subsets(k).seed(1))};
+    return {s.lookup(fpo::Query(n).subset_count(k).seed_index(0)),
+            s.lookup(fpo::Query(n).subset_count(k).seed_index(1))};
   }
 
   static fpo_test::TempDir* dir_;
@@ -360,7 +361,7 @@ TEST_F(Estimator, UnbiasedAndFpoBeatsRandom) {
     const std::vector<fpo::PointSet> small = sets(m, 1);
     const std::vector<fpo::PointSet> parts = sets(n, kSplits);
     for (const fpo::PointSet& s : parts) {
-      ASSERT_EQ(s.subsets(), kSplits);
+      ASSERT_EQ(s.subset_count(), kSplits);
       ASSERT_EQ(s.subset_size(), m);
     }
     const Stats st[4] = {

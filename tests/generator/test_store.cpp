@@ -189,7 +189,7 @@ TEST(SharedCodec, TheLibraryServesTheGeneratorsBlobsBitForBit) {
   const auto served = [&](std::uint32_t k, int nested, Permutation* permutation) {
     fpo_query query;
     fpo_query_init(&query, 96);
-    query.k = k;
+    query.subset_count = k;
     query.nested = nested;
     fpo_set* found = nullptr;
     EXPECT_EQ(fpo_store_lookup(store, &query, &found), FPO_OK) << fpo_store_errmsg(store);
@@ -251,7 +251,7 @@ TEST(SharedCodec, BothSidesRefuseADamagedBlobForTheSameReason) {
     ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &store), FPO_OK) << fpo_open_errmsg();
     fpo_query query;
     fpo_query_init(&query, 64);
-    query.k = c.points.empty() ? 2 : 1;
+    query.subset_count = c.points.empty() ? 2 : 1;
     fpo_set* found = nullptr;
     EXPECT_EQ(fpo_store_lookup(store, &query, &found), FPO_CORRUPT) << c.what;
     const std::string library = fpo_store_errmsg(store);

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   fpo_query query;
   fpo_query_init(&query, (uint32_t)strtoul(argv[2], NULL, 10));
   query.seed_index = (uint32_t)strtoul(argv[3], NULL, 10);
-  query.k = (uint32_t)strtoul(argv[4], NULL, 10);
+  query.subset_count = (uint32_t)strtoul(argv[4], NULL, 10);
   query.method = argc == 6 ? argv[5] : NULL;
   fpo_set* set = NULL;
   rc = fpo_store_lookup(store, &query, &set);

@@ -91,7 +91,7 @@ TEST(ApiPromises, InitFunctionsFillInTheDefaults) {
   std::memset(&q, 0x5a, sizeof q);
   fpo_query_init(&q, 300);
   EXPECT_EQ(q.n, 300u);
-  EXPECT_EQ(q.k, 1u);
+  EXPECT_EQ(q.subset_count, 1u);
   EXPECT_EQ(q.seed_index, 0u);
   EXPECT_EQ(q.method, nullptr);
   EXPECT_EQ(q.partition_method, nullptr);
@@ -333,10 +333,10 @@ TEST(StorePromises, TheCatalogueListsOnlyWhatLookupsServe) {
     ASSERT_EQ(fpo_store_catalog(s, &cat), FPO_OK) << fpo_store_errmsg(s);
     for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
       const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-      EXPECT_EQ(e->n % e->k, 0u) << "listed k = " << e->k << " of n = " << e->n;
+      EXPECT_EQ(e->n % e->subset_count, 0u) << "listed k = " << e->subset_count << " of n = " << e->n;
       fpo_query q;
       fpo_query_init(&q, e->n);
-      q.k = e->k;
+      q.subset_count = e->subset_count;
       fpo_set* set = nullptr;
       EXPECT_EQ(fpo_store_lookup(s, &q, &set), FPO_OK) << fpo_store_errmsg(s);
       fpo_set_release(set);
@@ -345,7 +345,7 @@ TEST(StorePromises, TheCatalogueListsOnlyWhatLookupsServe) {
     fpo_catalog_destroy(cat);
     fpo_query q;
     fpo_query_init(&q, 64);
-    q.k = static_cast<uint32_t>(std::stoul(k));
+    q.subset_count = static_cast<uint32_t>(std::stoul(k));
     fpo_set* set = nullptr;
     EXPECT_EQ(fpo_store_lookup(s, &q, &set), FPO_PARTITION_NOT_FOUND);
     fpo_store_close(s);
@@ -375,7 +375,7 @@ TEST(StorePromises, TheCatalogueListsOnlyWhatLookupsServe) {
     EXPECT_EQ(cat, nullptr);
     fpo_query q;
     fpo_query_init(&q, 64);
-    q.k = std::strstr(c.what, "partition") ? 4 : 1;
+    q.subset_count = std::strstr(c.what, "partition") ? 4 : 1;
     fpo_set* set = nullptr;
     const int rc = fpo_store_lookup(s, &q, &set);
     if (c.lookups_corrupt) {

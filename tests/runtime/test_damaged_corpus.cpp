@@ -55,7 +55,7 @@ void check_set(Verdict& v, const fpo_set* set, const fpo_catalog_entry& e, bool 
   if (std::strcmp(fpo_set_method(set), e.method) != 0)
     v.fail(what + ": method '" + fpo_set_method(set) + "', listed '" + e.method + "'");
   const uint32_t k = fpo_set_subset_count(set);
-  if (k != e.k) v.fail(what + ": k " + std::to_string(k));
+  if (k != e.subset_count) v.fail(what + ": k " + std::to_string(k));
   if (k > 1) {
     const std::string pm = fpo_set_partition_method(set);
     if (pm.empty() ||
@@ -88,29 +88,29 @@ void check_set(Verdict& v, const fpo_set* set, const fpo_catalog_entry& e, bool 
 // Looks up seed indices of a listed entry (and, for k = 1, its nested
 // orders and the next larger n).
 void check_lookups(Verdict& v, fpo_store* s, const fpo_catalog_entry& e) {
-  for (uint32_t index = 0; index < e.seeds && index < 3; ++index)
-    for (int nested = 0; nested <= (e.k == 1 ? 1 : 0); ++nested) {
+  for (uint32_t index = 0; index < e.seed_count && index < 3; ++index)
+    for (int nested = 0; nested <= (e.subset_count == 1 ? 1 : 0); ++nested) {
       fpo_query q;
       fpo_query_init(&q, e.n);
-      q.k = e.k;
+      q.subset_count = e.subset_count;
       q.method = e.method;
       q.seed_index = index;
       q.nested = nested;
       fpo_set* set = nullptr;
       const int rc = fpo_store_lookup(s, &q, &set);
       const std::string what = std::string("lookup ") + e.method + " n=" + std::to_string(e.n) +
-                               " k=" + std::to_string(e.k) + " index " + std::to_string(index) +
+                               " k=" + std::to_string(e.subset_count) + " index " + std::to_string(index) +
                                (nested ? " nested" : "");
       if ((rc == FPO_OK) != (set != nullptr)) v.fail(what + ": the set pointer does not match the code");
       if (rc == FPO_OK && set != nullptr)
         check_set(v, set, e, nested != 0, what);
-      else if (!nested && (rc == FPO_NOT_FOUND || (rc == FPO_PARTITION_NOT_FOUND && e.k == 1)))
+      else if (!nested && (rc == FPO_NOT_FOUND || (rc == FPO_PARTITION_NOT_FOUND && e.subset_count == 1)))
         v.fail(what + ": " + fpo_errstr(rc) + " for a listed seed (" + fpo_store_errmsg(s) + ")");
       else if (rc != FPO_OK)
         check_failure(v, what.c_str(), rc, fpo_store_errmsg(s));
       fpo_set_release(set);
     }
-  if (e.k != 1) return;
+  if (e.subset_count != 1) return;
   fpo_query q;
   fpo_query_init(&q, e.n - 1);
   q.method = e.method;
@@ -125,15 +125,15 @@ void check_lookups(Verdict& v, fpo_store* s, const fpo_catalog_entry& e) {
 // A sampler of a listed entry: every sample in [0,1), its table valid.
 void check_sampler(Verdict& v, fpo_store* s, const fpo_catalog_entry& e) {
   fpo_sampler_options o;
-  fpo_sampler_options_init(&o, e.n / e.k);
-  o.k = e.k;
+  fpo_sampler_options_init(&o, e.n / e.subset_count);
+  o.k = e.subset_count;
   o.method = e.method;
   o.strata = FPO_STRATA_NONE;
   o.missing_spp = FPO_MISSING_SPP_PREFIX;
   fpo_sampler* sampler = nullptr;
   const int rc = fpo_sampler_create(s, &o, &sampler);
   const std::string what =
-      std::string("sampler ") + e.method + " spp=" + std::to_string(o.spp) + " k=" + std::to_string(e.k);
+      std::string("sampler ") + e.method + " spp=" + std::to_string(o.spp) + " k=" + std::to_string(e.subset_count);
   if (rc != FPO_OK) {
     check_failure(v, what.c_str(), rc, fpo_store_errmsg(s));
     if (sampler != nullptr) v.fail(what + ": a handle with an error");
@@ -163,12 +163,12 @@ void check_sampler(Verdict& v, fpo_store* s, const fpo_catalog_entry& e) {
 void check_counts(Verdict& v, fpo_store* s, const fpo_catalog* cat) {
   for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
     const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-    if (e->k != 1) continue;
+    if (e->subset_count != 1) continue;
     uint32_t count = 0;
     const int rc = fpo_store_count(s, e->method, e->n, &count);
-    if (rc == FPO_OK && count != e->seeds)
+    if (rc == FPO_OK && count != e->seed_count)
       v.fail(std::string("count of ") + e->method + " n=" + std::to_string(e->n) + " is " + std::to_string(count) +
-             ", listed " + std::to_string(e->seeds));
+             ", listed " + std::to_string(e->seed_count));
     if (rc != FPO_OK) check_failure(v, "count", rc, fpo_store_errmsg(s));
   }
   for (uint32_t n : {2u, 64u, 100u, 5000u}) {
@@ -193,11 +193,11 @@ void check_open_store(Verdict& v, fpo_store* s) {
   }
   for (size_t i = 0; i < fpo_catalog_size(cat) && i < 24; ++i) {
     const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-    if (e->k == 0 || e->n < 2 || e->n % e->k != 0)
-      v.fail("catalogue entry n=" + std::to_string(e->n) + " k=" + std::to_string(e->k));
-    if (e->k == 0 || e->n % e->k != 0 || e->seeds == 0) continue;
+    if (e->subset_count == 0 || e->n < 2 || e->n % e->subset_count != 0)
+      v.fail("catalogue entry n=" + std::to_string(e->n) + " k=" + std::to_string(e->subset_count));
+    if (e->subset_count == 0 || e->n % e->subset_count != 0 || e->seed_count == 0) continue;
     check_lookups(v, s, *e);
-    if (e->n / e->k <= 1024) check_sampler(v, s, *e);
+    if (e->n / e->subset_count <= 1024) check_sampler(v, s, *e);
   }
   check_counts(v, s, cat);
   fpo_catalog_destroy(cat);

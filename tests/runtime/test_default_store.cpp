@@ -170,7 +170,7 @@ class ShippedStore : public testing::Test {
 // (never a prefix), exact where stored and otherwise the next stored size.
 TEST_F(ShippedStore, DefaultSamplerServesEverySpp) {
   for (uint32_t spp = 1; spp <= 4096; spp += spp < 300 ? 1 : 37) {
-    const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seeds(1));
+    const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed_count(1));
     const fpo_sampler_info info = sampler.info();
     uint32_t expected = spp;  // every spp up to 256 is stored, then the powers of two
     if (spp > 256)

@@ -123,7 +123,7 @@ TEST_F(StoreTest, FindReturnsTheStoredPointsBitwise) {
   fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 256, 2, &set), FPO_OK) << fpo_store_errmsg(store);
   ASSERT_EQ(fpo_set_size(set), 256u);
-  EXPECT_EQ(fpo_set_seed(set), 2u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 2u);
   EXPECT_STREQ(fpo_set_method(set), "fpo-global");
   const std::vector<double> expected = points_for(256, 2);
   EXPECT_EQ(std::memcmp(fpo_set_points(set), expected.data(), expected.size() * sizeof(double)), 0);
@@ -140,7 +140,7 @@ TEST_F(StoreTest, SeedIndexOrdersBySeed) {
   for (uint32_t i = 0; i < 4; ++i) {
     fpo_set* set = nullptr;
     ASSERT_EQ(fpo_store_find(store, nullptr, 256, i, &set), FPO_OK);
-    EXPECT_EQ(fpo_set_seed(set), i);  // stored seeds are 0..3, inserted shuffled
+    EXPECT_EQ(fpo_set_stored_seed(set), i);  // stored seeds are 0..3, inserted shuffled
     fpo_set_release(set);
   }
   fpo_store_close(store);
@@ -155,18 +155,18 @@ TEST_F(StoreTest, MethodFilter) {
   EXPECT_EQ(count, 2u);
   fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 512, 0, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 5u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 5u);
   fpo_set_release(set);
   ASSERT_EQ(fpo_store_find(store, nullptr, 512, 1, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 7u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 7u);
   EXPECT_STREQ(fpo_set_method(set), "fpo-local");
   fpo_set_release(set);
 
   ASSERT_EQ(fpo_store_find(store, "fpo-local", 512, 0, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 7u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 7u);
   fpo_set_release(set);
   ASSERT_EQ(fpo_store_find(store, "random", 512, 0, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 1u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 1u);
   EXPECT_STREQ(fpo_set_method(set), "random");
   fpo_set_release(set);
   ASSERT_EQ(fpo_store_count(store, "random", 512, &count), FPO_OK);
@@ -193,18 +193,18 @@ TEST_F(StoreTest, OneSetPerSeedPrefersBestAverageMindist) {
 
   fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, nullptr, 128, 0, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 4u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 4u);
   EXPECT_STREQ(fpo_set_method(set), "fpo-local");
   EXPECT_EQ(fpo_set_points(set)[0], points_for(128, 1004)[0]);
   fpo_set_release(set);
   ASSERT_EQ(fpo_store_find(store, nullptr, 128, 1, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 9u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 9u);
   EXPECT_EQ(fpo_set_points(set)[0], points_for(128, 1009)[0]);
   fpo_set_release(set);
 
   // Within one method the same rule picks among parameter variants.
   ASSERT_EQ(fpo_store_find(store, "fpo-global", 128, 0, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 4u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 4u);
   EXPECT_EQ(fpo_set_points(set)[0], points_for(128, 4)[0]);  // the 0.90 row
   fpo_set_release(set);
   fpo_store_close(store);
@@ -265,7 +265,7 @@ TEST_F(StoreTest, NullHandlesAndArguments) {
   fpo_set_release(nullptr);
   EXPECT_EQ(fpo_set_size(nullptr), 0u);
   EXPECT_EQ(fpo_set_points(nullptr), nullptr);
-  EXPECT_EQ(fpo_set_seed(nullptr), 0u);
+  EXPECT_EQ(fpo_set_stored_seed(nullptr), 0u);
   EXPECT_STREQ(fpo_set_method(nullptr), "");
 
   make_store(path("s.fpo"), standard_rows());
@@ -424,7 +424,7 @@ TEST_F(StoreTest, ImmutableOpenWorks) {
   ASSERT_NE(store, nullptr);
   fpo_set* set = nullptr;
   ASSERT_EQ(fpo_store_find(store, "fpo-global", 512, 0, &set), FPO_OK);
-  EXPECT_EQ(fpo_set_seed(set), 5u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 5u);
   fpo_set_release(set);
   fpo_store_close(store);
 }
@@ -473,7 +473,7 @@ TEST_F(StoreTest, ConcurrentLookupsOnOneStore) {
       for (int i = 0; i < 200; ++i) {
         const uint32_t index = static_cast<uint32_t>((t + i) % 4);
         fpo_set* set = nullptr;
-        if (fpo_store_find(store, nullptr, 256, index, &set) != FPO_OK || fpo_set_seed(set) != index ||
+        if (fpo_store_find(store, nullptr, 256, index, &set) != FPO_OK || fpo_set_stored_seed(set) != index ||
             fpo_set_points(set)[7] != points_for(256, index)[7])
           ++failures;
         fpo_set_release(set);
@@ -494,7 +494,7 @@ TEST_F(StoreTest, CppWrapper) {
 
   fpo::PointSet set = store.find(256, 3);
   ASSERT_EQ(set.size(), 256u);
-  EXPECT_EQ(set.seed(), 3u);
+  EXPECT_EQ(set.stored_seed(), 3u);
   EXPECT_EQ(set.method(), "fpo-global");
   const std::vector<double> expected = points_for(256, 3);
   EXPECT_EQ(set.x(10), expected[20]);
@@ -574,7 +574,7 @@ TEST_F(StoreTest, NearestAboveIsOptInAndSaysSo) {
   q.missing_n = FPO_MISSING_N_NEAREST_ABOVE;
   ASSERT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK);
   EXPECT_EQ(fpo_set_size(set), 512u);
-  EXPECT_EQ(fpo_set_seed(set), 5u);
+  EXPECT_EQ(fpo_set_stored_seed(set), 5u);
   fpo_set_release(set);
   q.n = 256;  // a stored n is used as is
   ASSERT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK);
@@ -617,8 +617,8 @@ TEST_F(StoreTest, CatalogueListsEveryMethodAndSize) {
   std::vector<std::string> rows;
   for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
     const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-    rows.push_back(std::string(e->method) + " " + std::to_string(e->n) + " k" + std::to_string(e->k) + " x" +
-                   std::to_string(e->seeds) + " '" + e->partition_methods + "'");
+    rows.push_back(std::string(e->method) + " " + std::to_string(e->n) + " k" + std::to_string(e->subset_count) + " x" +
+                   std::to_string(e->seed_count) + " '" + e->partition_methods + "'");
   }
   fpo_catalog_destroy(cat);
   const std::vector<std::string> expected = {"fpo-global 64 k1 x1 ''", "fpo-global 256 k1 x4 ''",

@@ -98,14 +98,14 @@ Outcome exercise(const std::string& path) {
     std::vector<std::array<uint32_t, 3>> wanted = {{64, 1, 3}, {64, 2, 3}, {256, 1, 2}, {256, 4, 2}, {1024, 1, 1}};
     for (size_t i = 0; i < fpo_catalog_size(cat) && i < 16; ++i) {
       const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-      wanted.push_back({e->n, e->k, std::min(e->seeds, 8u)});
+      wanted.push_back({e->n, e->subset_count, std::min(e->seed_count, 8u)});
     }
     fpo_catalog_destroy(cat);
     for (const auto& [n, k, seeds] : wanted)
       for (uint32_t index = 0; index < seeds; ++index) {
         fpo_query q;
         fpo_query_init(&q, n);
-        q.k = k;
+        q.subset_count = k;
         q.seed_index = index;
         fpo_set* set = nullptr;
         const int lrc = fpo_store_lookup(s, &q, &set);
@@ -413,7 +413,7 @@ Looked look(fpo_store* s, const char* method, uint32_t n, uint32_t index, uint32
   fpo_query_init(&q, n);
   q.method = method;
   q.seed_index = index;
-  q.k = k;
+  q.subset_count = k;
   q.partition_method = partition_method;
   fpo_set* set = nullptr;
   Looked out;
@@ -477,15 +477,15 @@ TEST_F(DamagedStore, CatalogueListsThePartitionMethodsLookupsServe) {
   bool checked = false;
   for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
     const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-    if (e->k == 1) continue;
+    if (e->subset_count == 1) continue;
     const std::string listed = "," + std::string(e->partition_methods) + ",";
-    for (uint32_t index = 0; index < e->seeds; ++index) {
-      const Looked any = look(s, e->method, e->n, index, e->k);
+    for (uint32_t index = 0; index < e->seed_count; ++index) {
+      const Looked any = look(s, e->method, e->n, index, e->subset_count);
       ASSERT_EQ(any.rc, FPO_OK) << any.message;
       EXPECT_NE(listed.find("," + any.partition_method + ","), std::string::npos)
           << "served '" << any.partition_method << "', listed '" << e->partition_methods << "'";
       for (const char* name : {"greedy", "refined", "refine!"}) {
-        const Looked by = look(s, e->method, e->n, index, e->k, name);
+        const Looked by = look(s, e->method, e->n, index, e->subset_count, name);
         if (by.rc == FPO_OK) {
           EXPECT_EQ(by.partition_method, name);
         }

@@ -25,7 +25,7 @@ fpo_set* lookup(fpo_store* store, uint32_t n, uint32_t k, uint32_t seed_index = 
                 const char* partition_method = nullptr, int* rc = nullptr) {
   fpo_query q;
   fpo_query_init(&q, n);
-  q.k = k;
+  q.subset_count = k;
   q.seed_index = seed_index;
   q.partition_method = partition_method;
   fpo_set* set = nullptr;
@@ -122,8 +122,8 @@ TEST_F(PartitionTest, DefaultIsTheBestWorstSubset) {
     b.add_partition(id, 4, "greedy", 0.8, permutation_for(64, 1));
   }
   fpo::Store other = fpo::Store::open(dir_.file("q.fpo"));
-  EXPECT_EQ(other.lookup(fpo::Query(64).subsets(4)).partition_method(), "greedy");
-  EXPECT_EQ(other.lookup(fpo::Query(64).subsets(4).partition_method("refined")).partition_method(), "refined");
+  EXPECT_EQ(other.lookup(fpo::Query(64).subset_count(4)).partition_method(), "greedy");
+  EXPECT_EQ(other.lookup(fpo::Query(64).subset_count(4).partition_method("refined")).partition_method(), "refined");
 }
 
 TEST_F(PartitionTest, SameSeedIndexIsTheSameSetForEveryK) {
@@ -132,7 +132,7 @@ TEST_F(PartitionTest, SameSeedIndexIsTheSameSetForEveryK) {
     fpo_set* split = lookup(store(), 64, 2, index);
     ASSERT_NE(split, nullptr) << fpo_store_errmsg(store());
     EXPECT_EQ(fpo_set_id(plain), fpo_set_id(split));
-    EXPECT_EQ(fpo_set_seed(plain), fpo_set_seed(split));
+    EXPECT_EQ(fpo_set_stored_seed(plain), fpo_set_stored_seed(split));
     // Same points, permuted.
     const uint32_t* perm = fpo_set_permutation(split);
     for (size_t i = 0; i < 64; ++i) ASSERT_EQ(fpo_set_points(split)[2 * i], fpo_set_points(plain)[2 * perm[i]]);
@@ -174,14 +174,14 @@ TEST_F(PartitionTest, CatalogueListsEveryK) {
   fpo::Store s = fpo::Store::open(path());
   const std::vector<fpo::CatalogEntry> cat = s.catalog();
   ASSERT_EQ(cat.size(), 3u);
-  EXPECT_EQ(cat[0].k, 1u);
-  EXPECT_EQ(cat[0].seeds, 3u);
+  EXPECT_EQ(cat[0].subset_count, 1u);
+  EXPECT_EQ(cat[0].seed_count, 3u);
   EXPECT_EQ(cat[0].partition_methods, "");
-  EXPECT_EQ(cat[1].k, 2u);
-  EXPECT_EQ(cat[1].seeds, 2u);
+  EXPECT_EQ(cat[1].subset_count, 2u);
+  EXPECT_EQ(cat[1].seed_count, 2u);
   EXPECT_EQ(cat[1].partition_methods, "greedy");
-  EXPECT_EQ(cat[2].k, 4u);
-  EXPECT_EQ(cat[2].seeds, 1u);
+  EXPECT_EQ(cat[2].subset_count, 4u);
+  EXPECT_EQ(cat[2].seed_count, 1u);
   EXPECT_EQ(cat[2].partition_methods, "greedy,refined");
   for (const auto& e : cat) {
     EXPECT_EQ(e.method, "fpo-global");
@@ -264,7 +264,7 @@ TEST_F(PartitionTest, Version1StoresReadPlainSetsOnly) {
   fpo_catalog* cat = nullptr;
   ASSERT_EQ(fpo_store_catalog(s, &cat), FPO_OK);
   ASSERT_EQ(fpo_catalog_size(cat), 1u);
-  EXPECT_EQ(fpo_catalog_entry_at(cat, 0)->k, 1u);
+  EXPECT_EQ(fpo_catalog_entry_at(cat, 0)->subset_count, 1u);
   EXPECT_EQ(fpo_catalog_entry_at(cat, 1), nullptr);
   fpo_catalog_destroy(cat);
   fpo_store_close(s);

@@ -77,7 +77,7 @@ std::vector<Op> make_ops(size_t count) {
     // About one call in twenty fails (missing n, seed index, method or k).
     const bool odd = next(s) % 16 == 0;
     fpo_query_init(&op.query, odd && next(s) % 3 == 0 ? odd_n[next(s) % 4] : kSizes[next(s) % 5]);
-    op.query.k = odd && next(s) % 3 == 0 ? ks[next(s) % 6] : ks[next(s) % 4];
+    op.query.subset_count = odd && next(s) % 3 == 0 ? ks[next(s) % 6] : ks[next(s) % 4];
     op.query.seed_index = static_cast<uint32_t>(next(s) % (odd ? 5 : 3));
     op.query.method = methods[odd ? next(s) % 4 : next(s) % 3];
     op.query.partition_method = pmethods[next(s) % 4];
@@ -106,7 +106,7 @@ uint64_t run(fpo_store* store, const Op& op, std::deque<fpo_set*>& held) {
     for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
       const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
       h = fnv(e->method, std::strlen(e->method), h);
-      const uint32_t v[3] = {e->n, e->k, e->seeds};
+      const uint32_t v[3] = {e->n, e->subset_count, e->seed_count};
       h = fnv(v, sizeof v, h);
     }
     fpo_catalog_destroy(cat);
@@ -118,7 +118,8 @@ uint64_t run(fpo_store* store, const Op& op, std::deque<fpo_set*>& held) {
   if (set != nullptr) {
     h = fnv(fpo_set_points(set), 2 * fpo_set_size(set) * sizeof(double), h);
     h = fnv(fpo_set_points_f32(set), 2 * fpo_set_size(set) * sizeof(float), h);
-    const uint64_t meta[3] = {fpo_set_seed(set), fpo_set_subset_count(set), static_cast<uint64_t>(fpo_set_id(set))};
+    const uint64_t meta[3] = {fpo_set_stored_seed(set), fpo_set_subset_count(set),
+                              static_cast<uint64_t>(fpo_set_id(set))};
     h = fnv(meta, sizeof meta, h);
     held.push_back(set);
     if (held.size() > 4) {
@@ -186,8 +187,8 @@ TEST(Threads, EightThreadsMatchOneThread) {
   size_t mismatches = 0;
   for (size_t i = 0; i < ops.size(); ++i)
     if (got[i] != expected[i] && ++mismatches <= 5)
-      ADD_FAILURE() << "op " << i << " (kind " << ops[i].kind << ", n " << ops[i].query.n << ", k " << ops[i].query.k
-                    << ") differs";
+      ADD_FAILURE() << "op " << i << " (kind " << ops[i].kind << ", n " << ops[i].query.n << ", k "
+                    << ops[i].query.subset_count << ") differs";
   EXPECT_EQ(mismatches, 0u);
   fpo_cache_stats st{};
   ASSERT_EQ(fpo_store_cache_stats(shared, &st), FPO_OK);

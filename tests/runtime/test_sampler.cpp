@@ -164,7 +164,7 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
     ASSERT_EQ(fpo_sampler_table(s, &t, &w), FPO_OK);
     const fpo_sample_entry e = fpo_sample_entry_at(t, 0);
     for (uint32_t seed_index = 0; seed_index < 3 && c.n > 1; ++seed_index) {
-      const fpo::PointSet set = store_.lookup(fpo::Query(c.n * c.k).subsets(c.k).seed(seed_index));
+      const fpo::PointSet set = store_.lookup(fpo::Query(c.n * c.k).subset_count(c.k).seed_index(seed_index));
       const float* first = t + e.offset + 2 * size_t{seed_index} * c.k * c.n;
       EXPECT_EQ(std::memcmp(first, set.data_f32(), 2 * set.size() * sizeof(float)), 0);
     }

@@ -26,10 +26,18 @@
  *     Closing, releasing or destroying NULL is a no-op.
  *   - Options come in a struct with an fpo_*_init() function that fills in
  *     the defaults, so that a struct grows without a new function: there is
- *     one function per job. Two old names stay for one release, deprecated
+ *     one function per job. Old names stay for one release, deprecated
  *     (FPO_DEPRECATED makes the compiler warn where they are used), each the
- *     same function as its new name: fpo_store_open_v2 (fpo_store_open) and
- *     fpo_catalog_release (fpo_catalog_destroy).
+ *     same function or field as its new name: fpo_store_open_v2
+ *     (fpo_store_open), fpo_catalog_release (fpo_catalog_destroy),
+ *     fpo_set_seed (fpo_set_stored_seed), the fields fpo_query.k and
+ *     fpo_catalog_entry.k (subset_count) and fpo_catalog_entry.seeds
+ *     (seed_count).
+ *   - One word, one meaning: a seed is a stored set's seed (the value its
+ *     generator ran with, fpo_set_stored_seed()) or the sampler's pattern
+ *     seed; a seed index is the i-th stored seed of an n, from 0; a seed
+ *     count is a number of seeds; the subset count k is the number of
+ *     subsets a set is split into (1: the plain set).
  *   - Parameters a function writes through are named out_*. Each that
  *     receives a value (a handle, a pointer, a count, a struct, the one or
  *     two floats of a sample) is set on every path where it is not NULL: the
@@ -96,6 +104,26 @@
 #define FPO_DEPRECATED(message) __declspec(deprecated(message))
 #else
 #define FPO_DEPRECATED(message)
+#endif
+
+/* A struct field renamed: `name`, and for one release its old name
+ * `old_name`, deprecated, sharing its storage (an anonymous union: the
+ * struct's layout is unchanged). Where the compiler has no anonymous unions
+ * in C (before C11, outside GCC and Clang) only the new name exists. */
+#if defined(__GNUC__) || defined(__clang__)
+#define FPO_RENAMED_FIELD(type, name, old_name) \
+  __extension__ union {                         \
+    type name;                                  \
+    type old_name FPO_DEPRECATED("use " #name); \
+  }
+#elif defined(__cplusplus) || (defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L)
+#define FPO_RENAMED_FIELD(type, name, old_name) \
+  union {                                       \
+    type name;                                  \
+    FPO_DEPRECATED("use " #name) type old_name; \
+  }
+#else
+#define FPO_RENAMED_FIELD(type, name, old_name) type name
 #endif
 
 #ifdef __cplusplus
@@ -304,15 +332,15 @@ typedef struct fpo_set fpo_set;
 #define FPO_MISSING_N_NEAREST_ABOVE 1 /* use the smallest stored n' > n */
 
 typedef struct fpo_query {
-  uint32_t n;                   /* points */
-  uint32_t k;                   /* subsets; 0 or 1 both mean the plain set */
-  uint32_t seed_index;          /* i-th stored seed of that n, ascending, from 0 */
-  const char* method;           /* set method, e.g. "fpo-global"; NULL: any FPO method */
-  const char* partition_method; /* "greedy", "refined"; NULL: the best present */
-  int missing_n;                /* FPO_MISSING_N_* */
-  int nested;                   /* nonzero: the points in nested order (k = 1) */
-  const char* order_method;     /* with nested: "greedy", "halving",
-                                   "progressive"; NULL: the best present */
+  uint32_t n;                                   /* points */
+  FPO_RENAMED_FIELD(uint32_t, subset_count, k); /* subsets; 0 or 1 both mean the plain set (old name k) */
+  uint32_t seed_index;                          /* i-th stored seed of that n, ascending, from 0 */
+  const char* method;                           /* set method, e.g. "fpo-global"; NULL: any FPO method */
+  const char* partition_method;                 /* "greedy", "refined"; NULL: the best present */
+  int missing_n;                                /* FPO_MISSING_N_* */
+  int nested;                                   /* nonzero: the points in nested order (k = 1) */
+  const char* order_method;                     /* with nested: "greedy", "halving",
+                                                   "progressive"; NULL: the best present */
 } fpo_query;
 
 /* Fills in n and the defaults: k = 1, seed index 0, any FPO method, the best
@@ -385,13 +413,14 @@ FPO_API int fpo_store_nearest(fpo_store* store, const char* method, uint32_t n, 
 /* ---- The catalogue ------------------------------------------------------ */
 
 typedef struct fpo_catalog_entry {
-  const char* method;            /* the sets' method, e.g. "fpo-global" */
-  uint32_t n;                    /* points */
-  uint32_t k;                    /* subsets: 1 for the plain sets */
-  uint32_t seeds;                /* distinct seeds of (method, n) with that k */
-  const char* partition_methods; /* k >= 2: the methods present, sorted and
-                                    comma-separated ("greedy,refined");
-                                    "" for k = 1 */
+  const char* method;                             /* the sets' method, e.g. "fpo-global" */
+  uint32_t n;                                     /* points */
+  FPO_RENAMED_FIELD(uint32_t, subset_count, k);   /* subsets: 1 for the plain sets (old name k) */
+  FPO_RENAMED_FIELD(uint32_t, seed_count, seeds); /* distinct seeds of (method, n) with that
+                                                     subset count (old name seeds) */
+  const char* partition_methods;                  /* k >= 2: the methods present, sorted and
+                                                     comma-separated ("greedy,refined");
+                                                     "" for k = 1 */
 } fpo_catalog_entry;
 
 typedef struct fpo_catalog fpo_catalog;
@@ -436,9 +465,10 @@ FPO_API const double* fpo_set_points(const fpo_set* set);
  * value that rounds to 1.0f becomes the largest float below 1. */
 FPO_API const float* fpo_set_points_f32(const fpo_set* set);
 
-/* The seed, the method, and the store's set_id of the set (0, "" and 0 for
- * NULL). The method string lives as long as the set. */
-FPO_API uint64_t fpo_set_seed(const fpo_set* set);
+/* The set's stored seed (the `seed` column: the value its generator ran
+ * with, not a seed index), its method, and the store's set_id (0, "" and 0
+ * for NULL). The method string lives as long as the set. */
+FPO_API uint64_t fpo_set_stored_seed(const fpo_set* set);
 FPO_API const char* fpo_set_method(const fpo_set* set);
 FPO_API int64_t fpo_set_id(const fpo_set* set);
 
@@ -447,6 +477,10 @@ FPO_API int64_t fpo_set_id(const fpo_set* set);
 FPO_API uint32_t fpo_set_subset_count(const fpo_set* set);
 FPO_API size_t fpo_set_subset_size(const fpo_set* set);
 FPO_API const char* fpo_set_partition_method(const fpo_set* set);
+
+/* The old name of fpo_set_stored_seed(), the same function. */
+FPO_DEPRECATED("use fpo_set_stored_seed")
+FPO_API uint64_t fpo_set_seed(const fpo_set* set);
 
 /* The nested order's method ("greedy", "halving", "progressive") of a set
  * looked up with nested != 0, else "" (also for NULL). */

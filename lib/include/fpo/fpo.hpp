@@ -56,7 +56,7 @@ struct Range {
 };
 
 /* One point set: n points as 2n interleaved doubles (and floats) in [0,1),
- * in subset order when subsets() > 1. Copying shares the immutable set (a
+ * in subset order when subset_count() > 1. Copying shares the immutable set (a
  * reference count, no copy of the points). A default-constructed or
  * moved-from set is empty (size() == 0). */
 class PointSet {
@@ -79,16 +79,19 @@ class PointSet {
   /* Unchecked, like operator[]: i < size(). */
   double x(size_t i) const noexcept { return data()[2 * i]; }
   double y(size_t i) const noexcept { return data()[2 * i + 1]; }
-  uint64_t seed() const noexcept { return fpo_set_seed(set_); }
+  /* The stored seed (see fpo_set_stored_seed), not a seed index. */
+  uint64_t stored_seed() const noexcept { return fpo_set_stored_seed(set_); }
+  [[deprecated("use stored_seed")]] uint64_t seed() const noexcept { return stored_seed(); }
   std::string method() const { return fpo_set_method(set_); }
   int64_t id() const noexcept { return fpo_set_id(set_); }
 
   /* k, m = n / k, and the partition's method ("" for k = 1). */
-  uint32_t subsets() const noexcept { return fpo_set_subset_count(set_); }
+  uint32_t subset_count() const noexcept { return fpo_set_subset_count(set_); }
+  [[deprecated("use subset_count")]] uint32_t subsets() const noexcept { return subset_count(); }
   size_t subset_size() const noexcept { return fpo_set_subset_size(set_); }
   std::string partition_method() const { return fpo_set_partition_method(set_); }
   std::string order_method() const { return fpo_set_order_method(set_); }
-  /* Subset j; throws Error(FPO_INVALID_ARGUMENT) for j >= subsets(). */
+  /* Subset j; throws Error(FPO_INVALID_ARGUMENT) for j >= subset_count(). */
   Range subset(uint32_t j) const {
     Range r;
     detail::check(fpo_set_subset(set_, j, &r.first, &r.count), "fpo::PointSet::subset");
@@ -103,12 +106,14 @@ class PointSet {
   fpo_set* set_ = nullptr;
 };
 
-/* A lookup (see fpo_query): Query(1024).subsets(4).seed(2). */
+/* A lookup (see fpo_query): Query(1024).subset_count(4).seed_index(2). */
 class Query {
  public:
   explicit Query(uint32_t n) noexcept { fpo_query_init(&q_, n); }
-  Query& subsets(uint32_t k) noexcept { return q_.k = k, *this; }
-  Query& seed(uint32_t seed_index) noexcept { return q_.seed_index = seed_index, *this; }
+  Query& subset_count(uint32_t count) noexcept { return q_.subset_count = count, *this; }
+  Query& seed_index(uint32_t index) noexcept { return q_.seed_index = index, *this; }
+  [[deprecated("use subset_count")]] Query& subsets(uint32_t count) noexcept { return subset_count(count); }
+  [[deprecated("use seed_index")]] Query& seed(uint32_t index) noexcept { return seed_index(index); }
   /* The pointer is kept: the string must outlive the lookup. */
   Query& method(const char* m) noexcept { return q_.method = m, *this; }
   Query& partition_method(const char* m) noexcept { return q_.partition_method = m, *this; }
@@ -127,8 +132,14 @@ class Query {
 struct CatalogEntry {
   std::string method;
   uint32_t n = 0;
-  uint32_t k = 1;
-  uint32_t seeds = 0;
+  union {
+    uint32_t subset_count = 1;
+    [[deprecated("use subset_count")]] uint32_t k;
+  };
+  union {
+    uint32_t seed_count = 0;
+    [[deprecated("use seed_count")]] uint32_t seeds;
+  };
   std::string partition_methods;
 };
 
@@ -189,7 +200,7 @@ class Store {
 
   /* The plain set of n points at seed_index (see fpo_store_find). */
   PointSet find(uint32_t n, uint32_t seed_index = 0, const char* method = nullptr) const {
-    return lookup(Query(n).seed(seed_index).method(method));
+    return lookup(Query(n).seed_index(seed_index).method(method));
   }
 
   /* The number of distinct seeds stored for n (and method). */
@@ -216,7 +227,7 @@ class Store {
     try {
       for (size_t i = 0; i < fpo_catalog_size(cat); ++i) {
         const fpo_catalog_entry* e = fpo_catalog_entry_at(cat, i);
-        out.push_back({e->method, e->n, e->k, e->seeds, e->partition_methods});
+        out.push_back({e->method, e->n, {e->subset_count}, {e->seed_count}, e->partition_methods});
       }
     } catch (...) {
       fpo_catalog_destroy(cat);
@@ -329,14 +340,16 @@ class Tile {
 };
 
 /* What a Sampler is built for (see fpo_sampler_options):
- * SamplerOptions(16).subsets(4).seed(7). The defaults are those of
+ * SamplerOptions(16).subset_count(4).seed(7). The defaults are those of
  * fpo_sampler_options_init(): n-rooks FPO sets with the stratum-keeping
  * shift in every dimension, an spp the store lacks rounded up. */
 class SamplerOptions {
  public:
   explicit SamplerOptions(uint32_t spp) noexcept { fpo_sampler_options_init(&o_, spp); }
-  SamplerOptions& subsets(uint32_t k) noexcept { return o_.k = k, *this; }
-  SamplerOptions& seeds(uint32_t count) noexcept { return o_.seeds = count, *this; }
+  SamplerOptions& subset_count(uint32_t count) noexcept { return o_.k = count, *this; }
+  SamplerOptions& seed_count(uint32_t count) noexcept { return o_.seeds = count, *this; }
+  [[deprecated("use subset_count")]] SamplerOptions& subsets(uint32_t count) noexcept { return subset_count(count); }
+  [[deprecated("use seed_count")]] SamplerOptions& seeds(uint32_t count) noexcept { return seed_count(count); }
   SamplerOptions& seed(uint32_t seed) noexcept { return o_.seed = seed, *this; }
   /* The pointer is kept: the string must outlive the Sampler's creation. */
   SamplerOptions& method(const char* m) noexcept { return o_.method = m, *this; }
