@@ -63,10 +63,10 @@ class PointSet {
     return IndexView(p, {fpo_set_size(set_)}, set_owner(set_));
   }
   size_t size() const { return fpo_set_size(set_); }
-  uint64_t seed() const { return fpo_set_seed(set_); }
+  uint64_t stored_seed() const { return fpo_set_stored_seed(set_); }
   nb::str method() const { return fpotiles::store_text(fpo_set_method(set_)); }
   int64_t set_id() const { return fpo_set_id(set_); }
-  uint32_t subsets() const { return fpo_set_subset_count(set_); }
+  uint32_t subset_count() const { return fpo_set_subset_count(set_); }
   nb::str partition_method() const { return fpotiles::store_text(fpo_set_partition_method(set_)); }
   nb::str order_method() const { return fpotiles::store_text(fpo_set_order_method(set_)); }
 
@@ -89,7 +89,7 @@ class Store : public fpotiles::StoreHandle {
     fpo_query query;
     fpo_query_init(&query, a.n);
     query.seed_index = a.seed_index;
-    query.k = a.k;
+    query.subset_count = a.k;
     query.method = a.method ? a.method->c_str() : nullptr;
     query.partition_method = a.partition_method ? a.partition_method->c_str() : nullptr;
     query.missing_n = a.nearest_above ? FPO_MISSING_N_NEAREST_ABOVE : FPO_MISSING_N_FAIL;
@@ -140,7 +140,7 @@ class Store : public fpotiles::StoreHandle {
     nb::list rows;
     for (size_t i = 0; i < fpo_catalog_size(catalog.get()); ++i) {
       const fpo_catalog_entry* e = fpo_catalog_entry_at(catalog.get(), i);
-      rows.append(nb::make_tuple(fpotiles::store_text(e->method), e->n, e->k, e->seeds,
+      rows.append(nb::make_tuple(fpotiles::store_text(e->method), e->n, e->subset_count, e->seed_count,
                                  fpotiles::store_text(e->partition_methods)));
     }
     return rows;
@@ -201,14 +201,30 @@ std::optional<std::string> c_default_store_path() {
   return std::nullopt;
 }
 
+// A renamed attribute's old name: its value, with a DeprecationWarning
+// naming the new one (an error if warnings are errors).
+template <typename T>
+T renamed(const char* message, T value) {
+  if (PyErr_WarnEx(PyExc_DeprecationWarning, message, 1) != 0) throw nb::python_error();
+  return value;
+}
+
 void bind_store(nb::module_& m) {
   nb::class_<PointSet>(m, "PointSet")
       .def_prop_ro("points", &PointSet::points, nb::rv_policy::automatic)
       .def_prop_ro("permutation", &PointSet::permutation, nb::rv_policy::automatic)
-      .def_prop_ro("seed", &PointSet::seed)
+      .def_prop_ro("stored_seed", &PointSet::stored_seed)
       .def_prop_ro("method", &PointSet::method)
       .def_prop_ro("set_id", &PointSet::set_id)
-      .def_prop_ro("subsets", &PointSet::subsets)
+      .def_prop_ro("subset_count", &PointSet::subset_count)
+      .def_prop_ro("seed",
+                   [](const PointSet& p) {
+                     return renamed("PointSet.seed is deprecated, use PointSet.stored_seed", p.stored_seed());
+                   })
+      .def_prop_ro("subsets",
+                   [](const PointSet& p) {
+                     return renamed("PointSet.subsets is deprecated, use PointSet.subset_count", p.subset_count());
+                   })
       .def_prop_ro("partition_method", &PointSet::partition_method)
       .def_prop_ro("order_method", &PointSet::order_method)
       .def("__len__", &PointSet::size);

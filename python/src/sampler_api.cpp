@@ -75,8 +75,8 @@ nb::dict sampler_defaults() {
   fpo_sampler_options options;
   fpo_sampler_options_init(&options, 1);
   nb::dict d;
-  d["k"] = options.k;
-  d["seeds"] = options.seeds;
+  d["subset_count"] = options.k;
+  d["seed_count"] = options.seeds;
   d["seed"] = options.seed;
   d["method"] = options.method ? nb::cast(std::string(options.method)) : nb::none();
   d["missing"] = name_of(kMissingSpp, options.missing_spp);
@@ -121,7 +121,7 @@ class CSampler {
     nb::dict d;
     d["spp"] = i.spp;
     d["n"] = i.n;
-    d["k"] = i.k;
+    d["subset_count"] = i.k;
     d["sets"] = i.sets;
     d["seed"] = i.seed;
     d["flags"] = i.flags;

@@ -43,20 +43,20 @@ def check(problems, what, call, verify=None):
     return value
 
 def entry_calls(problems, store, e):
-    name = f"{e.method} n={e.n} k={e.k}"
+    name = f"{e.method} n={e.n} k={e.subset_count}"
     check(problems, f"count {name}", lambda: store.count(e.n, e.method), lambda c: isinstance(c, int))
     check(problems, f"nearest {name}", lambda: store.nearest(e.n, e.method),
           lambda t: len(t) == 2 and all(isinstance(v, int) for v in t))
     parts = list(e.partition_methods) or [None]
-    for i in range(min(e.seeds, 2)):
+    for i in range(min(e.seed_count, 2)):
         for part in parts:
             check(problems, f"find {name} seed {i} {part}",
-                  lambda: store.find(e.n, i, e.k, e.method, partition_method=part),
+                  lambda: store.find(e.n, i, e.subset_count, e.method, partition_method=part),
                   lambda p: p.shape == (e.n, 2) and in_unit(p))
-        if e.k == 1:
+        if e.subset_count == 1:
             check(problems, f"nested {name} seed {i}", lambda: store.find(e.n, i, method=e.method, nested=True),
                   lambda p: p.shape == (e.n, 2) and in_unit(p))
-    if e.k == 1 and e.n <= 4096:
+    if e.subset_count == 1 and e.n <= 4096:
         s = check(problems, f"sampler {name}",
                   lambda: store.sampler(e.n, method=e.method, strata="none", missing="prefix"),
                   lambda s: s.n >= e.n)

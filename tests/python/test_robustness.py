@@ -42,7 +42,7 @@ def test_a_method_name_that_is_not_utf8_is_corrupt(store_path, tmp_path):
         assert e.value.code == CORRUPT and "UTF-8" in e.value.message
         assert store.count(16) == 2  # the rest of the store still answers
         # a set of that method, looked up by another route
-        for call in (lambda: store.lookup(64, method=None).method, lambda: store.find(64, k=4)):
+        for call in (lambda: store.lookup(64, method=None).method, lambda: store.find(64, subset_count=4)):
             call()
 
 
@@ -69,7 +69,7 @@ def test_close_while_other_threads_look_up(store_path):
                 try:
                     while True:
                         store.find(256, 1)
-                        store.lookup(64, 0, k=4)
+                        store.lookup(64, 0, subset_count=4)
                         store.sampler(16, strata="none", missing="prefix")
                 except fpotiles.InvalidHandleError:
                     pass
@@ -132,7 +132,7 @@ def test_numpy_sampler_refuses_bad_spp_and_seed(store_path, spp, seed, error):
             store.sampler(spp, seed=seed, strata="none", missing="prefix")
 
 
-@pytest.mark.parametrize("bad", [dict(k=1.5), dict(k=True), dict(seeds=-1), dict(method=3), dict(method="fpo\0x"),
+@pytest.mark.parametrize("bad", [dict(subset_count=1.5), dict(subset_count=True), dict(seed_count=-1), dict(method=3), dict(method="fpo\0x"),
                                  dict(strata="rows"), dict(missing="nearest"), dict(missing=1)])
 def test_sampler_options_are_checked(store_path, bad):
     with fpotiles.Store(store_path) as store:

@@ -29,7 +29,7 @@ def random_lanes(rng, spp: int, n: int = 4000):
 @pytest.mark.parametrize("spp,k,seed", [(16, 1, 0), (64, 1, 3), (24, 1, 7), (5, 1, 1), (16, 4, 9), (1, 1, 2)])
 def test_equals_library_sampler_bit_for_bit(store_path, spp, k, seed):
     with fpotiles.Store(store_path) as store:
-        sampler = store.sampler(spp, seed=seed, k=k, **PLAIN)
+        sampler = store.sampler(spp, seed=seed, subset_count=k, **PLAIN)
         c = c_sampler(store, spp, k, seed)
     assert sampler.info == c.info() and sampler.info["spp"] == spp
     px, py, j, d = random_lanes(np.random.default_rng(spp * 31 + k), spp)
@@ -112,7 +112,7 @@ def test_errors(store_path, tmp_path):
         with pytest.raises(fpotiles.InvalidArgumentError):
             store.sampler(0, **PLAIN)
         with pytest.raises(fpotiles.PartitionNotFoundError):
-            store.sampler(8, k=8, **PLAIN)
+            store.sampler(8, subset_count=8, **PLAIN)
         table = store.sample_table([16, 64], **PLAIN)
     assert not table.flags.writeable
     with pytest.raises(fpotiles.InvalidArgumentError, match="no entry for spp = 32"):

@@ -38,7 +38,7 @@ def test_find_equals_fpo_export(store_path, fpo_exe):
     """`fpo export` prints 17 significant digits: lossless, so equal as floats."""
     with fpotiles.Store(store_path) as store:
         points = store.find(64, 1)
-        seed = store.lookup(64, 1).seed
+        seed = store.lookup(64, 1).stored_seed
     text = run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", seed)
     exported = np.array([[float(v) for v in line.split()] for line in text.splitlines()])
     assert np.array_equal(points, exported)
@@ -59,10 +59,10 @@ def test_arrays_are_read_only_views_without_copy(store_path):
 def test_lookup_metadata_and_subsets(store_path, dump_exe):
     with fpotiles.Store(store_path) as store:
         plain = store.lookup(64, 0)
-        split = store.lookup(64, 0, k=4)
-    assert plain.subsets == 1 and plain.permutation is None and plain.partition_method == ""
-    assert split.subsets == 4 and split.method == plain.method == "fpo-global"
-    assert split.seed == plain.seed and split.set_id == plain.set_id and len(split) == 64
+        split = store.lookup(64, 0, subset_count=4)
+    assert plain.subset_count == 1 and plain.permutation is None and plain.partition_method == ""
+    assert split.subset_count == 4 and split.method == plain.method == "fpo-global"
+    assert split.stored_seed == plain.stored_seed and split.set_id == plain.set_id and len(split) == 64
     perm = split.permutation
     assert perm.dtype == np.uint32 and sorted(perm.tolist()) == list(range(64))
     assert np.array_equal(split.points, plain.points[perm])
@@ -71,9 +71,9 @@ def test_lookup_metadata_and_subsets(store_path, dump_exe):
 def test_catalog_count_nearest(store_path):
     with fpotiles.Store(store_path) as store:
         catalog = store.catalog()
-        assert ("fpo-global", 64, 4, 2) in [(e.method, e.n, e.k, e.seeds) for e in catalog]
+        assert ("fpo-global", 64, 4, 2) in [(e.method, e.n, e.subset_count, e.seed_count) for e in catalog]
         assert ("random", 64, 1, 1, ()) in catalog
-        split = [e for e in catalog if e.k == 4][0]
+        split = [e for e in catalog if e.subset_count == 4][0]
         assert split.partition_methods and all(m in ("greedy", "refined") for m in split.partition_methods)
         assert store.count(64) == 2 and store.count(64, "random") == 1 and store.count(100) == 0
         assert store.nearest(100) == (64, 256)
@@ -98,7 +98,7 @@ def test_lookup_errors_carry_code_and_message(store_path):
             store.find(64, seed_index=2)
         assert seed.value.code == 1
         with pytest.raises(fpotiles.PartitionNotFoundError) as part:
-            store.find(64, k=8)
+            store.find(64, subset_count=8)
         assert part.value.code == 10 and "k = 4" in part.value.message
         with pytest.raises(fpotiles.Error) as bad_n:
             store.find(1)
@@ -203,14 +203,14 @@ def test_help_is_readable():
 def test_fpo_export_npy_is_the_set(store_path, fpo_exe, tmp_path):
     with fpotiles.Store(store_path) as store:
         plain = store.lookup(64, 1)
-        split = store.find(64, 1, k=4)
+        split = store.find(64, 1, subset_count=4)
     out = tmp_path / "set.npy"
-    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", plain.seed, "--format", "npy", "--out", out)
+    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", plain.stored_seed, "--format", "npy", "--out", out)
     loaded = np.load(out)
     assert loaded.dtype == np.float64 and loaded.shape == (64, 2)
     assert loaded.tobytes() == np.asarray(plain.points).tobytes()
 
-    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", plain.seed, "--partitions", 4,
+    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", plain.stored_seed, "--partitions", 4,
         "--subset", 3, "--format", "npy", "--out", out)
     assert np.load(out).tobytes() == split[48:64].tobytes()
 
@@ -231,7 +231,7 @@ def test_nested_orders(nested_store_path, fpo_exe):
         plain = store.lookup(64, 1)
         nested = store.lookup(64, 1, nested=True)
         assert nested.order_method == "greedy" and plain.order_method == ""
-        assert nested.seed == plain.seed and nested.set_id == plain.set_id
+        assert nested.stored_seed == plain.stored_seed and nested.set_id == plain.set_id
         points = store.find(64, 1, nested=True, order_method="greedy")
         assert points.tobytes() == np.asarray(nested.points).tobytes()
         # the same points, reordered
@@ -245,8 +245,8 @@ def test_nested_orders(nested_store_path, fpo_exe):
         with pytest.raises(fpotiles.OrderNotFoundError):
             store.find(64, nested=True, order_method="halving")
         with pytest.raises(fpotiles.InvalidArgumentError):
-            store.find(64, k=4, nested=True)
-    text = run(fpo_exe, "export", "--store", nested_store_path, "--n", 64, "--seed", plain.seed, "--progressive")
+            store.find(64, subset_count=4, nested=True)
+    text = run(fpo_exe, "export", "--store", nested_store_path, "--n", 64, "--seed", plain.stored_seed, "--progressive")
     exported = np.array([[float(v) for v in line.split()] for line in text.splitlines()])
     assert np.array_equal(points, exported)
 
@@ -290,6 +290,44 @@ def test_sampler_defaults_are_the_runtimes():
         default = store.sampler(16)
         c = fpotiles._core.CSampler(store._store, 16)
         assert default.info == c.info() and default.spp == c.info()["spp"]
-        explicit = store.sampler(16, seed=d["seed"], k=d["k"], seeds=d["seeds"], method=d["method"],
-                                 missing=d["missing"], strata=d["strata"])
+        explicit = store.sampler(16, seed=d["seed"], subset_count=d["subset_count"], seed_count=d["seed_count"],
+                                 method=d["method"], missing=d["missing"], strata=d["strata"])
         assert np.array_equal(explicit.table, default.table)
+
+
+def test_renamed_names_keep_their_old_names_with_a_warning(store_path):
+    # One meaning per word: subset_count (was k / subsets), stored_seed (was
+    # seed), seed_count (was seeds). Each old name still works for one
+    # release and warns, naming the new one.
+    with fpotiles.Store(store_path) as store:
+        new = store.lookup(64, 1, subset_count=4)
+        with pytest.warns(DeprecationWarning, match="use subset_count"):
+            old = store.lookup(64, 1, k=4)
+        assert old.set_id == new.set_id and old.subset_count == 4
+        with pytest.warns(DeprecationWarning, match="use subset_count"):
+            assert np.array_equal(store.find(64, 1, k=4), store.find(64, 1, subset_count=4))
+        with pytest.raises(fpotiles.InvalidArgumentError):
+            store.find(64, 1, subset_count=4, k=4)
+        with pytest.warns(DeprecationWarning, match="use PointSet.stored_seed"):
+            assert new.seed == new.stored_seed
+        with pytest.warns(DeprecationWarning, match="use PointSet.subset_count"):
+            assert new.subsets == new.subset_count == 4
+        entry = [e for e in store.catalog() if e.subset_count == 4][0]
+        with pytest.warns(DeprecationWarning, match="use CatalogEntry.subset_count"):
+            assert entry.k == entry.subset_count
+        with pytest.warns(DeprecationWarning, match="use CatalogEntry.seed_count"):
+            assert entry.seeds == entry.seed_count == 2
+        table = store.sample_table(16, subset_count=4, seed_count=1, strata="none", missing="prefix")
+        with pytest.warns(DeprecationWarning, match="use seed_count"):
+            with pytest.warns(DeprecationWarning, match="use subset_count"):
+                old_table = store.sample_table(16, k=4, seeds=1, strata="none", missing="prefix")
+        assert np.array_equal(table, old_table)
+        sampler = store.sampler(16, subset_count=4, strata="none", missing="prefix")
+        with pytest.warns(DeprecationWarning, match="use subset_count"):
+            old_sampler = store.sampler(16, k=4, strata="none", missing="prefix")
+        assert np.array_equal(sampler.table, old_sampler.table)
+        assert sampler.info["subset_count"] == 4
+        with pytest.warns(DeprecationWarning, match="'subset_count'"):
+            assert sampler.info["k"] == 4
+    with pytest.warns(DeprecationWarning, match="'seed_count'"):
+        assert fpotiles.SAMPLER_DEFAULTS["seeds"] == fpotiles.SAMPLER_DEFAULTS["seed_count"]

@@ -71,7 +71,7 @@ def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
         with pytest.raises(fpotiles.InvalidArgumentError):
             store.sampler(16, strata="rows")
         with pytest.raises(fpotiles.InvalidArgumentError, match="k >= 2"):
-            store.sampler(16, strata="all", k=2, missing="prefix")
+            store.sampler(16, strata="all", subset_count=2, missing="prefix")
     broken = table.copy()
     broken[0] = 1  # a version-1 reader would serve the toroidal shift
     with pytest.raises(fpotiles.InvalidArgumentError, match="rule 2"):

@@ -27,7 +27,7 @@ from . import _args, _core
 from ._errors import (BufferTooSmallError, BusyError, CannotOpenError, CorruptError, Error, InternalError,
                       InvalidArgumentError, InvalidHandleError, NotAStoreError, NotFoundError,
                       OrderNotFoundError, OutOfMemoryError, PartitionNotFoundError, UnsupportedVersionError)
-from .sampler import SAMPLER_DEFAULTS, Sampler, check_table, read_table
+from .sampler import SAMPLER_DEFAULTS, Sampler, _RenamedKeys, check_table, read_table
 
 __all__ = [
     "Store", "PointSet", "CatalogEntry", "Quality", "measure", "d_max", "version", "default_store_path",
@@ -49,18 +49,30 @@ def version() -> str:
 
 
 class CatalogEntry(NamedTuple):
-    """One (method, n, k) group of a store, as ``fpo_store_catalog()`` lists it."""
+    """One (method, n, subset count) group of a store, as ``fpo_store_catalog()`` lists it."""
 
     method: str
     """The sets' method, e.g. ``"fpo-global"``."""
     n: int
     """Points per set."""
-    k: int
-    """Subsets: 1 for the plain sets."""
-    seeds: int
-    """Distinct seeds stored (with such a partition when k >= 2)."""
+    subset_count: int
+    """Subsets k: 1 for the plain sets."""
+    seed_count: int
+    """Distinct seeds stored (with such a partition when subset_count >= 2)."""
     partition_methods: Tuple[str, ...]
-    """k >= 2: the partition methods present, sorted; () for k = 1."""
+    """subset_count >= 2: the partition methods present, sorted; () for 1."""
+
+    @property
+    def k(self) -> int:
+        """Deprecated: :attr:`subset_count`."""
+        _args.warn_renamed("CatalogEntry.k", "CatalogEntry.subset_count")
+        return self.subset_count
+
+    @property
+    def seeds(self) -> int:
+        """Deprecated: :attr:`seed_count`."""
+        _args.warn_renamed("CatalogEntry.seeds", "CatalogEntry.seed_count")
+        return self.seed_count
 
 
 class Quality(NamedTuple):
@@ -82,12 +94,14 @@ PointSet = _core.PointSet
 PointSet.__doc__ = """A looked-up set with its metadata (from :meth:`Store.lookup`).
 
 Attributes (read-only):
-    points: (n, 2) float64 read-only view, in subset order when subsets > 1.
-    permutation: for subsets > 1, uint32 (n,) view: position i holds the stored
-        index of the point at position i; None for a plain set.
-    seed, method, set_id: the stored set's seed, method and set_id.
-    subsets: k (1 for a plain set); partition_method: "" for k = 1.
+    points: (n, 2) float64 read-only view, in subset order when subset_count > 1.
+    permutation: for subset_count > 1, uint32 (n,) view: position i holds the
+        stored index of the point at position i; None for a plain set.
+    stored_seed, method, set_id: the stored set's seed (the value its generator
+        ran with, not a seed index), method and set_id.
+    subset_count: k (1 for a plain set); partition_method: "" for k = 1.
     len(set): n.
+    seed, subsets: deprecated old names of stored_seed and subset_count.
 """
 
 
@@ -146,15 +160,18 @@ class Store:
         """The path the store was opened from."""
         return self._path
 
-    def _query(self, n: int, seed_index: int, k: int, method: Optional[str], partition_method: Optional[str],
-               nearest_above: bool, nested: bool, order_method: Optional[str]) -> tuple:
-        return (_args.uint32("n", n), _args.uint32("seed_index", seed_index), _args.uint32("k", k),
+    def _query(self, n: int, seed_index: int, subset_count: int, method: Optional[str],
+               partition_method: Optional[str], nearest_above: bool, nested: bool, order_method: Optional[str],
+               k: Optional[int]) -> tuple:
+        subset_count = _args.renamed("k", "subset_count", k, subset_count, 1)
+        return (_args.uint32("n", n), _args.uint32("seed_index", seed_index),
+                _args.uint32("subset_count", subset_count),
                 _args.text("method", method), _args.text("partition_method", partition_method),
                 bool(nearest_above), bool(nested), _args.text("order_method", order_method))
 
-    def find(self, n: int, seed_index: int = 0, k: int = 1, method: Optional[str] = None, *,
+    def find(self, n: int, seed_index: int = 0, subset_count: int = 1, method: Optional[str] = None, *,
              partition_method: Optional[str] = None, nearest_above: bool = False, nested: bool = False,
-             order_method: Optional[str] = None) -> npt.NDArray[np.float64]:
+             order_method: Optional[str] = None, k: Optional[int] = None) -> npt.NDArray[np.float64]:
         """The set of ``n`` points at ``seed_index`` as an (n, 2) float64 array.
 
         The array is a read-only view of the runtime's decoded set (no copy);
@@ -163,8 +180,8 @@ class Store:
         Args:
             n: points.
             seed_index: the i-th stored seed of that n, ascending, from 0.
-            k: subsets; with k >= 2 the points come in subset order, subset j
-                being rows [j*n/k, (j+1)*n/k).
+            subset_count: subsets k; with k >= 2 the points come in subset
+                order, subset j being rows [j*n/k, (j+1)*n/k).
             method: e.g. ``"fpo-global"``; None means any FPO method (the best
                 set per seed by average mindist).
             partition_method: ``"greedy"`` or ``"refined"``; None: the best present.
@@ -175,6 +192,7 @@ class Store:
                 well-spaced set; only sets with such an order count (k = 1).
             order_method: with nested, ``"greedy"``, ``"halving"`` or
                 ``"progressive"``; None: the best present.
+            k: deprecated old name of subset_count (a DeprecationWarning).
 
         Raises:
             NotFoundError: no set of n points (the message names the nearest
@@ -184,23 +202,24 @@ class Store:
                 nearest_above) has a nested order.
             CorruptError: the set's stored data break the format.
         """
-        return self._store.find(*self._query(n, seed_index, k, method, partition_method, nearest_above, nested,
-                                             order_method))
+        return self._store.find(*self._query(n, seed_index, subset_count, method, partition_method, nearest_above,
+                                             nested, order_method, k))
 
-    def lookup(self, n: int, seed_index: int = 0, k: int = 1, method: Optional[str] = None, *,
+    def lookup(self, n: int, seed_index: int = 0, subset_count: int = 1, method: Optional[str] = None, *,
                partition_method: Optional[str] = None, nearest_above: bool = False, nested: bool = False,
-               order_method: Optional[str] = None) -> PointSet:
+               order_method: Optional[str] = None, k: Optional[int] = None) -> PointSet:
         """Like :meth:`find`, but returns a :class:`PointSet` with the set's
-        metadata (seed, method, set_id, subsets, permutation, order_method)
-        beside its points."""
-        return self._store.lookup(*self._query(n, seed_index, k, method, partition_method, nearest_above, nested,
-                                               order_method))
+        metadata (stored_seed, method, set_id, subset_count, permutation,
+        order_method) beside its points."""
+        return self._store.lookup(*self._query(n, seed_index, subset_count, method, partition_method, nearest_above,
+                                               nested, order_method, k))
 
     def catalog(self) -> List[CatalogEntry]:
-        """What the store holds: one entry per (method, n, k), ordered by
-        method, n and k, every method included (baselines too)."""
-        return [CatalogEntry(method, n, k, seeds, tuple(p for p in parts.split(",") if p))
-                for method, n, k, seeds, parts in self._store.catalog()]
+        """What the store holds: one entry per (method, n, subset count),
+        ordered by method, n and subset count, every method included
+        (baselines too)."""
+        return [CatalogEntry(method, n, subset_count, seed_count, tuple(p for p in parts.split(",") if p))
+                for method, n, subset_count, seed_count, parts in self._store.catalog()]
 
     def count(self, n: int, method: Optional[str] = None) -> int:
         """The number of distinct seeds stored for n (and method; None = any
@@ -213,9 +232,10 @@ class Store:
         where there is none, as (below, above)."""
         return self._store.nearest(_args.uint32("n", n), _args.text("method", method))
 
-    def sample_table(self, spp: Union[int, Sequence[int]], *, k: Optional[int] = None,
-                     seeds: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
-                     strata: Optional[str] = None) -> npt.NDArray[np.float32]:
+    def sample_table(self, spp: Union[int, Sequence[int]], *, subset_count: Optional[int] = None,
+                     seed_count: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
+                     strata: Optional[str] = None, k: Optional[int] = None,
+                     seeds: Optional[int] = None) -> npt.NDArray[np.float32]:
         """A sampler table (the float32 layout of ``fpo/sample.h``) serving
         every spp given, from ``fpo_store_sample_table()``: the bytes of
         ``fpo export --format table``. Read-only.
@@ -225,9 +245,9 @@ class Store:
 
         Args:
             spp: one spp or a sequence of them (ints, 1 .. 65536 each).
-            k: 1: whole stored sets of n = spp points; >= 2: the k subsets of
-                stored sets of n = spp * k split into k.
-            seeds: use at most this many stored seeds (0: all).
+            subset_count: 1: whole stored sets of n = spp points; k >= 2: the
+                k subsets of stored sets of n = spp * k split into k.
+            seed_count: use at most this many stored seeds (0: all).
             method: set method; None: the default for the strata setting
                 (``"fpo-nrooks"`` with strata, plain FPO without).
             missing: what a spp the store lacks gets: ``"round-up"``: the
@@ -240,14 +260,18 @@ class Store:
                 (0xffffffff) or on every 2D dimension, so that a pixel's
                 samples of such a dimension are exactly n-rooks (fpo.h,
                 "Strata"). A prefix of a larger n-rooks set is not n-rooks.
+            k, seeds: deprecated old names of subset_count and seed_count (a
+                DeprecationWarning).
         """
         table = _core.store_sample_table(self._store, _args.uint32_list("spp", spp, 1), **_options(
-            k=k, seeds=seeds, method=method, missing=missing, strata=strata))
+            subset_count=_args.renamed("k", "subset_count", k, subset_count),
+            seed_count=_args.renamed("seeds", "seed_count", seeds, seed_count), method=method, missing=missing,
+            strata=strata))
         return check_table(table)
 
-    def sampler(self, spp: int, *, seed: Optional[int] = None, k: Optional[int] = None,
-                seeds: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
-                strata: Optional[str] = None) -> "Sampler":
+    def sampler(self, spp: int, *, seed: Optional[int] = None, subset_count: Optional[int] = None,
+                seed_count: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
+                strata: Optional[str] = None, k: Optional[int] = None, seeds: Optional[int] = None) -> "Sampler":
         """The library's sampler (``fpo_sampler_create()``) for ``spp`` as a
         vectorized :class:`Sampler` over its table: the same samples as the
         C call ``fpo_sampler_sample_2d()``, for numpy arrays of pixels.
@@ -256,8 +280,10 @@ class Store:
         ``missing="round-up"`` the stored n that served a missing spp
         (``sampler.info["requested_spp"]`` keeps the spp asked for)."""
         c = _core.CSampler(self._store, _args.uint32("spp", spp, 1), seed=_args.optional_uint32("seed", seed),
-                           **_options(k=k, seeds=seeds, method=method, missing=missing, strata=strata))
-        info = c.info()
+                           **_options(subset_count=_args.renamed("k", "subset_count", k, subset_count),
+                                      seed_count=_args.renamed("seeds", "seed_count", seeds, seed_count),
+                                      method=method, missing=missing, strata=strata))
+        info = _RenamedKeys(c.info())
         return Sampler._trusted(c.table(), info["spp"], info["seed"], info)
 
     def schema_version(self) -> int:
@@ -309,9 +335,10 @@ def d_max(n: int) -> float:
     return _core.d_max(_args.uint32("n", n))
 
 
-def _options(*, k: object, seeds: object, method: object, missing: object, strata: object) -> dict:
+def _options(*, subset_count: object, seed_count: object, method: object, missing: object, strata: object) -> dict:
     """The sampler options as _core takes them, checked; None keeps the default."""
-    return dict(k=_args.optional_uint32("k", k), seeds=_args.optional_uint32("seeds", seeds),
+    return dict(k=_args.optional_uint32("subset_count", subset_count),
+                seeds=_args.optional_uint32("seed_count", seed_count),
                 method=_args.text("method", method),
                 missing=_args.choice("missing", missing, SAMPLER_DEFAULTS["missing_names"]),
                 strata=_args.choice("strata", strata, SAMPLER_DEFAULTS["strata_names"]))

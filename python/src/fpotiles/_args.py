@@ -4,6 +4,7 @@ would silently truncate, raises here with a one-line message."""
 from __future__ import annotations
 
 import os
+import warnings
 from typing import List, Optional, Sequence, Union
 
 import numpy as np
@@ -85,3 +86,20 @@ def choice(name: str, value: object, names: Sequence[str]) -> Optional[str]:
     if not isinstance(value, str) or value not in names:
         raise InvalidArgumentError(2, f"{name} must be one of {', '.join(repr(n) for n in names)}, not {value!r}")
     return value
+
+
+def renamed(old: str, new: str, old_value: object, new_value: object, unset: object = None) -> object:
+    """The value of a renamed keyword: new_value, or (with a DeprecationWarning
+    naming the new name) old_value when only the old keyword was given. Both
+    given: InvalidArgumentError. unset is the new keyword's default."""
+    if old_value is None:
+        return new_value
+    if new_value is not unset and new_value != unset:
+        raise InvalidArgumentError(2, f"give {new} or its deprecated old name {old}, not both")
+    warn_renamed(old, new, stacklevel=4)
+    return old_value
+
+
+def warn_renamed(old: str, new: str, stacklevel: int = 3) -> None:
+    """The one-line DeprecationWarning of a renamed keyword or attribute."""
+    warnings.warn(f"{old} is deprecated, use {new}", DeprecationWarning, stacklevel=stacklevel)

@@ -20,10 +20,26 @@ import numpy.typing as npt
 from . import _args, _core
 from ._errors import InvalidArgumentError
 
-#: The runtime's sampler defaults (``fpo_sampler_options_init()``): k, seeds,
-#: seed, method (None: the default method for the strata setting), missing,
-#: strata; and the names accepted for missing and strata.
-SAMPLER_DEFAULTS: dict = _core.sampler_defaults()
+
+
+class _RenamedKeys(dict):
+    """A dict whose renamed keys still read by their old names ("k",
+    "seeds"), with a DeprecationWarning naming the new one."""
+
+    _OLD = {"k": "subset_count", "seeds": "seed_count"}
+
+    def __getitem__(self, key: object) -> object:
+        if isinstance(key, str) and key in self._OLD and not super().__contains__(key):
+            _args.warn_renamed(f"the key {key!r}", f"{self._OLD[key]!r}")
+            key = self._OLD[key]
+        return super().__getitem__(key)
+
+
+#: The runtime's sampler defaults (``fpo_sampler_options_init()``):
+#: subset_count, seed_count, seed, method (None: the default method for the
+#: strata setting), missing, strata; and the names accepted for missing and
+#: strata. (The old keys "k" and "seeds" still read, deprecated.)
+SAMPLER_DEFAULTS: dict = _RenamedKeys(_core.sampler_defaults())
 
 #: The newest table format version this build reads (``FPO_SAMPLE_TABLE_VERSION``;
 #: it reads 1 and 2, 2 being a table with strata entries).
@@ -141,7 +157,7 @@ class Sampler:
     def _setup(self, table: np.ndarray, spp: int, seed: int, info: Optional[dict]) -> None:
         self.table = table
         #: What the library's sampler reported (Store.sampler), else None:
-        #: spp, n, k, sets, seed, flags.
+        #: spp, n, subset_count, sets, seed, flags.
         self.info = info
         #: The spp served (with missing="round-up" the stored n that served a missing spp).
         self.spp = spp
