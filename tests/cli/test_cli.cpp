@@ -77,7 +77,7 @@ TEST_F(CliStore, StoredStatisticsEqualBruteForceOnExportedPoints) {
   ASSERT_EQ(sets.size(), 4u);
   for (const StoredSet& s : sets) {
     const CliRun run = fpo_cli(
-        "export --store " + store_ + " --n " + std::to_string(s.n) + " --seed " + std::to_string(s.seed), *dir_);
+        "export --store " + store_ + " --n " + std::to_string(s.n) + " --stored-seed " + std::to_string(s.seed), *dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::vector<double> xy = parse_txt(run.out);
     ASSERT_EQ(xy.size(), static_cast<std::size_t>(2 * s.n));
@@ -114,11 +114,11 @@ TEST_F(CliStore, SameSeedGivesByteIdenticalBlobsDifferentSeedsDiffer) {
 }
 
 TEST_F(CliStore, ExportFormatsAndPointFileStats) {
-  const CliRun csv = fpo_cli("export --store " + store_ + " --n 256 --seed 1 --format csv", *dir_);
+  const CliRun csv = fpo_cli("export --store " + store_ + " --n 256 --stored-seed 1 --format csv", *dir_);
   ASSERT_EQ(csv.exit_code, 0);
   EXPECT_EQ(csv.out.rfind("x,y\n", 0), 0u);
   EXPECT_EQ(count_lines(csv.out), "257");
-  const CliRun json = fpo_cli("export --store " + store_ + " --n 256 --seed 1 --format json", *dir_);
+  const CliRun json = fpo_cli("export --store " + store_ + " --n 256 --stored-seed 1 --format json", *dir_);
   ASSERT_EQ(json.exit_code, 0);
   EXPECT_EQ(json.out.rfind("{\"set_id\":", 0), 0u);
   EXPECT_NE(json.out.find("\"method\":\"fpo-global\",\"n\":256,\"seed\":1,\"points\":[["), std::string::npos);
@@ -173,9 +173,9 @@ TEST_F(CliStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) {
                                 "generate" + s + " --n 256 --order zigzag",
                                 "generate" + s,
                                 "generate --n 64",
-                                "export" + s + " --n 1 --seed 0",
-                                "export" + s + " --n 300 --seed 0",
-                                "export" + s + " --n 256 --seed 0 --format xml",
+                                "export" + s + " --n 1 --stored-seed 0",
+                                "export" + s + " --n 300 --stored-seed 0",
+                                "export" + s + " --n 256 --stored-seed 0 --format xml",
                                 "stats",
                                 "stats" + s + " --points x",
                                 "frobnicate"}) {
@@ -233,7 +233,7 @@ TEST(Cli, UnusableStoresAreRefusedUntouched) {
 
   for (const std::string& path : {text, future, dir.file("missing.sqlite")}) {
     for (const std::string& args :
-         std::vector<std::string>{"export --store " + path + " --n 16 --seed 0", "stats --store " + path}) {
+         std::vector<std::string>{"export --store " + path + " --n 16 --stored-seed 0", "stats --store " + path}) {
       const CliRun run = fpo_cli(args, dir);
       EXPECT_EQ(run.exit_code, 2) << args;
       EXPECT_EQ(count_lines(run.err), "1") << run.err;

@@ -106,12 +106,12 @@ TEST(CliErrors, EmptyAndMemoryStorePathsAreRefusedByEveryCommand) {
   for (const std::string& store : {std::string("''"), std::string(":memory:")}) {
     for (const std::string& args :
          {"generate --store " + store + " --n 16 --method random --quiet", "merge --into " + store + " " + shard,
-          "export --store " + store + " --n 16 --seed 0", "export --store " + store + " --format c-header --spp 16",
-          "stats --store " + store, "partition --store " + store + " --n 16 --k 2",
-          "order --store " + store + " --n 16", "prefixes --store " + store,
-          "spectrum --store " + store + " --method random --n 16 --out s.exr", "stratification --store " + store,
-          "zoneplate --store " + store + " --method random --spp 16 --out z.exr", "upgrade --store " + store,
-          "render-bench --store " + store + " --samplers random --quiet"}) {
+          "export --store " + store + " --n 16 --stored-seed 0",
+          "export --store " + store + " --format c-header --spp 16", "stats --store " + store,
+          "partition --store " + store + " --n 16 --k 2", "order --store " + store + " --n 16",
+          "prefixes --store " + store, "spectrum --store " + store + " --method random --n 16 --out s.exr",
+          "stratification --store " + store, "zoneplate --store " + store + " --method random --spp 16 --out z.exr",
+          "upgrade --store " + store, "render-bench --store " + store + " --samplers random --quiet"}) {
       const CliRun run = run_in(cwd.file(""), args, dir);
       EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
       EXPECT_EQ(lines(run.err), 1) << args << ": " << run.err;
@@ -133,7 +133,7 @@ TEST(CliErrors, EveryFailedWriteExitsOneAndLeavesNoFile) {
   TempDir dir, out;
   const std::string store = dir.file("s.fpo");
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 1024 --method random --quiet", dir).exit_code, 0);
-  const std::string set = "export --store " + store + " --n 1024 --seed 0 --method random";
+  const std::string set = "export --store " + store + " --n 1024 --stored-seed 0 --method random";
   const std::string table = "export --store " + store + " --spp 1024 --method random";
   const std::vector<std::string> writes = {
       set + " --format npy --out " + out.file("p.npy"),
@@ -179,11 +179,11 @@ TEST(CliErrors, ExitCodesFollowOneRule) {
             dir.file("t.bin"),
         "export --store " + store + " --format c-header --spp 16 --method nothing",
         "export --store " + store +
-            " --format table --spp 16 --method random --partitions 2 --fail-missing "
+            " --format table --spp 16 --method random --subsets 2 --fail-missing "
             "--out " +
             dir.file("t.bin"),
-        "export --store " + store + " --n 32 --seed 0 --method random",
-        "export --store " + store + " --n 16 --seed 0 --method random --partitions 2",
+        "export --store " + store + " --n 32 --stored-seed 0 --method random",
+        "export --store " + store + " --n 16 --stored-seed 0 --method random --subsets 2",
         "partition --store " + store + " --n 32 --k 2", "order --store " + store + " --n 32",
         "export --store " + dir.file("missing.fpo") + " --format table --spp 16 --out " + dir.file("t.bin")}) {
     const CliRun run = run_fpo(args, dir);
@@ -202,7 +202,7 @@ TEST(CliErrors, ExitCodesFollowOneRule) {
   bytes[static_cast<std::size_t>((root - 1) * page + 4)] = static_cast<char>(0xff);
   write_file(damaged, bytes);
   for (const std::string& args : {"stats --store " + damaged, "stats --store " + damaged + " --sets",
-                                  "export --store " + damaged + " --n 16 --seed 0 --method random"}) {
+                                  "export --store " + damaged + " --n 16 --stored-seed 0 --method random"}) {
     const CliRun run = run_fpo(args, dir);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
     EXPECT_EQ(lines(run.err), 1) << args << ": " << run.err;
@@ -222,7 +222,7 @@ TEST(CliErrors, EveryCommandRefusesBadOptionsAndMissingStoresWithExitTwo) {
       "order --store " + none + " --n 16",
       "prefixes --store " + none,
       "merge --into " + dir.file("target.fpo") + " " + none,
-      "export --store " + none + " --n 16 --seed 0",
+      "export --store " + none + " --n 16 --stored-seed 0",
       "export --store " + none + " --format c-header --spp 16",
       "stats --store " + none,
       "spectrum --store " + none + " --method fpo --n 16 --out " + dir.file("s.exr"),

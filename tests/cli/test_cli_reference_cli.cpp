@@ -182,13 +182,59 @@ TEST(CliReference, TopLevelHelpNamesEveryExportFormat) {
   for (const char* format : {"txt", "csv", "json", "npy", "table", "c-header"}) {
     EXPECT_NE(export_line.find(format), std::string::npos) << format << " missing from: " << export_line;
     const bool table = format == std::string("table") || format == std::string("c-header");
-    const fpo_test::CliRun run = run_fpo(std::string("export --store /nonexistent --format ") + format +
-                                             (table ? " --spp 16" : " --n 16 --seed 0") + " --out " + dir.file("x"),
-                                         dir);
+    const fpo_test::CliRun run =
+        run_fpo(std::string("export --store /nonexistent --format ") + format +
+                    (table ? " --spp 16" : " --n 16 --stored-seed 0") + " --out " + dir.file("x"),
+                dir);
     EXPECT_EQ(run.exit_code, 2) << format << ": " << run.err;
     EXPECT_EQ(run.err.find("unknown format"), std::string::npos) << format << ": " << run.err;
   }
   // The exit-code rule is part of the top-level help.
   for (const char* code : {"  0  done", "  1  the work failed", "  2  the request cannot be served"})
     EXPECT_NE(help.find(code), std::string::npos) << code;
+}
+
+// The renamed export options (one word per meaning: --stored-seed is a stored
+// seed value, --subsets a subset count, --seed-count a number of seeds): each
+// old name still works for one release, gives the same output and says so in
+// one line on stderr; --help lists only the new names (the reference test
+// above keeps the page to them).
+TEST(CliReference, RenamedExportOptionsStillWorkWithOneLineNote) {
+  TempDir dir;
+  const std::string store = dir.file("s.fpo");
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16,32 --seeds 0-1 --max-passes 10 --partitions 2 --quiet", dir)
+                .exit_code,
+            0);
+  struct Case {
+    std::string old_args, new_args, old_name, new_name;
+  };
+  const std::string s = "export --store " + store;
+  const std::string table = dir.file("t.bin");
+  const std::vector<Case> cases = {
+      {s + " --n 16 --seed 1", s + " --n 16 --stored-seed 1", "--seed", "--stored-seed"},
+      {s + " --n 16 --stored-seed 1 --partitions 2 --subset 1", s + " --n 16 --stored-seed 1 --subsets 2 --subset 1",
+       "--partitions", "--subsets"},
+      {s + " --n 16 --seed=0", s + " --n 16 --stored-seed=0", "--seed", "--stored-seed"},
+      {s + " --format c-header --spp 16 --seeds 1", s + " --format c-header --spp 16 --seed-count 1", "--seeds",
+       "--seed-count"},
+      {s + " --format c-header --spp 16 --partitions 2", s + " --format c-header --spp 16 --subsets 2", "--partitions",
+       "--subsets"},
+  };
+  for (const Case& c : cases) {
+    const fpo_test::CliRun now = run_fpo(c.new_args, dir);
+    const fpo_test::CliRun old = run_fpo(c.old_args, dir);
+    ASSERT_EQ(now.exit_code, 0) << c.new_args << ": " << now.err;
+    EXPECT_EQ(now.err, "") << c.new_args;
+    EXPECT_EQ(old.exit_code, 0) << c.old_args << ": " << old.err;
+    EXPECT_EQ(old.out, now.out) << c.old_args;
+    EXPECT_EQ(old.err, "fpo export: " + c.old_name + " is deprecated, use " + c.new_name + "\n") << c.old_args;
+  }
+  for (const char* help : {"export --help", "export --format table --help"}) {
+    const std::set<std::string> listed = help_options(run_fpo(help, dir).out);
+    for (const char* old_name : {"seed", "partitions", "seeds"}) EXPECT_EQ(listed.count(old_name), 0u) << help;
+  }
+  // Old and new name together: the option is given twice.
+  const fpo_test::CliRun both = run_fpo(s + " --n 16 --seed 0 --stored-seed 0", dir);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("given twice"), std::string::npos) << both.err;
 }

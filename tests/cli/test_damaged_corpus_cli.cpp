@@ -29,9 +29,9 @@ std::vector<Command> commands(const std::string& store, const std::string& out) 
   return {
       {"stats --store " + store, 0},
       {"stats --store " + store + " --sets", 0},
-      {"export --store " + store + " --n 64 --seed 0", 64},
-      {"export --store " + store + " --n 64 --seed 1 --partitions 4 --subset 1", 16},
-      {"export --store " + store + " --n 256 --seed 0 --progressive", 256},
+      {"export --store " + store + " --n 64 --stored-seed 0", 64},
+      {"export --store " + store + " --n 64 --stored-seed 1 --subsets 4 --subset 1", 16},
+      {"export --store " + store + " --n 256 --stored-seed 0 --progressive", 256},
       {"export --store " + store + " --set-id 9 --format json", 0},
       {"export --store " + store + " --format table --spp 16,64 --out " + out, 0},
   };

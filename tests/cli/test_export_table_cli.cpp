@@ -85,11 +85,12 @@ TEST_F(ExportTableCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
 
 TEST_F(ExportTableCli, CHeaderHoldsTheSameWords) {
   const std::string bin = dir_->file("u.bin"), hdr = dir_->file("u.h");
-  ASSERT_EQ(
-      run_fpo("export --store " + store() + " --format table --spp 4,16,32 --seeds 1 --out " + bin, *dir_).exit_code,
-      0);
+  ASSERT_EQ(run_fpo("export --store " + store() + " --format table --spp 4,16,32 --seed-count 1 --out " + bin, *dir_)
+                .exit_code,
+            0);
   const auto run = run_fpo(
-      "export --store " + store() + " --format c-header --spp 4,16,32 --seeds 1 --name my_table --out " + hdr, *dir_);
+      "export --store " + store() + " --format c-header --spp 4,16,32 --seed-count 1 --name my_table --out " + hdr,
+      *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<float> table = read_table(bin);
   const std::string text = fpo_test::read_file(hdr);
@@ -122,7 +123,7 @@ TEST_F(ExportTableCli, BadArgumentsFailWithOneLine) {
       // Sets the store lacks: the request cannot be served as given (exit 2).
       {"--format table --spp 5 --fail-missing --out " + dir_->file("v.bin"), 2, "no sets of 5 points"},
       {"--format table --spp 65 --out " + dir_->file("v.bin"), 2, "none larger"},
-      {"--format table --spp 16 --partitions 3 --out " + dir_->file("v.bin"), 2, "split into 3"},
+      {"--format table --spp 16 --subsets 3 --out " + dir_->file("v.bin"), 2, "split into 3"},
   };
   for (const Case& c : cases) {
     const auto run = run_fpo(base + c.args, *dir_);
@@ -199,7 +200,7 @@ TEST_F(ExportStrataCli, BadArgumentsFailWithOneLine) {
       // The store cannot serve these: exit 2, as a missing set.
       {"--spp 20 --strata pixel", 2, "a prefix of a larger n-rooks set is not n-rooks"},
       {"--spp 16 --strata all --method fpo-global", 2, "not n-rooks"},
-      {"--spp 16 --strata all --partitions 2", 2, "k >= 2"},
+      {"--spp 16 --strata all --subsets 2", 2, "k >= 2"},
   };
   for (const Case& c : cases) {
     const auto run = run_fpo(base + c.args, *dir_);

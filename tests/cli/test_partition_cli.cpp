@@ -165,7 +165,7 @@ TEST_F(PartitionStore, ExportPrintsASubsetOrTheWholeSetInSubsetOrder) {
     return StoredPartition{};
   }();
   ASSERT_EQ(p.k, 4u);
-  const std::string which = "export --store " + store_ + " --set-id " + std::to_string(p.set_id) + " --partitions 4";
+  const std::string which = "export --store " + store_ + " --set-id " + std::to_string(p.set_id) + " --subsets 4";
   const auto whole = run_fpo(which + " --format csv --partition-method refined", *dir_);
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
   std::istringstream csv(whole.out);
@@ -229,10 +229,10 @@ TEST_F(PartitionStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) 
            "partition" + s + " --k 4", "partition --store " + dir_->file("missing.sqlite") + " --n 256 --k 4",
            "generate" + s + " --n 256,96 --partitions 64", "generate" + s + " --n 256 --partitions x",
            "generate" + s + " --n 256 --partitions 4 --partition-method none",
-           "export" + s + " --n 256 --seed 0 --partitions 3",
-           "export" + s + " --n 256 --seed 0 --partitions 4 --subset 4", "export" + s + " --n 256 --seed 0 --subset 0",
-           "export" + s + " --n 256 --seed 0 --partitions 32",
-           "export" + s + " --n 256 --seed 0 --partitions 4 --partition-method best"}) {
+           "export" + s + " --n 256 --stored-seed 0 --subsets 3",
+           "export" + s + " --n 256 --stored-seed 0 --subsets 4 --subset 4",
+           "export" + s + " --n 256 --stored-seed 0 --subset 0", "export" + s + " --n 256 --stored-seed 0 --subsets 32",
+           "export" + s + " --n 256 --stored-seed 0 --subsets 4 --partition-method best"}) {
     const auto run = run_fpo(args, *dir_);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
     EXPECT_EQ(lines(run.err), "1") << args << "\n" << run.err;

@@ -111,7 +111,7 @@ TEST_F(OrderStore, ExportPrintsThePointsInOrder) {
   const fpo::gen::PointList points = fpo::gen::decode_points(row[0][1], 128);
   const fpo::gen::Permutation order = fpo::gen::decode_permutation(row[0][2], 128);
   const auto run =
-      run_fpo("export --store " + store_ + " --n 128 --seed 1 --progressive --order-method halving", *dir_);
+      run_fpo("export --store " + store_ + " --n 128 --stored-seed 1 --progressive --order-method halving", *dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<double> xy = parse_txt(run.out);
   ASSERT_EQ(xy.size(), 256u);
@@ -119,7 +119,7 @@ TEST_F(OrderStore, ExportPrintsThePointsInOrder) {
     EXPECT_EQ(xy[2 * i], points[order[i]].x);
     EXPECT_EQ(xy[2 * i + 1], points[order[i]].y);
   }
-  const auto json = run_fpo("export --store " + store_ + " --n 64 --seed 0 --progressive --format json", *dir_);
+  const auto json = run_fpo("export --store " + store_ + " --n 64 --stored-seed 0 --progressive --format json", *dir_);
   ASSERT_EQ(json.exit_code, 0);
   EXPECT_NE(json.out.find("\"method\":\"fpo-progressive\",\"n\":64,\"seed\":0,\"order_method\":\"progressive\""),
             std::string::npos)
@@ -150,7 +150,7 @@ TEST_F(OrderStore, RuntimeServesTheNestedOrder) {
   // The best worst prefix among the seed's orders: the progressive set's.
   EXPECT_STREQ(fpo_set_order_method(set), "progressive");
   EXPECT_STREQ(fpo_set_method(set), "fpo-progressive");
-  const auto exported = run_fpo("export --store " + store_ + " --n 64 --seed 0 --progressive", *dir_);
+  const auto exported = run_fpo("export --store " + store_ + " --n 64 --stored-seed 0 --progressive", *dir_);
   const std::vector<double> xy = parse_txt(exported.out);
   ASSERT_EQ(xy.size(), 128u);
   for (std::size_t i = 0; i < 128; ++i) EXPECT_EQ(fpo_set_points(set)[i], xy[i]);
@@ -161,7 +161,7 @@ TEST_F(OrderStore, RuntimeServesTheNestedOrder) {
   ASSERT_EQ(fpo_store_lookup(store, &q, &set), FPO_OK) << fpo_store_errmsg(store);
   EXPECT_STREQ(fpo_set_order_method(set), "greedy");
   const auto greedy =
-      run_fpo("export --store " + store_ + " --n 64 --seed 1 --progressive --order-method greedy", *dir_);
+      run_fpo("export --store " + store_ + " --n 64 --stored-seed 1 --progressive --order-method greedy", *dir_);
   const std::vector<double> gxy = parse_txt(greedy.out);
   ASSERT_EQ(gxy.size(), 128u);
   for (std::size_t i = 0; i < 128; ++i) EXPECT_EQ(fpo_set_points(set)[i], gxy[i]);
@@ -296,7 +296,7 @@ TEST(ProgressiveLatticeCli, StoresTheRelaxedLatticeWithItsOrder) {
   EXPECT_GT(std::stod(rows[0][4]), 0.85);
   // Stored again: skipped; exported in its order.
   EXPECT_NE(run_fpo(args, dir).out.find("skipped 2"), std::string::npos);
-  const auto exported = run_fpo("export --store " + store + " --n 64 --seed 0 --progressive", dir);
+  const auto exported = run_fpo("export --store " + store + " --n 64 --stored-seed 0 --progressive", dir);
   EXPECT_EQ(exported.exit_code, 0) << exported.err;
   EXPECT_EQ(parse_txt(exported.out).size(), 128u);
 
@@ -325,10 +325,12 @@ TEST_F(OrderStore, BadRequestsExitTwoAndLeaveTheStoreAsItWas) {
       {"order --store " + store_ + " --n 64 --order-method spiral", "unknown order method 'spiral'"},
       {"order --store " + store_ + " --n 1", "n must be at least 2"},
       {"order --store " + store_, "--n"},
-      {"export --store " + store_ + " --n 64 --seed 0 --progressive --partitions 2",
-       "either --progressive or --partitions"},
-      {"export --store " + store_ + " --n 64 --seed 0 --order-method greedy", "--order-method needs --progressive"},
-      {"export --store " + store_ + " --n 64 --seed 0 --method fpo-global --progressive --order-method progressive",
+      {"export --store " + store_ + " --n 64 --stored-seed 0 --progressive --subsets 2",
+       "either --progressive or --subsets"},
+      {"export --store " + store_ + " --n 64 --stored-seed 0 --order-method greedy",
+       "--order-method needs --progressive"},
+      {"export --store " + store_ +
+           " --n 64 --stored-seed 0 --method fpo-global --progressive --order-method progressive",
        "no set with"},
       {"generate --store " + store_ + " --n 64 --method random --progressive",
        "--progressive applies to --method fpo only"},
@@ -346,7 +348,7 @@ TEST_F(OrderStore, BadRequestsExitTwoAndLeaveTheStoreAsItWas) {
   TempDir other;
   const std::string plain = other.file("plain.sqlite");
   ASSERT_EQ(run_fpo("generate --store " + plain + " --n 32 --quiet", other).exit_code, 0);
-  const auto none = run_fpo("export --store " + plain + " --n 32 --seed 0 --progressive", other);
+  const auto none = run_fpo("export --store " + plain + " --n 32 --stored-seed 0 --progressive", other);
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("no set with"), std::string::npos) << none.err;
   const auto by_id = run_fpo("export --store " + plain + " --set-id 1 --progressive", other);

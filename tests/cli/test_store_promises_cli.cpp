@@ -175,7 +175,7 @@ TEST(StorePromisesCli, AStoreArgumentIsAlwaysAPathNeverAUri) {
             0);
   EXPECT_TRUE(exists(dir.file("file:u.sqlite"))) << "the store is the file named by the path";
   EXPECT_FALSE(exists(dir.file("u.sqlite"))) << "the path was read as an SQLite URI";
-  EXPECT_EQ(std::system((in_dir + "export --store file:u.sqlite --n 64 --seed 0 >/dev/null").c_str()), 0);
+  EXPECT_EQ(std::system((in_dir + "export --store file:u.sqlite --n 64 --stored-seed 0 >/dev/null").c_str()), 0);
   fpo_store* store = nullptr;
   EXPECT_EQ(fpo_store_open(dir.file("file:u.sqlite").c_str(), FPO_OPEN_DEFAULT, &store), FPO_OK) << fpo_open_errmsg();
   fpo_store_close(store);
@@ -310,7 +310,7 @@ TEST(StorePromisesCli, AStoreLeftMidWriteIsRefusedByReadersAndRecoveredByAWriter
   TempDir dir;
   const std::string store = dir.file("killed.sqlite");
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 64 --method random --quiet", dir).exit_code, 0);
-  const std::string before = run_fpo("export --store " + store + " --n 64 --seed 0", dir).out;
+  const std::string before = run_fpo("export --store " + store + " --n 64 --stored-seed 0", dir).out;
   const pid_t child = fork();
   ASSERT_NE(child, -1);
   if (child == 0) {
@@ -327,7 +327,7 @@ TEST(StorePromisesCli, AStoreLeftMidWriteIsRefusedByReadersAndRecoveredByAWriter
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
   ASSERT_TRUE(exists(store + "-journal"));
-  for (const std::string& args : {"export --store " + store + " --n 64 --seed 0", "stats --store " + store}) {
+  for (const std::string& args : {"export --store " + store + " --n 64 --stored-seed 0", "stats --store " + store}) {
     const auto run = run_fpo(args, dir);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
     EXPECT_NE(run.err.find("mid-write"), std::string::npos) << args << ": " << run.err;
@@ -339,7 +339,7 @@ TEST(StorePromisesCli, AStoreLeftMidWriteIsRefusedByReadersAndRecoveredByAWriter
   EXPECT_EQ(recovered.exit_code, 0) << recovered.err;
   EXPECT_FALSE(exists(store + "-journal"));
   EXPECT_EQ(query_text(store, "PRAGMA integrity_check"), "ok");
-  EXPECT_EQ(run_fpo("export --store " + store + " --n 64 --seed 0", dir).out, before);
+  EXPECT_EQ(run_fpo("export --store " + store + " --n 64 --stored-seed 0", dir).out, before);
 }
 
 // Read-only media: a finished store on a read-only mount opens in the runtime
@@ -366,7 +366,7 @@ TEST(StorePromisesCli, AFinishedStoreIsReadFromAReadOnlyMount) {
     fpo_set_release(set);
     fpo_store_close(opened);
   }
-  const auto exported = run_fpo("export --store " + store + " --n 64 --seed 0", dir);
+  const auto exported = run_fpo("export --store " + store + " --n 64 --stored-seed 0", dir);
   const auto stats = run_fpo("stats --store " + store, dir);
   const auto write = run_fpo("generate --store " + store + " --n 96 --method random --quiet", dir);
   umount(mount_point.c_str());

@@ -39,7 +39,7 @@ def test_find_equals_fpo_export(store_path, fpo_exe):
     with fpotiles.Store(store_path) as store:
         points = store.find(64, 1)
         seed = store.lookup(64, 1).stored_seed
-    text = run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", seed)
+    text = run(fpo_exe, "export", "--store", store_path, "--n", 64, "--stored-seed", seed)
     exported = np.array([[float(v) for v in line.split()] for line in text.splitlines()])
     assert np.array_equal(points, exported)
 
@@ -205,12 +205,12 @@ def test_fpo_export_npy_is_the_set(store_path, fpo_exe, tmp_path):
         plain = store.lookup(64, 1)
         split = store.find(64, 1, subset_count=4)
     out = tmp_path / "set.npy"
-    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", plain.stored_seed, "--format", "npy", "--out", out)
+    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--stored-seed", plain.stored_seed, "--format", "npy", "--out", out)
     loaded = np.load(out)
     assert loaded.dtype == np.float64 and loaded.shape == (64, 2)
     assert loaded.tobytes() == np.asarray(plain.points).tobytes()
 
-    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--seed", plain.stored_seed, "--partitions", 4,
+    run(fpo_exe, "export", "--store", store_path, "--n", 64, "--stored-seed", plain.stored_seed, "--subsets", 4,
         "--subset", 3, "--format", "npy", "--out", out)
     assert np.load(out).tobytes() == split[48:64].tobytes()
 
@@ -218,10 +218,10 @@ def test_fpo_export_npy_is_the_set(store_path, fpo_exe, tmp_path):
 def test_fpo_export_npy_errors_leave_no_file(store_path, fpo_exe, tmp_path):
     import subprocess
     out = tmp_path / "missing.npy"
-    done = subprocess.run([str(fpo_exe), "export", "--store", str(store_path), "--n", "64", "--seed", "9",
+    done = subprocess.run([str(fpo_exe), "export", "--store", str(store_path), "--n", "64", "--stored-seed", "9",
                            "--format", "npy", "--out", str(out)], capture_output=True, text=True)
     assert done.returncode == 2 and "no set" in done.stderr and not out.exists()
-    done = subprocess.run([str(fpo_exe), "export", "--store", str(store_path), "--n", "64", "--seed", "0",
+    done = subprocess.run([str(fpo_exe), "export", "--store", str(store_path), "--n", "64", "--stored-seed", "0",
                            "--format", "npy"], capture_output=True, text=True)
     assert done.returncode == 2 and "--out" in done.stderr and done.stdout == ""
 
@@ -246,7 +246,7 @@ def test_nested_orders(nested_store_path, fpo_exe):
             store.find(64, nested=True, order_method="halving")
         with pytest.raises(fpotiles.InvalidArgumentError):
             store.find(64, subset_count=4, nested=True)
-    text = run(fpo_exe, "export", "--store", nested_store_path, "--n", 64, "--seed", plain.stored_seed, "--progressive")
+    text = run(fpo_exe, "export", "--store", nested_store_path, "--n", 64, "--stored-seed", plain.stored_seed, "--progressive")
     exported = np.array([[float(v) for v in line.split()] for line in text.splitlines()])
     assert np.array_equal(points, exported)
 

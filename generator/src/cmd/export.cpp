@@ -18,15 +18,17 @@ namespace fpo::gen {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: fpo export --store PATH --n N --seed S [--method M] [--format F] [--out FILE]
+constexpr const char* kHelp =
+    R"(usage: fpo export --store PATH --n N --stored-seed S [--method M] [--format F] [--out FILE]
        fpo export --store PATH --set-id ID [--format F] [--out FILE]
-         [--partitions K [--subset J] [--partition-method M] | --progressive [--order-method M]]
+         [--subsets K [--subset J] [--partition-method M] | --progressive [--order-method M]]
 
 Prints one stored point set to standard output.
 
 options:
   --store PATH          the store (read only)
-  --n N --seed S        the set of N points optimized from seed S
+  --n N --stored-seed S the set of N points optimized from seed S (the stored
+                        seed value, not a seed index)
   --method M            e.g. fpo-global (default: the best FPO set of that n and seed)
   --set-id ID           the set with this set_id instead
   --format F            txt (default): one "x y" line per point, 17 significant digits
@@ -37,23 +39,25 @@ options:
                         table, c-header: the sampler's table for a list of spp
                         instead (fpo export --format table --help)
   --out FILE            write to FILE instead of standard output
-  --partitions K        the set's stored split into K subsets of N / K points:
+  --subsets K           the set's stored split into K subsets of N / K points:
                         all points in subset order (subset j is points j*N/K to
                         (j+1)*N/K - 1; csv adds a column "subset"; json adds "k"
                         and "partition_method")
-  --subset J            with --partitions: only subset J (0-based; json adds
+  --subset J            with --subsets: only subset J (0-based; json adds
                         "subset")
-  --partition-method M  with --partitions: greedy or refined (default: the
+  --partition-method M  with --subsets: greedy or refined (default: the
                         stored split of K with the best worst subset)
   --progressive         the set in its stored nested order (fpo order, fpo
                         generate --progressive): the first m points are a
                         well-spaced m-set for every power of two m; without
-                        --method and --set-id the set of that n and seed whose
+                        --method and --set-id the set of that n and stored seed whose
                         order has the best worst prefix (json adds
                         "order_method")
   --order-method M      greedy, halving or progressive (default: the set's
                         order with the best worst prefix)
   --help                this text
+(--seed and --partitions are the deprecated old names of --stored-seed and
+--subsets.)
 )";
 
 struct Selection {
@@ -108,9 +112,33 @@ void write_selection(const std::optional<std::string>& out, const SetRecord& set
     throw std::runtime_error("cannot write the output: " + std::string(std::strerror(errno)));
 }
 
-constexpr const char* kExportOptions[] = {"store",       "n",           "seed",   "method",           "set-id",
-                                          "format",      "partitions",  "subset", "partition-method", "out",
+constexpr const char* kExportOptions[] = {"store",       "n",           "stored-seed", "method",           "set-id",
+                                          "format",      "subsets",     "subset",      "partition-method", "out",
                                           "progressive", "order-method"};
+
+// Renamed options, old -> new: one word per meaning (a stored seed value, a
+// subset count, a seed count). The old names stay one release.
+struct Renamed {
+  const char* old_name;
+  const char* new_name;
+};
+constexpr Renamed kRenamedSetOptions[] = {{"seed", "stored-seed"}, {"partitions", "subsets"}};
+constexpr Renamed kRenamedTableOptions[] = {{"seeds", "seed-count"}, {"partitions", "subsets"}};
+
+// `args` with each old option name ("--old" or "--old=V") replaced by its new
+// one, and a one-line note per use on stderr.
+template <std::size_t N>
+std::vector<std::string> with_new_names(std::vector<std::string> args, const Renamed (&renamed)[N]) {
+  for (std::string& arg : args)
+    for (const Renamed& r : renamed) {
+      const std::string old_option = std::string("--") + r.old_name;
+      if (arg != old_option && arg.rfind(old_option + "=", 0) != 0) continue;
+      std::fprintf(stderr, "fpo export: %s is deprecated, use --%s\n", old_option.c_str(), r.new_name);
+      arg = std::string("--") + r.new_name + arg.substr(old_option.size());
+      break;
+    }
+  return args;
+}
 
 // What to export, checked before the store is opened.
 struct ExportRequest {
@@ -121,7 +149,7 @@ struct ExportRequest {
   std::string method;
   bool progressive = false, partitioned = false;
   std::string order_method;      // "" = the best stored order
-  std::uint64_t k = 1;           // --partitions
+  std::uint64_t k = 1;           // --subsets
   std::string partition_method;  // "" = the best stored split
 };
 
@@ -134,22 +162,22 @@ std::string canonical_order_method(const Options& options) {
   }
 }
 
-// The set to export: --set-id, or --n and --seed (and --method).
+// The set to export: --set-id, or --n and --stored-seed (and --method).
 void parse_set_choice(const Options& options, ExportRequest& request) {
   if (options.has("set-id")) {
-    if (options.has("n") || options.has("seed") || options.has("method"))
-      throw UsageError("give either --set-id or --n and --seed (and --method)");
+    if (options.has("n") || options.has("stored-seed") || options.has("method"))
+      throw UsageError("give either --set-id or --n and --stored-seed (and --method)");
     request.set_id = options.get_uint("set-id", 0);
     return;
   }
   request.n = options.get_uint("n", 0);
   if (!options.has("n")) throw UsageError("missing required option '--n' (or --set-id)");
-  request.seed = options.get_uint("seed", 0);
-  if (!options.has("seed")) throw UsageError("missing required option '--seed'");
+  request.seed = options.get_uint("stored-seed", 0);
+  if (!options.has("stored-seed")) throw UsageError("missing required option '--stored-seed'");
   if (request.n < 2 || request.n > UINT32_MAX)
     throw UsageError("n must be at least 2 (got " + std::to_string(request.n) + ")");
   if (const std::string problem = partition_problem(request.n, request.k); request.partitioned && !problem.empty())
-    throw UsageError("--partitions: " + problem);
+    throw UsageError("--subsets: " + problem);
   request.method = options.get("method").value_or("");
 }
 
@@ -161,17 +189,16 @@ ExportRequest parse_export(const Options& options) {
   if (format != "txt" && format != "csv" && format != "json" && format != "npy")
     throw UsageError("unknown format '" + format + "' (txt, csv, json, npy, table or c-header)");
   if (format == "npy" && !options.has("out")) throw UsageError("--format npy needs --out FILE");
-  if (!options.has("partitions") && (options.has("subset") || options.has("partition-method")))
-    throw UsageError("--subset and --partition-method need --partitions");
-  if (options.has("progressive") && options.has("partitions"))
-    throw UsageError("give either --progressive or --partitions");
+  if (!options.has("subsets") && (options.has("subset") || options.has("partition-method")))
+    throw UsageError("--subset and --partition-method need --subsets");
+  if (options.has("progressive") && options.has("subsets")) throw UsageError("give either --progressive or --subsets");
   if (options.has("order-method") && !options.has("progressive"))
     throw UsageError("--order-method needs --progressive");
   request.out = options.get("out");
   request.progressive = options.has("progressive");
-  request.partitioned = options.has("partitions");
+  request.partitioned = options.has("subsets");
   request.order_method = canonical_order_method(options);
-  request.k = options.get_uint("partitions", 1);
+  request.k = options.get_uint("subsets", 1);
   if (options.has("partition-method"))
     request.partition_method = partition_method_name(parse_partition_method_option(options.get("partition-method")));
   parse_set_choice(options, request);
@@ -215,7 +242,7 @@ std::optional<Selection> select_partition(const Store& store, const ExportReques
                                           const SetRecord& set, const std::string& wanted) {
   const std::uint64_t k = request.k;
   if (const std::string problem = partition_problem(set.n, k); !problem.empty())
-    throw UsageError("--partitions: " + problem);
+    throw UsageError("--subsets: " + problem);
   const bool one_subset = options.has("subset");
   const std::uint64_t subset = options.get_uint("subset", 0);
   if (one_subset && subset >= k)
@@ -256,8 +283,9 @@ std::optional<Selection> select_partition(const Store& store, const ExportReques
 
 }  // namespace
 
-int run_export(const std::vector<std::string>& args) {
-  if (export_wants_sample_table(args)) return run_export_table(args);
+int run_export(const std::vector<std::string>& given) {
+  if (export_wants_sample_table(given)) return run_export_table(with_new_names(given, kRenamedTableOptions));
+  const std::vector<std::string> args = with_new_names(given, kRenamedSetOptions);
   std::vector<OptionSpec> specs;
   for (const char* name : kExportOptions) specs.push_back({name, std::string(name) != "progressive"});
   const Options options(args, specs);

@@ -24,7 +24,7 @@ namespace fpo::gen {
 namespace {
 
 constexpr const char* kHelp = R"(usage: fpo export --store PATH --format table --spp LIST --out FILE
-         [--seeds K] [--partitions K] [--method M] [--fail-missing] [--strata pixel|all]
+         [--seed-count K] [--subsets K] [--method M] [--fail-missing] [--strata pixel|all]
        fpo export --store PATH --format c-header --spp LIST [--out FILE] [--name NAME] ...
 
 Writes the sampler table of lib/include/fpo/sample.h serving every spp in LIST:
@@ -37,8 +37,8 @@ options:
                     c-header: the same words as a C99 array of hex floats
                     (`static const float NAME[NAME_WORDS]`), to --out or stdout
   --spp LIST        samples per pixel, e.g. 1-64 or 4,16,64 (each 1 .. 65536)
-  --seeds K         use at most K stored seeds per size (default: all)
-  --partitions K    serve the K subsets of sets of spp * K points (default: 1,
+  --seed-count K    use at most K stored seeds per size (default: all)
+  --subsets K       serve the K subsets of sets of spp * K points (default: 1,
                     whole sets)
   --method M        only sets of this method (default: any FPO method)
   --fail-missing    fail for an spp the store lacks instead of serving the
@@ -52,7 +52,8 @@ options:
   --out FILE        the output file
   --help            this text
 
-A served prefix is reported on stderr, one line per spp.
+A served prefix is reported on stderr, one line per spp. (--seeds and
+--partitions are the deprecated old names of --seed-count and --subsets.)
 )";
 
 std::string little_endian(const std::vector<float>& table) {
@@ -113,10 +114,10 @@ TableRequest parse_table_request(const Options& options) {
   if (r.format == "table" && options.has("name")) throw UsageError("--name applies to --format c-header only");
   r.name = options.get("name").value_or("fpo_sample_table");
   if (!valid_c_name(r.name)) throw UsageError("--name: '" + r.name + "' is not a C identifier");
-  r.seeds = options.get_uint("seeds", 0);
-  r.k = options.get_uint("partitions", 1);
-  if (r.seeds > UINT32_MAX) throw UsageError("--seeds is too large");
-  if (r.k < 1 || r.k > 4096) throw UsageError("--partitions must be 1 .. 4096");
+  r.seeds = options.get_uint("seed-count", 0);
+  r.k = options.get_uint("subsets", 1);
+  if (r.seeds > UINT32_MAX) throw UsageError("--seed-count is too large");
+  if (r.k < 1 || r.k > 4096) throw UsageError("--subsets must be 1 .. 4096");
   r.method = options.get("method").value_or("");
   r.strata = options.get("strata").value_or("none");
   if (r.strata != "none" && r.strata != "pixel" && r.strata != "all")
@@ -185,8 +186,8 @@ int run_export_table(const std::vector<std::string>& args) {
   const Options options(args, {{"store", true},
                                {"format", true},
                                {"spp", true},
-                               {"seeds", true},
-                               {"partitions", true},
+                               {"seed-count", true},
+                               {"subsets", true},
                                {"method", true},
                                {"fail-missing", false},
                                {"strata", true},
