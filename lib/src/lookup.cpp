@@ -2,6 +2,7 @@
 // Looking sets up: the cache first, then SQLite; counting and nearest n.
 #include <sqlite3.h>
 
+#include <cctype>
 #include <memory>
 #include <string>
 
@@ -100,10 +101,16 @@ int n_missing(const fpo_store* store, const char* method, uint32_t n, uint32_t b
 
 // The statements find a row through an index but read its columns from the
 // table; damage can make the two disagree on a name. A row whose name is not
-// the one asked for (method NULL: any "fpo-" method) is corrupt, never served.
+// the one asked for (method NULL: any FPO method, "fpo-" as SQL's LIKE
+// 'fpo-%' matches it: ASCII case ignored) is corrupt, never served.
 bool name_matches(const std::string& stored, const char* wanted, bool fpo_prefix_when_null) {
   if (wanted != nullptr) return stored == wanted;
-  return !fpo_prefix_when_null || stored.rfind("fpo-", 0) == 0;
+  if (!fpo_prefix_when_null) return true;
+  static const char prefix[] = "fpo-";
+  if (stored.size() < 4) return false;
+  for (size_t i = 0; i < 4; ++i)
+    if (std::tolower(static_cast<unsigned char>(stored[i])) != prefix[i]) return false;
+  return true;
 }
 
 int name_disagrees(const fpo_store* store, const std::string& where, const char* what, const std::string& stored,

@@ -497,3 +497,21 @@ TEST_F(DamagedStore, CatalogueListsThePartitionMethodsLookupsServe) {
   fpo_catalog_destroy(cat);
   fpo_store_close(s);
 }
+
+// The check above matches the SQL's filter exactly: with method NULL any
+// method LIKE 'fpo-%' is an FPO method, ASCII case ignored; a sound store with
+// such a name is served, not called corrupt.
+TEST(IndexAndTable, AnyFpoMethodMatchesAsTheSqlFilterDoes) {
+  fpo_test::TempDir dir;
+  const std::string path = dir.file("upper.fpo");
+  {
+    StoreBuilder b(path);
+    b.add_set(SetRow{"FPO-Upper", 16, 0});
+  }
+  fpo_store* s = nullptr;
+  ASSERT_EQ(fpo_store_open(path.c_str(), nullptr, &s), FPO_OK);
+  const Looked got = look(s, nullptr, 16, 0);
+  EXPECT_EQ(got.rc, FPO_OK) << got.message;
+  EXPECT_EQ(got.method, "FPO-Upper");
+  fpo_store_close(s);
+}
