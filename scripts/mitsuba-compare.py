@@ -94,7 +94,7 @@ def sampler_props(args, name: str, spp: int) -> dict:
     if kind == "fpo":
         props.update(store=args.store, width=args.size)
         if args.fpo_k > 1:
-            props["k"] = args.fpo_k
+            props["subset_count"] = args.fpo_k
         if args.fpo_method:
             props["method"] = args.fpo_method
         if len(fpo_opts) >= 1 and fpo_opts[0]:

@@ -71,7 +71,7 @@ void stored_sizes(const fpo_catalog* cat, const char* method, uint32_t k, uint32
 // or its first spp points (prefix, never with strata). out.spp is the
 // samples the entry serves.
 int choose_n(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options& o, uint32_t k, uint32_t spp,
-             const std::string& note, ServedSets& out) {
+             ServedSets& out) {
   Sizes sz;
   stored_sizes(cat, o.method, k, spp, sz);
   const bool strata = o.strata != FPO_STRATA_NONE;
@@ -91,7 +91,7 @@ int choose_n(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options
     out.flags = FPO_SAMPLE_FLAG_PREFIX;
     return FPO_OK;
   }
-  std::string msg = (strata ? "strata: the store has no " : "the store has no ") + sets_text(spp, k, o.method) + note;
+  std::string msg = (strata ? "strata: the store has no " : "the store has no ") + sets_text(spp, k, o.method);
   if (sz.exact_unsplit) msg += " (the sets exist, but none has a partition into " + std::to_string(k) + ")";
   if (sz.above == 0) {
     msg += o.missing_spp == FPO_MISSING_SPP_FAIL ? "" : " and none larger";
@@ -104,14 +104,14 @@ int choose_n(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options
 }
 
 // Appends every set (k = 1) or subset (k >= 2) of n points split k ways,
-// one stored seed after another, up to o.seeds seeds.
+// one stored seed after another, up to o.seed_count seeds.
 int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint32_t n, std::vector<float>& table,
                 uint32_t& out_sets) {
   uint32_t count = 0;
   if (const int rc = fpo_store_count(store, o.method, n, &count)) return rc;
   out_sets = 0;
   uint32_t used = 0;
-  for (uint32_t si = 0; si < count && (o.seeds == 0 || used < o.seeds); ++si) {
+  for (uint32_t si = 0; si < count && (o.seed_count == 0 || used < o.seed_count); ++si) {
     fpo_query q;
     fpo_query_init(&q, n);
     q.subset_count = k;
@@ -144,7 +144,7 @@ int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint
 int append_nested_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t n, std::vector<float>& table,
                        uint32_t& out_sets) {
   out_sets = 0;
-  for (uint32_t si = 0; o.seeds == 0 || si < o.seeds; ++si) {
+  for (uint32_t si = 0; o.seed_count == 0 || si < o.seed_count; ++si) {
     fpo_query q;
     fpo_query_init(&q, n);
     q.nested = 1;
@@ -212,30 +212,22 @@ int place_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, const
   return FPO_OK;
 }
 
-bool is_power_of_two(uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
-
 // The defaults, in this one place (C, C++, Python and Mitsuba all leave the
 // method unset): the method named, else without strata plain FPO (the best
-// sets under the toroidal shift); with strata at a power-of-two spp >= 2
-// the base-2 net sets, whose XOR shift keeps them nets (stratified at every
-// dyadic level, not only in columns and rows); at any other spp the n-rooks
-// sets with the stratum-keeping shift.
-const char* served_method(const fpo_sampler_options& o, uint32_t spp) {
+// sets under the toroidal shift), with strata the n-rooks sets with the
+// stratum-keeping shift at every spp. The base-2 net sets (fpo-net, served
+// with the XOR shift when named) are lower on the render benchmark's
+// light integrand but not in Mitsuba's Cornell box, where they tie overall
+// and lose off the light's edges (docs/benchmarks.md), so they are an option.
+const char* served_method(const fpo_sampler_options& o) {
   if (o.method != nullptr) return o.method;
-  if (o.strata == FPO_STRATA_NONE) return "fpo-global";
-  return spp >= 2 && is_power_of_two(spp) ? "fpo-net" : "fpo-nrooks";
+  return o.strata == FPO_STRATA_NONE ? "fpo-global" : "fpo-nrooks";
 }
 
 // Whether strata entries of `method` take the XOR shift: the shift is the
 // one that keeps the sets' structure, the digital shift for base-2 nets
 // (fpo-net, n = 2^w), the stratum-keeping one for every other n-rooks set.
 bool takes_xor_shift(const char* method) { return std::strcmp(method, "fpo-net") == 0; }
-
-// The note for a sampler whose method is the default: what else serves it.
-std::string default_method_note(const fpo_sampler_options& requested, const char* method) {
-  if (requested.method != nullptr || !takes_xor_shift(method)) return "";
-  return " (the default method with strata at a power-of-two spp; method 'fpo-nrooks' serves n-rooks sets instead)";
-}
 
 void write_entry(float* b, const ServedSets& sv, uint32_t offset) {
   b[0] = static_cast<float>(sv.spp);
@@ -249,9 +241,7 @@ void write_entry(float* b, const ServedSets& sv, uint32_t offset) {
 // What serves each requested spp (its method, n and flags) into `served`,
 // and the requests whose records become the table's entries, one per served
 // spp, ascending. Rounded up, several requests may share one entry; when one
-// of them asks for that spp exactly, its sets serve the entry (with the
-// default method a request rounded up to a power of two shares the net sets
-// of that size).
+// of them asks for that spp exactly, its sets serve the entry.
 int choose_entries(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_options& requested, uint32_t k,
                    const std::vector<uint32_t>& spp_list, std::vector<ServedSets>& served,
                    std::vector<size_t>& entries) {
@@ -261,10 +251,10 @@ int choose_entries(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_o
   for (size_t e = 0; e < spp_list.size(); ++e) {
     ServedSets& sv = served[e];
     fpo_sampler_options o = requested;
-    o.method = sv.method = served_method(requested, spp_list[e]);
+    o.method = sv.method = served_method(requested);
     if (k == 1 && spp_list[e] == 1) {
       sv.spp = sv.n = 1;
-    } else if (const int rc = choose_n(store, cat, o, k, spp_list[e], default_method_note(requested, o.method), sv)) {
+    } else if (const int rc = choose_n(store, cat, o, k, spp_list[e], sv)) {
       return rc;
     }
     if (strata && sv.n >= 2 && takes_xor_shift(sv.method)) sv.flags |= FPO_SAMPLE_FLAG_STRATA_XOR;
@@ -334,7 +324,7 @@ int check_sampler_options(fpo_store* store, const fpo_sampler_options* options) 
     return invalid_argument(store, "unknown missing_spp policy (FPO_MISSING_SPP_ROUND_UP, _PREFIX or _FAIL)");
   if (options->strata != FPO_STRATA_NONE && options->strata != FPO_STRATA_PIXEL && options->strata != FPO_STRATA_ALL)
     return invalid_argument(store, "unknown strata mode (FPO_STRATA_NONE, _PIXEL or _ALL)");
-  if (options->strata != FPO_STRATA_NONE && options->k >= 2)
+  if (options->strata != FPO_STRATA_NONE && options->subset_count >= 2)
     return invalid_argument(store, "strata need whole n-rooks sets: k >= 2 subsets are not n-rooks");
   return FPO_OK;
 }
@@ -348,7 +338,7 @@ int check_spp(fpo_store* store, uint32_t spp) {
 
 int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, const std::vector<uint32_t>& spp_list,
                        std::vector<float>& table, std::vector<ServedSets>& served) {
-  const uint32_t k = requested.k < 2 ? 1 : requested.k;
+  const uint32_t k = requested.subset_count < 2 ? 1 : requested.subset_count;
   if (uint64_t{FPO_SAMPLER_MAX_SPP} * k >= FPO_SAMPLE_MAX_WORDS)
     return store_fail(store, FPO_INVALID_ARGUMENT, "k " + std::to_string(k) + " is too large");
   fpo_catalog* raw = nullptr;

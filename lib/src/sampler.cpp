@@ -36,7 +36,7 @@ extern "C" void fpo_sampler_options_init(fpo_sampler_options* out_options, uint3
   if (out_options == nullptr) return;
   *out_options = fpo_sampler_options{};
   out_options->spp = spp;
-  out_options->k = 1;
+  out_options->subset_count = 1;
   out_options->method = nullptr;  // the default method of the strata setting
   out_options->missing_spp = FPO_MISSING_SPP_ROUND_UP;
   out_options->strata = FPO_STRATA_ALL;
@@ -59,7 +59,7 @@ extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* o
         s->info.spp = served[0].spp;
         s->info.requested_spp = options->spp;
         s->info.n = served[0].n;
-        s->info.k = served[0].k;
+        s->info.subset_count = served[0].k;
         s->info.sets = served[0].sets;
         s->info.seed = options->seed;
         s->info.flags = served[0].flags;

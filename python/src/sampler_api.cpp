@@ -61,8 +61,8 @@ struct SamplerArgs {
 fpo_sampler_options make_options(uint32_t spp, const SamplerArgs& args) {
   fpo_sampler_options options;
   fpo_sampler_options_init(&options, spp);
-  if (args.k) options.k = *args.k;
-  if (args.seeds) options.seeds = *args.seeds;
+  if (args.k) options.subset_count = *args.k;
+  if (args.seeds) options.seed_count = *args.seeds;
   if (args.seed) options.seed = *args.seed;
   if (args.method) options.method = args.method->c_str();
   if (args.missing_spp) options.missing_spp = value_of(kMissingSpp, "missing", *args.missing_spp);
@@ -75,8 +75,8 @@ nb::dict sampler_defaults() {
   fpo_sampler_options options;
   fpo_sampler_options_init(&options, 1);
   nb::dict d;
-  d["subset_count"] = options.k;
-  d["seed_count"] = options.seeds;
+  d["subset_count"] = options.subset_count;
+  d["seed_count"] = options.seed_count;
   d["seed"] = options.seed;
   d["method"] = options.method ? nb::cast(std::string(options.method)) : nb::none();
   d["missing"] = name_of(kMissingSpp, options.missing_spp);
@@ -121,7 +121,7 @@ class CSampler {
     nb::dict d;
     d["spp"] = i.spp;
     d["n"] = i.n;
-    d["subset_count"] = i.k;
+    d["subset_count"] = i.subset_count;
     d["sets"] = i.sets;
     d["seed"] = i.seed;
     d["flags"] = i.flags;

@@ -169,7 +169,7 @@ class TestStore {
         EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
         store.insert(r);
       }
-    // For the library's strata option: n-rooks sets, and net sets (its default at powers of two).
+    // For the library's strata option: n-rooks sets (its default), and net sets (fpo-net).
     for (const auto& [method, by_spp] :
          {std::pair<const char*, std::shared_ptr<const SetsBySpp>>{"fpo-nrooks", n_rooks_sets()},
           {"fpo-net", net_sets()}})

@@ -135,8 +135,8 @@ TEST_F(ExportTableCli, BadArgumentsFailWithOneLine) {
   EXPECT_EQ(missing.exit_code, 2);  // no store there: unusable, as for every command
 }
 
-// --strata: n-rooks sets (fpo-nrooks) with the stratum-keeping shift, and at
-// a power-of-two spp net sets (fpo-net) with its XOR form.
+// --strata: n-rooks sets (fpo-nrooks, the default) with the stratum-keeping
+// shift, and with --method fpo-net net sets with its XOR form.
 class ExportStrataCli : public testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -150,25 +150,24 @@ class ExportStrataCli : public testing::Test {
   }
   static void TearDownTestSuite() { delete dir_; }
   static std::string store() { return dir_->file("s.fpo"); }
-  static TempDir* dir_;
-};
-TempDir* ExportStrataCli::dir_ = nullptr;
-
-TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
-  for (const char* mode : {"pixel", "all"}) {
-    const std::string out = dir_->file(std::string(mode) + ".bin");
-    const auto run =
-        run_fpo("export --store " + store() + " --format table --spp 16,24 --strata " + mode + " --out " + out, *dir_);
+  // The exported table (default method, spp 16 and 24; or fpo-net, spp 16)
+  // equals the library's sampler bit for bit, with the flags of its shift.
+  static void check_export(const char* mode, bool nets) {
+    const std::string out = dir_->file(std::string(mode) + (nets ? "-nets" : "") + ".bin");
+    const std::string method = nets ? " --method fpo-net --spp 16" : " --spp 16,24";
+    const auto run = run_fpo(
+        "export --store " + store() + " --format table" + method + " --strata " + mode + " --out " + out, *dir_);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const std::vector<float> table = read_table(out);
     ASSERT_EQ(fpo_sample_table_check(table.data(), table.size()), 0);
-    EXPECT_EQ(table[0], 3.0f);  // 3: an XOR entry (16)
+    EXPECT_EQ(table[0], nets ? 3.0f : 2.0f);  // 3: XOR entries
     fpo_store* s = nullptr;
     ASSERT_EQ(fpo_store_open(store().c_str(), nullptr, &s), FPO_OK) << fpo_open_errmsg();
-    for (uint32_t spp : {16u, 24u}) {
+    for (uint32_t spp : nets ? std::vector<uint32_t>{16} : std::vector<uint32_t>{16, 24}) {
       fpo_sampler_options o;
       fpo_sampler_options_init(&o, spp);
       o.seed = 4;
+      o.method = nets ? "fpo-net" : nullptr;
       o.strata = std::strcmp(mode, "all") == 0 ? FPO_STRATA_ALL : FPO_STRATA_PIXEL;
       o.missing_spp = FPO_MISSING_SPP_PREFIX;  // fpo export's rule without --fail-missing
       fpo_sampler* sampler = nullptr;
@@ -177,7 +176,7 @@ TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
       ASSERT_GE(e, 0);
       EXPECT_EQ(fpo_sample_entry_at(table.data(), static_cast<uint32_t>(e)).flags,
                 (o.strata == FPO_STRATA_ALL ? FPO_SAMPLE_FLAG_STRATA_ALL : FPO_SAMPLE_FLAG_STRATA_PIXEL) |
-                    (spp == 16 ? FPO_SAMPLE_FLAG_STRATA_XOR : 0u));
+                    (nets ? FPO_SAMPLE_FLAG_STRATA_XOR : 0u));
       for (uint32_t py = 0; py < 32; ++py)
         for (uint32_t px = 0; px < 32; ++px)
           for (uint32_t dim : {FPO_SAMPLE_PIXEL_DIM, 0u, 1u, 2u})
@@ -191,6 +190,13 @@ TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
     }
     fpo_store_close(s);
   }
+  static TempDir* dir_;
+};
+TempDir* ExportStrataCli::dir_ = nullptr;
+
+TEST_F(ExportStrataCli, HeaderOverTheExportedTableEqualsTheLibrarySampler) {
+  for (const bool nets : {false, true})
+    for (const char* mode : {"pixel", "all"}) check_export(mode, nets);
 }
 
 TEST_F(ExportStrataCli, BadArgumentsFailWithOneLine) {

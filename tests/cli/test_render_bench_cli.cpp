@@ -147,7 +147,7 @@ TEST_F(RenderBenchCli, LibrarySamplerRowsReadTheStoreThroughTheRuntime) {
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --max-passes 40 --quiet", *dir_).exit_code, 0);
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --method fpo-nrooks --quiet", *dir_).exit_code,
             0);
-  // The library's default with strata at spp 16 (a power of two).
+  // Net sets too, for the XOR shift of fpo-net rows.
   ASSERT_EQ(run_fpo("generate --store " + store + " --n 16 --seeds 0-1 --method fpo-net --quiet", *dir_).exit_code, 0);
   const auto run = run_fpo("render-bench --store " + store + " --spp 16 --seeds 2 --size 8 --quiet " +
                                "--integrands disc-edge,pixel-x-light --samplers fpo,fpo-sampler,fpo-sampler:fpo-nrooks",

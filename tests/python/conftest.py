@@ -55,7 +55,7 @@ def store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib.Path) 
 @pytest.fixture(scope="session")
 def strata_store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib.Path) -> pathlib.Path:
     """n-rooks sets (fpo-nrooks) of n = 16 and 64 (seeds 0-1) and 24 (seed 0),
-    base-2 net sets (fpo-net, the default with strata at powers of two) of
+    base-2 net sets (fpo-net, served with the XOR shift when named) of
     n = 16 and 64 (seeds 0-1), and plain FPO sets of n = 16 (not n-rooks)."""
     path = tmp_path_factory.mktemp("strata") / "strata.sqlite"
     run(fpo_exe, "generate", "--store", path, "--n", "16,64", "--seeds", "0-1", "--method", "fpo-nrooks", "--quiet")

@@ -101,21 +101,22 @@ def test_scalar_calls_are_the_library_samples(scalar, store_path):
 
 
 @pytest.mark.parametrize("strata", ["pixel", "all"])
-@pytest.mark.parametrize("spp", [24, 16])  # 24: n-rooks sets, cycle walking; 16: net sets, the XOR shift
-def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, strata, spp):
+@pytest.mark.parametrize("spp,method", [(24, None), (16, None), (16, "fpo-net")])  # 24: cycle walking; fpo-net: XOR
+def test_llvm_strata_lanes_are_the_library_samples(llvm, strata_store_path, strata, spp, method):
     """With strata the first call (Mitsuba's film position) is the pixel dimension."""
     from fpotiles.sampler import FLAG_STRATA_XOR, PIXEL_DIM
     width, height, seed, render_seed = 5, 3, 4, 2
-    sampler = make_sampler({"store": str(strata_store_path), "sample_count": spp, "seed": seed, "width": width,
-                            "strata": strata, "samples_per_pass": spp})
+    props = {"store": str(strata_store_path), "sample_count": spp, "seed": seed, "width": width,
+             "strata": strata, "samples_per_pass": spp}
+    sampler = make_sampler({**props, "method": method} if method else props)
     lanes = width * height * spp
     sampler.seed(render_seed, lanes)
     calls = [sampler.next_2d(), sampler.next_1d(), sampler.next_2d(), sampler.next_2d()]
     lane = np.arange(lanes)
     pixel, j = lane // spp, lane % spp
     with fpotiles.Store(strata_store_path) as store:
-        ref = store.sampler(spp, seed=seed + render_seed, strata=strata)
-    assert bool(ref.flags & FLAG_STRATA_XOR) == (spp == 16)
+        ref = store.sampler(spp, seed=seed + render_seed, strata=strata, method=method)
+    assert bool(ref.flags & FLAG_STRATA_XOR) == (method == "fpo-net")
     for dim, got in zip([PIXEL_DIM, 0, 1, 2], calls):
         if dim == 0:
             assert np.array_equal(np.array(got), ref.sample_1d(pixel % width, pixel // width, j, dim))
@@ -217,7 +218,7 @@ def test_llvm_indices_past_spp_fold_like_the_header(llvm, store_path, spp):
     ({"sample_count": 16, "missing_spp": "nearest"}, "missing"),
     ({"sample_count": 16, "method": "no-such-method", "strata": "none"}, "no-such-method"),
     ({"sample_count": 24, "missing_spp": "fail", "strata": "none"}, "24"),
-    ({"sample_count": 16, "k": 3, "strata": "none"}, "3"),
+    ({"sample_count": 16, "subset_count": 3, "strata": "none"}, "3"),
     ({"sample_count": 16, "width": -4}, "width"),
 ])
 @pytest.mark.parametrize("variant", ["llvm_ad_rgb", "scalar_rgb"])
@@ -225,6 +226,15 @@ def test_bad_properties_raise_when_the_plugin_is_created(store_path, props, word
     use_variant(variant)
     with pytest.raises(Exception, match=words):
         make_sampler({"store": str(store_path), **props})
+
+
+def test_property_k_is_the_deprecated_name_of_subset_count(llvm, store_path):
+    new = make_sampler({"store": str(store_path), "sample_count": 16, "subset_count": 4, "strata": "none"})
+    with pytest.warns(DeprecationWarning, match="use 'subset_count'"):
+        old = make_sampler({"store": str(store_path), "sample_count": 16, "k": 4, "strata": "none"})
+    assert old.sample_count() == new.sample_count() == 16
+    with pytest.raises(Exception, match="subset_count only"):
+        make_sampler({"store": str(store_path), "sample_count": 16, "k": 4, "subset_count": 4})
 
 
 def test_bad_store_or_table_raises_when_the_plugin_is_created(llvm, store_path, tmp_path):

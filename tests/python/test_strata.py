@@ -14,14 +14,15 @@ from fpotiles.sampler import PIXEL_DIM
 from conftest import run
 
 @pytest.mark.parametrize("strata", ["pixel", "all"])
-@pytest.mark.parametrize("spp,seed", [(16, 0), (24, 5), (64, 3)])
-def test_equals_library_sampler_bit_for_bit(strata_store_path, strata, spp, seed):
+@pytest.mark.parametrize("spp,seed,method", [(16, 0, None), (24, 5, None), (64, 3, None), (16, 0, "fpo-net"),
+                                             (64, 3, "fpo-net")])
+def test_equals_library_sampler_bit_for_bit(strata_store_path, strata, spp, seed, method):
     with fpotiles.Store(strata_store_path) as store:
-        sampler = store.sampler(spp, seed=seed, strata=strata)
-        c = _core.CSampler(store._store, spp, seed=seed, missing="prefix", strata=strata)
+        sampler = store.sampler(spp, seed=seed, strata=strata, method=method)
+        c = _core.CSampler(store._store, spp, seed=seed, missing="prefix", strata=strata, method=method)
     assert sampler.info == c.info() and sampler.info["n"] == spp
-    # The default method: net sets with the XOR shift (32) at the powers of two 16 and 64, n-rooks at 24.
-    assert sampler.flags == (8 if strata == "pixel" else 16) | (32 if spp in (16, 64) else 0)
+    # The default method: n-rooks sets (additive shift); fpo-net sets: the XOR shift (32).
+    assert sampler.flags == (8 if strata == "pixel" else 16) | (32 if method == "fpo-net" else 0)
     rng = np.random.default_rng(spp + seed)
     n = 3000
     px, py = rng.integers(0, 2**32, n, dtype=np.uint32), rng.integers(0, 2**32, n, dtype=np.uint32)
@@ -63,11 +64,11 @@ def is_net(xy, spp):
 @pytest.mark.parametrize("strata", ["pixel", "all"])
 @pytest.mark.parametrize("spp", [16, 64])
 def test_a_pixels_samples_of_net_sets_are_nets(strata_store_path, strata, spp):
-    """The default at a power of two: the XOR shift keeps the fpo-net sets
-    nets in every pixel; the additive shift of the n-rooks sets does not."""
+    """The XOR shift keeps the fpo-net sets nets in every pixel; the additive
+    shift of the n-rooks sets (the default) does not."""
     with fpotiles.Store(strata_store_path) as store:
-        sampler = store.sampler(spp, seed=6, strata=strata)
-        nrooks = store.sampler(spp, seed=6, strata=strata, method="fpo-nrooks")
+        sampler = store.sampler(spp, seed=6, strata=strata, method="fpo-net")
+        nrooks = store.sampler(spp, seed=6, strata=strata)
     assert sampler.flags & fpotiles.sampler.FLAG_STRATA_XOR and not nrooks.flags & fpotiles.sampler.FLAG_STRATA_XOR
     px, py, j = np.arange(16)[:, None, None], np.arange(16)[None, :, None], np.arange(spp)[None, None, :]
     for dim in ([PIXEL_DIM] if strata == "pixel" else [PIXEL_DIM, 0, 3]):
@@ -81,8 +82,8 @@ def test_export_strata_table_and_errors(strata_store_path, fpo_exe, tmp_path):
         "--out", out)
     with fpotiles.Store(strata_store_path) as store:
         table = store.sample_table([16, 24, 64], strata="all")
-        assert fpotiles.read_table(out).tobytes() == table.tobytes() and table[0] == 3  # 3: XOR entries (16, 64)
-        assert store.sample_table([24], strata="all")[0] == 2
+        assert fpotiles.read_table(out).tobytes() == table.tobytes() and table[0] == 2  # n-rooks entries
+        assert store.sample_table([16, 64], strata="all", method="fpo-net")[0] == 3  # 3: XOR entries
         from_file = fpotiles.Sampler(out, 24, seed=4)
         px, j = np.arange(20)[:, None], np.arange(24)
         assert np.array_equal(from_file.sample_2d(px, 3, j, PIXEL_DIM),

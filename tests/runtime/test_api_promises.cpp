@@ -195,7 +195,7 @@ TEST(ApiPromises, OutputsAreSetOnEveryFailurePath) {
   fpo_sampler_info info;
   std::memset(&info, 0x5a, sizeof info);
   EXPECT_EQ(fpo_sampler_get_info(nullptr, &info), FPO_INVALID_HANDLE);
-  EXPECT_EQ(info.spp + info.n + info.k + info.sets + info.seed + info.flags, 0u);
+  EXPECT_EQ(info.spp + info.n + info.subset_count + info.sets + info.seed + info.flags, 0u);
   const float* table = static_cast<const float*>(junk);
   size_t words = 7;
   EXPECT_EQ(fpo_sampler_table(nullptr, &table, &words), FPO_INVALID_HANDLE);

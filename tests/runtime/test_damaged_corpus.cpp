@@ -126,7 +126,7 @@ void check_lookups(Verdict& v, fpo_store* s, const fpo_catalog_entry& e) {
 void check_sampler(Verdict& v, fpo_store* s, const fpo_catalog_entry& e) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, e.n / e.subset_count);
-  o.k = e.subset_count;
+  o.subset_count = e.subset_count;
   o.method = e.method;
   o.strata = FPO_STRATA_NONE;
   o.missing_spp = FPO_MISSING_SPP_PREFIX;

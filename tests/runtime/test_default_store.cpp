@@ -180,36 +180,36 @@ TEST_F(ShippedStore, DefaultSamplerServesEverySpp) {
     ASSERT_EQ(info.n, info.spp) << "spp " << spp << ": whole sets";
     ASSERT_EQ(info.flags & (FPO_SAMPLE_FLAG_PREFIX | FPO_SAMPLE_FLAG_NESTED), 0u) << spp;
     ASSERT_NE(info.flags & FPO_SAMPLE_FLAG_STRATA_ALL, 0u) << spp;
-    // The net sets with the XOR shift at a power of two, n-rooks sets otherwise.
-    const bool power_of_two = spp >= 2 && (spp & (spp - 1)) == 0;
-    ASSERT_EQ((info.flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, power_of_two) << spp;
+    // n-rooks sets with the stratum-keeping shift at every spp (no XOR).
+    ASSERT_EQ(info.flags & FPO_SAMPLE_FLAG_STRATA_XOR, 0u) << spp;
     ASSERT_EQ(sampler.rounded_up(), info.spp != spp);
   }
 }
 
-// One table for every spp 1 .. 4096 (fpo_store_sample_table, the default
-// options): an entry per served size, each of whole sets, and each served
-// pattern (4 pixels x 2 dimensions, as fpo_sample_2d() gives it) at least
-// as balanced over halves and quarters as random points of its size.
-TEST_F(ShippedStore, EveryServedSizeIsBalanced) {
-  std::vector<uint32_t> spp(4096);
-  for (uint32_t i = 0; i < 4096; ++i) spp[i] = i + 1;
+// One table of every spp in `spp` by `method` (NULL: the default): an entry
+// per served size, each of whole sets (XOR entries iff fpo-net), and each
+// served pattern (4 pixels x 2 dimensions, as fpo_sample_2d() gives it) at
+// least as balanced over halves and quarters as random points of its size.
+void expect_every_served_size_balanced(const fpo::Store& store, const char* method, const std::vector<uint32_t>& spp,
+                                       uint32_t expected_entries) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 1);
+  o.method = method;
   size_t words = 0;
-  ASSERT_EQ(fpo_store_sample_table(store_.handle(), &o, spp.data(), spp.size(), nullptr, 0, &words),
+  ASSERT_EQ(fpo_store_sample_table(store.handle(), &o, spp.data(), spp.size(), nullptr, 0, &words),
             FPO_BUFFER_TOO_SMALL);
   std::vector<float> table(words);
-  ASSERT_EQ(fpo_store_sample_table(store_.handle(), &o, spp.data(), spp.size(), table.data(), words, &words), FPO_OK)
-      << fpo_store_errmsg(store_.handle());
+  ASSERT_EQ(fpo_store_sample_table(store.handle(), &o, spp.data(), spp.size(), table.data(), words, &words), FPO_OK)
+      << fpo_store_errmsg(store.handle());
   const uint32_t entries = static_cast<uint32_t>(table[2]);
-  ASSERT_EQ(entries, 256u + 4u);  // 1 .. 256, 512, 1024, 2048, 4096
+  ASSERT_EQ(entries, expected_entries);
+  const bool nets = method != nullptr && std::string(method) == "fpo-net";
   std::vector<float> xy;
   for (uint32_t e = 0; e < entries; ++e) {
     const fpo_sample_entry entry = fpo_sample_entry_at(table.data(), e);
     ASSERT_EQ(entry.n, entry.spp);
     ASSERT_EQ(entry.flags & FPO_SAMPLE_FLAG_PREFIX, 0u);
-    ASSERT_EQ((entry.flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, entry.spp >= 2 && (entry.spp & (entry.spp - 1)) == 0);
+    ASSERT_EQ((entry.flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, nets && entry.spp >= 2);
     const double bound = std::max(random_bound(entry.spp), 1.0);
     xy.resize(2 * size_t{entry.spp});
     for (uint32_t pattern = 0; pattern < 8; ++pattern) {
@@ -218,6 +218,17 @@ TEST_F(ShippedStore, EveryServedSizeIsBalanced) {
       ASSERT_LE(worst_deviation(xy.data(), entry.spp), bound) << "spp " << entry.spp << ", pattern " << pattern;
     }
   }
+}
+
+// Every spp 1 .. 4096 with the default options; the net sets at every
+// power of two from 2 to 4096.
+TEST_F(ShippedStore, EveryServedSizeIsBalanced) {
+  std::vector<uint32_t> spp(4096);
+  for (uint32_t i = 0; i < 4096; ++i) spp[i] = i + 1;
+  expect_every_served_size_balanced(store_, nullptr, spp, 256u + 4u);  // 1 .. 256, 512, 1024, 2048, 4096
+  std::vector<uint32_t> powers;
+  for (uint32_t p = 2; p <= 4096; p *= 2) powers.push_back(p);
+  expect_every_served_size_balanced(store_, "fpo-net", powers, 12u);
 }
 
 // Plain FPO (no strata) is served too, by round-up from the powers of two.

@@ -57,7 +57,7 @@ class SamplerTest : public testing::Test {
     fpo_sampler_options o;
     fpo_sampler_options_init(&o, spp);
     old_defaults(o);
-    o.k = k;
+    o.subset_count = k;
     o.missing_spp = missing;
     o.seed = seed;
     fpo_sampler* s = nullptr;
@@ -69,7 +69,7 @@ class SamplerTest : public testing::Test {
     fpo_sampler_options o;
     fpo_sampler_options_init(&o, spp);
     old_defaults(o);
-    o.k = k;
+    o.subset_count = k;
     o.missing_spp = missing;
     fpo_sampler* s = nullptr;
     const int rc = fpo_sampler_create(store_.handle(), &o, &s);
@@ -154,7 +154,7 @@ TEST_F(SamplerTest, ServesStoredSetsAndPrefixesForMissingSpp) {
     const fpo_sampler_info i = info(s);
     EXPECT_EQ(i.spp, c.spp);
     EXPECT_EQ(i.n, c.n) << "spp " << c.spp << " k " << c.k;
-    EXPECT_EQ(i.k, c.k);
+    EXPECT_EQ(i.subset_count, c.k);
     EXPECT_EQ(i.sets, c.sets) << "spp " << c.spp << " k " << c.k;
     EXPECT_EQ(i.flags, c.flags) << "spp " << c.spp << " k " << c.k;
     // The table holds exactly the stored points (float32), set after set,
@@ -200,8 +200,8 @@ TEST_F(SamplerTest, SeedsOptionCapsTheSets) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 16);
   old_defaults(o);
-  o.seeds = 2;
-  o.k = 4;
+  o.seed_count = 2;
+  o.subset_count = 4;
   fpo_sampler* s = nullptr;
   ASSERT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_OK);
   EXPECT_EQ(info(s).sets, 8u);
@@ -249,7 +249,7 @@ TEST_F(SamplerTest, BadArgumentsGiveCodes) {
   EXPECT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_INVALID_ARGUMENT);
   EXPECT_NE(std::string(fpo_store_errmsg(store_.handle())).find("missing_spp"), std::string::npos);
   o.missing_spp = FPO_MISSING_SPP_PREFIX;
-  o.k = 1u << 30;
+  o.subset_count = 1u << 30;
   EXPECT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(s, nullptr);
 

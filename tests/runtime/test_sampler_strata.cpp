@@ -81,7 +81,7 @@ class StrataTest : public testing::Test {
     fpo_sampler_options_init(&o, spp);
     o.strata = strata;
     o.seed = seed;
-    o.method = "fpo-nrooks";  // the additive shift (the default at a power of two is fpo-net's XOR shift)
+    o.method = "fpo-nrooks";  // the additive shift (fpo-net would take the XOR shift)
     return o;
   }
   int create(const fpo_sampler_options& o, fpo_sampler** s) { return fpo_sampler_create(store_.handle(), &o, s); }
@@ -311,7 +311,7 @@ TEST_F(StrataTest, FailsClearlyWithoutNRooksSetsOfSpp) {
   EXPECT_EQ(create(options(200, FPO_STRATA_ALL), &s), FPO_NOT_FOUND);
   // Subsets, unknown modes.
   o = options(16, FPO_STRATA_PIXEL);
-  o.k = 2;
+  o.subset_count = 2;
   EXPECT_EQ(create(o, &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(create(options(16, 3), &s), FPO_INVALID_ARGUMENT);
   EXPECT_EQ(create(options(16, -1), &s), FPO_INVALID_ARGUMENT);

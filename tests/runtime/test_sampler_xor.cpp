@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The XOR (digital) shift of base-2 net sets (FPO_SAMPLE_FLAG_STRATA_XOR,
-// fpo/sample.h "The XOR shift"): the default with strata at a power-of-two
-// spp, a pixel's samples of one dimension a (0,w,2)-net (so n-rooks) for
+// fpo/sample.h "The XOR shift") of fpo-net sets, when a sampler names them:
+// a pixel's samples of one dimension a (0,w,2)-net (so n-rooks) for
 // every key, each sample uniform over keys, the library, the header (C++
 // and C99), PixelSampler and an exported table bit for bit, the header's
 // formulas for both shifts written out here again (so that the additive
@@ -112,7 +112,7 @@ void reference_sample(const float* table, uint32_t e, uint32_t px, uint32_t py, 
 }
 
 // fpo-net sets of n = 2, 4, 16, 64 (3 seeds each; none of 8, 32 or above
-// 64) and fpo-nrooks sets of n = 3, 5, 8, 16, 24 (2 seeds each).
+// 64) and fpo-nrooks sets of n = 3, 4, 5, 8, 16, 24 (2 seeds each).
 class XorTest : public testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -121,12 +121,60 @@ class XorTest : public testing::Test {
     b.exec("BEGIN");
     for (uint32_t n : {2u, 4u, 16u, 64u})
       for (int64_t seed = 0; seed < 3; ++seed) b.add_points(net_points(n, 10 + seed), seed, "fpo-net");
-    for (uint32_t n : {3u, 5u, 8u, 16u, 24u})
+    for (uint32_t n : {3u, 4u, 5u, 8u, 16u, 24u})
       for (int64_t seed = 0; seed < 2; ++seed) b.add_points(nrooks_points(n, 30 + seed), seed, "fpo-nrooks");
     b.exec("COMMIT");
   }
   static void TearDownTestSuite() { delete dir_; }
   void SetUp() override { store_ = fpo::Store::open(dir_->file("s.fpo")); }
+
+  // The bit-identity check of HeaderLibraryAndReferenceAgreeBitForBit for one method and strata mode.
+  void check_bit_identity(const char* method, int mode) {
+    const bool xor_shift = method != nullptr;
+    const std::vector<uint32_t> list =
+        xor_shift ? std::vector<uint32_t>{4, 16} : std::vector<uint32_t>{3, 4, 5, 16, 24};
+    fpo_sampler_options o;
+    fpo_sampler_options_init(&o, 1);
+    o.strata = mode;
+    o.method = method;
+    const std::vector<float> exported = table_for(o, list);
+    ASSERT_EQ(fpo_sample_table_check(exported.data(), exported.size()), 0);
+    EXPECT_EQ(exported[0], xor_shift ? 3.0f : 2.0f);
+    for (uint32_t spp : list) {
+      fpo::SamplerOptions options(spp);
+      options.seed(9).strata(mode);
+      if (method != nullptr) options.method(method);
+      const fpo::Sampler sampler(store_, options);
+      fpo::PixelSampler ps(sampler);
+      const auto own = sampler.table();
+      const int32_t e = fpo_sample_find(exported.data(), spp);
+      ASSERT_GE(e, 0);
+      EXPECT_EQ((fpo_sample_entry_at(exported.data(), e).flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, xor_shift);
+      for (uint32_t py = 0; py < 12; ++py)
+        for (uint32_t px = 0; px < 12; ++px)
+          for (uint32_t i = 0; i < spp; ++i) {
+            ps.start_pixel_sample(px, py, i);
+            const auto pix = ps.get_pixel_2d();
+            for (uint32_t dim : {kPixelDim, 0u, 1u, 2u}) {
+              float lib[2], mine[2], ext[2], c99[2], ref[2];
+              ASSERT_EQ(fpo_sampler_sample_2d(sampler.handle(), px, py, i, dim, lib), FPO_OK);
+              fpo_sample_2d(own.first, 0, px, py, i, dim, 9, mine);
+              fpo_sample_2d(exported.data(), static_cast<uint32_t>(e), px, py, i, dim, 9, ext);
+              fpo_test_sample_2d_c99(own.first, 0, px, py, i, dim, 9, c99);
+              ASSERT_EQ(std::memcmp(lib, mine, sizeof lib), 0) << "spp " << spp << " dim " << dim;
+              ASSERT_EQ(std::memcmp(lib, ext, sizeof lib), 0) << "spp " << spp << " dim " << dim;
+              ASSERT_EQ(std::memcmp(lib, c99, sizeof lib), 0) << "spp " << spp << " dim " << dim;
+              const auto pixel_sampler = dim == kPixelDim ? pix : ps.get_2d();
+              ASSERT_EQ(lib[0], pixel_sampler.first);
+              ASSERT_EQ(lib[1], pixel_sampler.second);
+              if (dim == kPixelDim || mode == FPO_STRATA_ALL) {
+                reference_sample(own.first, 0, px, py, i, dim, 9, xor_shift, ref);
+                ASSERT_EQ(std::memcmp(lib, ref, sizeof lib), 0) << "spp " << spp << " dim " << dim;
+              }
+            }
+          }
+    }
+  }
 
   std::vector<float> table_for(const fpo_sampler_options& o, const std::vector<uint32_t>& list) {
     size_t words = 0;
@@ -153,43 +201,41 @@ TEST(XorSets, TheTestsNetsAreNetsAndItsNRooksSetsAreNot) {
   EXPECT_FALSE(is_net(nrooks_points(64, 31).data(), 64));
 }
 
-// Method unset, strata on: fpo-net with the XOR shift at a power of two
-// (rounded up to the next stored net size when missing), fpo-nrooks with
-// the additive shift otherwise; a method named is served as named.
-TEST_F(XorTest, TheDefaultIsTheNetAtPowersOfTwoAndNRooksOtherwise) {
+// Method unset, strata on: fpo-nrooks with the additive shift at every spp,
+// powers of two included; fpo-net named: the XOR shift (rounded up to the
+// next stored net size when missing); without strata the nets get the
+// toroidal shift.
+TEST_F(XorTest, TheDefaultIsNRooksAndNamedNetsTakeTheXorShift) {
   struct Case {
+    const char* method;
     uint32_t spp, served;
-    bool xor_shift;
   };
-  for (const Case c : {Case{2, 2, true}, Case{4, 4, true}, Case{16, 16, true}, Case{64, 64, true}, Case{8, 16, true},
-                       Case{32, 64, true}, Case{3, 3, false}, Case{5, 5, false}, Case{24, 24, false}}) {
+  for (const Case c : {Case{nullptr, 4, 4}, Case{nullptr, 16, 16}, Case{nullptr, 3, 3}, Case{nullptr, 24, 24},
+                       Case{"fpo-net", 2, 2}, Case{"fpo-net", 4, 4}, Case{"fpo-net", 16, 16}, Case{"fpo-net", 64, 64},
+                       Case{"fpo-net", 8, 16}, Case{"fpo-net", 32, 64}}) {
+    const bool xor_shift = c.method != nullptr;
     for (int mode : {FPO_STRATA_PIXEL, FPO_STRATA_ALL}) {
-      const fpo::Sampler s(store_, fpo::SamplerOptions(c.spp).strata(mode));
+      fpo::SamplerOptions options(c.spp);
+      options.strata(mode);
+      if (c.method != nullptr) options.method(c.method);
+      const fpo::Sampler s(store_, options);
       const fpo_sampler_info info = s.info();
       EXPECT_EQ(info.spp, c.served) << c.spp;
       const uint32_t scope = mode == FPO_STRATA_ALL ? FPO_SAMPLE_FLAG_STRATA_ALL : FPO_SAMPLE_FLAG_STRATA_PIXEL;
-      EXPECT_EQ(info.flags, scope | (c.xor_shift ? FPO_SAMPLE_FLAG_STRATA_XOR : 0u)) << c.spp;
-      EXPECT_EQ(s.table().first[0], c.xor_shift ? 3.0f : 2.0f) << c.spp;
-      // The points served are the sets of the method the rule names.
+      EXPECT_EQ(info.flags, scope | (xor_shift ? FPO_SAMPLE_FLAG_STRATA_XOR : 0u)) << c.spp;
+      EXPECT_EQ(s.table().first[0], xor_shift ? 3.0f : 2.0f) << c.spp;
+      // The points served are the sets of the method asked for (fpo-nrooks by default).
       fpo_set* set = nullptr;
-      ASSERT_EQ(fpo_store_find(store_.handle(), c.xor_shift ? "fpo-net" : "fpo-nrooks", c.served, 0, &set), FPO_OK);
+      ASSERT_EQ(fpo_store_find(store_.handle(), xor_shift ? "fpo-net" : "fpo-nrooks", c.served, 0, &set), FPO_OK);
       const fpo_sample_entry e = fpo_sample_entry_at(s.table().first, 0);
       EXPECT_EQ(std::memcmp(s.table().first + e.offset, fpo_set_points_f32(set), 2 * sizeof(float) * c.served), 0)
           << c.spp;
       fpo_set_release(set);
     }
   }
-  // Named methods: n-rooks sets at a power of two keep the additive shift;
-  // the nets without strata get the toroidal one (a version-1 table).
-  const fpo::Sampler nrooks(store_, fpo::SamplerOptions(16).method("fpo-nrooks"));
-  EXPECT_EQ(nrooks.info().flags, FPO_SAMPLE_FLAG_STRATA_ALL);
-  const fpo::Sampler eight(store_, fpo::SamplerOptions(8).method("fpo-nrooks"));
-  EXPECT_EQ(eight.spp(), 8u);
   const fpo::Sampler plain(store_, fpo::SamplerOptions(16).method("fpo-net").strata(FPO_STRATA_NONE));
   EXPECT_EQ(plain.info().flags, 0u);
   EXPECT_EQ(plain.table().first[0], 1.0f);
-  const fpo::Sampler named(store_, fpo::SamplerOptions(4).method("fpo-net"));
-  EXPECT_EQ(named.info().flags, FPO_SAMPLE_FLAG_STRATA_ALL | FPO_SAMPLE_FLAG_STRATA_XOR);
   // spp 1 is the one point, as before.
   EXPECT_EQ(fpo::Sampler(store_, fpo::SamplerOptions(1)).info().flags, FPO_SAMPLE_FLAG_STRATA_ALL);
 }
@@ -200,11 +246,11 @@ TEST_F(XorTest, MissingNetSetsSayWhatToGenerate) {
   fpo_sampler* s = nullptr;
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 128);
+  o.method = "fpo-net";
   EXPECT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_NOT_FOUND);
   EXPECT_EQ(s, nullptr);
   const std::string msg = fpo_store_errmsg(store_.handle());
   EXPECT_NE(msg.find("fpo generate --store STORE --method fpo-net --n 128"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("'fpo-nrooks'"), std::string::npos) << msg;
   o.missing_spp = FPO_MISSING_SPP_FAIL;
   o.spp = 8;
   EXPECT_EQ(fpo_sampler_create(store_.handle(), &o, &s), FPO_NOT_FOUND);
@@ -216,7 +262,7 @@ TEST_F(XorTest, MissingNetSetsSayWhatToGenerate) {
 TEST_F(XorTest, APixelsSamplesAreANetForEveryKey) {
   for (uint32_t spp : {2u, 4u, 16u, 64u})
     for (int mode : {FPO_STRATA_PIXEL, FPO_STRATA_ALL}) {
-      const fpo::Sampler s(store_, fpo::SamplerOptions(spp).strata(mode).seed(spp));
+      const fpo::Sampler s(store_, fpo::SamplerOptions(spp).method("fpo-net").strata(mode).seed(spp));
       std::vector<uint32_t> dims = {kPixelDim};
       if (mode == FPO_STRATA_ALL) dims.insert(dims.end(), {0u, 1u, 6u});
       std::vector<float> xy(2 * size_t{spp});
@@ -257,7 +303,7 @@ double ks_distance(std::vector<double> z) {
 // and the KS distance of each coordinate, below their 0.01 % tails.
 TEST_F(XorTest, EverySampleIsUniformOverKeys) {
   for (uint32_t spp : {4u, 16u, 64u}) {
-    const fpo::Sampler s(store_, fpo::SamplerOptions(spp).seed(77));
+    const fpo::Sampler s(store_, fpo::SamplerOptions(spp).method("fpo-net").seed(77));
     for (uint32_t index : {0u, spp / 2 + 1, spp - 1})
       for (uint32_t dim : {kPixelDim, 0u, 3u}) {
         std::vector<int> cells(64, 0), cols(64, 0);
@@ -280,59 +326,21 @@ TEST_F(XorTest, EverySampleIsUniformOverKeys) {
   }
 }
 
-// One table of spp 3, 4, 5, 16, 24 with the default method: XOR entries at
-// 4 and 16, the additive shift at 3, 5 and 24 (a version-3 table). The
-// library, the header as C++ and C99, PixelSampler and the exported table
-// agree bit for bit, and each entry's samples are the reference formula of
-// its shift: the entries without the flag keep the additive shift's bits.
+// A table of fpo-net sets of spp 4 and 16 (XOR entries, a version-3 table)
+// and one of the default method at spp 3, 4, 5, 16, 24 (the additive shift,
+// version 2). The library, the header as C++ and C99, PixelSampler and the
+// exported table agree bit for bit, and each entry's samples are the
+// reference formula of its shift: the entries without the flag keep the
+// additive shift's bits.
 TEST_F(XorTest, HeaderLibraryAndReferenceAgreeBitForBit) {
-  const std::vector<uint32_t> list = {3, 4, 5, 16, 24};
-  for (int mode : {FPO_STRATA_PIXEL, FPO_STRATA_ALL}) {
-    fpo_sampler_options o;
-    fpo_sampler_options_init(&o, 1);
-    o.strata = mode;
-    const std::vector<float> exported = table_for(o, list);
-    ASSERT_EQ(fpo_sample_table_check(exported.data(), exported.size()), 0);
-    EXPECT_EQ(exported[0], 3.0f);
-    for (uint32_t spp : list) {
-      const bool xor_shift = spp == 4 || spp == 16;
-      const fpo::Sampler sampler(store_, fpo::SamplerOptions(spp).seed(9).strata(mode));
-      fpo::PixelSampler ps(sampler);
-      const auto own = sampler.table();
-      const int32_t e = fpo_sample_find(exported.data(), spp);
-      ASSERT_GE(e, 0);
-      EXPECT_EQ((fpo_sample_entry_at(exported.data(), e).flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0, xor_shift);
-      for (uint32_t py = 0; py < 12; ++py)
-        for (uint32_t px = 0; px < 12; ++px)
-          for (uint32_t i = 0; i < spp; ++i) {
-            ps.start_pixel_sample(px, py, i);
-            const auto pix = ps.get_pixel_2d();
-            for (uint32_t dim : {kPixelDim, 0u, 1u, 2u}) {
-              float lib[2], mine[2], ext[2], c99[2], ref[2];
-              ASSERT_EQ(fpo_sampler_sample_2d(sampler.handle(), px, py, i, dim, lib), FPO_OK);
-              fpo_sample_2d(own.first, 0, px, py, i, dim, 9, mine);
-              fpo_sample_2d(exported.data(), static_cast<uint32_t>(e), px, py, i, dim, 9, ext);
-              fpo_test_sample_2d_c99(own.first, 0, px, py, i, dim, 9, c99);
-              ASSERT_EQ(std::memcmp(lib, mine, sizeof lib), 0) << "spp " << spp << " dim " << dim;
-              ASSERT_EQ(std::memcmp(lib, ext, sizeof lib), 0) << "spp " << spp << " dim " << dim;
-              ASSERT_EQ(std::memcmp(lib, c99, sizeof lib), 0) << "spp " << spp << " dim " << dim;
-              const auto pixel_sampler = dim == kPixelDim ? pix : ps.get_2d();
-              ASSERT_EQ(lib[0], pixel_sampler.first);
-              ASSERT_EQ(lib[1], pixel_sampler.second);
-              if (dim == kPixelDim || mode == FPO_STRATA_ALL) {
-                reference_sample(own.first, 0, px, py, i, dim, 9, xor_shift, ref);
-                ASSERT_EQ(std::memcmp(lib, ref, sizeof lib), 0) << "spp " << spp << " dim " << dim;
-              }
-            }
-          }
-    }
-  }
+  for (const char* method : {"fpo-net", static_cast<const char*>(nullptr)})
+    for (int mode : {FPO_STRATA_PIXEL, FPO_STRATA_ALL}) check_bit_identity(method, mode);
 }
 
 // The two shifts differ on XOR entries (the flag is what serves the net):
 // the additive formula over the same table breaks the net in some pixel.
 TEST_F(XorTest, TheAdditiveShiftWouldBreakTheNet) {
-  const fpo::Sampler s(store_, fpo::SamplerOptions(16).seed(4));
+  const fpo::Sampler s(store_, fpo::SamplerOptions(16).method("fpo-net").seed(4));
   const float* t = s.table().first;
   size_t broken = 0, differ = 0;
   std::vector<float> add(32);
@@ -352,7 +360,7 @@ TEST_F(XorTest, TheAdditiveShiftWouldBreakTheNet) {
 // An index >= spp folds into [0, spp) (here, spp a power of two, i mod spp)
 // in the header and PixelSampler; the library call refuses it.
 TEST_F(XorTest, IndexFoldingStillWorks) {
-  const fpo::Sampler s(store_, fpo::SamplerOptions(16).seed(2));
+  const fpo::Sampler s(store_, fpo::SamplerOptions(16).method("fpo-net").seed(2));
   const float* t = s.table().first;
   fpo::PixelSampler ps(s);
   for (uint32_t i : {16u, 17u, 31u, 1000u, 0xffffffffu}) {
@@ -385,6 +393,7 @@ TEST(XorRefusals, SetsThatAreNotNetsAreRefused) {
   const fpo::Store store = fpo::Store::open(dir.file("bad.fpo"));
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 16);
+  o.method = "fpo-net";
   fpo_sampler* s = nullptr;
   EXPECT_EQ(fpo_sampler_create(store.handle(), &o, &s), FPO_NOT_FOUND);
   EXPECT_EQ(s, nullptr);
@@ -403,28 +412,28 @@ TEST(XorRefusals, SetsThatAreNotNetsAreRefused) {
 TEST_F(XorTest, TheTableCheckRefusesBadXorEntries) {
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 1);
-  const std::vector<float> good = table_for(o, {4, 24});
+  o.method = "fpo-net";
+  const std::vector<float> good = table_for(o, {4});
   ASSERT_EQ(fpo_sample_table_check(good.data(), good.size()), 0);
-  const size_t f4 = FPO_SAMPLE_HEADER_WORDS + 5, f24 = FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS + 5;
-  ASSERT_EQ(good[f4], static_cast<float>(FPO_SAMPLE_FLAG_STRATA_ALL | FPO_SAMPLE_FLAG_STRATA_XOR));
-  ASSERT_EQ(good[f24], static_cast<float>(FPO_SAMPLE_FLAG_STRATA_ALL));
+  const size_t flags = FPO_SAMPLE_HEADER_WORDS + 5;
+  ASSERT_EQ(good[flags], static_cast<float>(FPO_SAMPLE_FLAG_STRATA_ALL | FPO_SAMPLE_FLAG_STRATA_XOR));
   std::vector<float> bad = good;
-  bad[f24] = static_cast<float>(FPO_SAMPLE_FLAG_STRATA_ALL | FPO_SAMPLE_FLAG_STRATA_XOR);  // spp 24
-  EXPECT_EQ(fpo_sample_table_check(bad.data(), bad.size()), 10);
-  bad = good;
-  bad[f4] = static_cast<float>(FPO_SAMPLE_FLAG_STRATA_XOR);  // no scope
+  bad[flags] = static_cast<float>(FPO_SAMPLE_FLAG_STRATA_XOR);  // no scope
   EXPECT_EQ(fpo_sample_table_check(bad.data(), bad.size()), 10);
   for (float version : {1.0f, 2.0f, 4.0f}) {  // a version-2 reader would add instead of XOR
     bad = good;
     bad[0] = version;
     EXPECT_EQ(fpo_sample_table_check(bad.data(), bad.size()), 2) << version;
   }
-  // A version-3 table without XOR entries is still valid; version 2 with none too.
+  // An n-rooks table of spp 24: valid as version 2 and as version 3; with
+  // the XOR flag refused (24 is not a power of two).
   const fpo::Sampler nrooks(store_, fpo::SamplerOptions(24));
   std::vector<float> v3(nrooks.table().first, nrooks.table().first + nrooks.table().second);
   EXPECT_EQ(v3[0], 2.0f);
   v3[0] = 3.0f;
   EXPECT_EQ(fpo_sample_table_check(v3.data(), v3.size()), 0);
+  v3[flags] = static_cast<float>(FPO_SAMPLE_FLAG_STRATA_ALL | FPO_SAMPLE_FLAG_STRATA_XOR);
+  EXPECT_EQ(fpo_sample_table_check(v3.data(), v3.size()), 10);
 }
 
 }  // namespace

@@ -139,8 +139,8 @@ std::vector<float> library_table(const TableRequest& r, int& code) {
   }
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, 1);
-  o.k = static_cast<std::uint32_t>(r.k);
-  o.seeds = static_cast<std::uint32_t>(r.seeds);
+  o.subset_count = static_cast<std::uint32_t>(r.k);
+  o.seed_count = static_cast<std::uint32_t>(r.seeds);
   o.method = r.method.empty() ? nullptr : r.method.c_str();
   o.missing_spp = r.fail_missing ? FPO_MISSING_SPP_FAIL : FPO_MISSING_SPP_PREFIX;
   o.strata = r.strata == "pixel" ? FPO_STRATA_PIXEL : r.strata == "all" ? FPO_STRATA_ALL : FPO_STRATA_NONE;

@@ -623,20 +623,20 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * [k/spp, (k+1)/spp), the stratum chosen by the permuted index.
  *
  * The method. A sampler serves the sets of one method: `method`, or when it
- * is NULL the default for the strata setting and spp: with strata,
- * "fpo-net" (FPO sets that are base-2 (0,m,2)-nets) when spp is a power of
- * two >= 2, served with the XOR shift that keeps them nets (see "Strata"),
- * and "fpo-nrooks" (FPO sets that are also n-rooks) at any other spp;
- * without strata "fpo-global" (plain FPO). Sets of other methods in the
- * store are never mixed in, so adding sets to a store does not change what
- * an existing sampler serves unless they are of its method and size. A
- * table of several spp (fpo_store_sample_table) takes each spp's default;
- * a request rounded up to a size that another spp of the list serves
- * exactly shares that entry.
+ * is NULL the default for the strata setting: with strata "fpo-nrooks" (FPO
+ * sets that are also n-rooks), without strata "fpo-global" (plain FPO).
+ * "fpo-net" (FPO sets that are base-2 (0,m,2)-nets, n a power of two) is
+ * the option for renderers whose integrands favour nets: it is served with
+ * the XOR shift that keeps them nets (see "Strata"). Sets of other methods
+ * in the store are never mixed in, so adding sets to a store does not
+ * change what an existing sampler serves unless they are of its method and
+ * size. A table of several spp (fpo_store_sample_table) takes the same
+ * method for each spp; a request rounded up to a size that another spp of
+ * the list serves exactly shares that entry.
  *
- * The sets. k = 0 or 1: the stored sets of n = spp points, one per stored
- * seed (as fpo_store_lookup() chooses them for seed index 0, 1, ...), at most
- * `seeds` of them (0: every stored seed). k >= 2: the k subsets of each
+ * The sets. subset_count (k) = 0 or 1: the stored sets of n = spp points,
+ * one per stored seed (as fpo_store_lookup() chooses them for seed index 0,
+ * 1, ...), at most `seed_count` of them (0: every stored seed). k >= 2: the k subsets of each
  * stored set of n = spp * k points split into k (a stored partition; each
  * subset is a well-spaced set of spp points), so there are k times as many
  * sets per seed.
@@ -710,20 +710,21 @@ typedef struct fpo_sampler fpo_sampler;
 #define FPO_SAMPLER_MAX_SPP 65536
 
 typedef struct fpo_sampler_options {
-  uint32_t spp;       /* samples per pixel, 1 .. FPO_SAMPLER_MAX_SPP */
-  uint32_t k;         /* 0 or 1: whole sets; >= 2: subsets of partitioned sets */
-  uint32_t seeds;     /* the most stored seeds used; 0: all */
-  uint32_t seed;      /* the sampler seed: each seed gives other patterns */
-  const char* method; /* set method; NULL: with strata "fpo-net" at spp 2^m >= 2, else "fpo-nrooks";
-                         "fpo-global" without (see "The method") */
-  int missing_spp;    /* FPO_MISSING_SPP_*: see "Missing spp" above */
-  int strata;         /* FPO_STRATA_*: see "Strata" above */
+  uint32_t spp;                                   /* samples per pixel, 1 .. FPO_SAMPLER_MAX_SPP */
+  FPO_RENAMED_FIELD(uint32_t, subset_count, k);   /* 0 or 1: whole sets; >= 2: subsets of
+                                                     partitioned sets (old name k) */
+  FPO_RENAMED_FIELD(uint32_t, seed_count, seeds); /* the most stored seeds used; 0: all
+                                                     (old name seeds) */
+  uint32_t seed;                                  /* the sampler seed: each seed gives other patterns */
+  const char* method;                             /* set method; NULL: "fpo-nrooks" with strata,
+                                                     "fpo-global" without (see "The method") */
+  int missing_spp;                                /* FPO_MISSING_SPP_*: see "Missing spp" above */
+  int strata;                                     /* FPO_STRATA_*: see "Strata" above */
 } fpo_sampler_options;
 
-/* Fills in spp and the defaults: k = 1, every stored seed, seed 0, method
- * NULL (the default method of the strata setting and spp: "fpo-net" with
- * the XOR shift at powers of two, "fpo-nrooks" otherwise), FPO_MISSING_SPP_ROUND_UP,
- * FPO_STRATA_ALL. With the default store (fpo_store_open_default()) these
+/* Fills in spp and the defaults: subset_count 1, every stored seed, seed 0,
+ * method NULL (the default method of the strata setting: "fpo-nrooks"),
+ * FPO_MISSING_SPP_ROUND_UP, FPO_STRATA_ALL. With the default store (fpo_store_open_default()) these
  * serve every spp from 1 to 4096. */
 FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
 
@@ -756,18 +757,18 @@ FPO_API int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint3
 
 /* What a sampler serves. */
 typedef struct fpo_sampler_info {
-  uint32_t spp;           /* samples per pixel the sampler takes: the spp asked for,
-                             or the size it was rounded up to (FPO_MISSING_SPP_ROUND_UP) */
-  uint32_t n;             /* points per set served: spp, or more when flags has
-                             FPO_SAMPLE_FLAG_PREFIX */
-  uint32_t k;             /* subsets per stored set (1: whole sets) */
-  uint32_t sets;          /* sets the dimensions choose from */
-  uint32_t seed;          /* the sampler seed */
-  uint32_t flags;         /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
-                             NESTED = 4 (a prefix in a stored nested order),
-                             STRATA_PIXEL = 8, STRATA_ALL = 16, STRATA_XOR = 32
-                             (with 8 or 16: the XOR shift of net sets) */
-  uint32_t requested_spp; /* the spp in the options it was built with */
+  uint32_t spp;                                 /* samples per pixel the sampler takes: the spp asked for,
+                                                   or the size it was rounded up to (FPO_MISSING_SPP_ROUND_UP) */
+  uint32_t n;                                   /* points per set served: spp, or more when flags has
+                                                   FPO_SAMPLE_FLAG_PREFIX */
+  FPO_RENAMED_FIELD(uint32_t, subset_count, k); /* subsets per stored set (1: whole sets; old name k) */
+  uint32_t sets;                                /* sets the dimensions choose from */
+  uint32_t seed;                                /* the sampler seed */
+  uint32_t flags;                               /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
+                                                   NESTED = 4 (a prefix in a stored nested order),
+                                                   STRATA_PIXEL = 8, STRATA_ALL = 16, STRATA_XOR = 32
+                                                   (with 8 or 16: the XOR shift of net sets) */
+  uint32_t requested_spp;                       /* the spp in the options it was built with */
 } fpo_sampler_info;
 
 FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);

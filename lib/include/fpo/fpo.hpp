@@ -346,8 +346,8 @@ class Tile {
 class SamplerOptions {
  public:
   explicit SamplerOptions(uint32_t spp) noexcept { fpo_sampler_options_init(&o_, spp); }
-  SamplerOptions& subset_count(uint32_t count) noexcept { return o_.k = count, *this; }
-  SamplerOptions& seed_count(uint32_t count) noexcept { return o_.seeds = count, *this; }
+  SamplerOptions& subset_count(uint32_t count) noexcept { return o_.subset_count = count, *this; }
+  SamplerOptions& seed_count(uint32_t count) noexcept { return o_.seed_count = count, *this; }
   [[deprecated("use subset_count")]] SamplerOptions& subsets(uint32_t count) noexcept { return subset_count(count); }
   [[deprecated("use seed_count")]] SamplerOptions& seeds(uint32_t count) noexcept { return seed_count(count); }
   SamplerOptions& seed(uint32_t seed) noexcept { return o_.seed = seed, *this; }

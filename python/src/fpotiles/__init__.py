@@ -249,8 +249,8 @@ class Store:
                 k subsets of stored sets of n = spp * k split into k.
             seed_count: use at most this many stored seeds (0: all).
             method: set method; None: the default for the strata setting
-                (with strata ``"fpo-net"`` at a power-of-two spp >= 2, with
-                the XOR shift, else ``"fpo-nrooks"``; plain FPO without).
+                (``"fpo-nrooks"`` with strata, plain FPO without);
+                ``"fpo-net"`` sets get the XOR shift that keeps them nets.
             missing: what a spp the store lacks gets: ``"round-up"``: the
                 whole sets of the smallest stored n > spp (the entry serves
                 that n); ``"prefix"``: the first spp points of the next larger

@@ -16,9 +16,10 @@ that does not open or cannot serve the spp raises there, not at render):
         ``missing_spp`` "round-up" a spp the store lacks is served by the
         smallest stored n above, and ``sample_count()`` reports that n (as
         Mitsuba's own samplers round their counts).
-    k, method, strata, missing_spp (with a store; default: the runtime's,
-        :data:`fpotiles.SAMPLER_DEFAULTS`): as for ``Store.sampler`` (k >= 2:
-        subsets of partitioned sets; strata "none", "pixel", "all";
+    subset_count, method, strata, missing_spp (with a store; default: the
+        runtime's, :data:`fpotiles.SAMPLER_DEFAULTS`): as for ``Store.sampler``
+        (subset_count >= 2: subsets of partitioned sets; ``k``, its old name,
+        still works with a DeprecationWarning; strata "none", "pixel", "all";
         missing_spp "round-up", "prefix", "fail"). With a table file its
         entry flags decide.
     seed (int, default: the runtime's, 0): the sampler seed, added (mod 2^32)
@@ -54,6 +55,7 @@ from __future__ import annotations
 
 import ctypes
 import types
+import warnings
 from typing import Any, Dict, Optional, Tuple
 
 from . import _args
@@ -155,10 +157,22 @@ class _Options:
         self.seed = _prop_uint32(props, "seed", SAMPLER_DEFAULTS["seed"])
         self.width = _prop_uint32(props, "width", 0)
         self.per_pass = _prop_uint32(props, "samples_per_pass", 0)
-        self.sampler = dict(k=_prop_uint32(props, "k", None), method=_prop_text(props, "method"),
+        self.sampler = dict(subset_count=_prop_subset_count(props), method=_prop_text(props, "method"),
                             strata=_prop_text(props, "strata"), missing=_prop_text(props, "missing_spp"))
         if self.table is not None and any(v is not None for v in self.sampler.values()):
-            raise ValueError("fpo sampler: k, method, strata and missing_spp need a 'store', not a 'table' file")
+            raise ValueError("fpo sampler: subset_count, method, strata and missing_spp need a 'store', "
+                             "not a 'table' file")
+
+
+def _prop_subset_count(props: Any) -> Optional[int]:
+    """The property subset_count; `k`, its old name, still works for one release with a DeprecationWarning."""
+    if "k" in props:
+        if "subset_count" in props:
+            raise ValueError("fpo sampler: give subset_count only ('k' is its deprecated name)")
+        warnings.warn("fpo sampler: the property 'k' is deprecated, use 'subset_count'", DeprecationWarning,
+                      stacklevel=3)
+        return _prop_uint32(props, "k", None)
+    return _prop_uint32(props, "subset_count", None)
 
 
 def _prop_uint32(props: Any, name: str, default: Optional[int], low: int = 0) -> Optional[int]:
