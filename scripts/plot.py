@@ -37,7 +37,7 @@ def main():
     parser.add_argument("--out", required=True, help="PNG file to write")
     args = parser.parse_args()
 
-    text = run([args.fpo, "export", "--store", args.store, "--n", str(args.n), "--seed", str(args.seed),
+    text = run([args.fpo, "export", "--store", args.store, "--n", str(args.n), "--stored-seed", str(args.seed),
                 "--method", args.method])
     points = np.array([[float(v) for v in line.split()] for line in text.splitlines()])
 

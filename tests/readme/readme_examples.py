@@ -234,7 +234,7 @@ def provide_inputs(text, work, store, fpo, source, env, extra_stores=()):
         shutil.copyfile(store, os.path.join(work, name))
     if "points.txt" in text:
         with open(os.path.join(work, "points.txt"), "w") as f:
-            subprocess.run([fpo, "export", "--store", store, "--n", "1024", "--seed", "0"], stdout=f,
+            subprocess.run([fpo, "export", "--store", store, "--n", "1024", "--stored-seed", "0"], stdout=f,
                            check=True, env=env)
     os.symlink(os.path.join(source, "scripts"), os.path.join(work, "scripts"))
 
