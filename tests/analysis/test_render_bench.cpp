@@ -154,10 +154,17 @@ class TestStore {
   TestStore() : path_(::testing::TempDir() + "render_bench_" + std::to_string(getpid()) + ".sqlite") {
     std::remove(path_.c_str());
     fpo::gen::Store store = fpo::gen::Store::open(path_, fpo::gen::Store::Mode::CreateOrOpen);
-    for (const auto& [n, sets] : *test_sets())
+    insert_sets(store, "fpo-global", *test_sets());
+    // For the library's strata option: n-rooks sets (its default), and net sets (fpo-net).
+    insert_sets(store, "fpo-nrooks", *n_rooks_sets());
+    insert_sets(store, "fpo-net", *net_sets());
+  }
+  // Stores every set of `by_spp` as `method`, seed = its index, with its exact quality.
+  static void insert_sets(fpo::gen::Store& store, const char* method, const SetsBySpp& by_spp) {
+    for (const auto& [n, sets] : by_spp)
       for (std::size_t s = 0; s < sets.size(); ++s) {
         fpo::gen::SetRecord r;
-        r.method = "fpo-global";
+        r.method = method;
         r.n = n;
         r.seed = s;
         r.params = "{}";
@@ -169,25 +176,6 @@ class TestStore {
         EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
         store.insert(r);
       }
-    // For the library's strata option: n-rooks sets (its default), and net sets (fpo-net).
-    for (const auto& [method, by_spp] :
-         {std::pair<const char*, std::shared_ptr<const SetsBySpp>>{"fpo-nrooks", n_rooks_sets()},
-          {"fpo-net", net_sets()}})
-      for (const auto& [n, sets] : *by_spp)
-        for (std::size_t s = 0; s < sets.size(); ++s) {
-          fpo::gen::SetRecord r;
-          r.method = method;
-          r.n = n;
-          r.seed = s;
-          r.params = "{}";
-          r.generator_version = "test";
-          r.stop_reason = "test";
-          r.points = sets[s];
-          std::vector<double> flat;
-          for (const Point2& p : r.points) flat.insert(flat.end(), {p.x, p.y});
-          EXPECT_EQ(fpo_measure(flat.data(), n, &r.quality, nullptr), FPO_OK);
-          store.insert(r);
-        }
   }
   ~TestStore() { std::remove(path_.c_str()); }
   const std::string& path() const { return path_; }
