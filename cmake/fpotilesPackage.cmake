@@ -15,6 +15,7 @@ install(FILES
     ${PROJECT_SOURCE_DIR}/lib/include/fpo/fpo.h
     ${PROJECT_SOURCE_DIR}/lib/include/fpo/fpo.hpp
     ${PROJECT_SOURCE_DIR}/lib/include/fpo/sample.h
+    ${PROJECT_SOURCE_DIR}/lib/include/fpo/sample_format.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fpo)
 
 # The default store (fpo_store_open_default), read-only data beside the library.

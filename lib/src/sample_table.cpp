@@ -13,6 +13,7 @@
 #include <tuple>
 #include <utility>
 
+#include "fpo/sample.h"
 #include "sample_strata.h"
 #include "store.h"
 

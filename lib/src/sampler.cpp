@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "fpo/sample.h"
 #include "sample_table.h"
 #include "store.h"
 

@@ -5,6 +5,7 @@
 // serves it (fpo_query.nested), and bad requests exit 2 leaving the store
 // byte for byte as it was.
 #include <fpo/fpo.h>
+#include <fpo/sample.h>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 

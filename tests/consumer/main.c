@@ -3,6 +3,7 @@
  * shift, hash and tile; without a store argument, open the default store and
  * sample it with the default options. Exits 0 only if everything works. */
 #include <fpo/fpo.h>
+#include <fpo/sample.h>
 #include <stdio.h>
 #include <stdlib.h>
 

@@ -14,10 +14,10 @@ file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --config ${CONFIG})
 
-# The headers: exactly the public two, and nothing reaching for CGAL or OpenEXR.
+# The headers: exactly the public four, and nothing reaching for CGAL or OpenEXR.
 file(GLOB_RECURSE headers RELATIVE ${prefix}/include ${prefix}/include/*)
 list(SORT headers)
-if(NOT headers STREQUAL "fpo/fpo.h;fpo/fpo.hpp;fpo/sample.h")
+if(NOT headers STREQUAL "fpo/fpo.h;fpo/fpo.hpp;fpo/sample.h;fpo/sample_format.h")
   message(FATAL_ERROR "unexpected installed headers: ${headers}")
 endif()
 foreach(h ${headers})

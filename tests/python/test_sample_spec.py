@@ -21,11 +21,12 @@ import fpotiles
 from fpotiles import _core, sampler as numpy_sampler
 
 HEADER = pathlib.Path(__file__).resolve().parents[2] / "lib" / "include" / "fpo" / "sample.h"
+FORMAT = HEADER.with_name("sample_format.h")  # the table format's macros, which sample.h includes
 PLAIN = dict(strata="none", missing="prefix")
 
 
 def header() -> str:
-    return HEADER.read_text()
+    return FORMAT.read_text() + HEADER.read_text()
 
 
 def function_body(name: str) -> str:

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "fpo/fpo.h"
+#include "fpo/sample.h"
 #include "support/damaged_corpus.h"
 #include "support/test_helpers.h"
 

@@ -14,6 +14,7 @@
 
 #include "fpo/fpo.h"
 #include "fpo/fpo.hpp"
+#include "fpo/sample.h"
 #include "support/runtime_store_builder.h"
 #include "support/split_mix64.h"
 #include "support/test_helpers.h"

@@ -15,6 +15,7 @@
 
 #include "cmd/cli.h"
 #include "fpo/fpo.h"
+#include "fpo/sample.h"
 #include "store/store.h"
 #include "util/output_file.h"
 #include "util/printable.h"

@@ -80,7 +80,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "fpo/sample.h" /* the sampler's specification; header-only */
+#include "fpo/sample_format.h" /* the sample table's format macros (FPO_SAMPLE_FLAG_*, ...) */
 
 /* Symbols of the library. A shared build exports exactly these (everything
  * else is hidden); FPO_SHARED is set for consumers of a shared build by the

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "fpo/fpo.h"
+#include "fpo/sample.h" /* PixelSampler evaluates the sampler's functions inline */
 
 namespace fpo {
 

@@ -14,7 +14,18 @@
  *
  * Define FPO_HOST_DEVICE before including to qualify every function, e.g.
  *   `#define FPO_HOST_DEVICE __host__ __device__`
- * for CUDA or HIP. It is empty by default.
+ * for CUDA or HIP. It is empty by default. The table format's macros are in
+ * fpo/sample_format.h, which this header includes (copy both).
+ *
+ * Entry points (what a GPU kernel or a port calls; every other function is
+ * a stage of these, exposed so ports and tests can check each formula):
+ *   fpo_sample_table_check(table, words)  once, after loading a table
+ *   fpo_sample_find(table, spp)           the entry serving spp, -1 if none
+ *   fpo_sample_2d(table, e, px, py, index, dim, seed, out_xy)
+ *   fpo_sample_1d(table, e, px, py, index, dim, seed)
+ * and, for a sampler that keeps a pixel sample's key across dimensions (as
+ * fpo::PixelSampler does), fpo_sample_pixel_key(), fpo_sample_dim_key(),
+ * fpo_sample_2d_dim_keyed() and fpo_sample_1d_keyed().
  *
  * ---- The table --------------------------------------------------------------
  *
@@ -221,29 +232,7 @@
 #endif
 #endif
 
-/* The newest table format version this header reads (it reads 1, 2 and 3;
- * 3 only in that a table with an XOR entry says so). */
-#define FPO_SAMPLE_TABLE_VERSION 3
-#define FPO_SAMPLE_HEADER_WORDS 4
-#define FPO_SAMPLE_ENTRY_WORDS 6
-/* Table words (and so every integer field) stay below this. */
-#define FPO_SAMPLE_MAX_WORDS 16777216u /* 2^24 */
-/* The most samples per pixel, and the most sets, of an entry. */
-#define FPO_SAMPLE_MAX_SPP 65536u
-#define FPO_SAMPLE_MAX_SETS 65536u
-
-#define FPO_SAMPLE_FLAG_PREFIX 1u
-#define FPO_SAMPLE_FLAG_SUBSETS 2u
-#define FPO_SAMPLE_FLAG_NESTED 4u
-#define FPO_SAMPLE_FLAG_STRATA_PIXEL 8u
-#define FPO_SAMPLE_FLAG_STRATA_ALL 16u
-#define FPO_SAMPLE_FLAG_STRATA (FPO_SAMPLE_FLAG_STRATA_PIXEL | FPO_SAMPLE_FLAG_STRATA_ALL)
-/* With _PIXEL or _ALL: the strata shift uses XOR of the stratum indices
- * instead of addition mod spp (spp a power of two, net sets). */
-#define FPO_SAMPLE_FLAG_STRATA_XOR 32u
-
-/* The pixel (film position) dimension: fpo::PixelSampler::get_pixel_2d(). */
-#define FPO_SAMPLE_PIXEL_DIM 0xffffffffu
+#include "sample_format.h" /* the table format: version, sizes, entry flags, the pixel dimension */
 
 /* The largest float32 below 1, 1 - 2^-24. */
 #define FPO_SAMPLE_BELOW_ONE 0.99999994f
