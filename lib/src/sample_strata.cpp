@@ -96,7 +96,7 @@ bool sets_are_nets(const float* points, uint32_t n, uint32_t sets, std::string& 
       for (uint32_t i = 0; i < n; ++i) {
         const uint32_t box = ((col[i] >> (w - a)) << (w - a)) | (row[i] >> a);
         if (seen[box]++ != 0) {
-          why = "set " + std::to_string(s) + ": not a (0," + std::to_string(w) + ",2)-net: a box of 2^" +
+          why = "set " + std::to_string(s) + ": not a (0," + std::to_string(w) + ",2)-net: a box 2^-" +
                 std::to_string(a) + " wide and 2^-" + std::to_string(w - a) + " high holds two points";
           return false;
         }
