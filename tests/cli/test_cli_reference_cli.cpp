@@ -6,6 +6,7 @@
 // `fpo generate --help`. So the reference cannot drift from the command.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -233,8 +234,10 @@ TEST(CliReference, RenamedExportOptionsStillWorkWithOneLineNote) {
     const std::set<std::string> listed = help_options(run_fpo(help, dir).out);
     for (const char* old_name : {"seed", "partitions", "seeds"}) EXPECT_EQ(listed.count(old_name), 0u) << help;
   }
-  // Old and new name together: the option is given twice.
+  // Old and new name together: one option given twice, refused in one line.
   const fpo_test::CliRun both = run_fpo(s + " --n 16 --seed 0 --stored-seed 0", dir);
   EXPECT_EQ(both.exit_code, 2);
-  EXPECT_NE(both.err.find("given twice"), std::string::npos) << both.err;
+  EXPECT_NE(both.err.find("--seed is the deprecated old name of --stored-seed"), std::string::npos) << both.err;
+  EXPECT_EQ(std::count(both.err.begin(), both.err.end(), '\n'), 1) << both.err;
+  EXPECT_EQ(both.out, "");
 }

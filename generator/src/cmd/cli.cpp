@@ -87,6 +87,52 @@ std::string replace_extension(const std::string& path, const std::string& suffix
   return (has_extension ? path.substr(0, dot) : path) + suffix;
 }
 
+namespace {
+
+std::string spelled(const std::string& name, NameStyle style) {
+  return style == NameStyle::Option ? "--" + name : "\"" + name + "\"";
+}
+
+}  // namespace
+
+std::vector<std::string> with_new_names(std::vector<std::string> names, const std::vector<RenamedOption>& renamed,
+                                        const std::string& where, NameStyle style) {
+  const auto given = [&](const char* name) { return std::count(names.begin(), names.end(), name); };
+  std::vector<const RenamedOption*> used;
+  for (const RenamedOption& r : renamed) {
+    if (given(r.old_name) == 0) continue;
+    // Refused here, in the old name's words: after the renaming, Options
+    // would name the new one.
+    if (given(r.old_name) > 1) throw UsageError(spelled(r.old_name, style) + " given twice");
+    const std::string new_name = spelled(r.new_name, style);
+    if (given(r.new_name) > 0)
+      throw UsageError(spelled(r.old_name, style) + " is the deprecated old name of " + new_name + "; give only " +
+                       new_name);
+    used.push_back(&r);
+  }
+  for (const RenamedOption* r : used) {
+    std::fprintf(stderr, "%s: %s is deprecated, use %s\n", where.c_str(), spelled(r->old_name, style).c_str(),
+                 spelled(r->new_name, style).c_str());
+    std::replace(names.begin(), names.end(), std::string(r->old_name), std::string(r->new_name));
+  }
+  return names;
+}
+
+std::vector<std::string> with_new_option_names(const std::vector<std::string>& args,
+                                               const std::vector<RenamedOption>& renamed, const char* command) {
+  // The name of each "--name" or "--name=V" argument, "" for any other.
+  std::vector<std::string> names;
+  for (const std::string& arg : args) {
+    const bool option = arg.rfind("--", 0) == 0;
+    names.push_back(option ? arg.substr(2, std::min(arg.find('='), arg.size()) - 2) : std::string());
+  }
+  const std::vector<std::string> now = with_new_names(names, renamed, std::string("fpo ") + command, NameStyle::Option);
+  std::vector<std::string> result = args;
+  for (std::size_t i = 0; i < args.size(); ++i)
+    if (now[i] != names[i]) result[i] = "--" + now[i] + args[i].substr(2 + names[i].size());
+  return result;
+}
+
 std::optional<double> Options::get_double(const std::string& name) const {
   const auto value = get(name);
   if (!value) return std::nullopt;

@@ -42,6 +42,27 @@ class Options {
   std::map<std::string, std::string> values_;
 };
 
+// An option renamed so that each word has one meaning: the old name still
+// works for one release, with a note. Both without the leading "--".
+struct RenamedOption {
+  const char* old_name;
+  const char* new_name;
+};
+
+// How a renamed name is written in its notes and errors: --name (command
+// line) or "name" (jobs-file key).
+enum class NameStyle { Option, Key };
+
+// `names` with each old name of `renamed` replaced by its new one, said on
+// stderr in one line per old name: "WHERE: OLD is deprecated, use NEW". An
+// old name beside its new one is a UsageError, raised before any note.
+std::vector<std::string> with_new_names(std::vector<std::string> names, const std::vector<RenamedOption>& renamed,
+                                        const std::string& where, NameStyle style);
+// The arguments of `fpo COMMAND` with each old option ("--old" or "--old=V")
+// spelled by its new name, as above.
+std::vector<std::string> with_new_option_names(const std::vector<std::string>& args,
+                                               const std::vector<RenamedOption>& renamed, const char* command);
+
 // `path` with its extension (if any) replaced by `suffix`: ("a/b.exr", ".csv")
 // gives "a/b.csv", ("a/b.exr", "-error.exr") "a/b-error.exr".
 std::string replace_extension(const std::string& path, const std::string& suffix);

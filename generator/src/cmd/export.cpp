@@ -116,29 +116,10 @@ constexpr const char* kExportOptions[] = {"store",       "n",           "stored-
                                           "format",      "subsets",     "subset",      "partition-method", "out",
                                           "progressive", "order-method"};
 
-// Renamed options, old -> new: one word per meaning (a stored seed value, a
-// subset count, a seed count). The old names stay one release.
-struct Renamed {
-  const char* old_name;
-  const char* new_name;
-};
-constexpr Renamed kRenamedSetOptions[] = {{"seed", "stored-seed"}, {"partitions", "subsets"}};
-constexpr Renamed kRenamedTableOptions[] = {{"seeds", "seed-count"}, {"partitions", "subsets"}};
-
-// `args` with each old option name ("--old" or "--old=V") replaced by its new
-// one, and a one-line note per use on stderr.
-template <std::size_t N>
-std::vector<std::string> with_new_names(std::vector<std::string> args, const Renamed (&renamed)[N]) {
-  for (std::string& arg : args)
-    for (const Renamed& r : renamed) {
-      const std::string old_option = std::string("--") + r.old_name;
-      if (arg != old_option && arg.rfind(old_option + "=", 0) != 0) continue;
-      std::fprintf(stderr, "fpo export: %s is deprecated, use --%s\n", old_option.c_str(), r.new_name);
-      arg = std::string("--") + r.new_name + arg.substr(old_option.size());
-      break;
-    }
-  return args;
-}
+// Renamed options: one word per meaning (a stored seed value, a subset
+// count, a seed count). The old names stay one release.
+const std::vector<RenamedOption> kRenamedSetOptions = {{"seed", "stored-seed"}, {"partitions", "subsets"}};
+const std::vector<RenamedOption> kRenamedTableOptions = {{"seeds", "seed-count"}, {"partitions", "subsets"}};
 
 // What to export, checked before the store is opened.
 struct ExportRequest {
@@ -284,8 +265,9 @@ std::optional<Selection> select_partition(const Store& store, const ExportReques
 }  // namespace
 
 int run_export(const std::vector<std::string>& given) {
-  if (export_wants_sample_table(given)) return run_export_table(with_new_names(given, kRenamedTableOptions));
-  const std::vector<std::string> args = with_new_names(given, kRenamedSetOptions);
+  if (export_wants_sample_table(given))
+    return run_export_table(with_new_option_names(given, kRenamedTableOptions, "export"));
+  const std::vector<std::string> args = with_new_option_names(given, kRenamedSetOptions, "export");
   std::vector<OptionSpec> specs;
   for (const char* name : kExportOptions) specs.push_back({name, std::string(name) != "progressive"});
   const Options options(args, specs);
