@@ -24,7 +24,7 @@ namespace {
 // Small, bounded sets with partitions: each is quick, and a batch takes long
 // enough to be killed in the middle (the kills are timed from its duration).
 constexpr const char* kJobs = R"({"groups": [
-  {"n": "256..1536:256", "seeds": "0-1", "max-passes": 80, "partitions": [2, 4]},
+  {"n": "256..1536:256", "seeds": "0-1", "max-passes": 80, "subsets": [2, 4]},
   {"n": [36, 64], "seeds": [3], "method": "jittered"}
 ]})";
 constexpr std::size_t kJobsSets = 14;
@@ -70,7 +70,7 @@ int BatchCli::reference_ms_ = 0;
 TEST_F(BatchCli, JobsFileEqualsTheCommandLineAndResumes) {
   const std::string store = dir_.file("cli.sqlite");
   auto run =
-      run_fpo("generate --store " + store + " --n 256..1536:256 --seeds 0-1 --max-passes 80 --partitions 2,4", dir_);
+      run_fpo("generate --store " + store + " --n 256..1536:256 --seeds 0-1 --max-passes 80 --subsets 2,4", dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   run = run_fpo("generate --store " + store + " --method jittered --n 36,64 --seeds 3", dir_);
   ASSERT_EQ(run.exit_code, 0) << run.err;
@@ -92,7 +92,7 @@ TEST_F(BatchCli, JobsFileEqualsTheCommandLineAndResumes) {
 
 TEST_F(BatchCli, BadJobsFileIsRefusedBeforeAnyWork) {
   const std::string store = dir_.file("bad.sqlite");
-  fpo_test::write_file(dir_.file("bad.json"), R"({"groups": [{"n": 16}, {"n": 16, "partitions": 3}]})");
+  fpo_test::write_file(dir_.file("bad.json"), R"({"groups": [{"n": 16}, {"n": 16, "subsets": 3}]})");
   const auto run = run_fpo("generate --store " + store + " --jobs-file " + dir_.file("bad.json"), dir_);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("jobs file '" + dir_.file("bad.json") + "': group 2: "), std::string::npos) << run.err;

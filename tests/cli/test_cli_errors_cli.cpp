@@ -108,7 +108,7 @@ TEST(CliErrors, EmptyAndMemoryStorePathsAreRefusedByEveryCommand) {
          {"generate --store " + store + " --n 16 --method random --quiet", "merge --into " + store + " " + shard,
           "export --store " + store + " --n 16 --stored-seed 0",
           "export --store " + store + " --format c-header --spp 16", "stats --store " + store,
-          "partition --store " + store + " --n 16 --k 2", "order --store " + store + " --n 16",
+          "partition --store " + store + " --n 16 --subsets 2", "order --store " + store + " --n 16",
           "prefixes --store " + store, "spectrum --store " + store + " --method random --n 16 --out s.exr",
           "stratification --store " + store, "zoneplate --store " + store + " --method random --spp 16 --out z.exr",
           "upgrade --store " + store, "render-bench --store " + store + " --samplers random --quiet"}) {
@@ -184,7 +184,7 @@ TEST(CliErrors, ExitCodesFollowOneRule) {
             dir.file("t.bin"),
         "export --store " + store + " --n 32 --stored-seed 0 --method random",
         "export --store " + store + " --n 16 --stored-seed 0 --method random --subsets 2",
-        "partition --store " + store + " --n 32 --k 2", "order --store " + store + " --n 32",
+        "partition --store " + store + " --n 32 --subsets 2", "order --store " + store + " --n 32",
         "export --store " + dir.file("missing.fpo") + " --format table --spp 16 --out " + dir.file("t.bin")}) {
     const CliRun run = run_fpo(args, dir);
     EXPECT_EQ(run.exit_code, 2) << args << ": " << run.err;
@@ -218,7 +218,7 @@ TEST(CliErrors, EveryCommandRefusesBadOptionsAndMissingStoresWithExitTwo) {
   write_file(points, "0.1 0.2\n0.6 0.7\n");
   const std::vector<std::string> missing_store = {
       "generate --store " + none + " --jobs-file " + dir.file("no-jobs.json"),
-      "partition --store " + none + " --n 16 --k 2",
+      "partition --store " + none + " --n 16 --subsets 2",
       "order --store " + none + " --n 16",
       "prefixes --store " + none,
       "merge --into " + dir.file("target.fpo") + " " + none,
@@ -282,7 +282,7 @@ TEST(CliErrors, OptionsThatWouldBeIgnoredAreRefused) {
   // With their own method they are taken.
   for (const char* options : {"--method best-candidate --candidates 5", "--method dart --dart-radius 0.5",
                               "--method lloyd --lloyd-iterations 5",
-                              "--method random --partitions 2 "
+                              "--method random --subsets 2 "
                               "--partition-method greedy"}) {
     const CliRun run = run_fpo("generate --store " + store + " --n 16 " + options + " --quiet", dir);
     EXPECT_EQ(run.exit_code, 0) << options << ": " << run.err;
@@ -387,9 +387,9 @@ TEST(CliErrors, ReadersOfAStoreBeingCreatedSeeNoFileOrAValidStore) {
 TEST(CliErrors, MergeRefusesDamagedPartitionsAndLeavesTheTargetAsItWas) {
   TempDir dir;
   const std::string good = dir.file("good.fpo");
-  ASSERT_EQ(run_fpo("generate --store " + good + " --n 64 --seeds 0-1 --method random --partitions 2,4 --quiet", dir)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_fpo("generate --store " + good + " --n 64 --seeds 0-1 --method random --subsets 2,4 --quiet", dir).exit_code,
+      0);
   const std::vector<std::string> damage = {
       "UPDATE point_partition SET k = 3 WHERE k = 2",
       "UPDATE point_partition SET k = 2048 WHERE k = 2",

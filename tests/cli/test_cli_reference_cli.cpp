@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -15,6 +16,8 @@
 
 #include "batch/job_group.h"
 #include "support/cli_runner.h"
+#include "support/sql_rows.h"
+#include "support/store_snapshot.h"
 #include "support/test_helpers.h"
 
 using fpo_test::read_file;
@@ -170,6 +173,33 @@ TEST(CliReference, JobsFileKeysAreTheParsersTableInThePageAndInGenerateHelp) {
   EXPECT_EQ(in_help, parser) << "generate --help" << joined(in_help) << "\nparser" << joined(parser);
 }
 
+// Each renamed option's old name is named in its command's section (as the
+// old name of the new one), never in an option table, which lists the new
+// names only; the jobs-file key too, beside its table.
+TEST(CliReference, PageNamesEachOldOptionNameOutsideTheTables) {
+  const std::string page = reference();
+  struct Old {
+    std::string command, old_name, new_name;
+  };
+  std::vector<Old> olds = {{"partition", "k", "subsets"},
+                           {"export", "seed", "stored-seed"},
+                           {"export", "partitions", "subsets"},
+                           {"export", "seeds", "seed-count"}};
+  for (const fpo::gen::RenamedOption& r : fpo::gen::job_group_renamed_options())
+    olds.push_back({"generate", r.old_name, r.new_name});
+  for (const Old& o : olds) {
+    const std::vector<std::string> lines = section(page, o.command);
+    std::string text;
+    for (const std::string& line : lines) text += line + " ";  // a phrase may wrap
+    EXPECT_NE(text.find("`--" + o.old_name + "`"), std::string::npos) << "fpo " << o.command << " --" << o.old_name;
+    EXPECT_NE(text.find("`--" + o.new_name + "`"), std::string::npos) << "fpo " << o.command << " --" << o.new_name;
+    EXPECT_EQ(documented_options(lines).count(o.old_name), 0u) << "fpo " << o.command << " --" << o.old_name;
+    if (o.command == "generate") {
+      EXPECT_NE(text.find("key `" + o.old_name + "`"), std::string::npos) << "jobs-file key " << o.old_name;
+    }
+  }
+}
+
 // fpo --help names every format fpo export writes, and each is one export takes.
 TEST(CliReference, TopLevelHelpNamesEveryExportFormat) {
   TempDir dir;
@@ -203,7 +233,7 @@ TEST(CliReference, TopLevelHelpNamesEveryExportFormat) {
 TEST(CliReference, RenamedExportOptionsStillWorkWithOneLineNote) {
   TempDir dir;
   const std::string store = dir.file("s.fpo");
-  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16,32 --seeds 0-1 --max-passes 10 --partitions 2 --quiet", dir)
+  ASSERT_EQ(run_fpo("generate --store " + store + " --n 16,32 --seeds 0-1 --max-passes 10 --subsets 2 --quiet", dir)
                 .exit_code,
             0);
   struct Case {
@@ -240,4 +270,102 @@ TEST(CliReference, RenamedExportOptionsStillWorkWithOneLineNote) {
   EXPECT_NE(both.err.find("--seed is the deprecated old name of --stored-seed"), std::string::npos) << both.err;
   EXPECT_EQ(std::count(both.err.begin(), both.err.end(), '\n'), 1) << both.err;
   EXPECT_EQ(both.out, "");
+}
+
+namespace {
+
+// One renamed subset-count name: the same request spelled with the new name,
+// the old one, and both.
+struct RenamedSubsets {
+  std::string command;                        // generate | partition
+  std::string setup;                          // fpo generate arguments run on each store first, or ""
+  std::string new_args, old_args, both_args;  // after "COMMAND --store S"
+  std::string note;                           // the old name's line on stderr
+};
+
+// The new name works; the old one makes the same store (set bits, params,
+// partitions) and says so in exactly `note`; both together are one line,
+// exit 2, naming both, and the store is left as it was (not even created).
+void expect_old_name_is_an_alias(const TempDir& dir, const RenamedSubsets& c) {
+  const std::string now_store = dir.file("new.fpo"), old_store = dir.file("old.fpo"), both_store = dir.file("both.fpo");
+  if (!c.setup.empty()) {
+    for (const std::string& store : {now_store, old_store, both_store})
+      ASSERT_EQ(run_fpo("generate --store " + store + " " + c.setup + " --quiet", dir).exit_code, 0) << c.setup;
+  }
+  const fpo_test::CliRun now = run_fpo(c.command + " --store " + now_store + " " + c.new_args, dir);
+  ASSERT_EQ(now.exit_code, 0) << c.new_args << ": " << now.err;
+  EXPECT_EQ(now.err, "") << c.new_args;
+  const fpo_test::CliRun old = run_fpo(c.command + " --store " + old_store + " " + c.old_args, dir);
+  ASSERT_EQ(old.exit_code, 0) << c.old_args << ": " << old.err;
+  EXPECT_EQ(old.err, c.note) << c.old_args;
+
+  const fpo_test::StoreSnapshot made = fpo_test::snapshot_store(now_store);
+  EXPECT_FALSE(made.partitions.empty()) << c.new_args << ": no partition stored";
+  EXPECT_TRUE(made == fpo_test::snapshot_store(old_store)) << c.old_args << ": another store than " << c.new_args;
+  const std::string params = "SELECT k, method, params FROM point_partition ORDER BY set_id, k, method";
+  EXPECT_EQ(fpo_test::query(old_store, params), fpo_test::query(now_store, params)) << c.old_args;
+
+  const bool existed = !c.setup.empty();
+  const std::string before = existed ? read_file(both_store) : "";
+  const fpo_test::CliRun both = run_fpo(c.command + " --store " + both_store + " " + c.both_args, dir);
+  EXPECT_EQ(both.exit_code, 2) << c.both_args;
+  EXPECT_EQ(std::count(both.err.begin(), both.err.end(), '\n'), 1) << c.both_args << ": " << both.err;
+  EXPECT_NE(both.err.find("deprecated old name of"), std::string::npos) << both.err;
+  EXPECT_EQ(both.out, "") << c.both_args;
+  if (existed) {
+    EXPECT_TRUE(read_file(both_store) == before) << c.both_args << ": the store changed";
+  } else {
+    EXPECT_FALSE(std::ifstream(both_store).good()) << c.both_args << ": a store was created";
+  }
+}
+
+}  // namespace
+
+// fpo generate --partitions LIST is now --subsets LIST (a subset count, as in
+// fpo export and the library); --partition-method speaks of --subsets.
+TEST(CliReference, GenerateSubsetsOldNamePartitionsIsAnAlias) {
+  TempDir dir;
+  const std::string sets = "--n 16,32 --seeds 2 --max-passes 10 --quiet";
+  expect_old_name_is_an_alias(
+      dir, {"generate", "", sets + " --subsets 2,4", sets + " --partitions 2,4", sets + " --partitions 2 --subsets=2,4",
+            "fpo generate: --partitions is deprecated, use --subsets\n"});
+  const fpo_test::CliRun lonely =
+      run_fpo("generate --store " + dir.file("m.fpo") + " --n 16 --partition-method greedy", dir);
+  EXPECT_EQ(lonely.exit_code, 2);
+  EXPECT_NE(lonely.err.find("applies to --subsets only"), std::string::npos) << lonely.err;
+  const std::set<std::string> listed = help_options(run_fpo("generate --help", dir).out);
+  EXPECT_EQ(listed.count("subsets"), 1u);
+  EXPECT_EQ(listed.count("partitions"), 0u);
+}
+
+// The jobs-file key "partitions" is now "subsets", with the same note.
+TEST(CliReference, JobsFileSubsetsOldKeyPartitionsIsAnAlias) {
+  TempDir dir;
+  const auto jobs = [&](const std::string& name, const std::string& subsets) {
+    const std::string path = dir.file(name + ".json");
+    fpo_test::write_file(path, R"({"groups": [{"n": "16,32", "seeds": "2", "max-passes": 10, )" + subsets + "}]}");
+    return "--jobs-file " + path + " --quiet";
+  };
+  expect_old_name_is_an_alias(
+      dir, {"generate", "", jobs("new", R"("subsets": [2, 4])"), jobs("old", R"("partitions": [2, 4])"),
+            jobs("both", R"("partitions": [2], "subsets": [2, 4])"),
+            "fpo generate: jobs file '" + dir.file("old.json") +
+                "': group 1: \"partitions\" is deprecated, use \"subsets\"\n"});
+}
+
+// fpo partition --k LIST is now --subsets LIST.
+TEST(CliReference, PartitionSubsetsOldNameKIsAnAlias) {
+  TempDir dir;
+  const std::string sets = "--n 16,32 --seeds 2 --quiet";
+  expect_old_name_is_an_alias(
+      dir, {"partition", "--n 16,32 --seeds 2 --max-passes 10", sets + " --subsets 2,4", sets + " --k=2,4",
+            sets + " --k 2 --subsets 2,4", "fpo partition: --k is deprecated, use --subsets\n"});
+  const std::set<std::string> listed = help_options(run_fpo("partition --help", dir).out);
+  EXPECT_EQ(listed.count("subsets"), 1u);
+  EXPECT_EQ(listed.count("k"), 0u);
+  // The old name twice is refused in its own words, in one line.
+  const fpo_test::CliRun twice = run_fpo("partition --store " + dir.file("old.fpo") + " --n 16 --k 2 --k=4", dir);
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_EQ(twice.err.rfind("fpo partition: --k given twice", 0), 0u) << twice.err;
+  EXPECT_EQ(std::count(twice.err.begin(), twice.err.end(), '\n'), 1) << twice.err;
 }

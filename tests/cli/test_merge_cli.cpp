@@ -19,7 +19,7 @@ using fpo_test::TempDir;
 
 namespace {
 
-constexpr const char* kSets = "--n 16..64:16 --seeds 0-1 --max-passes 20 --partitions 2,4 --quiet";
+constexpr const char* kSets = "--n 16..64:16 --seeds 0-1 --max-passes 20 --subsets 2,4 --quiet";
 
 // Swaps the first two points of a store's first set: same key, other points.
 void alter_first_set(const std::string& path) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Partitions end to end: `generate --partitions` and `fpo partition` store
+// Partitions end to end: `generate --subsets` and `fpo partition` store
 // them, the stored statistics equal brute force on the stored subsets,
 // export prints subsets, the views answer the worst subset in one query, bad
 // input leaves the store byte for byte as it was, and version-1 stores are
@@ -67,11 +67,11 @@ class PartitionStore : public fpo_test::SharedStoreSuite<PartitionStore> {
     make_suite_dir("store.sqlite");
     const auto made = run_fpo("generate --store " + store_ +
                                   " --n 256,512 --seeds 0-1 --jobs 2 --quiet"
-                                  " --partitions 1,2,4,8,16",
+                                  " --subsets 1,2,4,8,16",
                               *dir_);
     ASSERT_EQ(made.exit_code, 0) << made.err;
     const auto split = run_fpo("partition --store " + store_ +
-                                   " --n 256,512 --k 4,8,16 --partition-method greedy"
+                                   " --n 256,512 --subsets 4,8,16 --partition-method greedy"
                                    " --jobs 2 --quiet",
                                *dir_);
     ASSERT_EQ(split.exit_code, 0) << split.err;
@@ -200,7 +200,7 @@ TEST_F(PartitionStore, ExportPrintsASubsetOrTheWholeSetInSubsetOrder) {
 
 TEST_F(PartitionStore, RerunWritesNothingAndLeavesTheFileAlone) {
   const std::string before = read_file(store_);
-  const auto again = run_fpo("partition --store " + store_ + " --n 512 --k 2,16 --quiet", *dir_);
+  const auto again = run_fpo("partition --store " + store_ + " --n 512 --subsets 2,16 --quiet", *dir_);
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.out.find("0 partitions written"), std::string::npos) << again.out;
   EXPECT_TRUE(read_file(store_) == before) << "the store changed";
@@ -209,7 +209,7 @@ TEST_F(PartitionStore, RerunWritesNothingAndLeavesTheFileAlone) {
 TEST_F(PartitionStore, SameSeedGivesTheSamePermutations) {
   TempDir other;
   const std::string path = other.file("again.sqlite");
-  ASSERT_EQ(run_fpo("generate --store " + path + " --n 256 --seeds 1 --partitions 4,16 --quiet", other).exit_code, 0);
+  ASSERT_EQ(run_fpo("generate --store " + path + " --n 256 --seeds 1 --subsets 4,16 --quiet", other).exit_code, 0);
   const std::string sql =
       "SELECT p.k, p.permutation FROM point_partition AS p JOIN point_set AS s USING (set_id) "
       "WHERE s.n = 256 AND s.seed = 1 AND p.method = 'refined' AND p.k IN (4, 16) ORDER BY p.k";
@@ -222,13 +222,15 @@ TEST_F(PartitionStore, BadInputFailsWithOneLineAndExitTwoLeavingTheStoreIntact) 
   const std::string before = read_file(store_);
   const std::string s = " --store " + store_;
   for (const std::string& args : std::vector<std::string>{
-           "partition" + s + " --n 256 --k 3", "partition" + s + " --n 256 --k 0", "partition" + s + " --n 256 --k 512",
-           "partition" + s + " --n 256 --k 256", "partition" + s + " --n 256,512 --k 512",
-           "partition" + s + " --n 384 --k 4", "partition" + s + " --n 256 --k 4 --seeds 9",
-           "partition" + s + " --n 256 --k 4 --partition-method best", "partition" + s + " --n 256",
-           "partition" + s + " --k 4", "partition --store " + dir_->file("missing.sqlite") + " --n 256 --k 4",
-           "generate" + s + " --n 256,96 --partitions 64", "generate" + s + " --n 256 --partitions x",
-           "generate" + s + " --n 256 --partitions 4 --partition-method none",
+           "partition" + s + " --n 256 --subsets 3", "partition" + s + " --n 256 --subsets 0",
+           "partition" + s + " --n 256 --subsets 512", "partition" + s + " --n 256 --subsets 256",
+           "partition" + s + " --n 256,512 --subsets 512", "partition" + s + " --n 384 --subsets 4",
+           "partition" + s + " --n 256 --subsets 4 --seeds 9",
+           "partition" + s + " --n 256 --subsets 4 --partition-method best", "partition" + s + " --n 256",
+           "partition" + s + " --subsets 4",
+           "partition --store " + dir_->file("missing.sqlite") + " --n 256 --subsets 4",
+           "generate" + s + " --n 256,96 --subsets 64", "generate" + s + " --n 256 --subsets x",
+           "generate" + s + " --n 256 --subsets 4 --partition-method none",
            "export" + s + " --n 256 --stored-seed 0 --subsets 3",
            "export" + s + " --n 256 --stored-seed 0 --subsets 4 --subset 4",
            "export" + s + " --n 256 --stored-seed 0 --subset 0", "export" + s + " --n 256 --stored-seed 0 --subsets 32",
@@ -265,7 +267,7 @@ TEST_F(PartitionStore, VersionOneStoresAreMigratedWithTheirSetsIntact) {
 
   // Asking for a missing set, or reading, changes nothing.
   const std::string original = read_file(v1);
-  EXPECT_EQ(run_fpo("partition --store " + v1 + " --n 384 --k 4", dir).exit_code, 2);
+  EXPECT_EQ(run_fpo("partition --store " + v1 + " --n 384 --subsets 4", dir).exit_code, 2);
   const auto stats = run_fpo("stats --store " + v1, dir);
   EXPECT_EQ(stats.exit_code, 2);
   EXPECT_NE(stats.err.find("fpo upgrade"), std::string::npos) << stats.err;
@@ -276,7 +278,7 @@ TEST_F(PartitionStore, VersionOneStoresAreMigratedWithTheirSetsIntact) {
   EXPECT_EQ(query(v1, "PRAGMA user_version")[0][0], std::to_string(FPO_STORE_SCHEMA_VERSION));
   EXPECT_EQ(query(v1, sets_sql), sets);
   EXPECT_EQ(query(v1, "SELECT count(*) FROM point_partition")[0][0], "0");
-  const auto split = run_fpo("partition --store " + v1 + " --n 256 --k 4 --quiet", dir);
+  const auto split = run_fpo("partition --store " + v1 + " --n 256 --subsets 4 --quiet", dir);
   ASSERT_EQ(split.exit_code, 0) << split.err;
   EXPECT_EQ(query(v1, "SELECT count(*) FROM partition_quality WHERE k = 4")[0][0], "2");
   EXPECT_EQ(query(v1, sets_sql), sets);
@@ -295,7 +297,7 @@ TEST(PartitionCli, HelpDescribesTheCommand) {
   EXPECT_EQ(run.out.rfind("usage: fpo partition", 0), 0u) << run.out;
   EXPECT_NE(run_fpo("--help", dir).out.find("partition"), std::string::npos);
   EXPECT_NE(run_fpo("export --help", dir).out.find("--subset J"), std::string::npos);
-  EXPECT_NE(run_fpo("generate --help", dir).out.find("--partitions LIST"), std::string::npos);
+  EXPECT_NE(run_fpo("generate --help", dir).out.find("--subsets LIST"), std::string::npos);
 }
 
 TEST(PermutationBlob, IsLittleEndianUint32AndRejectsDamage) {

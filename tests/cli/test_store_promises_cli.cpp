@@ -229,14 +229,14 @@ TEST(StorePromisesCli, PointFileIsParsedExactlyAndEveryBadFileIsOneLine) {
 }
 
 // fpo partition splits the stored sets of every method (a baseline's split is
-// a comparison, as fpo generate --partitions makes for any method), and
+// a comparison, as fpo generate --subsets makes for any method), and
 // --method picks one; the help says so.
 TEST(StorePromisesCli, PartitionSplitsSetsOfEveryMethodOrTheOneAsked) {
   TempDir dir;
   const std::string store = dir.file("methods.sqlite");
   for (const char* method : {"random", "jittered"})
     ASSERT_EQ(run_fpo("generate --store " + store + " --n 64 --method " + method + " --quiet", dir).exit_code, 0);
-  const auto all = run_fpo("partition --store " + store + " --n 64 --k 2 --partition-method greedy --quiet", dir);
+  const auto all = run_fpo("partition --store " + store + " --n 64 --subsets 2 --partition-method greedy --quiet", dir);
   ASSERT_EQ(all.exit_code, 0) << all.err;
   const auto split_sets = [&](int k) {
     return query_text(store,
@@ -245,13 +245,13 @@ TEST(StorePromisesCli, PartitionSplitsSetsOfEveryMethodOrTheOneAsked) {
                           std::to_string(k) + " ORDER BY s.method)");
   };
   EXPECT_EQ(split_sets(2), "jittered:2 random:2");
-  const auto one =
-      run_fpo("partition --store " + store + " --n 64 --k 4 --method jittered --partition-method greedy --quiet", dir);
+  const auto one = run_fpo(
+      "partition --store " + store + " --n 64 --subsets 4 --method jittered --partition-method greedy --quiet", dir);
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(split_sets(4), "jittered:4");
 
   const std::string before = read_file(store);
-  const auto none = run_fpo("partition --store " + store + " --n 64 --k 2 --method fpo-global", dir);
+  const auto none = run_fpo("partition --store " + store + " --n 64 --subsets 2 --method fpo-global", dir);
   EXPECT_EQ(none.exit_code, 2) << none.err;
   EXPECT_NE(none.err.find("no set with n = 64 of method 'fpo-global'"), std::string::npos) << none.err;
   EXPECT_EQ(std::count(none.err.begin(), none.err.end(), '\n'), 1) << none.err;

@@ -20,7 +20,7 @@ if ! "$FPO_VENV/bin/python" -c 'import dask.distributed' 2>/dev/null; then
 fi
 
 cat >"$work/jobs.json" <<'JSON'
-{"groups": [{"n": "16,32", "seeds": "0-1", "max-passes": 30, "partitions": [2]}]}
+{"groups": [{"n": "16,32", "seeds": "0-1", "max-passes": 30, "subsets": [2]}]}
 JSON
 "$fpo" generate --store "$work/single.sqlite" --jobs-file "$work/jobs.json" --quiet
 "$source/scripts/dask-generate" --jobs-file "$work/jobs.json" --into "$work/dask.sqlite" --workers 2 --fpo "$fpo"

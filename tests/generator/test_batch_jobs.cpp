@@ -47,14 +47,14 @@ TEST(JsonReader, ErrorsNameTheLine) {
 
 TEST(JobsFile, GroupsBecomeWhatTheCommandLineWouldGive) {
   const auto groups = fpo::gen::parse_jobs_text(R"({"groups": [
-      {"n": "16..64:pow2", "seeds": "0-1", "partitions": [2, 4]},
+      {"n": "16..64:pow2", "seeds": "0-1", "subsets": [2, 4]},
       {"n": [36, 49], "method": "jittered"},
       {"n": 200, "variant": "hybrid", "hybrid-switch": 0.9, "stop-converged": 1e-6, "max-passes": 50}]})",
                                                 "jobs.json");
   ASSERT_EQ(groups.size(), 3u);
   EXPECT_EQ(groups[0].ns, (std::vector<std::uint64_t>{16, 32, 64}));
   EXPECT_EQ(groups[0].seeds, (std::vector<std::uint64_t>{0, 1}));
-  EXPECT_EQ(groups[0].partition_counts, (std::vector<std::uint32_t>{2, 4}));
+  EXPECT_EQ(groups[0].subset_counts, (std::vector<std::uint32_t>{2, 4}));
   EXPECT_EQ(groups[0].method, "fpo-global");
   EXPECT_EQ(groups[1].method, "jittered");
   EXPECT_EQ(groups[1].seeds, (std::vector<std::uint64_t>{0}));
@@ -77,7 +77,7 @@ TEST(JobsFile, BadFilesFailWithOneLineNamingFileAndGroup) {
       {R"({"groups": [{"n": 16}, {"n": 16, "bogus": 1}]})", "group 2: unknown key \"bogus\""},
       {R"({"groups": [{"seeds": 1}]})", "group 1: "},
       {R"({"groups": [{"n": 35, "method": "jittered"}]})", "square"},
-      {R"({"groups": [{"n": 16, "partitions": 3}]})", "group 1: "},
+      {R"({"groups": [{"n": 16, "subsets": 3}]})", "group 1: "},
       {R"({"groups": [{"n": 16, "method": "random", "variant": "local"}]})", "fpo only"},
       {R"({"groups": [{"n": true}]})", "\"n\" is a boolean"},
       {R"({"groups": [{"n": "16",}]})", "line 1:"},
@@ -140,8 +140,8 @@ TEST(BatchJobs, LargestFirstWithoutDuplicates) {
 // One set named by two groups that ask for other partitions: refused with a
 // message naming both groups, never made with one group's partitions only.
 TEST(BatchJobs, OneSetWithTwoPartitionRequestsIsRefused) {
-  const auto conflicting = fpo::gen::parse_jobs_text(
-      R"({"groups": [{"n": 64, "partitions": [2]}, {"n": "32,64", "partitions": [4]}]})", "j");
+  const auto conflicting =
+      fpo::gen::parse_jobs_text(R"({"groups": [{"n": 64, "subsets": [2]}, {"n": "32,64", "subsets": [4]}]})", "j");
   try {
     fpo::gen::batch_jobs(conflicting);
     ADD_FAILURE() << "accepted";
@@ -154,7 +154,7 @@ TEST(BatchJobs, OneSetWithTwoPartitionRequestsIsRefused) {
   }
   // The same request twice is one set, as before.
   const auto same = fpo::gen::parse_jobs_text(
-      R"({"groups": [{"n": 64, "partitions": [2, 4]}, {"n": "32,64", "partitions": [2, 4]}]})", "j");
+      R"({"groups": [{"n": 64, "subsets": [2, 4]}, {"n": "32,64", "subsets": [2, 4]}]})", "j");
   EXPECT_EQ(fpo::gen::batch_jobs(same).size(), 2u);
 }
 

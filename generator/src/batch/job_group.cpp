@@ -213,12 +213,11 @@ void parse_progressive(const Options& options, JobGroup& group, bool is_fpo) {
   group.method = "fpo-progressive";
 }
 
-void parse_partitions(const Options& options, JobGroup& group) {
-  group.partition_counts = options.has("partitions")
-                               ? parse_subset_counts("partitions", *options.get("partitions"), group.ns)
-                               : std::vector<std::uint32_t>{};
-  if (options.has("partition-method") && !options.has("partitions"))
-    throw UsageError("--partition-method applies to --partitions only");
+void parse_subsets(const Options& options, JobGroup& group) {
+  group.subset_counts = options.has("subsets") ? parse_subset_counts("subsets", *options.get("subsets"), group.ns)
+                                               : std::vector<std::uint32_t>{};
+  if (options.has("partition-method") && !options.has("subsets"))
+    throw UsageError("--partition-method applies to --subsets only");
   group.partition_method = parse_partition_method_option(options.get("partition-method"));
 }
 
@@ -240,7 +239,7 @@ const std::vector<OptionSpec>& job_group_option_specs() {
                                                 {"restarts", true},
                                                 {"stall-passes", true},
                                                 {"restart-shake", true},
-                                                {"partitions", true},
+                                                {"subsets", true},
                                                 {"partition-method", true},
                                                 {"triangulation", true},
                                                 {"threads", true},
@@ -252,6 +251,11 @@ const std::vector<OptionSpec>& job_group_option_specs() {
                                                 {"progressive-start", true},
                                                 {"lattice-jitter", true}};
   return specs;
+}
+
+const std::vector<RenamedOption>& job_group_renamed_options() {
+  static const std::vector<RenamedOption> renamed = {{"partitions", "subsets"}};
+  return renamed;
 }
 
 JobGroup parse_job_group(const Options& options) {
@@ -275,7 +279,7 @@ JobGroup parse_job_group(const Options& options) {
   parse_stop_and_restarts(options, method_options);
   group.method = method_options.name();
   parse_progressive(options, group, is_fpo);
-  parse_partitions(options, group);
+  parse_subsets(options, group);
   return group;
 }
 

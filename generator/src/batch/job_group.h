@@ -28,7 +28,7 @@ struct JobGroup {
     const std::string fpo = method_options.params_json(static_cast<std::uint32_t>(n));
     return progressive ? "{\"fpo\":" + fpo + ",\"progressive\":" + relax.params_json() + "}" : fpo;
   }
-  std::vector<std::uint32_t> partition_counts;
+  std::vector<std::uint32_t> subset_counts;
   PartitionMethod partition_method = PartitionMethod::Refined;
   // --progressive: each FPO set becomes a progressive set (method
   // "fpo-progressive", stored with its nested order; docs/progressive.md).
@@ -38,6 +38,9 @@ struct JobGroup {
 
 // The options that describe a group (without the leading "--").
 const std::vector<OptionSpec>& job_group_option_specs();
+// Their old names, on the command line and as jobs-file keys: "partitions"
+// is now "subsets" (a subset count, as in fpo export and the library).
+const std::vector<RenamedOption>& job_group_renamed_options();
 
 // Validates and converts a group's options; throws UsageError with the reason.
 JobGroup parse_job_group(const Options& options);

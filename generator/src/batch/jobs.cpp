@@ -28,9 +28,9 @@ Shard parse_shard(const std::string& text) {
 
 namespace {
 
-std::string partitions_text(const JobGroup& group) {
+std::string subsets_text(const JobGroup& group) {
   std::string text = "[";
-  for (const std::uint32_t k : group.partition_counts) text += (text.size() > 1 ? ", " : "") + std::to_string(k);
+  for (const std::uint32_t k : group.subset_counts) text += (text.size() > 1 ? ", " : "") + std::to_string(k);
   return text + "] by " + partition_method_name(group.partition_method);
 }
 
@@ -39,7 +39,7 @@ std::string partitions_text(const JobGroup& group) {
 std::vector<Job> batch_jobs(const std::vector<JobGroup>& groups) {
   std::vector<Job> jobs;
   // A set two groups name is made once, so they must ask for the same
-  // partitions: else one group's would be dropped without a word.
+  // subsets: else one group's split would be dropped without a word.
   std::map<std::tuple<std::string, std::string, std::uint64_t, std::uint64_t>, std::size_t> first_group;
   for (std::size_t g = 0; g < groups.size(); ++g)
     for (const std::uint64_t n : groups[g].ns)
@@ -51,12 +51,12 @@ std::vector<Job> batch_jobs(const std::vector<JobGroup>& groups) {
           continue;
         }
         const JobGroup& first = groups[at->second];
-        if (first.partition_counts != groups[g].partition_counts ||
-            (!first.partition_counts.empty() && first.partition_method != groups[g].partition_method))
+        if (first.subset_counts != groups[g].subset_counts ||
+            (!first.subset_counts.empty() && first.partition_method != groups[g].partition_method))
           throw UsageError("groups " + std::to_string(at->second + 1) + " and " + std::to_string(g + 1) +
                            " both name the " + groups[g].method + " set n=" + std::to_string(n) +
-                           " seed=" + std::to_string(seed) + " with other partitions (" + partitions_text(first) +
-                           " and " + partitions_text(groups[g]) + "); ask for them in one group");
+                           " seed=" + std::to_string(seed) + " with other subsets (" + subsets_text(first) + " and " +
+                           subsets_text(groups[g]) + "); ask for them in one group");
       }
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.n > b.n; });
   return jobs;

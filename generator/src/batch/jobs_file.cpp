@@ -47,12 +47,18 @@ std::string option_text(const std::string& key, const JsonValue& value) {
   }
 }
 
-JobGroup parse_group(const JsonValue& object) {
+// `note_where` prefixes the note of an old key ("partitions").
+JobGroup parse_group(const JsonValue& object, const std::string& note_where) {
   if (object.type != JsonValue::Type::Object)
     throw UsageError(std::string("is ") + json_type_name(object.type) + ", not an object");
+  std::vector<std::string> keys;
+  for (const auto& member : object.members) keys.push_back(member.first);
+  keys = with_new_names(keys, job_group_renamed_options(), note_where, NameStyle::Key);
   // The same option map the command line produces, so the same checks apply.
   std::vector<std::string> args;
-  for (const auto& [key, value] : object.members) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string& key = keys[i];
+    const JsonValue& value = object.members[i].second;
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& s : job_group_option_specs())
       if (s.name == key) spec = &s;
@@ -91,10 +97,11 @@ std::vector<JobGroup> parse_jobs_text(const std::string& text, const std::string
     throw UsageError(where + "\"groups\" must be a non-empty array");
   std::vector<JobGroup> result;
   for (std::size_t i = 0; i < groups->items.size(); ++i) {
+    const std::string group = "group " + std::to_string(i + 1);
     try {
-      result.push_back(parse_group(groups->items[i]));
+      result.push_back(parse_group(groups->items[i], "fpo generate: " + where + group));
     } catch (const UsageError& e) {
-      throw UsageError(where + "group " + std::to_string(i + 1) + ": " + e.what());
+      throw UsageError(where + group + ": " + e.what());
     }
   }
   return result;

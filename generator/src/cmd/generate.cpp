@@ -90,12 +90,12 @@ options:
   --shard I/N           make only shard I of N (0 <= I < N): the sets at
                         positions I, I+N, ... of the batch (largest n first)
   --jobs N              sets optimized in parallel (default 1)
-  --partitions LIST     also split each generated set into k equal subsets for
-                        every k of LIST (each must divide every n; 1 is the set
+  --subsets LIST        also split each generated set into K equal subsets for
+                        every K of LIST (each must divide every n; 1 is the set
                         itself and stores nothing), stored with the set in the
                         same transaction; sets already stored are not touched
                         (use fpo partition)
-  --partition-method M  refined (default) or greedy; needs --partitions
+  --partition-method M  refined (default) or greedy; needs --subsets
   --progressive         make each FPO set progressive (docs/progressive.md):
                         farthest-point order, then a relaxation that moves the
                         points until every power-of-two prefix and the whole
@@ -117,6 +117,8 @@ options:
   --help                this text
 
 Each set also stops when a pass moves no point (stop reason fixed-point).
+(--partitions, also as a jobs-file key, is the deprecated old name of
+--subsets.)
 )";
 
 // The most sets one fpo generate run makes (docs/reference/cli.md).
@@ -253,7 +255,7 @@ Outcome make_set(const Job& job, const JobGroup& group, BatchProgress& progress)
       outcome.result->seconds += made.order.seconds;
       outcome.orders.push_back(std::move(made.order));
     }
-    outcome.partitions = partition_records(outcome.result->points, group.partition_counts, group.partition_method);
+    outcome.partitions = partition_records(outcome.result->points, group.subset_counts, group.partition_method);
   } catch (const std::exception& e) {
     outcome.result.reset();  // a set is stored with all its partitions or not at all
     outcome.error = e.what();
@@ -313,7 +315,8 @@ void store_outcome(Store& store, const GenerateRequest& request, const Outcome& 
 
 }  // namespace
 
-int run_generate(const std::vector<std::string>& args) {
+int run_generate(const std::vector<std::string>& given) {
+  const std::vector<std::string> args = with_new_option_names(given, job_group_renamed_options(), "generate");
   const Options options(args, generate_option_specs());
   if (options.help()) {
     std::fputs(help_text().c_str(), stdout);

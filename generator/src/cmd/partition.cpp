@@ -18,20 +18,20 @@ namespace fpo::gen {
 
 namespace {
 
-constexpr const char* kHelp = R"(usage: fpo partition --store PATH --n LIST --k LIST [options]
+constexpr const char* kHelp = R"(usage: fpo partition --store PATH --n LIST --subsets LIST [options]
 
 Splits every stored set of each n, whatever method made it (fpo-*, lloyd,
-dart, jittered, ...; --method picks one), into k subsets of n / k points for
-every k, each subset well distributed on its own (for trajectory splitting;
-a baseline's split for comparison), and stores
-each split as a permutation of the set's points with the exact statistics of
+dart, jittered, ...; --method picks one), into K subsets of n / K points for
+every K of --subsets, each subset well distributed on its own (for
+trajectory splitting; a baseline's split for comparison), and stores each
+split as a permutation of the set's points with the exact statistics of
 every subset. A set's new partitions are written in one transaction; those
-already stored (same set, k, method and parameters) are skipped.
+already stored (same set, K, method and parameters) are skipped.
 
 options:
   --store PATH          an existing store (upgraded if older)
   --n LIST              set sizes, as in fpo generate (256 | 16..4096:pow2 | ...)
-  --k LIST              subset counts; each must divide every n and leave at
+  --subsets LIST        subset counts; each must divide every n and leave at
                         least 2 points per subset; 1 is the set itself and
                         stores nothing
   --partition-method M  refined (default): greedy, then exchanges between
@@ -43,9 +43,10 @@ options:
   --jobs N              sets partitioned in parallel (default 1)
   --quiet               no line per set
   --help                this text
+(--k is the deprecated old name of --subsets.)
 )";
 
-// Per set, the k not stored yet.
+// Per set, the subset counts not stored yet.
 std::vector<std::vector<std::uint32_t>> missing_partitions(const Store& store, const std::vector<SetRecord>& sets,
                                                            const std::vector<std::uint32_t>& ks,
                                                            PartitionMethod method) {
@@ -69,12 +70,16 @@ void report_set(std::size_t i, std::size_t total, const SetRecord& set, const st
   std::fputc('\n', stderr);
 }
 
+// The old name of --subsets (a subset count, as in fpo generate and export).
+const std::vector<RenamedOption> kRenamedOptions = {{"k", "subsets"}};
+
 }  // namespace
 
-int run_partition(const std::vector<std::string>& args) {
+int run_partition(const std::vector<std::string>& given) {
+  const std::vector<std::string> args = with_new_option_names(given, kRenamedOptions, "partition");
   const Options options(args, {{"store", true},
                                {"n", true},
-                               {"k", true},
+                               {"subsets", true},
                                {"partition-method", true},
                                {"method", true},
                                {"seeds", true},
@@ -87,7 +92,7 @@ int run_partition(const std::vector<std::string>& args) {
   const std::string path = options.required("store");
   StoredSetSelection selection = parse_stored_set_selection(options);
   selection.method = options.get("method");
-  const std::vector<std::uint32_t> ks = parse_subset_counts("k", options.required("k"), selection.ns);
+  const std::vector<std::uint32_t> ks = parse_subset_counts("subsets", options.required("subsets"), selection.ns);
   const PartitionMethod method = parse_partition_method_option(options.get("partition-method"));
   const std::uint64_t jobs = options.get_uint("jobs", 1);
   if (jobs < 1 || jobs > 256) throw UsageError("--jobs must be between 1 and 256");
