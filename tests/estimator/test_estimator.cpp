@@ -254,10 +254,10 @@ class Estimator : public testing::Test {
     const std::string gen = dir_->file("generated.fpo");
     // The m-point sets of the FPO baseline, and the n-point sets to split.
     // Small n converge slowly, so they get fewer passes (delta_min >= 0.91).
-    const bool can_partition = capture(exe + " generate --help").find("--partitions") != std::string::npos;
+    const bool can_partition = capture(exe + " generate --help").find("--subsets") != std::string::npos;
     const std::string base = exe + " generate --store " + gen + " --seeds 0-1 --jobs 2 --quiet";
     std::string big = base + " --n 128,256,1024 --max-passes 60";
-    if (can_partition) big += " --partitions 1,4";
+    if (can_partition) big += " --subsets 1,4";
     for (const std::string& cmd : {base + " --n 32,64 --max-passes 15", big})
       if (std::system(cmd.c_str()) != 0) {
         setup_error_ = "failed: " + cmd;
@@ -282,7 +282,7 @@ class Estimator : public testing::Test {
     } catch (const fpo::Error&) {
       have = false;
     }
-    partition_source_ = have ? "fpo generate --partitions" : "greedy partition computed in the test";
+    partition_source_ = have ? "fpo generate --subsets" : "greedy partition computed in the test";
     if (!have) {
       const std::string own = dir_->file("partitioned.fpo");
       {

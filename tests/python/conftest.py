@@ -48,7 +48,7 @@ def store_path(tmp_path_factory: pytest.TempPathFactory, fpo_exe: pathlib.Path) 
     path = tmp_path_factory.mktemp("store") / "small.sqlite"
     run(fpo_exe, "generate", "--store", path, "--n", "16,64,256", "--seeds", "0-1", "--quiet")
     run(fpo_exe, "generate", "--store", path, "--n", "64", "--seeds", "5", "--method", "random", "--quiet")
-    run(fpo_exe, "partition", "--store", path, "--n", "64", "--k", "4")
+    run(fpo_exe, "partition", "--store", path, "--n", "64", "--subsets", "4")
     return path
 
 
