@@ -35,6 +35,7 @@ target_link_libraries(fpo_damaged_corpus PRIVATE fpo_damaged_corpus_lib fpo::war
 fpo_test(fpo_runtime_tests runtime
   SOURCES
     runtime/test_measure.cpp
+    runtime/test_prefix_balance.cpp
     runtime/test_shift.cpp
     runtime/test_runtime.cpp
     runtime/test_runtime_cache.cpp
@@ -58,7 +59,7 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_adapters.cpp
     runtime/test_default_store.cpp
     runtime/sample_c99.c
-  LIBS fpo::runtime fpo_damaged_corpus_lib SQLite::SQLite3 Threads::Threads)
+  LIBS fpo::runtime fpo_shared_internal fpo_damaged_corpus_lib SQLite::SQLite3 Threads::Threads)
 # The shipped store, which test_default_store.cpp checks.
 target_compile_definitions(fpo_runtime_tests PRIVATE
   FPO_DEFAULT_STORE_FILE="${PROJECT_SOURCE_DIR}/data/default-store.fpo")
