@@ -1,10 +1,10 @@
 -- SPDX-License-Identifier: MIT
--- fpo-tiles store, schema version 4.
+-- fpo-tiles store, schema version 5.
 -- Applied by `fpo generate` to a new, empty SQLite file in one transaction.
 -- Column meanings, the BLOB layout and the versioning rule: data-schema/README.md.
 
 PRAGMA application_id = 1179668308;  -- 0x46504F54, ASCII "FPOT"
-PRAGMA user_version = 4;
+PRAGMA user_version = 5;
 
 -- Free-form facts about the store (who created it, with which generator).
 CREATE TABLE store_info (
@@ -291,3 +291,11 @@ FROM order_prefix AS p
 JOIN point_order AS o USING (order_id)
 JOIN point_set AS s USING (set_id)
 ORDER BY s.n, s.method, o.method, s.seed, p.m;
+
+-- v5 prefix balance
+-- The worst prefix balance of each nested order: the largest deviation, over
+-- every prefix m = 2 .. n, of its count in a half or a quarter of the square
+-- from its share, in standard deviations of that count for m uniform random
+-- points (docs/progressive.md, "Prefix balance"; lib/src/shared/prefix_balance.h).
+-- NULL only in a store migrated by hand (fpo upgrade fills it).
+ALTER TABLE point_order ADD COLUMN worst_prefix_balance REAL CHECK (worst_prefix_balance >= 0);

@@ -209,12 +209,13 @@ if(FPO_BUILD_GENERATOR)
       cli/test_small_n_cli.cpp
       cli/test_stratification_cli.cpp
       cli/test_progressive_cli.cpp
+      cli/test_prefix_balance_cli.cpp
       cli/test_export_table_cli.cpp
       cli/test_store_promises_cli.cpp
       cli/test_cli_errors_cli.cpp
       cli/test_cli_reference_cli.cpp
       cli/test_damaged_corpus_cli.cpp
-    LIBS fpo_generator_core fpo_analysis fpo::runtime fpo_damaged_corpus_lib SQLite::SQLite3)
+    LIBS fpo_generator_core fpo_analysis fpo::runtime fpo_shared_internal fpo_damaged_corpus_lib SQLite::SQLite3)
   add_dependencies(fpo_cli_tests fpo)
 
   # Baselines, spectra, the zone plate, EXR I/O.

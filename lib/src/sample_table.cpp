@@ -5,7 +5,10 @@
 // lookups, so the sets are exactly those fpo_store_lookup() returns.
 #include "sample_table.h"
 
+#include <sqlite3.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <memory>
@@ -15,6 +18,8 @@
 
 #include "fpo/sample.h"
 #include "sample_strata.h"
+#include "set.h"
+#include "shared/prefix_balance.h"
 #include "store.h"
 
 namespace {
@@ -138,13 +143,86 @@ int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint
   return FPO_OK;
 }
 
+// The nested order fpo_store_lookup() chose for `set` (looked up nested):
+// the first of its set and order method by worst_prefix_delta_min, then
+// order_id, as kNestedSql ranks them within a seed. `known` is false for a
+// store before version 5 (no worst_prefix_balance) or a NULL there.
+struct ChosenOrder {
+  int64_t order_id = 0;
+  bool known = false;
+  double balance = 0;  // its worst_prefix_balance (prefix_balance.h)
+};
+
+int read_chosen_order(fpo_store* store, const fpo_set& set, ChosenOrder& out) {
+  out = ChosenOrder{};
+  const bool has_balance = store->schema_version >= 5;
+  const std::string sql = std::string("SELECT order_id, ") + (has_balance ? "worst_prefix_balance" : "NULL") +
+                          " FROM point_order WHERE set_id = ?1 AND method = ?2"
+                          " ORDER BY worst_prefix_delta_min DESC, order_id ASC LIMIT 1";
+  return fpo::internal::with_db_locked(store, [&]() -> int {
+    sqlite3_stmt* raw = nullptr;
+    int rc = sqlite3_prepare_v2(store->db, sql.c_str(), -1, &raw, nullptr);
+    const std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
+    if (rc == SQLITE_OK) {
+      sqlite3_bind_int64(raw, 1, set.set_id);
+      sqlite3_bind_text(raw, 2, set.order_method.c_str(), -1, SQLITE_TRANSIENT);
+      rc = sqlite3_step(raw);
+    }
+    if (rc != SQLITE_ROW)
+      return store_fail(store, fpo::internal::from_sqlite(rc == SQLITE_DONE ? SQLITE_INTERNAL : rc),
+                        "nested order of set " + std::to_string(set.set_id) + ": SQLite: " + sqlite3_errmsg(store->db));
+    out.order_id = sqlite3_column_int64(raw, 0);
+    const int type = sqlite3_column_type(raw, 1);
+    if (type == SQLITE_NULL) return FPO_OK;
+    out.balance = sqlite3_column_double(raw, 1);
+    if ((type != SQLITE_FLOAT && type != SQLITE_INTEGER) || !(out.balance >= 0))
+      return store_fail(store, FPO_CORRUPT,
+                        "nested order " + std::to_string(out.order_id) + ": worst_prefix_balance is not a number >= 0");
+    out.known = true;
+    return FPO_OK;
+  });
+}
+
+// "set 12 (n = 1024), its 'greedy' nested order 3"
+std::string order_text(const fpo_set& set, uint32_t n, const ChosenOrder& order) {
+  return "set " + std::to_string(set.set_id) + " (n = " + std::to_string(n) + "), its '" + set.order_method +
+         "' nested order " + std::to_string(order.order_id);
+}
+
+std::string bound_text() {
+  std::string bound = std::to_string(fpo::detail::kPrefixBalanceBound);
+  bound.erase(bound.find_last_not_of('0') + 1);
+  if (!bound.empty() && bound.back() == '.') bound.pop_back();
+  return bound;
+}
+
+std::string balance_text(double balance) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", balance);
+  return text;
+}
+
+// Why a chosen order has no balance, and what fills it.
+std::string unknown_balance(const fpo_store& store) {
+  const std::string why = store.schema_version < 5
+                              ? "a schema version " + std::to_string(store.schema_version) + " store"
+                              : std::string("worst_prefix_balance is NULL");
+  return " has no stored prefix balance (" + why + "); measure it with: fpo upgrade --store " + store.path +
+         " (or use FPO_MISSING_SPP_ROUND_UP)";
+}
+
 // Under the prefix rule with k = 1: the sets of n that have a stored nested
 // order, each in its best one (as fpo_store_lookup() with nested = 1 returns
 // them, seed index 0, 1, ...), so that their first spp points are a
-// well-spaced spp-set and not a random-like subset. out_sets = 0: none.
+// well-spaced spp-set and not a random-like subset. out_sets = 0: none, or
+// an order whose prefixes are less balanced than random points'
+// (worst_prefix_balance above kPrefixBalanceBound), which `refused` then
+// names; an order whose balance is unknown fails with what to run.
 int append_nested_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t n, std::vector<float>& table,
-                       uint32_t& out_sets) {
+                       uint32_t& out_sets, std::string& refused) {
   out_sets = 0;
+  refused.clear();
+  const size_t start = table.size();
   for (uint32_t si = 0; o.seed_count == 0 || si < o.seed_count; ++si) {
     fpo_query q;
     fpo_query_init(&q, n);
@@ -152,12 +230,28 @@ int append_nested_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t 
     q.seed_index = si;
     q.method = o.method;
     fpo_set* set = nullptr;
-    const int rc = fpo_store_lookup(store, &q, &set);
+    int rc = fpo_store_lookup(store, &q, &set);
     if (rc == FPO_ORDER_NOT_FOUND) break;  // past the last seed with an order (or none at all)
     if (rc != FPO_OK) return rc;
-    const float* p = fpo_set_points_f32(set);
-    table.insert(table.end(), p, p + 2 * size_t{n});
+    ChosenOrder order;
+    rc = read_chosen_order(store, *set, order);
+    if (rc == FPO_OK && !order.known)
+      rc = store_fail(store, FPO_ORDER_NOT_FOUND, "prefix: " + order_text(*set, n, order) + unknown_balance(*store));
+    if (rc == FPO_OK && order.balance > fpo::detail::kPrefixBalanceBound) {
+      refused = order_text(*set, n, order) + " misses a half or quarter by " + balance_text(order.balance) +
+                " standard deviations at some prefix (random points stay within " + bound_text() + ")";
+    }
+    if (rc == FPO_OK && refused.empty()) {
+      const float* p = fpo_set_points_f32(set);
+      table.insert(table.end(), p, p + 2 * size_t{n});
+    }
     fpo_set_release(set);
+    if (rc != FPO_OK) return rc;
+    if (!refused.empty()) {
+      table.resize(start);
+      out_sets = 0;
+      return FPO_OK;
+    }
     ++out_sets;
   }
   return FPO_OK;
@@ -166,7 +260,8 @@ int append_nested_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t 
 // Where an entry's points lie in the table.
 struct Placed {
   uint32_t offset = 0, sets = 0;
-  bool nested = false;  // in nested order (append_nested_sets)
+  bool nested = false;        // in nested order (append_nested_sets)
+  std::string refused_order;  // a prefix entry: the nested order refused for its balance, if any
 };
 
 // spp 1 with whole sets: one point, which every method makes alike (a store
@@ -194,7 +289,7 @@ int place_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, const
     return FPO_OK;
   }
   if (k == 1 && (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0) {
-    if (const int rc = append_nested_sets(store, o, sv.n, table, at.sets)) return rc;
+    if (const int rc = append_nested_sets(store, o, sv.n, table, at.sets, at.refused_order)) return rc;
     at.nested = at.sets > 0;
     if (at.nested) return FPO_OK;
   }
@@ -209,6 +304,29 @@ int place_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, const
       return store_fail(store, FPO_NOT_FOUND,
                         "strata: the " + sets_text(sv.n, 1, o.method) + " are not base-2 nets in float32: " + why);
     fpo::internal::append_stratum_bounds(sv.n, table);
+  }
+  return FPO_OK;
+}
+
+// A prefix entry in stored order: the first spp points of each of its sets
+// (subsets of m points when k >= 2) must be balanced as random points are
+// (prefix_balance.h, kPrefixBalanceBound), as a nested order must be to be
+// served; FPO_NOT_FOUND naming the set and what to do otherwise.
+int check_stored_order_prefixes(fpo_store* store, const std::vector<float>& table, const Placed& at, const char* method,
+                                uint32_t k, uint32_t m, uint32_t spp) {
+  for (uint32_t s = 0; s < at.sets; ++s) {
+    const float* points = &table[at.offset + 2 * size_t{m} * s];
+    const uint32_t* as_stored = nullptr;
+    const fpo::detail::PrefixBalance balance = fpo::detail::prefix_balance(points, as_stored, spp);
+    if (balance.worst() <= fpo::detail::kPrefixBalanceBound) continue;
+    std::string msg = "prefix: the first " + std::to_string(balance.worst_m()) + " points of served " +
+                      (k >= 2 ? "subset " : "set ") + std::to_string(s) + " of the " + sets_text(m, k, method) +
+                      " (stored order) miss a half or quarter by " + balance_text(balance.worst()) +
+                      " standard deviations (random points stay within " + bound_text() + ")";
+    if (!at.refused_order.empty()) msg += "; " + at.refused_order;
+    msg += "; serve spp " + std::to_string(spp) + " with FPO_MISSING_SPP_ROUND_UP, or " +
+           generate_hint(method, uint64_t{spp} * k, k);
+    return store_fail(store, FPO_NOT_FOUND, msg);
   }
   return FPO_OK;
 }
@@ -291,7 +409,9 @@ int place_entries(fpo_store* store, const fpo_sampler_options& requested, uint32
         const auto plain = placed.find({sv.method, sv.n, false});
         if (plain != placed.end()) {
           table.resize(at.offset);
+          std::string refused = std::move(at.refused_order);
           at = plain->second;
+          at.refused_order = std::move(refused);
         } else {
           placed.emplace(Key{sv.method, sv.n, false}, at);
         }
@@ -304,6 +424,9 @@ int place_entries(fpo_store* store, const fpo_sampler_options& requested, uint32
                           std::to_string(at.sets) + " sets exceed the table's 65536; use fewer seeds");
       it = placed.emplace(Key{sv.method, sv.n, prefix}, at).first;
     }
+    if (prefix && !it->second.nested)
+      if (const int rc = check_stored_order_prefixes(store, table, it->second, sv.method, k, sv.n / k, sv.spp))
+        return rc;
     sv.n /= k;
     sv.k = k;
     sv.sets = it->second.sets;

@@ -18,6 +18,7 @@
 
 #include "blob_codec.h"
 #include "fpo_file_uri.h"
+#include "prefix_balance.h"
 #include "store/schema_sql.h"
 #include "store/sqlite_statement.h"
 #include "store/utc_time.h"
@@ -92,6 +93,46 @@ Permutation decode_permutation(std::string_view blob, std::uint32_t n) {
   if (!problem.empty()) throw StoreError("damaged partition or order: " + problem);
   return permutation;
 }
+
+namespace {
+
+// The worst prefix balance (lib/src/shared/prefix_balance.h) of stored set
+// `set_id`'s points in `order`, read back from the store: what
+// point_order.worst_prefix_balance holds is measured on the stored points.
+double stored_order_balance(sqlite3* db, std::int64_t set_id, const Permutation& order) {
+  Statement query(db, "SELECT n, points FROM point_set WHERE set_id = ?1");
+  query.bind(1, set_id);
+  if (!query.step()) throw StoreError("internal error: an order of set " + std::to_string(set_id) + ", not stored");
+  const PointList points = decode_points(query.blob(1), static_cast<std::uint32_t>(query.int64(0)));
+  if (order.size() != points.size())
+    throw StoreError("internal error: an order of set " + std::to_string(set_id) + " that does not fit it");
+  fpo::detail::PrefixBalance balance;
+  for (const std::uint32_t i : order) {
+    if (i >= points.size())
+      throw StoreError("internal error: an order of set " + std::to_string(set_id) + " past its points");
+    balance.add(points[i].x, points[i].y);
+  }
+  return balance.worst();
+}
+
+// Measures the worst prefix balance of every order that has none (those a
+// migration to version 5 found, or a NULL written by hand), inside the
+// caller's transaction.
+void fill_prefix_balances(sqlite3* db) {
+  Statement missing(db,
+                    "SELECT o.order_id, o.set_id, s.n, o.permutation FROM point_order AS o "
+                    "JOIN point_set AS s USING (set_id) WHERE o.worst_prefix_balance IS NULL ORDER BY o.order_id");
+  Statement update(db, "UPDATE point_order SET worst_prefix_balance = ?2 WHERE order_id = ?1");
+  while (missing.step()) {
+    const std::int64_t set_id = missing.int64(1);
+    const Permutation order = decode_permutation(missing.blob(3), static_cast<std::uint32_t>(missing.int64(2)));
+    update.reset();
+    update.bind(1, missing.int64(0)).bind(2, stored_order_balance(db, set_id, order));
+    update.step();
+  }
+}
+
+}  // namespace
 
 namespace {
 
@@ -298,6 +339,9 @@ void Store::upgrade_in_transaction() {
     if (migration.to_version <= version) continue;
     exec_sql(db_, migration.sql, "upgrading the store schema to version " + std::to_string(migration.to_version));
   }
+  // The statistic version 5 adds, which SQL cannot compute: for the orders a
+  // migration found, or any left NULL by hand.
+  fill_prefix_balances(db_);
   if (query_int(db_, "PRAGMA user_version") != FPO_STORE_SCHEMA_VERSION)
     throw StoreError("internal error: migrations of " + shown(path_) + " did not reach the current version");
 }
@@ -516,8 +560,8 @@ std::size_t Store::insert_orders(std::int64_t set_id, const std::vector<OrderRec
 void Store::write_orders(std::int64_t set_id, std::uint32_t n, const std::vector<OrderRecord>& orders) {
   Statement insert(db_,
                    "INSERT INTO point_order (set_id, method, params, generator_version, seconds, created_at, "
-                   "worst_prefix_delta_min, worst_prefix_delta_avg, permutation) "
-                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) ON CONFLICT (set_id, method, params) DO NOTHING");
+                   "worst_prefix_delta_min, worst_prefix_delta_avg, worst_prefix_balance, permutation) "
+                   "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) ON CONFLICT (set_id, method, params) DO NOTHING");
   Statement prefix(db_,
                    "INSERT INTO order_prefix (order_id, m, d_min, delta_min, d_avg, delta_avg) "
                    "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
@@ -535,7 +579,8 @@ void Store::write_orders(std::int64_t set_id, std::uint32_t n, const std::vector
         .bind(6, std::string_view(utc_now_iso8601()))
         .bind(7, worst.delta_min)
         .bind(8, worst.delta_avg)
-        .bind_blob(9, blob.data(), blob.size());
+        .bind(9, stored_order_balance(db_, set_id, o.permutation))
+        .bind_blob(10, blob.data(), blob.size());
     insert.step();
     if (sqlite3_changes(db_) != 1) continue;
     const std::int64_t order_id = sqlite3_last_insert_rowid(db_);

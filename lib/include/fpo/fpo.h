@@ -144,7 +144,7 @@ extern "C" {
 /* The newest store schema version (`PRAGMA user_version`) this build reads;
  * it reads every version from 1 up to this one. Version 1 stores have no
  * partitions (k = 1 only). */
-#define FPO_STORE_SCHEMA_VERSION 4
+#define FPO_STORE_SCHEMA_VERSION 5
 
 /* The library's version, e.g. "0.1.0" and 100. Comparing them with the
  * macros catches a header that does not match the linked library. The string
