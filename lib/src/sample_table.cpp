@@ -236,7 +236,7 @@ int append_nested_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t 
     ChosenOrder order;
     rc = read_chosen_order(store, *set, order);
     if (rc == FPO_OK && !order.known)
-      rc = store_fail(store, FPO_ORDER_NOT_FOUND, "prefix: " + order_text(*set, n, order) + unknown_balance(*store));
+      rc = store_fail(store, FPO_NOT_FOUND, "prefix: " + order_text(*set, n, order) + unknown_balance(*store));
     if (rc == FPO_OK && order.balance > fpo::detail::kPrefixBalanceBound) {
       refused = order_text(*set, n, order) + " misses a half or quarter by " + balance_text(order.balance) +
                 " standard deviations at some prefix (random points stay within " + bound_text() + ")";

@@ -198,7 +198,7 @@ TEST_F(BalanceStore, AVersion4StoreIsUpgradedWithItsOrdersMeasured) {
   ASSERT_EQ(orders_before.size(), 4u);
 
   const Served unknown = prefix_table(v4, "fpo-global", 600);
-  EXPECT_EQ(unknown.rc, FPO_ORDER_NOT_FOUND);
+  EXPECT_EQ(unknown.rc, FPO_NOT_FOUND);
   EXPECT_NE(unknown.message.find("a schema version 4 store"), std::string::npos) << unknown.message;
   EXPECT_NE(unknown.message.find("fpo upgrade --store " + v4), std::string::npos) << unknown.message;
 
@@ -217,8 +217,26 @@ TEST_F(BalanceStore, AVersion4StoreIsUpgradedWithItsOrdersMeasured) {
 
   fpo_test::execute(v4, "UPDATE point_order SET worst_prefix_balance = NULL");
   const Served null_balance = prefix_table(v4, "fpo-progressive", 600);
-  EXPECT_EQ(null_balance.rc, FPO_ORDER_NOT_FOUND);
+  EXPECT_EQ(null_balance.rc, FPO_NOT_FOUND);
   EXPECT_NE(null_balance.message.find("worst_prefix_balance is NULL"), std::string::npos) << null_balance.message;
   ASSERT_EQ(run_fpo("upgrade --store " + v4, dir).exit_code, 0);
   EXPECT_EQ(query(v4, balances), query(store_, balances));
+}
+
+// A damaged order does not stop the upgrade: it keeps a NULL (its lookups
+// report the damage), the others are measured.
+TEST_F(BalanceStore, AnUpgradeLeavesADamagedOrderUnmeasured) {
+  fpo_test::TempDir dir;
+  const std::string v4 = dir.file("v4-damaged.sqlite");
+  std::filesystem::copy_file(store_, v4);
+  fpo_test::execute(v4,
+                    "ALTER TABLE point_order DROP COLUMN worst_prefix_balance; PRAGMA user_version = 4; "
+                    "UPDATE point_order SET permutation = x'0102' WHERE order_id = 1;");
+  const auto upgrade = run_fpo("upgrade --store " + v4, dir);
+  ASSERT_EQ(upgrade.exit_code, 0) << upgrade.err;
+  const std::string balances = "SELECT order_id, worst_prefix_balance FROM point_order ORDER BY order_id";
+  Rows expected = query(store_, balances);
+  ASSERT_EQ(expected.size(), 4u);
+  expected[0][1] = "";  // NULL
+  EXPECT_EQ(query(v4, balances), expected);
 }

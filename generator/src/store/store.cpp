@@ -117,17 +117,31 @@ double stored_order_balance(sqlite3* db, std::int64_t set_id, const Permutation&
 
 // Measures the worst prefix balance of every order that has none (those a
 // migration to version 5 found, or a NULL written by hand), inside the
-// caller's transaction.
+// caller's transaction. An order whose set or permutation is damaged keeps
+// its NULL: the lookups report the damage, and the store stays writable.
 void fill_prefix_balances(sqlite3* db) {
+  struct Unmeasured {
+    std::int64_t order_id, set_id;
+    std::uint32_t n;
+    std::string permutation;
+  };
+  std::vector<Unmeasured> unmeasured;
   Statement missing(db,
                     "SELECT o.order_id, o.set_id, s.n, o.permutation FROM point_order AS o "
                     "JOIN point_set AS s USING (set_id) WHERE o.worst_prefix_balance IS NULL ORDER BY o.order_id");
+  while (missing.step())
+    unmeasured.push_back({missing.int64(0), missing.int64(1), static_cast<std::uint32_t>(missing.int64(2)),
+                          std::string(missing.blob(3))});
   Statement update(db, "UPDATE point_order SET worst_prefix_balance = ?2 WHERE order_id = ?1");
-  while (missing.step()) {
-    const std::int64_t set_id = missing.int64(1);
-    const Permutation order = decode_permutation(missing.blob(3), static_cast<std::uint32_t>(missing.int64(2)));
+  for (const Unmeasured& u : unmeasured) {
+    double balance = 0;
+    try {
+      balance = stored_order_balance(db, u.set_id, decode_permutation(u.permutation, u.n));
+    } catch (const StoreError&) {
+      continue;
+    }
     update.reset();
-    update.bind(1, missing.int64(0)).bind(2, stored_order_balance(db, set_id, order));
+    update.bind(1, u.order_id).bind(2, balance);
     update.step();
   }
 }

@@ -660,16 +660,28 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  *     n-rooks sets of n, stratified as exact ones.
  *   FPO_MISSING_SPP_PREFIX serves the first spp points of the sets of that
  *     next size, spp unchanged (never with strata: a prefix of a larger
- *     n-rooks set is not n-rooks). With k <= 1, if sets of that n have a
- *     stored nested order (fpo order, fpo generate --progressive), the sets
- *     served are those, each in its nested order (exactly the points
- *     fpo_store_lookup() with nested = 1 returns for seed index 0, 1, ...),
- *     and the flag FPO_SAMPLE_FLAG_NESTED says so; otherwise (no order, or
- *     k >= 2) they are the first spp points in stored order, spaced like a
- *     random subset of the set, not like an FPO set of spp points. Each
- *     sample is still uniform over pixels, so estimates stay unbiased, but a
- *     prefix need not be balanced over the square (halves and quarters may
- *     miss their share by more than random points do): prefer ROUND_UP.
+ *     n-rooks set is not n-rooks). No prefix is served that is less
+ *     balanced than uniform random points: the worst prefix balance (the
+ *     largest deviation, over the prefixes m = 2 .. of a sequence, of its
+ *     count in a half or a quarter of the square from its share, in standard
+ *     deviations of that count for m random points; docs/progressive.md,
+ *     "Prefix balance") must be at most 5, which random points exceed about
+ *     once in a thousand. With k <= 1, if sets of that n have a stored
+ *     nested order (fpo order, fpo generate --progressive) and the chosen
+ *     order of every seed is within the bound by its stored
+ *     worst_prefix_balance (schema version 5), the sets served are those,
+ *     each in its nested order (exactly the points fpo_store_lookup() with
+ *     nested = 1 returns for seed index 0, 1, ...), and the flag
+ *     FPO_SAMPLE_FLAG_NESTED says so. An order without a stored balance (a
+ *     version 4 store, or NULL) gives FPO_NOT_FOUND with a message naming
+ *     `fpo upgrade --store PATH`, which measures it. Otherwise (no order, an
+ *     order above the bound, or k >= 2) they are the first spp points in
+ *     stored order, spaced like a random subset of the set, not like an FPO
+ *     set of spp points, and measured when the table is built: a set (or
+ *     subset) whose first spp points are above the bound gives FPO_NOT_FOUND
+ *     with a message naming it and any order refused. Each sample is still
+ *     uniform over pixels, so estimates stay unbiased, but a prefix is
+ *     spaced worse than a set of its size: prefer ROUND_UP.
  *     fpo_sampler_get_info() gives the n served and FPO_SAMPLE_FLAG_PREFIX.
  *   FPO_MISSING_SPP_FAIL serves exact sets only.
  * When nothing serves spp the result is FPO_NOT_FOUND (or

@@ -14,13 +14,14 @@
 namespace fpo::detail {
 
 // The largest worst_prefix_balance a sequence may have for the sampler to
-// serve its prefixes. Uniform random points exceed it rarely: the 99th
-// percentile of their worst prefix balance is 4.3 to 4.7 for n = 64 to 2^18
-// (2000 trials per n; 400 from n = 2^16), the 99.9th 4.7 to 5.2. It grows
-// like the maximum of a random walk's z-score over its length, about 0.1 per
-// factor 4 in n; a sequence above 5 misses a half or a quarter of the
-// square at some prefix by more than 5 standard deviations, as random points
-// about once in a thousand times.
+// serve its prefixes. Uniform random points exceed it about once in a
+// thousand: measured P(worst > 5) = 0.0007 to 0.0015 for n = 64 to 65536
+// (10000 trials per n up to 4096, 1000 to 2000 above), and the 99th
+// percentile of their worst prefix balance is 4.3 to 4.7 (4.65 at n = 2^18).
+// It grows like the maximum of a random walk's z-score over its length,
+// about 0.1 per factor 4 in n: extrapolated, the 99th percentile reaches 5
+// near n = 2^24. A sequence above it misses a half or a quarter of the
+// square at some prefix by more than 5 standard deviations of random points.
 inline constexpr double kPrefixBalanceBound = 5.0;
 
 // |count - m p| / sqrt(m p (1 - p)): the z-score of `count` points of m in a
