@@ -240,3 +240,20 @@ TEST_F(BalanceStore, AnUpgradeLeavesADamagedOrderUnmeasured) {
   expected[0][1] = "";  // NULL
   EXPECT_EQ(query(v4, balances), expected);
 }
+
+// The orders a jobs file stores (a progressive group) carry it as well.
+TEST(PrefixBalanceCli, AJobsFileStoresTheBalanceOfItsOrders) {
+  fpo_test::TempDir dir;
+  const std::string store = dir.file("jobs.sqlite"), jobs = dir.file("jobs.json");
+  fpo_test::write_file(jobs, R"({"groups": [{"n": [64], "seeds": "0-1", "progressive": true, "relax-passes": 5}]})");
+  const auto run = run_fpo("generate --store " + store + " --jobs-file " + jobs + " --quiet", dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const Rows orders = query(store, "SELECT set_id, method, worst_prefix_balance FROM point_order ORDER BY order_id");
+  ASSERT_EQ(orders.size(), 2u);
+  for (const auto& o : orders) {
+    const std::vector<double> xy = exported_order(store, o[0], o[1], dir);
+    ASSERT_EQ(xy.size(), 128u);
+    const uint32_t* as_exported = nullptr;
+    EXPECT_EQ(std::stod(o[2]), fpo::detail::prefix_balance(xy.data(), as_exported, 64).worst());
+  }
+}
