@@ -257,3 +257,19 @@ TEST(PrefixBalanceCli, AJobsFileStoresTheBalanceOfItsOrders) {
     EXPECT_EQ(std::stod(o[2]), fpo::detail::prefix_balance(xy.data(), as_exported, 64).worst());
   }
 }
+
+// fpo merge carries the balance with the order, and measures a shard's NULL.
+TEST_F(BalanceStore, AMergeKeepsOrMeasuresTheBalance) {
+  fpo_test::TempDir dir;
+  const std::string shard = dir.file("shard.sqlite"), target = dir.file("target.sqlite");
+  std::filesystem::copy_file(store_, shard);
+  fpo_test::execute(shard, "UPDATE point_order SET worst_prefix_balance = NULL WHERE method = 'greedy'");
+  const auto merge = run_fpo("merge --into " + target + " " + shard, dir);
+  ASSERT_EQ(merge.exit_code, 0) << merge.err;
+  const std::string balances =
+      "SELECT s.method, s.seed, o.method, o.worst_prefix_balance FROM point_order AS o JOIN point_set AS s "
+      "USING (set_id) ORDER BY 1, 2, 3";
+  const Rows expected = query(store_, balances);
+  ASSERT_EQ(expected.size(), 4u);
+  EXPECT_EQ(query(target, balances), expected);
+}

@@ -215,15 +215,17 @@ void copy_orders_and_measures(sqlite3* db, MergeResult& result) {
   // They describe a set, so they travel with it.
   exec_sql(db,
            (std::string("INSERT INTO main.point_order (set_id, method, params, generator_version, seconds, created_at, "
-                        "worst_prefix_delta_min, worst_prefix_delta_avg, permutation) "
+                        "worst_prefix_delta_min, worst_prefix_delta_avg, worst_prefix_balance, permutation) "
                         "SELECT t.set_id, so.method, so.params, so.generator_version, so.seconds, so.created_at, "
-                        "so.worst_prefix_delta_min, so.worst_prefix_delta_avg, so.permutation FROM ") +
+                        "so.worst_prefix_delta_min, so.worst_prefix_delta_avg, so.worst_prefix_balance, "
+                        "so.permutation FROM ") +
             kSameSet +
             " JOIN shard.point_order AS so ON so.set_id = s.set_id WHERE true ORDER BY so.order_id "
             "ON CONFLICT (set_id, method, params) DO NOTHING")
                .c_str(),
            "copying orders");
   result.orders_added = static_cast<std::size_t>(sqlite3_changes(db));
+  fill_prefix_balances(db);  // a shard's NULLs (written by hand) measured as any writer does
   exec_sql(db,
            (std::string("INSERT INTO main.order_prefix (order_id, m, d_min, delta_min, d_avg, delta_avg) "
                         "SELECT tor.order_id, op.m, op.d_min, op.delta_min, op.d_avg, op.delta_avg FROM ") +

@@ -115,10 +115,8 @@ double stored_order_balance(sqlite3* db, std::int64_t set_id, const Permutation&
   return balance.worst();
 }
 
-// Measures the worst prefix balance of every order that has none (those a
-// migration to version 5 found, or a NULL written by hand), inside the
-// caller's transaction. An order whose set or permutation is damaged keeps
-// its NULL: the lookups report the damage, and the store stays writable.
+}  // namespace
+
 void fill_prefix_balances(sqlite3* db) {
   struct Unmeasured {
     std::int64_t order_id, set_id;
@@ -145,8 +143,6 @@ void fill_prefix_balances(sqlite3* db) {
     update.step();
   }
 }
-
-}  // namespace
 
 namespace {
 

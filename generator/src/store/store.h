@@ -76,6 +76,15 @@ struct OrderRecord {
   Permutation permutation;
 };
 
+// Measures point_order.worst_prefix_balance (lib/src/shared/prefix_balance.h,
+// on the stored points in the stored order) of every order that has none:
+// those a migration to version 5 found, a merged shard's NULLs, or any
+// written by hand; inside the caller's transaction (upgrade_in_transaction
+// and fpo merge call it). An order whose set or permutation is damaged
+// keeps its NULL: the lookups report the damage, and the store stays
+// writable.
+void fill_prefix_balances(sqlite3* db);
+
 // The BLOBs through the runtime's codec (lib/src/shared/blob_codec.h).
 // Points as the store keeps them: n x (x, y) little-endian float64.
 std::string encode_points(const PointList& points);
