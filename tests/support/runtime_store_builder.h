@@ -142,7 +142,8 @@ class StoreBuilder {
     return run_insert(st);
   }
 
-  // A nested-order row (schema version 4); `blob` empty means encode(perm).
+  // A nested-order row (the schema version 4 columns: worst_prefix_balance
+  // is NULL, which the sampler reads as unknown); `blob` empty means encode(perm).
   int64_t add_order(int64_t set_id, const std::string& method, double worst, const std::vector<uint32_t>& perm,
                     const std::string& blob = "") {
     const std::string b = blob.empty() ? encode(perm) : blob;
