@@ -48,6 +48,7 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_schema.cpp
     runtime/test_sample_spec.cpp
     runtime/test_sampler.cpp
+    runtime/test_sampler_prefix_balance.cpp
     runtime/test_sampler_strata.cpp
     runtime/test_sampler_xor.cpp
     runtime/test_api_names.cpp
