@@ -35,6 +35,7 @@ target_link_libraries(fpo_damaged_corpus PRIVATE fpo_damaged_corpus_lib fpo::war
 fpo_test(fpo_runtime_tests runtime
   SOURCES
     runtime/test_measure.cpp
+    runtime/test_prefix_balance.cpp
     runtime/test_shift.cpp
     runtime/test_runtime.cpp
     runtime/test_runtime_cache.cpp
@@ -47,6 +48,7 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_schema.cpp
     runtime/test_sample_spec.cpp
     runtime/test_sampler.cpp
+    runtime/test_sampler_prefix_balance.cpp
     runtime/test_sampler_strata.cpp
     runtime/test_sampler_xor.cpp
     runtime/test_api_names.cpp
@@ -58,7 +60,7 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_adapters.cpp
     runtime/test_default_store.cpp
     runtime/sample_c99.c
-  LIBS fpo::runtime fpo_damaged_corpus_lib SQLite::SQLite3 Threads::Threads)
+  LIBS fpo::runtime fpo_shared_internal fpo_damaged_corpus_lib SQLite::SQLite3 Threads::Threads)
 # The shipped store, which test_default_store.cpp checks.
 target_compile_definitions(fpo_runtime_tests PRIVATE
   FPO_DEFAULT_STORE_FILE="${PROJECT_SOURCE_DIR}/data/default-store.fpo")
@@ -208,12 +210,13 @@ if(FPO_BUILD_GENERATOR)
       cli/test_small_n_cli.cpp
       cli/test_stratification_cli.cpp
       cli/test_progressive_cli.cpp
+      cli/test_prefix_balance_cli.cpp
       cli/test_export_table_cli.cpp
       cli/test_store_promises_cli.cpp
       cli/test_cli_errors_cli.cpp
       cli/test_cli_reference_cli.cpp
       cli/test_damaged_corpus_cli.cpp
-    LIBS fpo_generator_core fpo_analysis fpo::runtime fpo_damaged_corpus_lib SQLite::SQLite3)
+    LIBS fpo_generator_core fpo_analysis fpo::runtime fpo_shared_internal fpo_damaged_corpus_lib SQLite::SQLite3)
   add_dependencies(fpo_cli_tests fpo)
 
   # Baselines, spectra, the zone plate, EXR I/O.
