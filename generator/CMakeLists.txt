@@ -92,6 +92,7 @@ add_library(fpo_generator_core STATIC
   src/cmd/partition.cpp
   src/cmd/prefixes.cpp
   src/cmd/render_bench.cpp
+  src/cmd/screen_keys.cpp
   src/cmd/spectrum.cpp
   src/cmd/stats.cpp
   src/cmd/stratification.cpp

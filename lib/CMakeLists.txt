@@ -20,6 +20,7 @@ add_library(fpo_runtime
   src/lookup.cpp
   src/measure.cpp
   src/sample_table.cpp
+  src/sample_table_screen.cpp
   src/sample_strata.cpp
   src/sampler.cpp
   src/set.cpp

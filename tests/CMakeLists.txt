@@ -49,6 +49,7 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_sampler.cpp
     runtime/test_sampler_strata.cpp
     runtime/test_sampler_xor.cpp
+    runtime/test_sampler_screen.cpp
     runtime/test_api_names.cpp
     runtime/test_api_promises.cpp
     runtime/test_sample_fold.cpp

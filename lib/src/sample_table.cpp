@@ -15,6 +15,7 @@
 
 #include "fpo/sample.h"
 #include "sample_strata.h"
+#include "sample_table_screen.h"
 #include "store.h"
 
 namespace {
@@ -220,8 +221,12 @@ int place_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, const
 // with the XOR shift when named) are lower on the render benchmark's
 // light integrand but not in Mitsuba's Cornell box, where they tie overall
 // and lose off the light's edges (docs/benchmarks.md), so they are an option.
+// Screen keys default to the base-2 nets: the keys' XOR move keeps every
+// pixel's points a net, which the measured keys were best with
+// (docs/internals/screen-space.md).
 const char* served_method(const fpo_sampler_options& o) {
   if (o.method != nullptr) return o.method;
+  if (o.screen == FPO_SCREEN_KEYS) return "fpo-net";
   return o.strata == FPO_STRATA_NONE ? "fpo-global" : "fpo-nrooks";
 }
 
@@ -258,12 +263,30 @@ int choose_entries(fpo_store* store, const fpo_catalog* cat, const fpo_sampler_o
     } else if (const int rc = choose_n(store, cat, o, k, spp_list[e], sv)) {
       return rc;
     }
+    if (requested.screen == FPO_SCREEN_KEYS && (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0)
+      return store_fail(store, FPO_NOT_FOUND,
+                        "screen keys serve whole sets: the store has no " + sets_text(spp_list[e], 1, sv.method) +
+                            " (FPO_MISSING_SPP_ROUND_UP serves the next larger size's keys); " +
+                            generate_hint(sv.method, spp_list[e], 1));
     if (strata && sv.n >= 2 && takes_xor_shift(sv.method)) sv.flags |= FPO_SAMPLE_FLAG_STRATA_XOR;
     const auto it = entry_of.emplace(sv.spp, e).first;
     if (spp_list[e] == sv.spp) it->second = e;
   }
   entries.clear();
   for (const auto& kv : entry_of) entries.push_back(kv.second);
+  return FPO_OK;
+}
+
+// A screen entry: its key tile's candidate sets and the tile (never shared:
+// the sets are the tile's own list).
+int place_screen_entry(fpo_store* store, ServedSets& sv, std::vector<float>& table, size_t slot) {
+  fpo::internal::ScreenPlaced at;
+  if (const int rc = fpo::internal::place_screen_sets(store, sv.method, sv.n, table, at)) return rc;
+  sv.k = 1;
+  sv.sets = at.sets;
+  sv.flags = at.flags;
+  sv.tile = at.tile;
+  write_entry(&table[FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * slot], sv, at.offset);
   return FPO_OK;
 }
 
@@ -280,6 +303,10 @@ int place_entries(fpo_store* store, const fpo_sampler_options& requested, uint32
   std::map<Key, Placed> placed;
   for (size_t slot = 0; slot < entries.size(); ++slot) {
     ServedSets& sv = served[entries[slot]];
+    if (requested.screen == FPO_SCREEN_KEYS) {
+      if (const int rc = place_screen_entry(store, sv, table, slot)) return rc;
+      continue;
+    }
     fpo_sampler_options o = requested;
     o.method = sv.method;
     const bool prefix = (sv.flags & FPO_SAMPLE_FLAG_PREFIX) != 0;
@@ -325,7 +352,11 @@ int check_sampler_options(fpo_store* store, const fpo_sampler_options* options) 
     return invalid_argument(store, "unknown missing_spp policy (FPO_MISSING_SPP_ROUND_UP, _PREFIX or _FAIL)");
   if (options->strata != FPO_STRATA_NONE && options->strata != FPO_STRATA_PIXEL && options->strata != FPO_STRATA_ALL)
     return invalid_argument(store, "unknown strata mode (FPO_STRATA_NONE, _PIXEL or _ALL)");
-  if (options->strata != FPO_STRATA_NONE && options->subset_count >= 2)
+  if (options->screen != FPO_SCREEN_NONE && options->screen != FPO_SCREEN_KEYS)
+    return invalid_argument(store, "unknown screen mode (FPO_SCREEN_NONE or _KEYS)");
+  if (options->screen == FPO_SCREEN_KEYS && options->subset_count >= 2)
+    return invalid_argument(store, "screen keys serve whole sets: k >= 2 subsets have no key tiles");
+  if (options->screen == FPO_SCREEN_NONE && options->strata != FPO_STRATA_NONE && options->subset_count >= 2)
     return invalid_argument(store, "strata need whole n-rooks sets: k >= 2 subsets are not n-rooks");
   return FPO_OK;
 }
@@ -337,8 +368,10 @@ int check_spp(fpo_store* store, uint32_t spp) {
   return FPO_OK;
 }
 
-int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, const std::vector<uint32_t>& spp_list,
+int build_sample_table(fpo_store* store, const fpo_sampler_options& options, const std::vector<uint32_t>& spp_list,
                        std::vector<float>& table, std::vector<ServedSets>& served) {
+  fpo_sampler_options requested = options;
+  if (requested.screen == FPO_SCREEN_KEYS) requested.strata = FPO_STRATA_NONE;  // the keys' move replaces it
   const uint32_t k = requested.subset_count < 2 ? 1 : requested.subset_count;
   if (uint64_t{FPO_SAMPLER_MAX_SPP} * k >= FPO_SAMPLE_MAX_WORDS)
     return store_fail(store, FPO_INVALID_ARGUMENT, "k " + std::to_string(k) + " is too large");
@@ -356,8 +389,11 @@ int build_sample_table(fpo_store* store, const fpo_sampler_options& requested, c
   bool xor_shift = false;
   for (size_t slot : entries) xor_shift |= (served[slot].flags & FPO_SAMPLE_FLAG_STRATA_XOR) != 0;
   // The oldest version that reads the table the same: a reader of an older
-  // one would serve other samples (no strata, or no XOR shift).
-  table[0] = xor_shift ? 3.0f : requested.strata != FPO_STRATA_NONE ? 2.0f : 1.0f;
+  // one would serve other samples (no strata, no XOR shift, no key tiles).
+  table[0] = requested.screen == FPO_SCREEN_KEYS   ? 4.0f
+             : xor_shift                           ? 3.0f
+             : requested.strata != FPO_STRATA_NONE ? 2.0f
+                                                   : 1.0f;
   table[1] = static_cast<float>(table.size());
   table[2] = static_cast<float>(entries.size());
   table[3] = FPO_SAMPLE_ENTRY_WORDS;

@@ -17,6 +17,7 @@ struct ServedSets {
   uint32_t k = 1;                // subsets per stored set
   uint32_t sets = 0;             // S
   uint32_t flags = 0;            // FPO_SAMPLE_FLAG_*
+  uint32_t tile = 0;             // screen entries: the key tile's T
   const char* method = nullptr;  // the sets' method (the default's, or the one named)
 };
 

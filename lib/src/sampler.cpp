@@ -41,6 +41,7 @@ extern "C" void fpo_sampler_options_init(fpo_sampler_options* out_options, uint3
   out_options->method = nullptr;  // the default method of the strata setting
   out_options->missing_spp = FPO_MISSING_SPP_ROUND_UP;
   out_options->strata = FPO_STRATA_ALL;
+  out_options->screen = FPO_SCREEN_NONE;
 }
 
 extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler) {
@@ -64,6 +65,7 @@ extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* o
         s->info.sets = served[0].sets;
         s->info.seed = options->seed;
         s->info.flags = served[0].flags;
+        s->info.screen_tile = served[0].tile;
         *out_sampler = s.release();
         return FPO_OK;
       },
@@ -72,24 +74,32 @@ extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* o
 
 extern "C" void fpo_sampler_destroy(fpo_sampler* sampler) { delete sampler; }
 
-extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
-                                     float* out_xy) {
+extern "C" int fpo_sampler_sample_2d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                           uint32_t dim, uint32_t frame, float* out_xy) {
   if (out_xy != nullptr) out_xy[0] = out_xy[1] = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_xy == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
-  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);
-  fpo_sample_2d_dim_keyed(sampler->table.data(), sampler->entry, h, dim, index, out_xy);
+  fpo_sample_2d_seeded(sampler->table.data(), sampler->entry, sampler->seed_key, px, py, index, dim, frame, out_xy);
   return FPO_OK;
+}
+
+extern "C" int fpo_sampler_sample_1d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                           uint32_t dim, uint32_t frame, float* out_x) {
+  if (out_x != nullptr) *out_x = 0.0f;  // the failure value
+  if (sampler == nullptr) return FPO_INVALID_HANDLE;
+  if (out_x == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
+  *out_x = fpo_sample_1d_seeded(sampler->table.data(), sampler->entry, sampler->seed_key, px, py, index, dim, frame);
+  return FPO_OK;
+}
+
+extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
+                                     float* out_xy) {
+  return fpo_sampler_sample_2d_frame(sampler, px, py, index, dim, 0u, out_xy);
 }
 
 extern "C" int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_x) {
-  if (out_x != nullptr) *out_x = 0.0f;  // the failure value
-  if (sampler == nullptr) return FPO_INVALID_HANDLE;
-  if (out_x == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
-  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(sampler->seed_key, px, py), dim);
-  *out_x = fpo_sample_1d_keyed(sampler->entry, h, index);
-  return FPO_OK;
+  return fpo_sampler_sample_1d_frame(sampler, px, py, index, dim, 0u, out_x);
 }
 
 extern "C" int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info) {

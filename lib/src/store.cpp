@@ -249,9 +249,10 @@ int check_identity(sqlite3* db, const std::string& path) {
 void check_tables(sqlite3* db, const std::string& path, int version) {
   if (query_int(db, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'point_set'", path) != 1)
     throw OpenError{FPO_NOT_A_STORE, quoted(path) + " is not an fpo-tiles store (no point_set table)"};
-  const char* const tables[] = {"store_info",       "point_partition", "partition_subset", "spectrum_summary",
-                                "zoneplate_result", "point_order",     "order_prefix"};
-  const size_t version_tables = version >= 4 ? 7u : version >= 3 ? 5u : version >= 2 ? 3u : 1u;
+  const char* const tables[] = {"store_info",       "point_partition",  "partition_subset",
+                                "spectrum_summary", "zoneplate_result", "point_order",
+                                "order_prefix",     "screen_keys",      "screen_keys_set"};
+  const size_t version_tables = version >= 5 ? 9u : version >= 4 ? 7u : version >= 3 ? 5u : version >= 2 ? 3u : 1u;
   for (size_t i = 0; i < version_tables; ++i) {
     const std::string sql =
         std::string("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = '") + tables[i] + "'";

@@ -118,12 +118,28 @@ FPOTILES_CLONES void samples_2d(const Block& b, const float* __restrict table, f
   }
 }
 
-// dims == 2: out holds 2N floats (x, y per lane); dims == 1: N floats.
+// A screen entry (FPO_SAMPLE_FLAG_SCREEN): the header's one dispatch lane
+// by lane (its key tile reads do not vectorize).
 template <int dims>
-void sample_lanes(const float* table, fpo_sample_entry e, uint32_t seed, size_t n, Lanes px, Lanes py, Lanes index,
-                  Lanes dim, float* out) {
+void screen_lanes(const float* table, fpo_sample_entry e, uint32_t seed_key, uint32_t frame, size_t n, Lanes px,
+                  Lanes py, Lanes index, Lanes dim, float* out) {
+  for (size_t k = 0; k < n; ++k) {
+    if constexpr (dims == 1)
+      out[k] = fpo_sample_1d_seeded(table, e, seed_key, px[k], py[k], index[k], dim[k], frame);
+    else
+      fpo_sample_2d_seeded(table, e, seed_key, px[k], py[k], index[k], dim[k], frame, out + 2 * k);
+  }
+}
+
+// dims == 2: out holds 2N floats (x, y per lane); dims == 1: N floats.
+// Entries without FPO_SAMPLE_FLAG_SCREEN do not read the frame.
+template <int dims>
+void sample_lanes(const float* table, fpo_sample_entry e, uint32_t seed, uint32_t frame, size_t n, Lanes px, Lanes py,
+                  Lanes index, Lanes dim, float* out) {
   Block block;
   const uint32_t seed_key = fpo_sample_seed_key(seed);
+  if (e.flags & FPO_SAMPLE_FLAG_SCREEN)
+    return screen_lanes<dims>(table, e, seed_key, frame, n, px, py, index, dim, out);
   for (size_t first = 0; first < n; first += kBlock) {
     load(block, first, n - first < kBlock ? n - first : kBlock, px, py, index, dim);
     dim_keys(block, seed_key);
@@ -161,28 +177,27 @@ fpo_sample_entry checked_entry(const Table& table, uint32_t entry) {
 
 template <int dims>
 void sample_array(Table table, uint32_t entry, Indices px, Indices py, Indices index, Indices dim, uint32_t seed,
-                  nb::ndarray<float, nb::c_contig, nb::device::cpu> out) {
+                  nb::ndarray<float, nb::c_contig, nb::device::cpu> out, uint32_t frame) {
   const fpo_sample_entry ent = checked_entry(table, entry);
   const size_t n = common_length(px, py, index, dim);
   if (out.size() != n * dims) invalid_argument("output has the wrong size");
   nb::gil_scoped_release unlocked;
-  sample_lanes<dims>(table.data(), ent, seed, n, lanes(px), lanes(py), lanes(index), lanes(dim), out.data());
+  sample_lanes<dims>(table.data(), ent, seed, frame, n, lanes(px), lanes(py), lanes(index), lanes(dim), out.data());
 }
 
 // One sample, for scalar renderers (Mitsuba's scalar variants): no arrays.
 std::pair<float, float> sample_2d_one(Table table, uint32_t entry, uint32_t px, uint32_t py, uint32_t index,
-                                      uint32_t dim, uint32_t seed) {
+                                      uint32_t dim, uint32_t seed, uint32_t frame) {
   const fpo_sample_entry ent = checked_entry(table, entry);
   float xy[2];
-  fpo_sample_2d_dim_keyed(table.data(), ent, fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim), dim, index,
-                          xy);
+  fpo_sample_2d_seeded(table.data(), ent, fpo_sample_seed_key(seed), px, py, index, dim, frame, xy);
   return {xy[0], xy[1]};
 }
 
-float sample_1d_one(Table table, uint32_t entry, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
-                    uint32_t seed) {
+float sample_1d_one(Table table, uint32_t entry, uint32_t px, uint32_t py, uint32_t index, uint32_t dim, uint32_t seed,
+                    uint32_t frame) {
   const fpo_sample_entry ent = checked_entry(table, entry);
-  return fpo_sample_1d_keyed(ent, fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim), index);
+  return fpo_sample_1d_seeded(table.data(), ent, fpo_sample_seed_key(seed), px, py, index, dim, frame);
 }
 
 }  // namespace
@@ -195,9 +210,11 @@ void bind_sample(nb::module_& m) {
       "sample_find", [](Table table, uint32_t spp) { return fpo_sample_find(table.data(), spp); }, nb::arg("table"),
       nb::arg("spp"));
   m.def("sample_2d", &sample_array<2>, nb::arg("table"), nb::arg("entry"), nb::arg("px"), nb::arg("py"),
-        nb::arg("index"), nb::arg("dim"), nb::arg("seed"), nb::arg("out"));
+        nb::arg("index"), nb::arg("dim"), nb::arg("seed"), nb::arg("out"), nb::arg("frame") = 0u);
   m.def("sample_1d", &sample_array<1>, nb::arg("table"), nb::arg("entry"), nb::arg("px"), nb::arg("py"),
-        nb::arg("index"), nb::arg("dim"), nb::arg("seed"), nb::arg("out"));
-  m.def("sample_2d_one", &sample_2d_one);
-  m.def("sample_1d_one", &sample_1d_one);
+        nb::arg("index"), nb::arg("dim"), nb::arg("seed"), nb::arg("out"), nb::arg("frame") = 0u);
+  m.def("sample_2d_one", &sample_2d_one, nb::arg("table"), nb::arg("entry"), nb::arg("px"), nb::arg("py"),
+        nb::arg("index"), nb::arg("dim"), nb::arg("seed"), nb::arg("frame") = 0u);
+  m.def("sample_1d_one", &sample_1d_one, nb::arg("table"), nb::arg("entry"), nb::arg("px"), nb::arg("py"),
+        nb::arg("index"), nb::arg("dim"), nb::arg("seed"), nb::arg("frame") = 0u);
 }

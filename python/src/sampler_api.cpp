@@ -24,7 +24,7 @@ namespace {
 
 using TableOut = nb::ndarray<nb::numpy, float, nb::ndim<1>, nb::c_contig>;
 
-// The names Python and Mitsuba use for missing_spp and strata, beside the C
+// The names Python and Mitsuba use for missing_spp, strata and screen, beside the C
 // values. The defaults are never spelled here: fpo_sampler_options_init's.
 struct Named {
   const char* name;
@@ -33,6 +33,7 @@ struct Named {
 constexpr Named kMissingSpp[] = {
     {"round-up", FPO_MISSING_SPP_ROUND_UP}, {"prefix", FPO_MISSING_SPP_PREFIX}, {"fail", FPO_MISSING_SPP_FAIL}};
 constexpr Named kStrata[] = {{"none", FPO_STRATA_NONE}, {"pixel", FPO_STRATA_PIXEL}, {"all", FPO_STRATA_ALL}};
+constexpr Named kScreen[] = {{"none", FPO_SCREEN_NONE}, {"keys", FPO_SCREEN_KEYS}};
 
 template <size_t N>
 int value_of(const Named (&names)[N], const char* what, const std::string& name) {
@@ -54,7 +55,7 @@ std::string name_of(const Named (&names)[N], int value) {
 // The sampler options Python gives; an absent one keeps the C default.
 struct SamplerArgs {
   std::optional<uint32_t> k, seeds, seed;
-  std::optional<std::string> method, missing_spp, strata;
+  std::optional<std::string> method, missing_spp, strata, screen;
 };
 
 // options refers to args.method: keep args alive while options is used.
@@ -67,6 +68,7 @@ fpo_sampler_options make_options(uint32_t spp, const SamplerArgs& args) {
   if (args.method) options.method = args.method->c_str();
   if (args.missing_spp) options.missing_spp = value_of(kMissingSpp, "missing", *args.missing_spp);
   if (args.strata) options.strata = value_of(kStrata, "strata", *args.strata);
+  if (args.screen) options.screen = value_of(kScreen, "screen", *args.screen);
   return options;
 }
 
@@ -81,11 +83,14 @@ nb::dict sampler_defaults() {
   d["method"] = options.method ? nb::cast(std::string(options.method)) : nb::none();
   d["missing"] = name_of(kMissingSpp, options.missing_spp);
   d["strata"] = name_of(kStrata, options.strata);
-  nb::list missing, strata;
+  d["screen"] = name_of(kScreen, options.screen);
+  nb::list missing, strata, screen;
   for (const Named& n : kMissingSpp) missing.append(n.name);
   for (const Named& n : kStrata) strata.append(n.name);
+  for (const Named& n : kScreen) screen.append(n.name);
   d["missing_names"] = missing;
   d["strata_names"] = strata;
+  d["screen_names"] = screen;
   return d;
 }
 
@@ -105,14 +110,14 @@ class CSampler {
   CSampler& operator=(const CSampler&) = delete;
   ~CSampler() { fpo_sampler_destroy(sampler_); }
 
-  std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim) const {
+  std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim, uint32_t frame) const {
     float xy[2];
-    fpotiles::check(fpo_sampler_sample_2d(sampler_, px, py, index, dim, xy), nullptr);
+    fpotiles::check(fpo_sampler_sample_2d_frame(sampler_, px, py, index, dim, frame, xy), nullptr);
     return {xy[0], xy[1]};
   }
-  float sample_1d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim) const {
+  float sample_1d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim, uint32_t frame) const {
     float x;
-    fpotiles::check(fpo_sampler_sample_1d(sampler_, px, py, index, dim, &x), nullptr);
+    fpotiles::check(fpo_sampler_sample_1d_frame(sampler_, px, py, index, dim, frame, &x), nullptr);
     return x;
   }
   nb::dict info() const {
@@ -126,6 +131,7 @@ class CSampler {
     d["seed"] = i.seed;
     d["flags"] = i.flags;
     d["requested_spp"] = i.requested_spp;
+    d["screen_tile"] = i.screen_tile;
     return d;
   }
   // A copy: the table outlives the sampler in Python.
@@ -165,8 +171,8 @@ TableOut store_sample_table(fpotiles::StoreHandle& handle, const std::vector<uin
 
 SamplerArgs sampler_args(std::optional<uint32_t> k, std::optional<uint32_t> seeds, std::optional<uint32_t> seed,
                          std::optional<std::string> method, std::optional<std::string> missing,
-                         std::optional<std::string> strata) {
-  return SamplerArgs{k, seeds, seed, std::move(method), std::move(missing), std::move(strata)};
+                         std::optional<std::string> strata, std::optional<std::string> screen) {
+  return SamplerArgs{k, seeds, seed, std::move(method), std::move(missing), std::move(strata), std::move(screen)};
 }
 
 }  // namespace
@@ -178,20 +184,27 @@ void bind_sampler_api(nb::module_& m) {
       .def(
           "__init__",
           [](CSampler* self, fpotiles::StoreHandle& store, uint32_t spp, U k, U seeds, U seed, S method, S missing,
-             S strata) { new (self) CSampler(store, spp, sampler_args(k, seeds, seed, method, missing, strata)); },
+             S strata, S screen) {
+            new (self) CSampler(store, spp, sampler_args(k, seeds, seed, method, missing, strata, screen));
+          },
           nb::arg("store"), nb::arg("spp"), nb::arg("k").none() = nb::none(), nb::arg("seeds").none() = nb::none(),
           nb::arg("seed").none() = nb::none(), nb::arg("method").none() = nb::none(),
-          nb::arg("missing").none() = nb::none(), nb::arg("strata").none() = nb::none())
-      .def("sample_2d", &CSampler::sample_2d)
-      .def("sample_1d", &CSampler::sample_1d)
+          nb::arg("missing").none() = nb::none(), nb::arg("strata").none() = nb::none(),
+          nb::arg("screen").none() = nb::none())
+      .def("sample_2d", &CSampler::sample_2d, nb::arg("px"), nb::arg("py"), nb::arg("index"), nb::arg("dim"),
+           nb::arg("frame") = 0u)
+      .def("sample_1d", &CSampler::sample_1d, nb::arg("px"), nb::arg("py"), nb::arg("index"), nb::arg("dim"),
+           nb::arg("frame") = 0u)
       .def("info", &CSampler::info)
       .def("table", &CSampler::table);
   m.def(
       "store_sample_table",
       [](fpotiles::StoreHandle& store, const std::vector<uint32_t>& spp_list, U k, U seeds, S method, S missing,
-         S strata) { return store_sample_table(store, spp_list, sampler_args(k, seeds, 0, method, missing, strata)); },
+         S strata, S screen) {
+        return store_sample_table(store, spp_list, sampler_args(k, seeds, 0, method, missing, strata, screen));
+      },
       nb::arg("store"), nb::arg("spp_list"), nb::arg("k").none() = nb::none(), nb::arg("seeds").none() = nb::none(),
       nb::arg("method").none() = nb::none(), nb::arg("missing").none() = nb::none(),
-      nb::arg("strata").none() = nb::none());
+      nb::arg("strata").none() = nb::none(), nb::arg("screen").none() = nb::none());
   m.def("sampler_defaults", &sampler_defaults);
 }

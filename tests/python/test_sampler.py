@@ -118,7 +118,7 @@ def test_errors(store_path, tmp_path):
     with pytest.raises(fpotiles.InvalidArgumentError, match="no entry for spp = 32"):
         fpotiles.Sampler(table, 32)
     broken = table.copy()
-    broken[0] = 4  # versions 1, 2 and 3 are read
+    broken[0] = 5  # versions 1 to 4 are read
     with pytest.raises(fpotiles.InvalidArgumentError, match="rule 2"):
         fpotiles.Sampler(broken, 16)
     broken = table.copy()

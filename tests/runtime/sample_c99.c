@@ -7,6 +7,8 @@ void fpo_test_sample_2d_c99(const float* table, uint32_t e, uint32_t px, uint32_
                             uint32_t seed, float* out);
 float fpo_test_sample_1d_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                              uint32_t seed);
+void fpo_test_sample_2d_frame_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index,
+                                  uint32_t dim, uint32_t seed, uint32_t frame, float* out);
 
 void fpo_test_sample_2d_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                             uint32_t seed, float* out) {
@@ -16,4 +18,9 @@ void fpo_test_sample_2d_c99(const float* table, uint32_t e, uint32_t px, uint32_
 float fpo_test_sample_1d_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                              uint32_t seed) {
   return fpo_sample_1d(table, e, px, py, index, dim, seed);
+}
+
+void fpo_test_sample_2d_frame_c99(const float* table, uint32_t e, uint32_t px, uint32_t py, uint32_t index,
+                                  uint32_t dim, uint32_t seed, uint32_t frame, float* out) {
+  fpo_sample_2d_frame(table, e, px, py, index, dim, seed, frame, out);
 }

@@ -40,6 +40,23 @@ void build_base(StoreBuilder& b) {
     b.add_partition(id, 4, "refined", 0.6, fpo_rt::permutation_for(256, 9));
   }
   b.add_set(SetRow{"fpo-global", 1024, 0});
+  // A screen key tile over the three sets of n = 64 (T = 4), so that the
+  // screen sampler's reads are exercised too.
+  std::string keys;
+  static const char* const kHex = "0123456789abcdef";
+  for (int r = 0; r < 16; ++r) {
+    const uint8_t bytes[10] = {static_cast<uint8_t>(r % 3),  0, static_cast<uint8_t>(17 * r), 1, 2, 3, 4, 5,
+                               static_cast<uint8_t>(29 * r), 7};
+    for (const uint8_t byte : bytes) keys += {kHex[byte >> 4], kHex[byte & 15]};
+  }
+  b.exec(
+      "INSERT INTO screen_keys (keys_id, method, n, tile, shift, set_count, params, objective, "
+      "objective_shuffled, generator_version, seconds, created_at, keys) VALUES (1, 'fpo-global', 64, 4, "
+      "'toroidal', 3, '{}', 0.1, 0.2, 'test', 0.1, '2024-01-01T00:00:00Z', X'" +
+      keys + "')");
+  b.exec(
+      "INSERT INTO screen_keys_set (keys_id, position, set_id) SELECT 1, seed, set_id FROM point_set "
+      "WHERE n = 64");
 }
 
 std::string slurp(const std::string& path) { return fpo_rt::read_text(path); }
@@ -75,6 +92,25 @@ void check_set(fpo_set* set, Outcome& out) {
     fpo_tile_pixel(tile, 1, 2, &pts, nullptr, &count);
   }
   fpo_tile_destroy(tile);
+}
+
+// The screen-key sampler of the base store's tile: built, and its samples in [0,1).
+void exercise_screen_sampler(fpo_store* s, Outcome& out) {
+  fpo_sampler_options o;
+  fpo_sampler_options_init(&o, 64);
+  o.method = "fpo-global";
+  o.screen = FPO_SCREEN_KEYS;
+  o.missing_spp = FPO_MISSING_SPP_FAIL;
+  fpo_sampler* sampler = nullptr;
+  const int rc = fpo_sampler_create(s, &o, &sampler);
+  out.note(rc, fpo_store_errmsg(s));
+  if ((rc == FPO_OK) != (sampler != nullptr)) out.messages_ok = false;
+  for (uint32_t px = 0; sampler != nullptr && px < 8; ++px) {
+    float xy[2] = {0, 0};
+    out.note(fpo_sampler_sample_2d_frame(sampler, px, 3, px, 1, 2, xy), "sample");
+    if (!(xy[0] >= 0.0f && xy[0] < 1.0f && xy[1] >= 0.0f && xy[1] < 1.0f)) out.points_ok = false;
+  }
+  fpo_sampler_destroy(sampler);
 }
 
 // Opens the store (both ways) and runs every kind of call on it.
@@ -114,6 +150,7 @@ Outcome exercise(const std::string& path) {
         if (set != nullptr) check_set(set, out);
         fpo_set_release(set);
       }
+    exercise_screen_sampler(s, out);
     uint32_t count = 0, below = 0, above = 0;
     out.note(fpo_store_count(s, nullptr, 64, &count), fpo_store_errmsg(s));
     out.note(fpo_store_nearest(s, nullptr, 100, &below, &above), fpo_store_errmsg(s));

@@ -124,9 +124,10 @@ TEST(SampleSpec, TableCheckNamesEachBrokenRule) {
     b[word] = value;
     return fpo_sample_table_check(b.data(), b.size());
   };
-  // Versions 1, 2 and 3 are read (2: strata entries, see test_sampler_strata.cpp; 3: XOR entries, see
-  // test_sampler_xor.cpp).
-  EXPECT_EQ(broken(0, 4.0f), 2);
+  // Versions 1 to 4 are read (2: strata entries, see test_sampler_strata.cpp; 3: XOR entries, see
+  // test_sampler_xor.cpp; 4: screen entries, see test_sampler_screen.cpp).
+  EXPECT_EQ(broken(0, 4.0f), 0);
+  EXPECT_EQ(broken(0, 5.0f), 2);
   EXPECT_EQ(broken(0, 2.5f), 2);
   EXPECT_EQ(broken(0, 0.0f), 2);
   EXPECT_EQ(broken(1, static_cast<float>(t.size() + 1)), 3);

@@ -106,6 +106,7 @@ int run_order(const std::vector<std::string>& args);
 int run_partition(const std::vector<std::string>& args);
 int run_prefixes(const std::vector<std::string>& args);
 int run_render_bench(const std::vector<std::string>& args);
+int run_screen_keys(const std::vector<std::string>& args);  // screen_keys.cpp
 int run_spectrum(const std::vector<std::string>& args);
 int run_stratification(const std::vector<std::string>& args);
 int run_stats(const std::vector<std::string>& args);

@@ -35,6 +35,7 @@ commands:
   stratification  n-rooks / net flags and irregularity (psi6, spectrum peak) of stored sets
   zoneplate  render a zone-plate test with stored sets; EXR image and MSE
   render-bench  compare samplers on renderer-like integrals; MSE table to the store
+  screen-keys  optimise the screen-space sampler's key tiles into a store
   upgrade    upgrade a store to the current schema version
 
 Run 'fpo <command> --help' for a command's options (all of them, with the
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
     if (command == "upgrade") return fpo::gen::run_upgrade(args);
     if (command == "zoneplate") return fpo::gen::run_zoneplate(args);
     if (command == "render-bench") return fpo::gen::run_render_bench(args);
+    if (command == "screen-keys") return fpo::gen::run_screen_keys(args);
     std::fprintf(stderr, "fpo: unknown command '%s' (see 'fpo --help')\n", printable(command).c_str());
     return fpo::gen::kExitUsage;
   } catch (const fpo::gen::UsageError& e) {

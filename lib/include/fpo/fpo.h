@@ -144,7 +144,7 @@ extern "C" {
 /* The newest store schema version (`PRAGMA user_version`) this build reads;
  * it reads every version from 1 up to this one. Version 1 stores have no
  * partitions (k = 1 only). */
-#define FPO_STORE_SCHEMA_VERSION 4
+#define FPO_STORE_SCHEMA_VERSION 5
 
 /* The library's version, e.g. "0.1.0" and 100. Comparing them with the
  * macros catches a header that does not match the linked library. The string
@@ -694,7 +694,28 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * nets) on their float32 points when the table is built (FPO_NOT_FOUND
  * with a message if not). k >= 2 with
  * strata is FPO_INVALID_ARGUMENT (a subset of an n-rooks set is not
- * n-rooks). */
+ * n-rooks).
+ *
+ * Screen-space keys. screen = FPO_SCREEN_KEYS correlates neighbouring
+ * pixels so that their errors cancel: the error image becomes blue noise
+ * (high frequencies), which a blur, a denoiser or the eye removes far
+ * better than white noise of the same MSE; each pixel's own error (raw
+ * MSE) is that of independent pixels. The store must hold a key tile for
+ * the method and n served (`fpo screen-keys --store S --method M --spp
+ * LIST` makes them, docs/sampler.md): every pixel of a T x T tile has an
+ * optimised key (which of the tile's candidate sets, and an offset), and
+ * one uniform move per (tile, dimension, seed, frame) keeps every sample
+ * uniform, so estimates stay unbiased (fpo/sample.h, "Screen-space
+ * keys"). The key tile's move replaces the strata setting (strata is not
+ * read); method NULL then means "fpo-net" (nets, with the XOR move that
+ * keeps every pixel's points a net). spp the store lacks: ROUND_UP as
+ * above (the keys of the size rounded up to); PREFIX and subset_count >= 2
+ * are not served with keys (FPO_NOT_FOUND, FPO_INVALID_ARGUMENT). No key
+ * tile for the (method, n) served: FPO_NOT_FOUND with a message naming the
+ * `fpo screen-keys` command, never a silent fall back to independent
+ * pixels. Of several tiles of one (method, n) the first stored serves. The
+ * frame index (fpo_sampler_sample_2d_frame) changes the tiles' moves, so
+ * accumulated frames average independent blue-noise errors. */
 
 typedef struct fpo_sampler fpo_sampler;
 
@@ -705,6 +726,9 @@ typedef struct fpo_sampler fpo_sampler;
 #define FPO_STRATA_NONE 0  /* toroidal shifts only */
 #define FPO_STRATA_PIXEL 1 /* n-rooks (or net) sets; stratum-keeping shift on the pixel dimension */
 #define FPO_STRATA_ALL 2   /* n-rooks (or net) sets; stratum-keeping shift on every 2D dimension (the default) */
+
+#define FPO_SCREEN_NONE 0 /* every pixel randomised on its own (the default) */
+#define FPO_SCREEN_KEYS 1 /* the store's optimised key tile: blue-noise error across the screen */
 
 /* The most samples per pixel a sampler serves. */
 #define FPO_SAMPLER_MAX_SPP 65536
@@ -720,11 +744,12 @@ typedef struct fpo_sampler_options {
                                                      "fpo-global" without (see "The method") */
   int missing_spp;                                /* FPO_MISSING_SPP_*: see "Missing spp" above */
   int strata;                                     /* FPO_STRATA_*: see "Strata" above */
+  int screen;                                     /* FPO_SCREEN_*: see "Screen-space keys" above */
 } fpo_sampler_options;
 
 /* Fills in spp and the defaults: subset_count 1, every stored seed, seed 0,
  * method NULL (the default method of the strata setting: "fpo-nrooks"),
- * FPO_MISSING_SPP_ROUND_UP, FPO_STRATA_ALL. With the default store (fpo_store_open_default()) these
+ * FPO_MISSING_SPP_ROUND_UP, FPO_STRATA_ALL, FPO_SCREEN_NONE. With the default store (fpo_store_open_default()) these
  * serve every spp from 1 to 4096. */
 FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t spp);
 
@@ -732,8 +757,9 @@ FPO_API void fpo_sampler_options_init(fpo_sampler_options* out_options, uint32_t
  * FPO_INVALID_HANDLE (NULL store), FPO_INVALID_ARGUMENT (NULL options or
  * out_sampler, spp 0 or above FPO_SAMPLER_MAX_SPP, an unknown missing_spp or
  * strata, strata with k >= 2, a table that would exceed
- * FPO_SAMPLE_MAX_WORDS), FPO_NOT_FOUND (no sets to serve spp: see "Missing
- * spp"), FPO_PARTITION_NOT_FOUND, and the lookup
+ * FPO_SAMPLE_MAX_WORDS, an unknown screen, screen keys with k >= 2),
+ * FPO_NOT_FOUND (no sets to serve spp: see "Missing spp"; no key tile:
+ * see "Screen-space keys"), FPO_PARTITION_NOT_FOUND, and the lookup
  * errors (FPO_CORRUPT, FPO_OUT_OF_MEMORY, FPO_INTERNAL); the message is on
  * the store (fpo_store_errmsg()). *out_sampler is NULL on failure. */
 FPO_API int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* options, fpo_sampler** out_sampler);
@@ -755,6 +781,17 @@ FPO_API int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint3
 FPO_API int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                   float* out_x);
 
+/* The same samples of frame `frame` of an animation or an accumulation:
+ * exactly fpo_sample_2d_frame() / fpo_sample_1d_frame() of fpo/sample.h.
+ * With screen keys the frame changes every tile's move, so frames are
+ * independent blue-noise images; without keys the frame is not read (vary
+ * the seed per frame instead). fpo_sampler_sample_2d() and _1d() are frame
+ * 0. Pure in (sampler, px, py, index, dim, frame); errors as above. */
+FPO_API int fpo_sampler_sample_2d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                        uint32_t dim, uint32_t frame, float* out_xy);
+FPO_API int fpo_sampler_sample_1d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                        uint32_t dim, uint32_t frame, float* out_x);
+
 /* What a sampler serves. */
 typedef struct fpo_sampler_info {
   uint32_t spp;                                 /* samples per pixel the sampler takes: the spp asked for,
@@ -767,8 +804,11 @@ typedef struct fpo_sampler_info {
   uint32_t flags;                               /* FPO_SAMPLE_FLAG_* (fpo/sample.h): PREFIX = 1, SUBSETS = 2,
                                                    NESTED = 4 (a prefix in a stored nested order),
                                                    STRATA_PIXEL = 8, STRATA_ALL = 16, STRATA_XOR = 32
-                                                   (with 8 or 16: the XOR shift of net sets) */
+                                                   (with 8 or 16: the XOR shift of net sets),
+                                                   SCREEN = 64 (screen-space keys), SCREEN_XOR = 128
+                                                   (with 64: the keys' digital move) */
   uint32_t requested_spp;                       /* the spp in the options it was built with */
+  uint32_t screen_tile;                         /* the key tile's side T with screen keys, else 0 */
 } fpo_sampler_info;
 
 FPO_API int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info);

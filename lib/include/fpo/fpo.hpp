@@ -356,6 +356,9 @@ class SamplerOptions {
   SamplerOptions& method(const char* m) noexcept { return o_.method = m, *this; }
   /* FPO_STRATA_NONE, FPO_STRATA_PIXEL or FPO_STRATA_ALL (see fpo_sampler). */
   SamplerOptions& strata(int mode) noexcept { return o_.strata = mode, *this; }
+  /* FPO_SCREEN_NONE (the default) or FPO_SCREEN_KEYS: the store's key tile,
+   * blue-noise error across the screen (see fpo_sampler, "Screen-space keys"). */
+  SamplerOptions& screen(int mode) noexcept { return o_.screen = mode, *this; }
   /* FPO_MISSING_SPP_ROUND_UP (the default), _PREFIX or _FAIL (see fpo_sampler). */
   SamplerOptions& missing_spp(int policy) noexcept { return o_.missing_spp = policy, *this; }
   /* FPO_MISSING_SPP_FAIL; false: back to the default, FPO_MISSING_SPP_ROUND_UP. */
@@ -386,15 +389,17 @@ class Sampler {
   Sampler(const Sampler&) = delete;
   ~Sampler() { fpo_sampler_destroy(sampler_); }
 
-  /* Sample `index` (< spp()) of pixel (px, py) in dimension dim. */
-  std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim) const {
+  /* Sample `index` (< spp()) of pixel (px, py) in dimension dim, of frame
+   * `frame` (fpo_sampler_sample_2d_frame: it changes screen-key samples
+   * only; frame 0 is fpo_sampler_sample_2d). */
+  std::pair<float, float> sample_2d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim, uint32_t frame = 0) const {
     float xy[2] = {0.0f, 0.0f};
-    detail::check(fpo_sampler_sample_2d(sampler_, px, py, index, dim, xy), "fpo::Sampler::sample_2d");
+    detail::check(fpo_sampler_sample_2d_frame(sampler_, px, py, index, dim, frame, xy), "fpo::Sampler::sample_2d");
     return {xy[0], xy[1]};
   }
-  float sample_1d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim) const {
+  float sample_1d(uint32_t px, uint32_t py, uint32_t index, uint32_t dim, uint32_t frame = 0) const {
     float x = 0.0f;
-    detail::check(fpo_sampler_sample_1d(sampler_, px, py, index, dim, &x), "fpo::Sampler::sample_1d");
+    detail::check(fpo_sampler_sample_1d_frame(sampler_, px, py, index, dim, frame, &x), "fpo::Sampler::sample_1d");
     return x;
   }
 
@@ -415,6 +420,8 @@ class Sampler {
   /* True when that prefix is of sets in a stored nested order, so a
    * well-spaced spp-set (FPO_SAMPLE_FLAG_NESTED). */
   bool serves_nested_prefix() const { return (info().flags & FPO_SAMPLE_FLAG_NESTED) != 0; }
+  /* The key tile's side T with screen keys (FPO_SAMPLE_FLAG_SCREEN), else 0. */
+  uint32_t screen_tile() const { return info().screen_tile; }
 
   /* The table (fpo/sample.h layout, entry 0), owned by the sampler. */
   std::pair<const float*, size_t> table() const {
@@ -462,6 +469,18 @@ class PixelSampler {
     seed_key_ = fpo_sample_seed_key(sampler.info().seed);
     strata_all_ = (entry_.flags & FPO_SAMPLE_FLAG_STRATA_ALL) != 0;
     strata_pixel_ = (entry_.flags & FPO_SAMPLE_FLAG_STRATA) != 0;
+    screen_ = (entry_.flags & FPO_SAMPLE_FLAG_SCREEN) != 0;
+    look_key_ = fpo_sample_screen_look_key(seed_key_);
+    set_frame(0);
+  }
+
+  /* The frame the next samples are of (0 until set): with screen keys each
+   * frame has its own tile moves (fpo_sampler_sample_2d_frame), so
+   * accumulated frames average independent blue-noise errors. Forgets the
+   * cached pixel. */
+  void set_frame(uint32_t frame) noexcept {
+    frame_key_ = fpo_sample_screen_frame_key(seed_key_, frame);
+    valid_ = kNoPixel;
   }
 
   /* index < samples_per_pixel(), unchecked (like operator[]): a larger
@@ -472,7 +491,10 @@ class PixelSampler {
     index_ = index;
     dim_ = dim;
   }
-  FPO_HPP_INLINE float get_1d() noexcept { return fpo_sample_1d_state(entry_, &state(dim_++), index_); }
+  FPO_HPP_INLINE float get_1d() noexcept {
+    if (screen_) return sample(state(dim_++), false).first;  // the x of the 2D sample (sample.h)
+    return fpo_sample_1d_state(entry_, &state(dim_++), index_);
+  }
   FPO_HPP_INLINE std::pair<float, float> get_2d() noexcept { return sample(state(dim_++), strata_all_); }
   /* With strata (SamplerOptions::strata) the film positions of a pixel are
    * n-rooks. */
@@ -502,12 +524,16 @@ class PixelSampler {
     return slots_[slot];
   }
   FPO_HPP_NOINLINE void fill(uint32_t slot, uint32_t dim) noexcept {
-    slots_[slot] = fpo_sample_dim_state_of(entry_, fpo_sample_dim_key(pixel_key_, dim));
+    const uint32_t h = fpo_sample_dim_key(pixel_key_, dim);
+    slots_[slot] = screen_ ? fpo_sample_screen_state_of(table_, entry_, h, look_key_, frame_key_, px_, py_, dim)
+                           : fpo_sample_dim_state_of(entry_, h);
     if (slot <= kPixelSlot) valid_ |= 1u << slot;
   }
   FPO_HPP_INLINE std::pair<float, float> sample(const fpo_sample_dim_state& d, bool strata) const noexcept {
     float xy[2];
-    if (strata)
+    if (screen_)
+      fpo_sample_2d_screen_state(table_, entry_, &d, index_, xy);
+    else if (strata)
       fpo_sample_2d_strata_state(table_, entry_, &d, index_, xy);
     else
       fpo_sample_2d_state(table_, entry_, &d, index_, xy);
@@ -517,8 +543,9 @@ class PixelSampler {
   const float* table_ = nullptr;
   fpo_sample_entry entry_{};
   uint32_t seed_key_ = 0, pixel_key_ = 0, index_ = 0, dim_ = 0;
+  uint32_t look_key_ = 0, frame_key_ = 0;  // screen keys: fpo_sample_screen_look_key / _frame_key
   uint32_t px_ = 0, py_ = 0, valid_ = kNoPixel;
-  bool strata_all_ = false, strata_pixel_ = false;
+  bool strata_all_ = false, strata_pixel_ = false, screen_ = false;
   // Dimensions 0 .. kCachedDimensions-1, the pixel dimension, one scratch slot.
   fpo_sample_dim_state slots_[kCachedDimensions + 2] = {};
 };

@@ -23,6 +23,8 @@
  *   fpo_sample_find(table, spp)           the entry serving spp, -1 if none
  *   fpo_sample_2d(table, e, px, py, index, dim, seed, out_xy)
  *   fpo_sample_1d(table, e, px, py, index, dim, seed)
+ *   fpo_sample_2d_frame / fpo_sample_1d_frame   the same with a frame index
+ *                                         (fpo_sample_2d is frame 0)
  * and, for a sampler that keeps a pixel sample's key across dimensions (as
  * fpo::PixelSampler does), fpo_sample_pixel_key(), fpo_sample_dim_key(),
  * fpo_sample_2d_dim_keyed() and fpo_sample_1d_keyed().
@@ -34,14 +36,17 @@
  * a table is below 2^24 (so is W); read them with a float-to-uint32
  * conversion.
  *
- *   t[0] = 1, 2 or 3            table format version: 3 when any entry has
+ *   t[0] = 1, 2, 3 or 4         table format version: 4 when any entry has
+ *                               FPO_SAMPLE_FLAG_SCREEN (a version-3 reader,
+ *                               which knows no key tiles, must refuse it),
+ *                               else 3 when any entry has
  *                               FPO_SAMPLE_FLAG_STRATA_XOR (a version-2
  *                               reader, which knows no XOR shift, must
  *                               refuse it: it would serve other samples),
  *                               else 2 when any entry has a STRATA flag (a
  *                               version-1 reader, which knows no strata, must
  *                               refuse it), else 1. The words are laid out
- *                               alike in all three.
+ *                               alike in all four.
  *   t[1] = W                    total words, header included
  *   t[2] = E                    number of entries, E >= 1
  *   t[3] = 6                    words per entry (FPO_SAMPLE_ENTRY_WORDS)
@@ -66,6 +71,14 @@
  *     hi[k] = t[B + 2k + 1] the largest float32 < (k + 1) / spp
  *   (exact: floor(z spp) = k in real arithmetic for every float32 z in
  *   [lo[k], hi[k]], and for no other). Such entries share no point data.
+ *   Screen entries (flags has FPO_SAMPLE_FLAG_SCREEN; no other flag but
+ *   SCREEN_XOR; n = spp) are followed by their key tile at K = O + 2 n S:
+ *     t[K] = T              the tile side, a power of two in [4, 256]
+ *     record r = ly T + lx (0 <= lx, ly < T), 3 words at K + 1 + 3r:
+ *     s = t[K+1+3r]         the key's set, an integer in [0, S)
+ *     OX = t[K+2+3r], OY = t[K+3+3r]   its offsets, integers in [0, 2^24)
+ *   Such entries share no point data; their sets are the key tile's
+ *   candidates in key order (spp 1: S = 1, the point (0, 0)).
  *
  * Flags: FPO_SAMPLE_FLAG_PREFIX — the store has no set of spp points; the
  * entry serves the first spp points of sets of n > spp points (see
@@ -84,6 +97,10 @@
  * spp = 2^w) — every set is also a base-2 (0,w,2)-net, and the
  * stratum-keeping shift moves stratum indices by XOR instead of addition
  * mod spp (the digital shift below), which keeps the net.
+ * FPO_SAMPLE_FLAG_SCREEN — screen-space keys: every pixel's set and offset
+ * come from an optimised tile of keys (below), so that neighbouring pixels'
+ * errors cancel. FPO_SAMPLE_FLAG_SCREEN_XOR (with SCREEN) — the offsets and
+ * the tile's move are digital (XOR), else toroidal.
  *
  * ---- The hash ---------------------------------------------------------------
  *
@@ -201,6 +218,34 @@
  *   1D: x = min((float(j) + u) * t[b+4], 0x1.fffffep-1), in float32:
  *       the spp samples of a pixel fall one in each stratum [k/spp, (k+1)/spp)
  *       (up to rounding at a stratum's edge), shifted together by u.
+ *
+ * ---- Screen-space keys (FPO_SAMPLE_FLAG_SCREEN) --------------------------
+ *
+ * A screen entry replaces (a) and (b): per (pixel, dimension) the set and a
+ * first offset are read from the key tile, and the second move g is one
+ * per (tile of T x T pixels, dimension, seed, frame f). With SK = seed_key(seed),
+ * t = log2 T, and mix, pixel_key_seeded, dim_key as above:
+ *   LK   = mix(SK ^ 0x2545f491),    look = dim_key(LK, dim)
+ *   lx   = (px + (look & 0xff)) & (T-1),  ly = (py + ((look >> 16) & 0xff)) & (T-1)
+ *   (s, OX, OY) = record ly T + lx
+ *   FK   = mix(mix(SK ^ 0x5cee5cee) ^ (f + 5G))
+ *   GH   = dim_key(pixel_key_seeded(FK, px >> t, py >> t), dim)
+ *   GX   = mix(GH ^ 0x68e31da4) >> 8,  GY = mix(GH ^ 0xb5297a4d) >> 8
+ *   j    = permute(index, spp, H) as in (c), H = dim_key(P, dim)
+ *   (x0, y0) = point j of set s;  X = uint32(x0 * 16777216.0f) (exact
+ *       product, truncating conversion), Y likewise
+ *   move(z, o) = z ^ o with FPO_SAMPLE_FLAG_SCREEN_XOR, else (z + o) & 0xffffff
+ *   x = move(X, move(OX, GX)) * 2^-24,  y = move(Y, move(OY, GY)) * 2^-24
+ *       (integers below 2^24, so the float32 values are exact)
+ *   1D: the x of the 2D sample of the same (pixel, index, dimension, frame).
+ * Unbiased: whatever the keys, GX and GY are uniform 24-bit words over
+ * seeds, and move(z, .) is a bijection, so x and y are uniform on the
+ * 2^-24 grid. A pixel's spp samples are one stored set under a uniform
+ * move, as without keys (the same raw error); the keys only correlate
+ * neighbouring pixels. The XOR move maps dyadic intervals onto dyadic
+ * intervals, so over base-2 (0,m,2)-nets every pixel's samples are a net.
+ * The frame f enters g alone; frame 0 is what fpo_sample_2d gives, and
+ * entries without SCREEN ignore f.
  *
  * Why this is unbiased and keeps dimensions apart: for fixed (index, dim),
  * over pixels or seeds the shift (u, v) is uniform, so each sample is
@@ -369,18 +414,22 @@ FPO_HOST_DEVICE static inline uint32_t fpo_sample_permute(uint32_t i, uint32_t l
 
 /* The decoded fields of entry e (see the layout above). */
 typedef struct fpo_sample_entry {
-  uint32_t spp;    /* samples per pixel */
-  uint32_t n;      /* points per set (stride) */
-  uint32_t sets;   /* S */
-  uint32_t offset; /* O */
-  float inv_spp;   /* 1.0f / spp in float32 */
-  uint32_t flags;  /* FPO_SAMPLE_FLAG_* */
-  uint32_t mask;   /* fpo_sample_permute_mask(spp), derived, not stored */
-  uint32_t bounds; /* strata entries: B = O + 2 n S, derived, not stored */
+  uint32_t spp;      /* samples per pixel */
+  uint32_t n;        /* points per set (stride) */
+  uint32_t sets;     /* S */
+  uint32_t offset;   /* O */
+  float inv_spp;     /* 1.0f / spp in float32 */
+  uint32_t flags;    /* FPO_SAMPLE_FLAG_* */
+  uint32_t mask;     /* fpo_sample_permute_mask(spp), derived, not stored */
+  uint32_t bounds;   /* O + 2 n S, derived, not stored: the stratum bounds of
+                        a strata entry, the key tile K of a screen entry */
+  uint32_t tile;     /* screen entries: T = t[K], else 0 */
+  uint32_t tile_log; /* screen entries: log2 T, else 0 */
 } fpo_sample_entry;
 
-/* Entry e of a valid table, e < t[2]. Unchecked, for the hot path. */
-FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float* table, uint32_t e) {
+/* Entry e's stored fields and those derived from them alone (tile and
+ * tile_log are left 0: they are read from the key tile). */
+FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_fields_at(const float* table, uint32_t e) {
   const float* b = table + FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS * e;
   fpo_sample_entry r;
   r.spp = (uint32_t)b[0];
@@ -391,6 +440,18 @@ FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float* 
   r.flags = (uint32_t)b[5];
   r.mask = fpo_sample_permute_mask(r.spp);
   r.bounds = r.offset + 2u * r.n * r.sets;
+  r.tile = 0u;
+  r.tile_log = 0u;
+  return r;
+}
+
+/* Entry e of a valid table, e < t[2]. Unchecked, for the hot path. */
+FPO_HOST_DEVICE static inline fpo_sample_entry fpo_sample_entry_at(const float* table, uint32_t e) {
+  fpo_sample_entry r = fpo_sample_entry_fields_at(table, e);
+  if (r.flags & FPO_SAMPLE_FLAG_SCREEN) {
+    r.tile = (uint32_t)table[r.bounds];
+    while ((2u << r.tile_log) <= r.tile) ++r.tile_log;
+  }
   return r;
 }
 
@@ -448,6 +509,9 @@ typedef struct fpo_sample_dim_state {
   /* The stratum-keeping shift's parts (strata entries): with U = a >> 8,
    * V = b >> 8, l = spp: col(U), col(V), U l and V l (mod 2^32). */
   uint32_t ucol, vcol, ul, vl;
+  /* Screen entries (fpo_sample_screen_state_of): the key's offsets moved by
+   * the tile's g, move(OX, GX) and move(OY, GY), 24 bits each. */
+  uint32_t sx, sy;
 } fpo_sample_dim_state;
 
 /* The state of the dimension whose key is H (see fpo_sample_dim_key). */
@@ -466,6 +530,7 @@ FPO_HOST_DEVICE static inline fpo_sample_dim_state fpo_sample_dim_state_of(fpo_s
   d.vcol = fpo_sample_stratum_of(d.b >> 8, ent.spp);
   d.ul = (d.a >> 8) * ent.spp;
   d.vl = (d.b >> 8) * ent.spp;
+  d.sx = d.sy = 0u;
   return d;
 }
 
@@ -586,28 +651,177 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, ui
   return fpo_sample_1d_of(ent, j, fpo_sample_unit(fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U)));
 }
 
+/* ---- Screen-space keys (entries with FPO_SAMPLE_FLAG_SCREEN) ------------ */
+
+#define FPO_SAMPLE_SALT_LOOK 0x2545f491u
+#define FPO_SAMPLE_SALT_TILE 0x5cee5ceeu
+
+/* LK = mix(seed_key ^ SALT_LOOK): where pixels read the key tile, per seed. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_screen_look_key(uint32_t seed_key) {
+  return fpo_sample_mix(seed_key ^ FPO_SAMPLE_SALT_LOOK);
+}
+
+/* FK = mix(mix(seed_key ^ SALT_TILE) ^ (frame + 5G)): the key of the tiles'
+ * moves g, per seed and frame. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_screen_frame_key(uint32_t seed_key, uint32_t frame) {
+  return fpo_sample_mix(fpo_sample_mix(seed_key ^ FPO_SAMPLE_SALT_TILE) ^ (frame + 5u * FPO_SAMPLE_GOLDEN));
+}
+
+/* The word of pixel (px, py)'s key record in dimension dim: K + 1 + 3 r,
+ * r = ly T + lx, (lx, ly) the pixel moved by the per-(seed, dimension)
+ * offset look = dim_key(LK, dim) (its low byte for x, byte 2 for y), mod T. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_screen_record(fpo_sample_entry ent, uint32_t look_key, uint32_t px,
+                                                                uint32_t py, uint32_t dim) {
+  const uint32_t look = fpo_sample_dim_key(look_key, dim), m = ent.tile - 1u;
+  const uint32_t lx = (px + (look & 0xffu)) & m, ly = (py + ((look >> 16) & 0xffu)) & m;
+  return ent.bounds + 1u + FPO_SAMPLE_SCREEN_RECORD_WORDS * (ly * ent.tile + lx);
+}
+
+/* GH = dim_key(pixel_key_seeded(FK, px >> log2 T, py >> log2 T), dim): the
+ * key of the move g of pixel (px, py)'s tile in dimension dim. */
+FPO_HOST_DEVICE static inline uint32_t fpo_sample_screen_tile_key(fpo_sample_entry ent, uint32_t frame_key, uint32_t px,
+                                                                  uint32_t py, uint32_t dim) {
+  return fpo_sample_dim_key(fpo_sample_pixel_key_seeded(frame_key, px >> ent.tile_log, py >> ent.tile_log), dim);
+}
+
+/* The move of a 24-bit coordinate z by a 24-bit offset: z XOR o for a
+ * SCREEN_XOR entry (digital), else z + o mod 2^24 (toroidal). Both are
+ * bijections of [0, 2^24) for a fixed o, and moving by o then by g is
+ * moving by move(o, g). */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline uint32_t fpo_sample_screen_move(fpo_sample_entry ent, uint32_t z,
+                                                                                uint32_t o) {
+  return (ent.flags & FPO_SAMPLE_FLAG_SCREEN_XOR) ? z ^ o : (z + o) & 0xffffffu;
+}
+
+/* The state of pixel (px, py)'s dimension dim in a screen entry: permute's
+ * key and rotation from H = dim_key(P, dim) (today's), the key record's set
+ * and the offsets moved by the tile's g (sx, sy). Fields of the toroidal and
+ * strata shifts are not used (0). */
+FPO_HOST_DEVICE static inline fpo_sample_dim_state fpo_sample_screen_state_of(const float* table, fpo_sample_entry ent,
+                                                                              uint32_t dim_key, uint32_t look_key,
+                                                                              uint32_t frame_key, uint32_t px,
+                                                                              uint32_t py, uint32_t dim) {
+  fpo_sample_dim_state d;
+  const uint32_t r = fpo_sample_screen_record(ent, look_key, px, py, dim);
+  const uint32_t g = fpo_sample_screen_tile_key(ent, frame_key, px, py, dim);
+  d.key = fpo_sample_permute_key_of(dim_key);
+  d.rotation = fpo_sample_permute_rotation(ent.spp, dim_key);
+  d.a = fpo_sample_mix(g ^ FPO_SAMPLE_SALT_U);
+  d.b = fpo_sample_mix(g ^ FPO_SAMPLE_SALT_V);
+  d.points = ent.offset + 2u * (uint32_t)table[r] * ent.n;
+  d.u = d.v = 0.0f;
+  d.ucol = d.vcol = d.ul = d.vl = 0u;
+  d.sx = fpo_sample_screen_move(ent, (uint32_t)table[r + 1u], d.a >> 8);
+  d.sy = fpo_sample_screen_move(ent, (uint32_t)table[r + 2u], d.b >> 8);
+  return d;
+}
+
+/* 2D sample `index` (< spp) of a screen state: point j = permute(index,
+ * spp, H) of the key's set, each coordinate to 24 bits (truncated: the
+ * product by 2^24 is exact), moved by (sx, sy), back to float32 (exact). */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_screen_state(const float* table,
+                                                                                fpo_sample_entry ent,
+                                                                                const fpo_sample_dim_state* d,
+                                                                                uint32_t index, float* out_xy) {
+  const float* p = table + d->points + 2u * fpo_sample_dim_index(ent, d, index);
+  const uint32_t x = fpo_sample_screen_move(ent, (uint32_t)(p[0] * 16777216.0f), d->sx);
+  const uint32_t y = fpo_sample_screen_move(ent, (uint32_t)(p[1] * 16777216.0f), d->sy);
+  out_xy[0] = (float)x * (1.0f / 16777216.0f);
+  out_xy[1] = (float)y * (1.0f / 16777216.0f);
+}
+
+/* 2D sample `index` of pixel (px, py), dimension dim, frame `frame` under
+ * the sampler seed whose seed_key(seed) is `seed_key`, from entry `ent`:
+ * the one dispatch over every entry kind (screen keys, strata, toroidal).
+ * Entries without FPO_SAMPLE_FLAG_SCREEN do not read the frame. */
+FPO_HOST_DEVICE static inline void fpo_sample_2d_seeded(const float* table, fpo_sample_entry ent, uint32_t seed_key,
+                                                        uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
+                                                        uint32_t frame, float* out_xy) {
+  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim);
+  if (ent.flags & FPO_SAMPLE_FLAG_SCREEN) {
+    const fpo_sample_dim_state d = fpo_sample_screen_state_of(
+        table, ent, h, fpo_sample_screen_look_key(seed_key), fpo_sample_screen_frame_key(seed_key, frame), px, py, dim);
+    fpo_sample_2d_screen_state(table, ent, &d, index, out_xy);
+  } else {
+    fpo_sample_2d_dim_keyed(table, ent, h, dim, index, out_xy);
+  }
+}
+
+/* 1D sample: for a screen entry the x of the 2D sample (so it keeps the
+ * keys' screen-space structure), else fpo_sample_1d_keyed. */
+FPO_HOST_DEVICE static inline float fpo_sample_1d_seeded(const float* table, fpo_sample_entry ent, uint32_t seed_key,
+                                                         uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
+                                                         uint32_t frame) {
+  float xy[2];
+  if (ent.flags & FPO_SAMPLE_FLAG_SCREEN) {
+    fpo_sample_2d_seeded(table, ent, seed_key, px, py, index, dim, frame, xy);
+    return xy[0];
+  }
+  return fpo_sample_1d_keyed(ent, fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim), index);
+}
+
+/* 2D sample `index` of pixel (px, py) in dimension `dim` of frame `frame`
+ * (what varies from frame to frame of an animation or an accumulation: the
+ * tiles' moves g of a screen entry; other entries ignore it), from entry e
+ * of a valid table. fpo_sample_2d() is frame 0. */
+FPO_HOST_DEVICE static inline void fpo_sample_2d_frame(const float* table, uint32_t e, uint32_t px, uint32_t py,
+                                                       uint32_t index, uint32_t dim, uint32_t seed, uint32_t frame,
+                                                       float* out_xy) {
+  fpo_sample_2d_seeded(table, fpo_sample_entry_at(table, e), fpo_sample_seed_key(seed), px, py, index, dim, frame,
+                       out_xy);
+}
+
+/* 1D sample of frame `frame`; fpo_sample_1d() is frame 0. */
+FPO_HOST_DEVICE static inline float fpo_sample_1d_frame(const float* table, uint32_t e, uint32_t px, uint32_t py,
+                                                        uint32_t index, uint32_t dim, uint32_t seed, uint32_t frame) {
+  return fpo_sample_1d_seeded(table, fpo_sample_entry_at(table, e), fpo_sample_seed_key(seed), px, py, index, dim,
+                              frame);
+}
+
 /* 2D sample `index` of pixel (px, py) in dimension `dim` under sampler seed
  * `seed`, from entry e of a valid table. index < spp; an index >= spp
  * returns too and reads inside the table (permute folds it into [0, spp):
  * the sample of another index), but is not a sample of its own. */
 FPO_HOST_DEVICE static inline void fpo_sample_2d(const float* table, uint32_t e, uint32_t px, uint32_t py,
                                                  uint32_t index, uint32_t dim, uint32_t seed, float* out_xy) {
-  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim);
-  fpo_sample_2d_dim_keyed(table, fpo_sample_entry_at(table, e), h, dim, index, out_xy);
+  fpo_sample_2d_frame(table, e, px, py, index, dim, seed, 0u, out_xy);
 }
 
 /* 1D sample `index` of pixel (px, py) in dimension `dim`. */
 FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e, uint32_t px, uint32_t py,
                                                   uint32_t index, uint32_t dim, uint32_t seed) {
-  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key(px, py, seed), dim);
-  return fpo_sample_1d_keyed(fpo_sample_entry_at(table, e), h, index);
+  return fpo_sample_1d_frame(table, e, px, py, index, dim, seed, 0u);
+}
+
+/* Rule 11 of fpo_sample_table_check for an entry with a SCREEN flag whose
+ * sets end at word `last` (= K): 0 if its flags, n and key tile are valid. */
+FPO_HOST_DEVICE static inline int fpo_sample_screen_tile_check(const float* table, size_t words, fpo_sample_entry ent,
+                                                               size_t last) {
+  const uint32_t allowed = FPO_SAMPLE_FLAG_SCREEN | FPO_SAMPLE_FLAG_SCREEN_XOR;
+  size_t r, records;
+  uint32_t t;
+  if ((ent.flags & FPO_SAMPLE_FLAG_SCREEN) == 0 || (ent.flags & ~allowed) != 0 || ent.n != ent.spp) return 1;
+  if (last >= words) return 1;
+  if (!(table[last] >= (float)FPO_SAMPLE_SCREEN_MIN_TILE && table[last] <= (float)FPO_SAMPLE_SCREEN_MAX_TILE)) return 1;
+  t = (uint32_t)table[last];
+  if (table[last] != (float)t || (t & (t - 1u)) != 0) return 1;
+  records = (size_t)t * t;
+  if (words - last - 1u < FPO_SAMPLE_SCREEN_RECORD_WORDS * records) return 1;
+  for (r = 0; r < records; ++r) {
+    const float* k = table + last + 1u + FPO_SAMPLE_SCREEN_RECORD_WORDS * r;
+    if (!(k[0] >= 0.0f && k[0] < (float)ent.sets) || k[0] != (float)(uint32_t)k[0]) return 1;
+    if (!(k[1] >= 0.0f && k[1] < 16777216.0f) || k[1] != (float)(uint32_t)k[1]) return 1;
+    if (!(k[2] >= 0.0f && k[2] < 16777216.0f) || k[2] != (float)(uint32_t)k[2]) return 1;
+  }
+  return 0;
 }
 
 /* Checks a table of `words` floats before use (a file, a GPU upload):
  * 0 if valid, else the number of the first broken rule:
- *   1 NULL or fewer than 4 + 6 words     2 t[0] is not 1, 2 or 3, is 1 in
- *                                          a table with a STRATA flag, or
- *                                          below 3 in one with STRATA_XOR
+ *   1 NULL or fewer than 4 + 6 words     2 t[0] is not 1, 2, 3 or 4, is 1
+ *                                          in a table with a STRATA flag,
+ *                                          below 3 in one with STRATA_XOR,
+ *                                          or below 4 in one with SCREEN
  *   3 t[1] != words or words >= 2^24     4 E < 1 or t[3] != 6, or the
  *                                          entries do not fit
  *   5 a field is not a non-negative integer below 2^24, spp, n or S is 0,
@@ -621,13 +835,17 @@ FPO_HOST_DEVICE static inline float fpo_sample_1d(const float* table, uint32_t e
  *     0x1.fffffep-1, floor(z spp) = k for z = lo[k] and hi[k] in double
  *     arithmetic, hi[k] and lo[k+1] adjacent floats); or STRATA_XOR on an
  *     entry without a STRATA flag or whose spp is not a power of two
+ *  11 an entry with SCREEN or SCREEN_XOR that has any other flag, lacks
+ *     SCREEN, has n != spp, or whose key tile is outside the table, has a
+ *     T that is not a power of two in [4, 256], or a record whose set is
+ *     not an integer below S or whose offsets are not integers below 2^24
  * Reads every point once. The n-rooks and net properties of a strata
  * entry's sets are not checked here (they need memory): the library checks
  * them when it builds the table. */
 FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, size_t words) {
   uint32_t e, count, prev = 0, dir_end;
   if (table == NULL || words < FPO_SAMPLE_HEADER_WORDS + FPO_SAMPLE_ENTRY_WORDS) return 1;
-  if (!(table[0] == 1.0f || table[0] == 2.0f || table[0] == 3.0f)) return 2;
+  if (!(table[0] == 1.0f || table[0] == 2.0f || table[0] == 3.0f || table[0] == 4.0f)) return 2;
   if (words >= FPO_SAMPLE_MAX_WORDS || !(table[1] == (float)words)) return 3;
   if (!(table[2] >= 1.0f && table[2] < (float)FPO_SAMPLE_MAX_WORDS) || table[2] != (float)(uint32_t)table[2] ||
       !(table[3] == (float)FPO_SAMPLE_ENTRY_WORDS))
@@ -644,7 +862,7 @@ FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, siz
       if (f == 4) continue;
       if (!(b[f] >= 0.0f && b[f] < (float)FPO_SAMPLE_MAX_WORDS) || b[f] != (float)(uint32_t)b[f]) return 5;
     }
-    ent = fpo_sample_entry_at(table, e);
+    ent = fpo_sample_entry_fields_at(table, e);
     if (ent.spp == 0 || ent.n == 0 || ent.sets == 0 || ent.spp > FPO_SAMPLE_MAX_SPP || ent.sets > FPO_SAMPLE_MAX_SETS)
       return 5;
     if ((e > 0 && ent.spp <= prev) || ent.n < ent.spp) return 6;
@@ -678,6 +896,10 @@ FPO_HOST_DEVICE static inline int fpo_sample_table_check(const float* table, siz
         }
       }
       if (table[last] != 0.0f || table[last + 2u * ent.spp - 1u] != FPO_SAMPLE_BELOW_ONE) return 10;
+    }
+    if ((ent.flags & (FPO_SAMPLE_FLAG_SCREEN | FPO_SAMPLE_FLAG_SCREEN_XOR)) != 0) {
+      if (table[0] != 4.0f) return 2;
+      if (fpo_sample_screen_tile_check(table, words, ent, last) != 0) return 11;
     }
   }
   return 0;

@@ -235,7 +235,7 @@ class Store:
     def sample_table(self, spp: Union[int, Sequence[int]], *, subset_count: Optional[int] = None,
                      seed_count: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
                      strata: Optional[str] = None, k: Optional[int] = None,
-                     seeds: Optional[int] = None) -> npt.NDArray[np.float32]:
+                     seeds: Optional[int] = None, screen: Optional[str] = None) -> npt.NDArray[np.float32]:
         """A sampler table (the float32 layout of ``fpo/sample.h``) serving
         every spp given, from ``fpo_store_sample_table()``: the bytes of
         ``fpo export --format table``. Read-only.
@@ -261,18 +261,24 @@ class Store:
                 (0xffffffff) or on every 2D dimension, so that a pixel's
                 samples of such a dimension are exactly n-rooks (fpo.h,
                 "Strata"). A prefix of a larger n-rooks set is not n-rooks.
+            screen: ``"none"``; ``"keys"``: the store's optimised key tile
+                (``fpo screen-keys``), so that neighbouring pixels' errors
+                cancel (blue noise across the screen; fpo.h, "Screen-space
+                keys"); its move replaces the strata setting, and method None
+                means ``"fpo-net"``. No key tile: NotFoundError.
             k, seeds: deprecated old names of subset_count and seed_count (a
                 DeprecationWarning).
         """
         table = _core.store_sample_table(self._store, _args.uint32_list("spp", spp, 1), **_options(
             subset_count=_args.renamed("k", "subset_count", k, subset_count),
             seed_count=_args.renamed("seeds", "seed_count", seeds, seed_count), method=method, missing=missing,
-            strata=strata))
+            strata=strata, screen=screen))
         return check_table(table)
 
     def sampler(self, spp: int, *, seed: Optional[int] = None, subset_count: Optional[int] = None,
                 seed_count: Optional[int] = None, method: Optional[str] = None, missing: Optional[str] = None,
-                strata: Optional[str] = None, k: Optional[int] = None, seeds: Optional[int] = None) -> "Sampler":
+                strata: Optional[str] = None, k: Optional[int] = None, seeds: Optional[int] = None,
+                screen: Optional[str] = None) -> "Sampler":
         """The library's sampler (``fpo_sampler_create()``) for ``spp`` as a
         vectorized :class:`Sampler` over its table: the same samples as the
         C call ``fpo_sampler_sample_2d()``, for numpy arrays of pixels.
@@ -283,7 +289,7 @@ class Store:
         c = _core.CSampler(self._store, _args.uint32("spp", spp, 1), seed=_args.optional_uint32("seed", seed),
                            **_options(subset_count=_args.renamed("k", "subset_count", k, subset_count),
                                       seed_count=_args.renamed("seeds", "seed_count", seeds, seed_count),
-                                      method=method, missing=missing, strata=strata))
+                                      method=method, missing=missing, strata=strata, screen=screen))
         info = _RenamedKeys(c.info())
         return Sampler._trusted(c.table(), info["spp"], info["seed"], info)
 
@@ -336,10 +342,12 @@ def d_max(n: int) -> float:
     return _core.d_max(_args.uint32("n", n))
 
 
-def _options(*, subset_count: object, seed_count: object, method: object, missing: object, strata: object) -> dict:
+def _options(*, subset_count: object, seed_count: object, method: object, missing: object, strata: object,
+             screen: object = None) -> dict:
     """The sampler options as _core takes them, checked; None keeps the default."""
     return dict(k=_args.optional_uint32("subset_count", subset_count),
                 seeds=_args.optional_uint32("seed_count", seed_count),
                 method=_args.text("method", method),
                 missing=_args.choice("missing", missing, SAMPLER_DEFAULTS["missing_names"]),
-                strata=_args.choice("strata", strata, SAMPLER_DEFAULTS["strata_names"]))
+                strata=_args.choice("strata", strata, SAMPLER_DEFAULTS["strata_names"]),
+                screen=_args.choice("screen", screen, SAMPLER_DEFAULTS["screen_names"]))

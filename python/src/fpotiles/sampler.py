@@ -42,8 +42,9 @@ class _RenamedKeys(dict):
 SAMPLER_DEFAULTS: dict = _RenamedKeys(_core.sampler_defaults())
 
 #: The newest table format version this build reads (``FPO_SAMPLE_TABLE_VERSION``;
-#: it reads 1, 2 and 3: 2 a table with strata entries, 3 one with XOR entries).
-TABLE_VERSION = 3
+#: it reads 1 to 4: 2 a table with strata entries, 3 one with XOR entries, 4
+#: one with screen-key entries).
+TABLE_VERSION = 4
 
 #: The pixel (film position) dimension (``FPO_SAMPLE_PIXEL_DIM``): the one
 #: that ``strata="pixel"`` stratifies.
@@ -54,10 +55,14 @@ FLAG_PREFIX, FLAG_SUBSETS, FLAG_NESTED, FLAG_STRATA_PIXEL, FLAG_STRATA_ALL = 1, 
 #: With FLAG_STRATA_PIXEL or _ALL: the strata shift XORs the stratum indices
 #: (base-2 net sets, spp a power of two) instead of adding them mod spp.
 FLAG_STRATA_XOR = 32
+#: Screen-space keys: the entry's sets are followed by an optimised key tile
+#: (sample.h, "Screen-space keys"); with FLAG_SCREEN_XOR its moves are digital.
+FLAG_SCREEN, FLAG_SCREEN_XOR = 64, 128
 
 _CHECK_RULES = {
     1: "shorter than its header and one entry",
-    2: "t[0] is not 1, 2 or 3, is 1 in a table with strata entries, or below 3 in one with XOR entries",
+    2: "t[0] is not 1, 2, 3 or 4, is 1 in a table with strata entries, below 3 in one with XOR entries, "
+       "or below 4 in one with screen entries",
     3: "t[1] is not the number of words (or the table has 2^24 words or more)",
     4: "the entry count or entry size is wrong, or the entries do not fit",
     5: "a field is not a non-negative integer below 2^24, spp, n or S is 0, or spp or S is above 65536",
@@ -66,6 +71,8 @@ _CHECK_RULES = {
     9: "a point coordinate is outside [0, 1)",
     10: "a strata entry has both strata flags, n != spp, or its stratum bounds do not fit or are not exact; "
         "or an XOR entry has no strata flag or an spp that is not a power of two",
+    11: "a screen entry has another flag, lacks FLAG_SCREEN, has n != spp, or its key tile does not fit, "
+        "has a side that is not a power of two in [4, 256] or a record outside its sets or 24-bit offsets",
 }
 
 ArrayLikeU32 = Union[int, npt.ArrayLike]
@@ -176,7 +183,8 @@ class Sampler:
     def flags(self) -> int:
         """The entry's FPO_SAMPLE_FLAG_* bits (1: prefix of a larger set, 2: subsets,
         4: that prefix in a stored nested order, 8: strata on the pixel dimension,
-        16: strata on every 2D dimension, 32: with 8 or 16, the XOR shift of net sets)."""
+        16: strata on every 2D dimension, 32: with 8 or 16, the XOR shift of net sets,
+        64: screen-space keys, 128: with 64, their digital move)."""
         return self._row["flags"]
 
     @property
@@ -195,11 +203,13 @@ class Sampler:
                        (("px", px), ("py", py), ("index", index), ("dim", dim))]
 
     def sample_2d(self, px: ArrayLikeU32, py: ArrayLikeU32, index: ArrayLikeU32,
-                  dim: ArrayLikeU32) -> npt.NDArray[np.float32]:
+                  dim: ArrayLikeU32, frame: int = 0) -> npt.NDArray[np.float32]:
         """2D sample ``index`` of pixel (px, py) in dimension ``dim``
         (``PIXEL_DIM`` for the film position; with strata the samples of a
         stratified dimension are n-rooks per pixel). The samples of a pixel's
         pattern are indices 0 .. spp - 1; a larger index is folded into them.
+        ``frame`` (an int, 0 .. 2^32 - 1) changes the samples of a screen-key
+        entry (``fpo_sample_2d_frame``); other entries do not read it.
 
         Returns:
             float32 array of the broadcast shape + (2,), each coordinate in [0, 1).
@@ -209,17 +219,18 @@ class Sampler:
         """
         shape, flat = self._inputs(px, py, index, dim)
         out = np.empty((int(np.prod(shape, dtype=np.int64)), 2), dtype=np.float32)
-        _core.sample_2d(self.table, self.entry, *flat, self.seed, out)
+        _core.sample_2d(self.table, self.entry, *flat, self.seed, out, _args.uint32("frame", frame))
         return out.reshape(shape + (2,))
 
     def sample_1d(self, px: ArrayLikeU32, py: ArrayLikeU32, index: ArrayLikeU32,
-                  dim: ArrayLikeU32) -> npt.NDArray[np.float32]:
+                  dim: ArrayLikeU32, frame: int = 0) -> npt.NDArray[np.float32]:
         """1D sample ``index`` of pixel (px, py) in dimension ``dim``:
         the spp samples of a pixel fall one per stratum [k/spp, (k+1)/spp),
-        shifted together (sample.h). float32 array of the broadcast shape."""
+        shifted together (sample.h); of a screen-key entry, the x of the 2D
+        sample. float32 array of the broadcast shape."""
         shape, flat = self._inputs(px, py, index, dim)
         out = np.empty(int(np.prod(shape, dtype=np.int64)), dtype=np.float32)
-        _core.sample_1d(self.table, self.entry, *flat, self.seed, out)
+        _core.sample_1d(self.table, self.entry, *flat, self.seed, out, _args.uint32("frame", frame))
         return out.reshape(shape)
 
     def __repr__(self) -> str:
