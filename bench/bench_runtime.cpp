@@ -6,6 +6,7 @@
 // The store is written to a temporary file at start (random points: speed
 // does not depend on their quality).
 #include <benchmark/benchmark.h>
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -301,6 +302,80 @@ void BM_PixelSamplerStrata(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_PixelSamplerStrata)->Arg(16)->Arg(64);
+
+// Screen-space keys (FPO_SCREEN_KEYS): a T = 64 key tile of hashed keys over
+// the fpo-global sets of n = 16 and 64, added to the store once (speed does
+// not depend on the keys' quality). Returns the store's path.
+const std::string& store_with_key_tiles() {
+  static const bool added = [] {
+    sqlite3* db = nullptr;
+    if (sqlite3_open(store_path().c_str(), &db) != SQLITE_OK) std::abort();
+    for (int n : {16, 64}) {
+      std::string hex;
+      uint64_t h = 0x9e3779b97f4a7c15ull * static_cast<uint64_t>(n);
+      for (int r = 0; r < 64 * 64; ++r) {
+        h = h * 6364136223846793005ull + 1442695040888963407ull;
+        char rec[21];
+        std::snprintf(rec, sizeof rec, "%02x00%08x%08x", static_cast<unsigned>((h >> 60) % 8),
+                      static_cast<unsigned>(h >> 8), static_cast<unsigned>(h >> 24));
+        hex += rec;
+      }
+      const std::string sql =
+          "BEGIN; INSERT INTO screen_keys (keys_id, method, n, tile, shift, set_count, params, objective, "
+          "objective_shuffled, generator_version, seconds, created_at, keys) VALUES (" +
+          std::to_string(n) + ", 'fpo-global', " + std::to_string(n) +
+          ", 64, 'xor', 8, '{}', 0, 0, 'bench', 0, '', X'" + hex +
+          "'); INSERT INTO screen_keys_set (keys_id, position, set_id) SELECT " + std::to_string(n) +
+          ", seed, set_id FROM point_set WHERE method = 'fpo-global' AND n = " + std::to_string(n) + "; COMMIT";
+      if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) std::abort();
+    }
+    sqlite3_close(db);
+    return true;
+  }();
+  (void)added;
+  return store_path();
+}
+
+const fpo::Sampler& screen_sampler(uint32_t spp) {
+  static const fpo::Store store = fpo::Store::open(store_with_key_tiles());
+  static const fpo::Sampler s16(store, fpo::SamplerOptions(16).seed(7).method("fpo-global").screen(FPO_SCREEN_KEYS));
+  static const fpo::Sampler s64(store, fpo::SamplerOptions(64).seed(7).method("fpo-global").screen(FPO_SCREEN_KEYS));
+  return spp == 16 ? s16 : s64;
+}
+
+// The C call with screen keys: each sample derives the key record and the
+// tile's move from scratch (beside BM_Sampler2D).
+void BM_SamplerScreen2D(benchmark::State& state) {
+  const uint32_t spp = static_cast<uint32_t>(state.range(0));
+  const fpo_sampler* sampler = screen_sampler(spp).handle();
+  SampleWalk walk(spp, 4, state);
+  float xy[2];
+  for (auto _ : state) {
+    fpo_sampler_sample_2d_frame(sampler, walk.x(), walk.y(), walk.i, walk.dim, 3, xy);
+    benchmark::DoNotOptimize(xy);
+    walk.next();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SamplerScreen2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
+
+// pbrt's flow with screen keys (beside BM_PixelSamplerGet2D): the key record
+// and move derived once per (pixel, dimension), then one read and two moves
+// per sample.
+void BM_PixelSamplerScreen(benchmark::State& state) {
+  const uint32_t spp = static_cast<uint32_t>(state.range(0));
+  fpo::PixelSampler ps(screen_sampler(spp));
+  ps.set_frame(3);
+  SampleWalk walk(spp, 4, state);
+  ps.start_pixel_sample(walk.x(), walk.y(), walk.i);
+  for (auto _ : state) {
+    auto xy = ps.get_2d();
+    benchmark::DoNotOptimize(xy);
+    if (walk.next()) ps.start_pixel_sample(walk.x(), walk.y(), walk.i);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PixelSamplerScreen)->Arg(16)->Arg(64)->ThreadRange(1, 2);
 
 void BM_Sampler1D(benchmark::State& state) {
   static fpo_sampler* sampler = sampler_of(16);

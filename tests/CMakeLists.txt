@@ -206,6 +206,7 @@ if(FPO_BUILD_GENERATOR)
       cli/test_partition_cli.cpp
       cli/test_render_bench_cli.cpp
       cli/test_render_screen_cli.cpp
+      cli/test_render_screen_library_cli.cpp
       cli/test_small_n_cli.cpp
       cli/test_stratification_cli.cpp
       cli/test_progressive_cli.cpp

@@ -2,6 +2,7 @@
 #include "analysis/render_screen.h"
 
 #include <fpo/fpo.h>
+#include <fpo/sample_format.h>
 
 #include <cmath>
 #include <complex>
@@ -225,7 +226,124 @@ std::vector<double> error_image(const RenderIntegrand& integrand, const RenderSa
   return error;
 }
 
+// ---------------------------------------------------------------- the library's screen keys
+
+using LibraryStore = std::shared_ptr<fpo_store>;
+using LibrarySamplerHandle = std::shared_ptr<fpo_sampler>;
+
+LibraryStore open_library_store(const std::string& path) {
+  fpo_store* raw = nullptr;
+  if (fpo_store_open(path.c_str(), nullptr, &raw) != FPO_OK)
+    throw std::invalid_argument("fpo_store_open: " + std::string(fpo_open_errmsg()));
+  return LibraryStore(raw, fpo_store_close);
+}
+
+// A library sampler of (spp, seed); screen keys or the method's default.
+LibrarySamplerHandle library_sampler_of(const LibraryStore& store, const std::string& name, const std::string& method,
+                                        bool screen, std::uint32_t spp, std::uint64_t seed) {
+  if (seed > UINT32_MAX) throw std::invalid_argument(name + ": the library's seed is 32 bits");
+  fpo_sampler_options options;
+  fpo_sampler_options_init(&options, spp);
+  options.seed = static_cast<std::uint32_t>(seed);
+  options.method = method.c_str();
+  options.missing_spp = FPO_MISSING_SPP_FAIL;
+  options.screen = screen ? FPO_SCREEN_KEYS : FPO_SCREEN_NONE;
+  fpo_sampler* raw = nullptr;
+  if (fpo_sampler_create(store.get(), &options, &raw) != FPO_OK)
+    throw std::invalid_argument(name + ": " + fpo_store_errmsg(store.get()));
+  return LibrarySamplerHandle(raw, fpo_sampler_destroy);
+}
+
+// Frame `frame` of a library sampler; benchmark dimension 0 is the pixel
+// dimension (render_library_sampler.h's mapping).
+class LibraryFrameSampler final : public RenderSampler {
+ public:
+  LibraryFrameSampler(LibrarySamplerHandle sampler, std::uint32_t frame)
+      : sampler_(std::move(sampler)), frame_(frame) {}
+  Point2 sample(std::uint32_t px, std::uint32_t py, std::uint32_t dim, std::uint32_t index) const override {
+    float xy[2] = {0, 0};
+    const std::uint32_t library_dim = dim == 0 ? FPO_SAMPLE_PIXEL_DIM : dim - 1;
+    if (fpo_sampler_sample_2d_frame(sampler_.get(), px, py, index, library_dim, frame_, xy) != FPO_OK)
+      throw std::invalid_argument("fpo_sampler_sample_2d_frame refused sample " + std::to_string(index));
+    return {static_cast<double>(xy[0]), static_cast<double>(xy[1])};
+  }
+
+ private:
+  LibrarySamplerHandle sampler_;
+  std::uint32_t frame_;
+};
+
+// The error of the mean of `frames` frames' estimates; frame f from make(f).
+std::vector<double> accumulated_error(const RenderIntegrand& integrand,
+                                      const std::function<std::unique_ptr<RenderSampler>(std::uint32_t)>& make,
+                                      std::uint32_t spp, std::uint32_t frames) {
+  std::vector<double> mean(integrand.pixels(), 0.0);
+  for (std::uint32_t f = 0; f < frames; ++f) {
+    const std::vector<double> error = error_image(integrand, *make(f), spp);
+    for (std::size_t p = 0; p < mean.size(); ++p) mean[p] += error[p] / frames;
+  }
+  return mean;
+}
+
 }  // namespace
+
+std::string library_screen_method(const std::string& name) {
+  const std::string stem = "fpo-screen";
+  if (name == stem) return "fpo-net";
+  if (name.rfind(stem + ":", 0) != 0) return "";
+  if (name.size() == stem.size() + 1) throw std::invalid_argument("'" + name + "' names no method");
+  return name.substr(stem.size() + 1);
+}
+
+SamplerSpec library_screen_sampler(const std::string& name, const std::string& path, const std::string& method) {
+  const LibraryStore store = open_library_store(path);
+  return {name, [name, store, method](std::uint32_t spp, std::uint64_t seed) -> std::unique_ptr<RenderSampler> {
+            return std::make_unique<LibraryFrameSampler>(library_sampler_of(store, name, method, true, spp, seed), 0);
+          }};
+}
+
+std::vector<ScreenCell> run_screen_frames(const std::vector<std::unique_ptr<RenderIntegrand>>& integrands,
+                                          const std::string& path, const std::string& method,
+                                          const std::vector<std::uint32_t>& spps, std::uint32_t seeds,
+                                          std::uint32_t frames) {
+  if (seeds < 2 || frames < 1) throw std::invalid_argument("accumulated frames need 2 seeds and 1 frame");
+  const LibraryStore store = open_library_store(path);
+  const std::string suffix = " x" + std::to_string(frames);
+  struct Row {
+    std::string name;
+    bool screen, frame_index;
+  };
+  const Row rows[] = {{"keyless" + suffix, false, false},
+                      {"fpo-screen" + suffix + " seeds", true, false},
+                      {"fpo-screen" + suffix + " frames", true, true}};
+  std::vector<ScreenCell> cells;
+  for (const auto& integrand : integrands)
+    for (const std::uint32_t spp : spps)
+      for (const Row& row : rows) {
+        std::vector<double> mse, blur1, blur2;
+        for (std::uint32_t s = 0; s < seeds; ++s) {
+          const auto make = [&](std::uint32_t f) -> std::unique_ptr<RenderSampler> {
+            const std::uint64_t seed = row.frame_index ? s : std::uint64_t{s} * frames + f;
+            return std::make_unique<LibraryFrameSampler>(
+                library_sampler_of(store, row.name, method, row.screen, spp, seed), row.frame_index ? f : 0);
+          };
+          const std::vector<double> error = accumulated_error(*integrand, make, spp, frames);
+          mse.push_back(mean_square(error));
+          blur1.push_back(mean_square(periodic_blur(error, integrand->width(), 1.0)));
+          blur2.push_back(mean_square(periodic_blur(error, integrand->width(), 2.0)));
+        }
+        ScreenCell cell;
+        cell.integrand = integrand->name();
+        cell.sampler = row.name;
+        cell.spp = spp;
+        cell.seeds = seeds;
+        cell.mse = mean_of(mse), cell.mse_se = stderr_of(mse);
+        cell.blur1 = mean_of(blur1), cell.blur1_se = stderr_of(blur1);
+        cell.blur2 = mean_of(blur2), cell.blur2_se = stderr_of(blur2);
+        cells.push_back(std::move(cell));
+      }
+  return cells;
+}
 
 std::vector<double> periodic_blur(const std::vector<double>& image, int width, double sigma) {
   if (width < 1 || image.size() != static_cast<std::size_t>(width) * width)

@@ -82,6 +82,18 @@ SamplerSpec zsobol_sampler(int width);
 // Named screen-keys, or screen-keys+xor for options.shift = Xor.
 SamplerSpec screen_keys_sampler(std::shared_ptr<const SetsBySpp> sets, const ScreenKeysOptions& options);
 
+// The runtime library's screen-key sampler (fpo_sampler_options.screen =
+// FPO_SCREEN_KEYS, the store's key tiles of `method`): every sample from
+// fpo_sampler_sample_2d_frame() at frame 0, so the row measures what a
+// renderer linking fpo_runtime gets. Named `name` ("fpo-screen[:METHOD]").
+// The store at `path` is opened once, read only; make() throws
+// std::invalid_argument with the library's message for an spp without a key
+// tile.
+SamplerSpec library_screen_sampler(const std::string& name, const std::string& path, const std::string& method);
+// "fpo-screen" or "fpo-screen:METHOD": the method (default fpo-net); "" for
+// another name. Throws std::invalid_argument for "fpo-screen:" alone.
+std::string library_screen_method(const std::string& name);
+
 struct ScreenCell {
   std::string integrand, sampler;
   std::uint32_t spp = 0;
@@ -96,6 +108,17 @@ std::vector<ScreenCell> run_screen_bench(const std::vector<std::unique_ptr<Rende
                                          const std::vector<SamplerSpec>& samplers,
                                          const std::vector<std::uint32_t>& spps, std::uint32_t seeds,
                                          const std::function<void(const ScreenCell&)>& progress = {});
+
+// Accumulated frames: per (integrand, spp) the error of the mean of `frames`
+// frames' estimates, over image seeds 0 .. seeds-1, for three library rows
+// over the store at `path`: "keyless xF" (the default sampler of `method`, a
+// new seed per frame), "fpo-screen xF seeds" (screen keys, a new seed per
+// frame) and "fpo-screen xF frames" (screen keys, one seed, the frame index
+// fpo_sampler_sample_2d_frame's). No spectra or crops.
+std::vector<ScreenCell> run_screen_frames(const std::vector<std::unique_ptr<RenderIntegrand>>& integrands,
+                                          const std::string& path, const std::string& method,
+                                          const std::vector<std::uint32_t>& spps, std::uint32_t seeds,
+                                          std::uint32_t frames);
 
 // The table: values and ratios to the sampler named `base` (if present) with
 // the ratio's standard error.

@@ -239,6 +239,12 @@ Samplers (default fpo,owen-sobol,zsobol,screen-keys): those above, and
                the start, per spp. Offsets and shift toroidal, METHOD by
                default fpo-global; with +xor digital (XOR of the binary
                digits, nets stay nets), METHOD by default fpo-net
+  fpo-screen[:METHOD]
+               the runtime library's screen-key sampler (screen =
+               FPO_SCREEN_KEYS) over the store's key tiles of METHOD (default
+               fpo-net; made by fpo screen-keys); with it DIR/screen-frames.txt
+               compares 8 accumulated frames: keyless, keys with a seed per
+               frame, keys with the frame index
 
 options:
   --store PATH        an existing store (upgraded if older); FPO sets are read
@@ -647,6 +653,8 @@ ScreenRequest parse_screen(const Options& options) {
     if (name == "zsobol") {
       for (const std::uint32_t spp : r.spps)
         if ((spp & (spp - 1)) != 0) throw UsageError("zsobol needs spp a power of two, not " + std::to_string(spp));
+    } else if (name.rfind("fpo-screen", 0) == 0) {
+      if (analysis::library_screen_method(name).empty()) throw UsageError("unknown sampler '" + name + "'");
     } else if (name.rfind("screen-keys", 0) != 0) {
       make_sampler(name, r.context);
     } else {
@@ -666,7 +674,8 @@ std::vector<analysis::SamplerSpec> screen_samplers(const ScreenRequest& r, const
   others.prefix_n = *std::max_element(r.spps.begin(), r.spps.end());
   others.context = r.context;
   for (const std::string& name : r.samplers)
-    if (name != "zsobol" && name.rfind("screen-keys", 0) != 0) others.sampler_names.push_back(name);
+    if (name != "zsobol" && name.rfind("screen-keys", 0) != 0 && name.rfind("fpo-screen", 0) != 0)
+      others.sampler_names.push_back(name);
   load_sampler_sets(store, others, stored);
   std::vector<analysis::SamplerSpec> built = checked_samplers(others, stored);
   std::vector<analysis::SamplerSpec> samplers;
@@ -674,6 +683,15 @@ std::vector<analysis::SamplerSpec> screen_samplers(const ScreenRequest& r, const
   for (const std::string& name : r.samplers) {
     if (name == "zsobol") {
       samplers.push_back(analysis::zsobol_sampler(r.width));
+    } else if (name.rfind("fpo-screen", 0) == 0) {
+      samplers.push_back(analysis::library_screen_sampler(name, r.path, analysis::library_screen_method(name)));
+      for (const std::uint32_t spp : r.spps) {
+        try {
+          samplers.back().make(spp, 0);  // a missing key tile: refused before any work
+        } catch (const std::invalid_argument& e) {
+          throw UsageError(e.what());
+        }
+      }
     } else if (name.rfind("screen-keys", 0) == 0) {
       const auto [method, shift] = screen_keys_source(name);
       std::vector<std::uint32_t> set_spps;
@@ -764,6 +782,17 @@ int run_screen_mode(const Options& options) {
                             analysis::format_screen_bench(cells, "fpo");
   std::fputs(table.c_str(), stdout);
   write_screen_outputs(r, cells, table);
+  for (const std::string& name : r.samplers)  // the library's keys over 8 accumulated frames
+    if (name.rfind("fpo-screen", 0) == 0) {
+      const std::string frames = "8 accumulated frames, ratios to keyless x8\n" +
+                                 analysis::format_screen_bench(
+                                     analysis::run_screen_frames(
+                                         integrands, r.path, analysis::library_screen_method(name), r.spps, r.seeds, 8),
+                                     "keyless x8");
+      std::fputs(frames.c_str(), stdout);
+      write_whole(r.dir + "/screen-frames.txt", frames);
+      break;
+    }
   std::printf("wrote %s/screen.txt, screen-spectrum.csv and screen-errors-*.pgm\n", r.dir.c_str());
   return kExitOk;
 }
