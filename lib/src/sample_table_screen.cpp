@@ -47,9 +47,12 @@ int find_tile(const fpo_store* store, const char* method, uint32_t n, StoredTile
     return store_fail(store, FPO_NOT_FOUND,
                       what + " (the store is at schema version " + std::to_string(store->schema_version) +
                           "; fpo screen-keys upgrades it); " + command_hint(method, n));
+  // The bluest tile on its held-out check (the lowest energy ratio to the
+  // same keys shuffled), the first stored among equals.
   Statement q = prepare(store,
                         "SELECT keys_id, tile, shift, set_count, keys FROM screen_keys "
-                        "WHERE method = ?1 AND n = ?2 ORDER BY keys_id LIMIT 1");
+                        "WHERE method = ?1 AND n = ?2 ORDER BY CASE WHEN objective_shuffled > 0 "
+                        "THEN objective / objective_shuffled ELSE 1e300 END, keys_id LIMIT 1");
   if (!q) return sqlite_failure(store);
   sqlite3_bind_text(q.get(), 1, method, -1, SQLITE_STATIC);
   sqlite3_bind_int64(q.get(), 2, n);

@@ -19,8 +19,10 @@ struct ScreenPlaced {
   uint32_t flags = 0;   // FPO_SAMPLE_FLAG_SCREEN, with _SCREEN_XOR for an xor tile
 };
 
-// Appends the candidate sets and the key tile of the first stored tile of
-// (method, n) to `table` (n = 1: the point (0, 0)). FPO_NOT_FOUND naming the
+// Appends the candidate sets and the key tile of (method, n) to `table`
+// (n = 1: the point (0, 0)): of several tiles the one with the lowest
+// objective / objective_shuffled (the bluest on its held-out check), the
+// lowest keys_id among equals. FPO_NOT_FOUND naming the
 // fpo screen-keys command when there is none (or the store predates
 // version 5), FPO_CORRUPT for a tile that breaks the format; the message is
 // on the store.

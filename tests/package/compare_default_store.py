@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: MIT
 """Checks that two stores hold the same sets, bit for bit: every point set (points, statistics,
-parameters, run outcome), every partition (permutation, statistics) and its subsets, keyed by what
+parameters, run outcome), every partition (permutation, statistics) and its subsets, every screen
+key tile (keys, options, held-out energies) with its candidate sets, keyed by what
 identifies them rather than by row ids (which follow the order parallel jobs finish in). Creation
 times, run times and the generator's version are not compared: they say when and by what a set was
 made, not what it is. The schemas must match, and every other table must be empty in both.
@@ -14,7 +15,8 @@ SET_COLUMNS = ("method", "n", "seed", "params", "passes", "stop_reason", "d_min"
                "delta_avg", "restarts", "best_attempt", "points")
 PARTITION_COLUMNS = ("k", "method", "params", "subset_delta_min_min", "subset_delta_min_mean",
                      "subset_delta_avg_min", "subset_delta_avg_mean", "permutation")
-COMPARED_TABLES = {"point_set", "point_partition", "partition_subset", "store_info"}
+KEY_COLUMNS = ("method", "n", "tile", "shift", "set_count", "params", "objective", "objective_shuffled", "keys")
+COMPARED_TABLES = {"point_set", "point_partition", "partition_subset", "store_info", "screen_keys", "screen_keys_set"}
 
 
 def rows(db, sql):
@@ -36,13 +38,21 @@ def content(path):
                      for pid, *rest in rows(db, "SELECT partition_id, subset, d_min, delta_min, d_avg, delta_avg "
                                                 "FROM partition_subset"))
     info = sorted(rows(db, "SELECT key, value FROM store_info WHERE key <> 'created_at'"))
+    tiles = {}
+    for keys_id, *values in rows(db, f"SELECT keys_id, {', '.join(KEY_COLUMNS)} FROM screen_keys"):
+        tiles[keys_id] = (tuple(values), [])
+    for keys_id, position, set_id in rows(db, "SELECT keys_id, position, set_id FROM screen_keys_set "
+                                             "ORDER BY keys_id, position"):
+        tiles[keys_id][1].append((position, sets[set_id][:3]))
+    key_tiles = sorted((values, tuple(members)) for values, members in tiles.values())
     others = {}
     for (name,) in rows(db, "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%'"):
         if name not in COMPARED_TABLES:
             others[name] = rows(db, f"SELECT count(*) FROM {name}")[0][0]
     db.close()
     return {"schema": schema, "user_version": version, "sets": sorted(sets.values()),
-            "partitions": sorted(partitions.values()), "subsets": subsets, "store_info": info, "others": others}
+            "partitions": sorted(partitions.values()), "subsets": subsets, "store_info": info,
+            "key_tiles": key_tiles, "others": others}
 
 
 def first_difference(a, b):

@@ -402,6 +402,31 @@ TEST(ScreenStore, DamagedKeyTilesAreCorrupt) {
   }
 }
 
+// Of two tiles of one (method, n) the bluest on its held-out check serves
+// (objective / objective_shuffled), the first stored among equals.
+TEST(ScreenStore, TheBluestTileServes) {
+  fpo_test::TempDir dir;
+  const std::string path = dir.file("two.fpo");
+  {
+    fpo_rt::StoreBuilder b(path);
+    for (int64_t seed = 0; seed < 2; ++seed) b.add_points(fpo_rt::points_for(8, seed), seed, "fpo-global");
+    add_random_tile(b, 1, "fpo-global", 8, 4, "toroidal", 2, 1);  // ratio 0.1 / 0.2
+    add_random_tile(b, 2, "fpo-global", 8, 8, "toroidal", 2, 2);
+  }
+  const auto tile_served = [&] {
+    const fpo::Store store = fpo::Store::open(path);
+    return fpo::Sampler(store, fpo::SamplerOptions(8).method("fpo-global").screen(FPO_SCREEN_KEYS)).screen_tile();
+  };
+  EXPECT_EQ(tile_served(), 4u);  // equal ratios: the first stored
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(
+      sqlite3_exec(db, "UPDATE screen_keys SET objective_shuffled = 0.4 WHERE keys_id = 2", nullptr, nullptr, nullptr),
+      SQLITE_OK);
+  sqlite3_close(db);
+  EXPECT_EQ(tile_served(), 8u);
+}
+
 // A version 4 store has no key tiles: FPO_NOT_FOUND saying fpo screen-keys
 // upgrades it.
 TEST(ScreenStore, AVersion4StoreHasNoKeys) {

@@ -713,7 +713,9 @@ FPO_API int fpo_tile_pixel_shifted_f32(const fpo_tile* tile, uint32_t px, uint32
  * are not served with keys (FPO_NOT_FOUND, FPO_INVALID_ARGUMENT). No key
  * tile for the (method, n) served: FPO_NOT_FOUND with a message naming the
  * `fpo screen-keys` command, never a silent fall back to independent
- * pixels. Of several tiles of one (method, n) the first stored serves. The
+ * pixels. Of several tiles of one (method, n) the bluest serves (the lowest
+ * held-out energy ratio to its keys shuffled, screen_keys.objective /
+ * objective_shuffled; the first stored among equals). The
  * frame index (fpo_sampler_sample_2d_frame) changes the tiles' moves, so
  * accumulated frames average independent blue-noise errors. */
 
