@@ -733,7 +733,10 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_screen_state(
 /* 2D sample `index` of pixel (px, py), dimension dim, frame `frame` under
  * the sampler seed whose seed_key(seed) is `seed_key`, from entry `ent`:
  * the one dispatch over every entry kind (screen keys, strata, toroidal).
- * Entries without FPO_SAMPLE_FLAG_SCREEN do not read the frame. */
+ * Entries without FPO_SAMPLE_FLAG_SCREEN do not read the frame. Pure: the
+ * result depends on the arguments and the table's words alone (no state,
+ * no allocation), so any thread or GPU lane may call it on a shared table
+ * that stays unchanged while it does. */
 FPO_HOST_DEVICE static inline void fpo_sample_2d_seeded(const float* table, fpo_sample_entry ent, uint32_t seed_key,
                                                         uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                                         uint32_t frame, float* out_xy) {
