@@ -51,6 +51,7 @@ fpo_test(fpo_runtime_tests runtime
     runtime/test_sampler_prefix_balance.cpp
     runtime/test_sampler_strata.cpp
     runtime/test_sampler_xor.cpp
+    runtime/test_sampler_screen.cpp
     runtime/test_api_names.cpp
     runtime/test_api_promises.cpp
     runtime/test_sample_fold.cpp
@@ -207,6 +208,7 @@ if(FPO_BUILD_GENERATOR)
       cli/test_partition_cli.cpp
       cli/test_render_bench_cli.cpp
       cli/test_render_screen_cli.cpp
+      cli/test_render_screen_library_cli.cpp
       cli/test_small_n_cli.cpp
       cli/test_stratification_cli.cpp
       cli/test_progressive_cli.cpp
