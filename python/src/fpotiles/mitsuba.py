@@ -31,6 +31,20 @@ that does not open or cannot serve the spp raises there, not at render):
     width (int, default 0): the film width in pixels. With it, lane pixel p is
         pixel (p mod width, p div width) of the C sampler (relative to the
         crop window); without it, pixel (p, 0).
+    screen (str, default "none"; with a store): "keys" serves the store's
+        screen-space keys (``fpo screen-keys``): each pixel reads its set and
+        offset from a stored tile of keys, so that neighbouring pixels'
+        errors cancel (docs/internals/screen-space.md). With a table file
+        its entry flags decide.
+    frame (int, default 0): the frame index of a screen entry's samples
+        (``fpo_sample_2d_frame``). The seed (``seed`` plus the render seed)
+        chooses where the pixels read the key tile and the per-tile moves;
+        the frame re-draws only the per-tile moves. Accumulating frames
+        0, 1, ... under one seed keeps the key tile's pairing of neighbours
+        in every frame; re-seeding each frame instead redraws everything.
+        Entries without screen keys ignore it (vary the seed there).
+        ``set_frame(f)`` changes it for this sampler and its copies (no
+        new kernel: the frame is an opaque value).
 
 What each call returns. JIT variants (``llvm_*``, ``cuda_*``) run one
 wavefront: lane l of ``seed(s, W)`` is pixel p = l div P and sample
@@ -45,8 +59,9 @@ own). The d-th
 d (1D and 2D calls share the counter). With a strata entry the counter starts
 at the pixel dimension 0xffffffff instead of 0: the first call, Mitsuba's
 film position, is PixelSampler's ``get_pixel_2d()`` and the d-th call after it
-is dimension d - 1. Each call returns exactly ``fpo_sample_2d`` /
-``fpo_sample_1d`` of sample.h for (table entry of spp, px, py, j, d, seed),
+is dimension d - 1. Each call returns exactly ``fpo_sample_2d_frame`` /
+``fpo_sample_1d_frame`` of sample.h for (table entry of spp, px, py, j, d,
+seed, frame); a screen entry's 1D sample is the x of its 2D sample,
 computed in JIT variants by Dr.Jit array operations (the header's formulas
 from the constants below, which a test compares with the header) and in
 scalar variants by the compiled header.
@@ -57,6 +72,8 @@ import ctypes
 import types
 import warnings
 from typing import Any, Dict, Optional, Tuple
+
+import numpy as np
 
 from . import _args
 from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, FLAG_STRATA_XOR, PIXEL_DIM, SAMPLER_DEFAULTS,
@@ -93,11 +110,35 @@ _SET_BITS = 8
 #: A hash word's 24 high bits as a float in [0, 1): (w >> 8) * 2^-24.
 _UNIT_SHIFT = 8
 
+#: Screen entries: FPO_SAMPLE_FLAG_SCREEN and _SCREEN_XOR; the salts of the
+#: look-up key LK and the tile key (FPO_SAMPLE_SALT_LOOK, _TILE); the frame
+#: key adds frame + 5 GOLDEN; a key record's words (set, OX, OY); the
+#: look-up offset's bytes (x: bits 0-7, y: bits 16-23 of dim_key(LK, dim));
+#: coordinates move as 24-bit fixed point.
+_FLAG_SCREEN, _FLAG_SCREEN_XOR = 64, 128
+_SALT_LOOK = 0x2545F491
+_SALT_TILE = 0x5CEE5CEE
+_FRAME_MULTIPLE = 5
+_RECORD_WORDS = 3
+_LOOK_Y_SHIFT = 16
+_FIXED_BITS = 24
+
 
 def _dr_mix(x):
     for op, v in _MIX_STEPS:
         x = x ^ (x >> v) if op == "xorshr" else x * v
     return x
+
+
+def _dr_pixel_key(seed_key, px, py):
+    """pixel_key_seeded(seed_key, px, py) = mix(mix(k ^ (px + 2G)) ^ (py + 3G))."""
+    g = [(m * _GOLDEN) & _M32 for m in _KEY_MULTIPLES]
+    return _dr_mix(_dr_mix(seed_key ^ (px + g[0])) ^ (py + g[1]))
+
+
+def _dr_dim_key(key, dim):
+    """dim_key(key, dim) = mix(key ^ (dim + 4G))."""
+    return _dr_mix(key ^ (dim + ((_KEY_MULTIPLES[2] * _GOLDEN) & _M32)))
 
 
 def _dr_round(i, p, m: int):
@@ -157,11 +198,17 @@ class _Options:
         self.seed = _prop_uint32(props, "seed", SAMPLER_DEFAULTS["seed"])
         self.width = _prop_uint32(props, "width", 0)
         self.per_pass = _prop_uint32(props, "samples_per_pass", 0)
+        self.frame = _prop_uint32(props, "frame", 0)
         self.sampler = dict(subset_count=_prop_subset_count(props), method=_prop_text(props, "method"),
                             strata=_prop_text(props, "strata"), missing=_prop_text(props, "missing_spp"))
+        screen = _prop_text(props, "screen")
+        if screen not in (None, "none", "keys"):
+            raise ValueError(f"fpo sampler: property screen: {screen!r} is not 'none' or 'keys'")
+        if screen == "keys":  # "none" is the runtime's default: not passed, as before the option existed
+            self.sampler["screen"] = screen
         if self.table is not None and any(v is not None for v in self.sampler.values()):
-            raise ValueError("fpo sampler: subset_count, method, strata and missing_spp need a 'store', "
-                             "not a 'table' file")
+            raise ValueError("fpo sampler: subset_count, method, strata, missing_spp and screen need a "
+                             "'store', not a 'table' file")
 
 
 def _prop_subset_count(props: Any) -> Optional[int]:
@@ -268,15 +315,27 @@ class _FpoSampler:
         self.tables = tables
         self._use(served)
         # Per-lane state (loop state in traced loops): the pixel key, the
-        # sample index and the dimension counter.
+        # sample index and the dimension counter; for a screen entry also the
+        # pixel and the seed's look-up and frame keys.
         self.key, self.index, self.dim = self._v.UInt32(0), self._v.UInt32(0), self._v.UInt32(0)
+        self.lane_px, self.lane_py = self._v.UInt32(0), self._v.UInt32(0)
+        self.look_key, self.frame_key = self._v.UInt32(0), self._v.UInt32(0)
         self.per_pass = 1
 
     def _use(self, sampler: _NumpySampler) -> None:
         self.numpy_sampler = sampler
-        self.row = table_entries(sampler.table)[sampler.entry]
+        row = dict(table_entries(sampler.table)[sampler.entry])
+        if row["flags"] & _FLAG_SCREEN:  # the key tile's side T = t[K] (K: the entry's "bounds" word)
+            row["tile"] = int(sampler.table[row["bounds"]])
+            row["tile_log"] = row["tile"].bit_length() - 1
+        self.row = row
         # With strata the first call (the film position) is the pixel dimension.
         self.dim0 = PIXEL_DIM if self.row["flags"] & (FLAG_STRATA_PIXEL | FLAG_STRATA_ALL) else 0
+
+    def set_frame(self, frame: int) -> None:
+        """The frame index from the next ``seed`` on, for this sampler and its
+        copies (fork, clone): the one a render makes of it too."""
+        self.tables.options.frame = _args.uint32("frame", frame)
 
     def set_sample_count(self, spp: int) -> None:
         served = self.tables.sampler(_args.uint32("sample_count", spp, 1))
@@ -302,10 +361,21 @@ class _FpoSampler:
         px, py = (pixel % width, pixel // width) if width > 0 else (pixel, dr.zeros(UInt32, lanes))
         s = UInt32(seed) + self.tables.options.seed
         dr.make_opaque(s)  # so that another seed reuses the compiled kernel
-        g = [(m * _GOLDEN) & _M32 for m in _KEY_MULTIPLES]
-        self.key = _dr_mix(_dr_mix(_dr_mix(s + _GOLDEN) ^ (px + g[0])) ^ (py + g[1]))
+        seed_key = _dr_mix(s + _GOLDEN)
+        self.key = _dr_pixel_key(seed_key, px, py)
         self.index = lane % self.per_pass
         self.dim = dr.full(UInt32, self.dim0, lanes)
+        if self.row["flags"] & _FLAG_SCREEN:
+            self._seed_screen(seed_key, px, py)
+
+    def _seed_screen(self, seed_key, px, py) -> None:
+        """A screen entry's per-seed keys: LK (where pixels read the key tile)
+        and FK (the tiles' moves g, per seed and frame)."""
+        frame = self._v.UInt32(self.tables.options.frame)
+        self._v.dr.make_opaque(frame)  # another frame reuses the compiled kernel
+        self.lane_px, self.lane_py = px, py
+        self.look_key = _dr_mix(seed_key ^ _SALT_LOOK)
+        self.frame_key = _dr_mix(_dr_mix(seed_key ^ _SALT_TILE) ^ (frame + ((_FRAME_MULTIPLE * _GOLDEN) & _M32)))
 
     def _passes_check(self) -> int:
         """The integrator's samples per wavefront (1 unless it set one)."""
@@ -327,13 +397,16 @@ class _FpoSampler:
 
     def schedule_state(self) -> None:
         if self._v.jit:
-            self._v.dr.schedule(self.key, self.index, self.dim)
+            self._v.dr.schedule(self.key, self.index, self.dim, self.lane_px, self.lane_py, self.look_key,
+                                self.frame_key)
 
     # -- samples ------------------------------------------------------------
 
     def next_1d(self, active=True):
         if not self._v.jit:
             return self._scalar_call(_scalar_1d)
+        if self.row["flags"] & _FLAG_SCREEN:
+            return self._jit_screen()[0]
         dr = self._v.dr
         h, j = self._jit_key()
         x = (self._v.Float(j) + self._jit_unit(_dr_mix(h ^ _SALT_U))) * self.row["inv_spp"]
@@ -343,6 +416,8 @@ class _FpoSampler:
         if not self._v.jit:
             x, y = self._scalar_call(_scalar_2d)
             return self._v.Point2f(x, y)
+        if self.row["flags"] & _FLAG_SCREEN:
+            return self._v.Point2f(*self._jit_screen())
         dim = self.dim
         h, j = self._jit_key()
         a, b = _dr_mix(h ^ _SALT_U), _dr_mix(h ^ _SALT_V)
@@ -359,7 +434,7 @@ class _FpoSampler:
         return self._v.Point2f(x, y)
 
     def _jit_key(self):
-        h = _dr_mix(self.key ^ (self.dim + ((_KEY_MULTIPLES[2] * _GOLDEN) & _M32)))
+        h = _dr_dim_key(self.key, self.dim)
         self.dim = self.dim + 1
         return h, _dr_permute(self._v.dr, self._v.UInt32, self.index, self.row["spp"], h)
 
@@ -405,9 +480,41 @@ class _FpoSampler:
         hi = dr.gather(Float, self._table(), row["bounds"] + 2 * k + 1)
         return dr.minimum(dr.maximum(x, lo), hi)
 
+    def _jit_screen(self) -> Tuple[Any, Any]:
+        """A screen entry's 2D sample (sample.h's fpo_sample_2d_screen_state)
+        on Dr.Jit arrays: permute's index from H as for every entry, the key
+        record at the pixel moved by look = dim_key(LK, dim) in the T x T
+        tile, the tile's move g from GH, and the point moved by the record's
+        offset and g in 24-bit fixed point."""
+        dr, Float, UInt32 = self._v.dr, self._v.Float, self._v.UInt32
+        row, table, dim = self.row, self._table(), self.dim
+        _, j = self._jit_key()
+        look = _dr_dim_key(self.look_key, dim)
+        lx = (self.lane_px + (look & 0xFF)) & (row["tile"] - 1)
+        ly = (self.lane_py + ((look >> _LOOK_Y_SHIFT) & 0xFF)) & (row["tile"] - 1)
+        record = row["bounds"] + 1 + _RECORD_WORDS * (ly * row["tile"] + lx)
+        s, ox, oy = (UInt32(dr.gather(Float, table, record + w)) for w in range(_RECORD_WORDS))
+        t = row["tile_log"]
+        gh = _dr_dim_key(_dr_pixel_key(self.frame_key, self.lane_px >> t, self.lane_py >> t), dim)
+        gx, gy = _dr_mix(gh ^ _SALT_U) >> _UNIT_SHIFT, _dr_mix(gh ^ _SALT_V) >> _UNIT_SHIFT
+        at = row["offset"] + 2 * (s * row["n"] + j)
+        x0, y0 = dr.gather(Float, table, at), dr.gather(Float, table, at + 1)
+        return self._jit_fixed_move(x0, ox, gx), self._jit_fixed_move(y0, oy, gy)
+
+    def _jit_fixed_move(self, z0, offset, g):
+        """z0 to 24 bits (exact product, truncating conversion), moved by the
+        key's offset and g: XOR for a SCREEN_XOR entry, else addition mod
+        2^24; back to float32 (exact)."""
+        z = self._v.UInt32(z0 * float(1 << _FIXED_BITS))
+        if self.row["flags"] & _FLAG_SCREEN_XOR:
+            z = z ^ offset ^ g
+        else:
+            z = (z + offset + g) & ((1 << _FIXED_BITS) - 1)
+        return self._v.Float(z) * (2.0 ** -_FIXED_BITS)
+
     def _scalar_call(self, call):
-        s = self.numpy_sampler
-        value = call(s.table, s.entry, self.px, 0, self.index, self.dim, self.tables.options.seed)
+        s, o = self.numpy_sampler, self.tables.options
+        value = call(s.table, s.entry, self.px, 0, self.index, self.dim, o.seed, o.frame)
         self.dim = (self.dim + 1) & _M32
         return value
 
@@ -428,23 +535,37 @@ class _FpoSampler:
         """The same sampler in the same state: the same samples from here on."""
         copy = self._copy()
         copy.key, copy.index, copy.dim, copy.per_pass = self.key, self.index, self.dim, self.per_pass
+        copy.lane_px, copy.lane_py, copy.look_key, copy.frame_key = (self.lane_px, self.lane_py, self.look_key,
+                                                                     self.frame_key)
         copy.px = getattr(self, "px", 0)
         return copy
 
     def to_string(self) -> str:
         o = self.tables.options
         return (f"FpoSampler[sample_count={self._v.Sampler.sample_count(self)}, seed={o.seed}, "
-                f"store={o.store or o.table or '(default)'!r}]")
+                f"frame={o.frame}, store={o.store or o.table or '(default)'!r}]")
 
 
-def _scalar_2d(*args):
+def _scalar_2d(table, entry, px, py, index, dim, seed, frame):
     from . import _core
-    return _core.sample_2d_one(*args)
+    if frame == 0:  # fpo_sample_2d: frame 0
+        return _core.sample_2d_one(table, entry, px, py, index, dim, seed)
+    out = np.empty((1, 2), dtype=np.float32)
+    _core.sample_2d(table, entry, *_one_each(px, py, index, dim), seed, out, frame=frame)
+    return float(out[0, 0]), float(out[0, 1])
 
 
-def _scalar_1d(*args):
+def _scalar_1d(table, entry, px, py, index, dim, seed, frame):
     from . import _core
-    return _core.sample_1d_one(*args)
+    if frame == 0:
+        return _core.sample_1d_one(table, entry, px, py, index, dim, seed)
+    out = np.empty(1, dtype=np.float32)
+    _core.sample_1d(table, entry, *_one_each(px, py, index, dim), seed, out, frame=frame)
+    return float(out[0])
+
+
+def _one_each(*values):
+    return [np.array([v], dtype=np.uint32) for v in values]
 
 
 def register(name: str = "fpo") -> type:
