@@ -107,6 +107,21 @@ def contract_2d(table, row, px, py, index, dim, seed, frame):
     return np.stack(out, axis=-1)
 
 
+def test_screen_constants_are_the_headers():
+    from test_sample_spec import c_int, defines, function_body
+    d = defines()
+    if "FPO_SAMPLE_SALT_LOOK" not in d:
+        pytest.skip("sample.h has no screen entries yet")
+    assert fm._SALT_LOOK == c_int(d["FPO_SAMPLE_SALT_LOOK"]) and fm._SALT_TILE == c_int(d["FPO_SAMPLE_SALT_TILE"])
+    assert fm._FLAG_SCREEN == c_int(d["FPO_SAMPLE_FLAG_SCREEN"]) == FLAG_SCREEN
+    assert fm._FLAG_SCREEN_XOR == c_int(d["FPO_SAMPLE_FLAG_SCREEN_XOR"]) == FLAG_SCREEN_XOR
+    assert fm._RECORD_WORDS == c_int(d["FPO_SAMPLE_SCREEN_RECORD_WORDS"])
+    frame_key = function_body("fpo_sample_screen_frame_key")
+    assert f"frame + {fm._FRAME_MULTIPLE}u * FPO_SAMPLE_GOLDEN" in frame_key, frame_key
+    record = function_body("fpo_sample_screen_record")
+    assert f"(look >> {fm._LOOK_Y_SHIFT}) & 0xffu" in record and "look & 0xffu" in record, record
+
+
 # ---- a table with screen entries ----------------------------------------------
 
 # (spp, sets, tile side, flags): XOR with a power-of-two spp, toroidal with a
@@ -190,6 +205,22 @@ def test_llvm_screen_lanes_are_the_contract_and_library_samples(llvm, screen_tab
     if spp == 4:  # XOR entry: every pixel's spp samples are its set moved by one word
         pixel_samples = np.stack([np.array(got[0].x), np.array(got[0].y)], axis=1).reshape(-1, spp, 2)
         assert len(np.unique(pixel_samples.round(7), axis=0)) > 1  # neighbouring pixels differ
+
+
+@pytest.mark.skipif(not EXT_HAS_SCREEN, reason="the extension serves no screen entries yet")
+def test_scalar_screen_calls_are_the_library_samples(screen_table_path):
+    use_variant("scalar_rgb")
+    spp, table = 6, np.fromfile(screen_table_path, dtype="<f4")
+    ref = fpotiles.Sampler(table, spp, seed=3)
+    for frame in (0, 5):
+        sampler = make_sampler({"table": str(screen_table_path), "sample_count": spp, "seed": 3, "frame": frame})
+        for pixel_seed in (0, 7, 123456):
+            sampler.seed(pixel_seed)
+            for j in range(spp):
+                a, b = sampler.next_2d(), sampler.next_1d()
+                assert (a[0], a[1]) == tuple(ref.sample_2d(pixel_seed, 0, j, 0, frame=frame))
+                assert b == ref.sample_1d(pixel_seed, 0, j, 1, frame=frame)
+                sampler.advance()
 
 
 def test_llvm_screen_frame_moves_only_the_tiles(llvm, screen_table_path):

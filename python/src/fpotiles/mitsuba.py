@@ -514,7 +514,8 @@ class _FpoSampler:
 
     def _scalar_call(self, call):
         s, o = self.numpy_sampler, self.tables.options
-        value = call(s.table, s.entry, self.px, 0, self.index, self.dim, o.seed, o.frame)
+        frame = o.frame if self.row["flags"] & _FLAG_SCREEN else 0  # other entries do not read it
+        value = call(s.table, s.entry, self.px, 0, self.index, self.dim, o.seed, frame)
         self.dim = (self.dim + 1) & _M32
         return value
 
