@@ -22,9 +22,6 @@ from test_mitsuba import make_sampler, use_variant  # noqa: E402
 U32 = np.uint32
 GOLDEN = 0x9E3779B9
 FLAG_SCREEN, FLAG_SCREEN_XOR = 64, 128
-# The library reads screen entries (the ext knows the flag); else the plugin
-# is checked against the numpy contract alone, over an unchecked table.
-EXT_HAS_SCREEN = getattr(fpotiles, "FLAG_SCREEN", None) == FLAG_SCREEN
 
 
 # ---- the contract in numpy (uint32 arithmetic mod 2^32) -----------------------
@@ -110,10 +107,8 @@ def contract_2d(table, row, px, py, index, dim, seed, frame):
 def test_screen_constants_are_the_headers():
     from test_sample_spec import c_int, defines, function_body
     d = defines()
-    if "FPO_SAMPLE_SALT_LOOK" not in d:
-        pytest.skip("sample.h has no screen entries yet")
     assert fm._SALT_LOOK == c_int(d["FPO_SAMPLE_SALT_LOOK"]) and fm._SALT_TILE == c_int(d["FPO_SAMPLE_SALT_TILE"])
-    assert fm._FLAG_SCREEN == c_int(d["FPO_SAMPLE_FLAG_SCREEN"]) == FLAG_SCREEN
+    assert fm._FLAG_SCREEN == c_int(d["FPO_SAMPLE_FLAG_SCREEN"]) == FLAG_SCREEN == fpotiles.sampler.FLAG_SCREEN
     assert fm._FLAG_SCREEN_XOR == c_int(d["FPO_SAMPLE_FLAG_SCREEN_XOR"]) == FLAG_SCREEN_XOR
     assert fm._RECORD_WORDS == c_int(d["FPO_SAMPLE_SCREEN_RECORD_WORDS"])
     frame_key = function_body("fpo_sample_screen_frame_key")
@@ -146,21 +141,10 @@ def screen_table(rng: np.random.Generator) -> np.ndarray:
     return np.array(words, dtype=np.float32)
 
 
-class _UncheckedSampler:
-    """What the plugin reads of a fpotiles.Sampler, over a table the ext cannot check yet."""
-
-    def __init__(self, table, spp):
-        self.table, self.spp = np.asarray(table, dtype=np.float32), spp
-        self.entry = [int(table[4 + 6 * e]) for e in range(int(table[2]))].index(spp)
-
-
 @pytest.fixture
-def screen_table_path(tmp_path, monkeypatch):
+def screen_table_path(tmp_path):
     path = tmp_path / "screen.table"
     screen_table(np.random.default_rng(7)).astype("<f4").tofile(path)
-    if not EXT_HAS_SCREEN:
-        monkeypatch.setattr(fm, "read_table", lambda p: np.fromfile(p, dtype="<f4"))
-        monkeypatch.setattr(fm, "_NumpySampler", _UncheckedSampler)
     return path
 
 
@@ -190,14 +174,12 @@ def test_llvm_screen_lanes_are_the_contract_and_library_samples(llvm, screen_tab
     px, py, j = (lane // spp) % width, (lane // spp) // width, lane % spp
     table = np.fromfile(screen_table_path, dtype="<f4")
     row, s = entry_row(table, spp), (seed + render_seed) % 2**32
-    ref = fpotiles.Sampler(table, spp, seed=s) if EXT_HAS_SCREEN else None
+    ref = fpotiles.Sampler(table, spp, seed=s)
     for dim, (kind, value) in enumerate(zip(calls, got)):
         want = contract_2d(table, row, px, py, j, dim, s, frame)
-        if ref is not None:
-            lib = ref.sample_2d(px, py, j, dim, frame=frame)
-            assert np.array_equal(lib, want), dim
-            if kind == "1d":
-                assert np.array_equal(ref.sample_1d(px, py, j, dim, frame=frame), want[:, 0]), dim
+        assert np.array_equal(ref.sample_2d(px, py, j, dim, frame=frame), want), dim
+        if kind == "1d":
+            assert np.array_equal(ref.sample_1d(px, py, j, dim, frame=frame), want[:, 0]), dim
         if kind == "2d":
             assert np.array_equal(np.array(value.x), want[:, 0]) and np.array_equal(np.array(value.y), want[:, 1])
         else:
@@ -207,7 +189,6 @@ def test_llvm_screen_lanes_are_the_contract_and_library_samples(llvm, screen_tab
         assert len(np.unique(pixel_samples.round(7), axis=0)) > 1  # neighbouring pixels differ
 
 
-@pytest.mark.skipif(not EXT_HAS_SCREEN, reason="the extension serves no screen entries yet")
 def test_scalar_screen_calls_are_the_library_samples(screen_table_path):
     use_variant("scalar_rgb")
     spp, table = 6, np.fromfile(screen_table_path, dtype="<f4")
@@ -250,6 +231,61 @@ def test_set_frame_changes_the_frame_of_the_next_seed(llvm, screen_table_path):
         s.seed(0, 64)
     x = [np.array(s.next_2d().x) for s in (a, b, copy)]
     assert np.array_equal(x[0], x[1]) and np.array_equal(x[0], x[2])
+
+
+# ---- a store's screen keys (fpo screen-keys) ----------------------------------
+
+
+@pytest.fixture(scope="module")
+def screen_store_path(tmp_path_factory, fpo_exe):
+    """fpo-net sets of n = 4 and 16 (seeds 0-3) and their key tiles (8 x 8, a quick optimisation)."""
+    from conftest import run
+    path = tmp_path_factory.mktemp("screen") / "screen.sqlite"
+    run(fpo_exe, "generate", "--store", path, "--n", "4,16", "--seeds", "0-3", "--method", "fpo-net", "--quiet")
+    run(fpo_exe, "screen-keys", "--store", path, "--spp", "4,16", "--tile", "8", "--integrands", "16", "--sweeps", "2",
+        "--quiet")
+    return path
+
+
+def test_llvm_store_screen_keys_are_the_library_samples(llvm, screen_store_path):
+    spp, width, height, frame = 16, 10, 3, 2
+    sampler = make_sampler({"store": str(screen_store_path), "sample_count": spp, "screen": "keys", "seed": 1,
+                            "width": width, "samples_per_pass": spp, "frame": frame})
+    lanes = width * height * spp
+    sampler.seed(4, lanes)
+    got = [sampler.next_2d(), sampler.next_1d(), sampler.next_2d()]
+    lane = np.arange(lanes)
+    px, py, j = (lane // spp) % width, (lane // spp) // width, lane % spp
+    with fpotiles.Store(screen_store_path) as store:
+        ref = store.sampler(spp, seed=5, screen="keys")
+    assert ref.flags & FLAG_SCREEN_XOR and ref.info["screen_tile"] == 8
+    for dim, value in enumerate(got):
+        want = ref.sample_2d(px, py, j, dim, frame=frame)
+        if dim == 1:
+            assert np.array_equal(np.array(value), ref.sample_1d(px, py, j, dim, frame=frame))
+        else:
+            assert np.array_equal(np.array(value.x), want[:, 0]) and np.array_equal(np.array(value.y), want[:, 1])
+
+
+def test_llvm_cornell_box_with_screen_keys_is_unbiased(llvm, screen_store_path):
+    """32 x 32, 16 spp, 8 render seeds (and 8 frames of one seed): image means within 3 standard errors of
+    independent's."""
+    from test_mitsuba import cornell
+    size, spp = 32, 16
+    fpo = {"type": "fpo", "store": str(screen_store_path), "sample_count": spp, "screen": "keys", "width": size}
+    means = {}
+    for name, props in (("keys", fpo), ("frames", fpo), ("independent", {"type": "independent", "sample_count": spp})):
+        scene = cornell(props, size)
+        sampler = scene.sensors()[0].sampler()
+        values = []
+        for k in range(8):
+            if name == "frames":
+                sampler.set_frame(k)
+            values.append(float(np.array(mi.render(scene, seed=0 if name == "frames" else k)).mean()))
+        means[name] = (np.mean(values), np.std(values, ddof=1) / np.sqrt(len(values)))
+    for name in ("keys", "frames"):
+        (m, se), (mi_, se_i) = means[name], means["independent"]
+        assert abs(m - mi_) <= 3 * np.hypot(se, se_i), means
 
 
 # ---- unbiased: uniform over seeds and over frames -----------------------------

@@ -73,8 +73,6 @@ import types
 import warnings
 from typing import Any, Dict, Optional, Tuple
 
-import numpy as np
-
 from . import _args
 from .sampler import (FLAG_STRATA_ALL, FLAG_STRATA_PIXEL, FLAG_STRATA_XOR, PIXEL_DIM, SAMPLER_DEFAULTS,
                       Sampler as _NumpySampler, read_table, table_entries)
@@ -547,26 +545,14 @@ class _FpoSampler:
                 f"frame={o.frame}, store={o.store or o.table or '(default)'!r}]")
 
 
-def _scalar_2d(table, entry, px, py, index, dim, seed, frame):
+def _scalar_2d(*args):
     from . import _core
-    if frame == 0:  # fpo_sample_2d: frame 0
-        return _core.sample_2d_one(table, entry, px, py, index, dim, seed)
-    out = np.empty((1, 2), dtype=np.float32)
-    _core.sample_2d(table, entry, *_one_each(px, py, index, dim), seed, out, frame=frame)
-    return float(out[0, 0]), float(out[0, 1])
+    return _core.sample_2d_one(*args)  # (table, entry, px, py, index, dim, seed, frame)
 
 
-def _scalar_1d(table, entry, px, py, index, dim, seed, frame):
+def _scalar_1d(*args):
     from . import _core
-    if frame == 0:
-        return _core.sample_1d_one(table, entry, px, py, index, dim, seed)
-    out = np.empty(1, dtype=np.float32)
-    _core.sample_1d(table, entry, *_one_each(px, py, index, dim), seed, out, frame=frame)
-    return float(out[0])
-
-
-def _one_each(*values):
-    return [np.array([v], dtype=np.uint32) for v in values]
+    return _core.sample_1d_one(*args)
 
 
 def register(name: str = "fpo") -> type:
