@@ -179,6 +179,12 @@ TEST_F(BalanceStore, AnUnbalancedStoredOrderIsNotServedInstead) {
   EXPECT_EQ(served.message.find('\n'), std::string::npos) << served.message;
 }
 
+// A version 5 store taken back to version 4: without version 5's tables and
+// column (what the v5 migration adds).
+constexpr const char* kToVersion4 =
+    "DROP TABLE screen_keys_set; DROP TABLE screen_keys; "
+    "ALTER TABLE point_order DROP COLUMN worst_prefix_balance; PRAGMA user_version = 4; ";
+
 // A version 4 store (the column dropped): the sampler will not guess a
 // nested order's balance and names the command that measures it; `fpo
 // upgrade` keeps every row and fills the balance with the values a new store
@@ -188,7 +194,7 @@ TEST_F(BalanceStore, AVersion4StoreIsUpgradedWithItsOrdersMeasured) {
   fpo_test::TempDir dir;
   const std::string v4 = dir.file("v4.sqlite");
   std::filesystem::copy_file(store_, v4);
-  fpo_test::execute(v4, "ALTER TABLE point_order DROP COLUMN worst_prefix_balance; PRAGMA user_version = 4;");
+  fpo_test::execute(v4, kToVersion4);
   const std::string sets = "SELECT * FROM point_set ORDER BY set_id";
   const std::string orders =
       "SELECT order_id, set_id, method, params, generator_version, seconds, created_at, worst_prefix_delta_min, "
@@ -229,9 +235,7 @@ TEST_F(BalanceStore, AnUpgradeLeavesADamagedOrderUnmeasured) {
   fpo_test::TempDir dir;
   const std::string v4 = dir.file("v4-damaged.sqlite");
   std::filesystem::copy_file(store_, v4);
-  fpo_test::execute(v4,
-                    "ALTER TABLE point_order DROP COLUMN worst_prefix_balance; PRAGMA user_version = 4; "
-                    "UPDATE point_order SET permutation = x'0102' WHERE order_id = 1;");
+  fpo_test::execute(v4, std::string(kToVersion4) + "UPDATE point_order SET permutation = x'0102' WHERE order_id = 1;");
   const auto upgrade = run_fpo("upgrade --store " + v4, dir);
   ASSERT_EQ(upgrade.exit_code, 0) << upgrade.err;
   const std::string balances = "SELECT order_id, worst_prefix_balance FROM point_order ORDER BY order_id";
