@@ -74,8 +74,12 @@ extern "C" int fpo_sampler_create(fpo_store* store, const fpo_sampler_options* o
 
 extern "C" void fpo_sampler_destroy(fpo_sampler* sampler) { delete sampler; }
 
-extern "C" int fpo_sampler_sample_2d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
-                                           uint32_t dim, uint32_t frame, float* out_xy) {
+namespace {
+
+// The checks and the one dispatch of both 2D entry points, inlined into each
+// (a call between the two public functions cost about a fifth of a sample).
+FPO_SAMPLE_INLINE inline int sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                       uint32_t dim, uint32_t frame, float* out_xy) {
   if (out_xy != nullptr) out_xy[0] = out_xy[1] = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_xy == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
@@ -83,8 +87,8 @@ extern "C" int fpo_sampler_sample_2d_frame(const fpo_sampler* sampler, uint32_t 
   return FPO_OK;
 }
 
-extern "C" int fpo_sampler_sample_1d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
-                                           uint32_t dim, uint32_t frame, float* out_x) {
+FPO_SAMPLE_INLINE inline int sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                       uint32_t dim, uint32_t frame, float* out_x) {
   if (out_x != nullptr) *out_x = 0.0f;  // the failure value
   if (sampler == nullptr) return FPO_INVALID_HANDLE;
   if (out_x == nullptr || index >= sampler->entry.spp) return FPO_INVALID_ARGUMENT;
@@ -92,14 +96,26 @@ extern "C" int fpo_sampler_sample_1d_frame(const fpo_sampler* sampler, uint32_t 
   return FPO_OK;
 }
 
+}  // namespace
+
+extern "C" int fpo_sampler_sample_2d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                           uint32_t dim, uint32_t frame, float* out_xy) {
+  return sample_2d(sampler, px, py, index, dim, frame, out_xy);
+}
+
+extern "C" int fpo_sampler_sample_1d_frame(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index,
+                                           uint32_t dim, uint32_t frame, float* out_x) {
+  return sample_1d(sampler, px, py, index, dim, frame, out_x);
+}
+
 extern "C" int fpo_sampler_sample_2d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_xy) {
-  return fpo_sampler_sample_2d_frame(sampler, px, py, index, dim, 0u, out_xy);
+  return sample_2d(sampler, px, py, index, dim, 0u, out_xy);
 }
 
 extern "C" int fpo_sampler_sample_1d(const fpo_sampler* sampler, uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
                                      float* out_x) {
-  return fpo_sampler_sample_1d_frame(sampler, px, py, index, dim, 0u, out_x);
+  return sample_1d(sampler, px, py, index, dim, 0u, out_x);
 }
 
 extern "C" int fpo_sampler_get_info(const fpo_sampler* sampler, fpo_sampler_info* out_info) {

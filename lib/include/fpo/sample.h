@@ -730,31 +730,44 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_screen_state(
   out_xy[1] = (float)y * (1.0f / 16777216.0f);
 }
 
+/* The screen-key path of fpo_sample_2d_seeded(). */
+FPO_HOST_DEVICE static inline void fpo_sample_2d_screen_seeded(const float* table, fpo_sample_entry ent,
+                                                               uint32_t seed_key, uint32_t px, uint32_t py,
+                                                               uint32_t index, uint32_t dim, uint32_t frame,
+                                                               float* out_xy) {
+  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim);
+  const fpo_sample_dim_state d = fpo_sample_screen_state_of(table, ent, h, fpo_sample_screen_look_key(seed_key),
+                                                            fpo_sample_screen_frame_key(seed_key, frame), px, py, dim);
+  fpo_sample_2d_screen_state(table, ent, &d, index, out_xy);
+}
+
 /* 2D sample `index` of pixel (px, py), dimension dim, frame `frame` under
  * the sampler seed whose seed_key(seed) is `seed_key`, from entry `ent`:
  * the one dispatch over every entry kind (screen keys, strata, toroidal).
  * Entries without FPO_SAMPLE_FLAG_SCREEN do not read the frame. Pure: the
  * result depends on the arguments and the table's words alone (no state,
  * no allocation), so any thread or GPU lane may call it on a shared table
- * that stays unchanged while it does. */
-FPO_HOST_DEVICE static inline void fpo_sample_2d_seeded(const float* table, fpo_sample_entry ent, uint32_t seed_key,
-                                                        uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
-                                                        uint32_t frame, float* out_xy) {
-  const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim);
+ * that stays unchanged while it does.
+ * (The screen path is a function of its own, left to the compiler to
+ * inline, so that the other entries' path compiles as it would without it.) */
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_seeded(const float* table, fpo_sample_entry ent,
+                                                                          uint32_t seed_key, uint32_t px, uint32_t py,
+                                                                          uint32_t index, uint32_t dim, uint32_t frame,
+                                                                          float* out_xy) {
   if (ent.flags & FPO_SAMPLE_FLAG_SCREEN) {
-    const fpo_sample_dim_state d = fpo_sample_screen_state_of(
-        table, ent, h, fpo_sample_screen_look_key(seed_key), fpo_sample_screen_frame_key(seed_key, frame), px, py, dim);
-    fpo_sample_2d_screen_state(table, ent, &d, index, out_xy);
-  } else {
-    fpo_sample_2d_dim_keyed(table, ent, h, dim, index, out_xy);
+    fpo_sample_2d_screen_seeded(table, ent, seed_key, px, py, index, dim, frame, out_xy);
+    return;
   }
+  fpo_sample_2d_dim_keyed(table, ent, fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim), dim,
+                          index, out_xy);
 }
 
 /* 1D sample: for a screen entry the x of the 2D sample (so it keeps the
  * keys' screen-space structure), else fpo_sample_1d_keyed. */
-FPO_HOST_DEVICE static inline float fpo_sample_1d_seeded(const float* table, fpo_sample_entry ent, uint32_t seed_key,
-                                                         uint32_t px, uint32_t py, uint32_t index, uint32_t dim,
-                                                         uint32_t frame) {
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_1d_seeded(const float* table, fpo_sample_entry ent,
+                                                                           uint32_t seed_key, uint32_t px, uint32_t py,
+                                                                           uint32_t index, uint32_t dim,
+                                                                           uint32_t frame) {
   float xy[2];
   if (ent.flags & FPO_SAMPLE_FLAG_SCREEN) {
     fpo_sample_2d_seeded(table, ent, seed_key, px, py, index, dim, frame, xy);
