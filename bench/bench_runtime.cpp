@@ -208,21 +208,27 @@ struct SampleWalk {
   }
   uint32_t spp, dims, px, i = 0, dim = 0;
 };
-fpo_sampler* sampler_of(uint32_t spp) {
+// A sampler of the bench store with its strata mode named, so that a figure
+// measures the same path whatever the options' defaults are.
+fpo_sampler* sampler_of(uint32_t spp, int strata) {
   static fpo_store* store = open_store(64 << 20);
   fpo_sampler_options o;
   fpo_sampler_options_init(&o, spp);
   o.seed = 7;
+  o.strata = strata;
+  o.method = strata == FPO_STRATA_NONE ? "fpo-global" : "fpo-nrooks";
   fpo_sampler* s = nullptr;
   if (fpo_sampler_create(store, &o, &s) != FPO_OK) std::abort();
   return s;
 }
 
 // The C call: each sample hashes pixel, dimension and index from scratch.
+// Args: spp, strata mode (FPO_STRATA_NONE or _ALL).
 void BM_Sampler2D(benchmark::State& state) {
-  static fpo_sampler *const s16 = sampler_of(16), *const s64 = sampler_of(64);
+  static fpo_sampler* const samplers[2][2] = {{sampler_of(16, FPO_STRATA_NONE), sampler_of(16, FPO_STRATA_ALL)},
+                                              {sampler_of(64, FPO_STRATA_NONE), sampler_of(64, FPO_STRATA_ALL)}};
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
-  const fpo_sampler* sampler = spp == 16 ? s16 : s64;
+  const fpo_sampler* sampler = samplers[spp == 16 ? 0 : 1][state.range(1) == FPO_STRATA_ALL ? 1 : 0];
   SampleWalk walk(spp, 4, state);
   float xy[2];
   for (auto _ : state) {
@@ -232,14 +238,16 @@ void BM_Sampler2D(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_Sampler2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
+BENCHMARK(BM_Sampler2D)->ArgsProduct({{16, 64}, {FPO_STRATA_NONE, FPO_STRATA_ALL}})->ThreadRange(1, 2);
 
 // pbrt's flow through fpo::PixelSampler: start_pixel_sample once per index,
 // then get_2d per dimension (inline; the pixel key computed once per index).
 void BM_PixelSamplerGet2D(benchmark::State& state) {
   static const fpo::Store store = fpo::Store::open(store_path());
-  static const fpo::Sampler sampler(store, fpo::SamplerOptions(16).seed(7));
-  static const fpo::Sampler sampler64(store, fpo::SamplerOptions(64).seed(7));
+  static const fpo::Sampler sampler(store,
+                                    fpo::SamplerOptions(16).seed(7).method("fpo-global").strata(FPO_STRATA_NONE));
+  static const fpo::Sampler sampler64(store,
+                                      fpo::SamplerOptions(64).seed(7).method("fpo-global").strata(FPO_STRATA_NONE));
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
   fpo::PixelSampler ps(spp == 16 ? sampler : sampler64);
   SampleWalk walk(spp, 4, state);
@@ -257,7 +265,7 @@ BENCHMARK(BM_PixelSamplerGet2D)->Arg(16)->Arg(64)->ThreadRange(1, 2);
 // renderer writes): the 4 dimension states derived once per pixel, then one
 // fpo_sample_2d_state per sample.
 void BM_SampleHeaderState2D(benchmark::State& state) {
-  static fpo_sampler *const s16 = sampler_of(16), *const s64 = sampler_of(64);
+  static fpo_sampler *const s16 = sampler_of(16, FPO_STRATA_NONE), *const s64 = sampler_of(64, FPO_STRATA_NONE);
   const uint32_t spp = static_cast<uint32_t>(state.range(0));
   const float* table = nullptr;
   size_t words = 0;
@@ -378,7 +386,7 @@ void BM_PixelSamplerScreen(benchmark::State& state) {
 BENCHMARK(BM_PixelSamplerScreen)->Arg(16)->Arg(64)->ThreadRange(1, 2);
 
 void BM_Sampler1D(benchmark::State& state) {
-  static fpo_sampler* sampler = sampler_of(16);
+  static fpo_sampler* sampler = sampler_of(16, FPO_STRATA_NONE);
   SampleWalk walk(16, 1, state);
   float x;
   for (auto _ : state) {
