@@ -13,7 +13,8 @@ int run_upgrade(const std::vector<std::string>& args) {
   if (options.help()) {
     std::fputs(
         "usage: fpo upgrade --store PATH\n\nUpgrades an existing store to the current schema version in one\n"
-        "transaction. A store already current is left as it is.\n\noptions:\n"
+        "transaction, and measures the prefix balance of stored orders that lack it (a version 4\n"
+        "store's). A current store with every order measured is left as it is.\n\noptions:\n"
         "  --store PATH   an existing store\n"
         "  --help         this text\n",
         stdout);
