@@ -623,8 +623,9 @@ FPO_HOST_DEVICE static inline int fpo_sample_uses_strata(fpo_sample_entry ent, u
 /* 2D sample `index` of dimension `dim` whose key is H = dim_key(P, dim):
  * the stratum-keeping shift where the entry's flags ask for it for `dim`,
  * else fpo_sample_2d_keyed. */
-FPO_HOST_DEVICE static inline void fpo_sample_2d_dim_keyed(const float* table, fpo_sample_entry ent, uint32_t dim_key,
-                                                           uint32_t dim, uint32_t index, float* out_xy) {
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_dim_keyed(const float* table, fpo_sample_entry ent,
+                                                                             uint32_t dim_key, uint32_t dim,
+                                                                             uint32_t index, float* out_xy) {
   if (fpo_sample_uses_strata(ent, dim))
     fpo_sample_2d_strata_keyed(table, ent, dim_key, index, out_xy);
   else
@@ -646,7 +647,8 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_1d_state(fpo_sa
 
 /* 1D sample `index` (< spp) of the dimension whose key is H (it needs
  * neither b nor the set). */
-FPO_HOST_DEVICE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, uint32_t dim_key, uint32_t index) {
+FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline float fpo_sample_1d_keyed(fpo_sample_entry ent, uint32_t dim_key,
+                                                                          uint32_t index) {
   const uint32_t j = fpo_sample_permute_masked(index, ent.spp, ent.mask, dim_key);
   return fpo_sample_1d_of(ent, j, fpo_sample_unit(fpo_sample_mix(dim_key ^ FPO_SAMPLE_SALT_U)));
 }
@@ -730,15 +732,16 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_screen_state(
   out_xy[1] = (float)y * (1.0f / 16777216.0f);
 }
 
-/* The screen-key path of fpo_sample_2d_seeded(). */
-FPO_HOST_DEVICE static inline void fpo_sample_2d_screen_seeded(const float* table, fpo_sample_entry ent,
+/* The screen-key path of fpo_sample_2d_seeded(); the entry by address, so
+ * that the other entries' path need not keep a copy of it in memory. */
+FPO_HOST_DEVICE static inline void fpo_sample_2d_screen_seeded(const float* table, const fpo_sample_entry* ent,
                                                                uint32_t seed_key, uint32_t px, uint32_t py,
                                                                uint32_t index, uint32_t dim, uint32_t frame,
                                                                float* out_xy) {
   const uint32_t h = fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim);
-  const fpo_sample_dim_state d = fpo_sample_screen_state_of(table, ent, h, fpo_sample_screen_look_key(seed_key),
+  const fpo_sample_dim_state d = fpo_sample_screen_state_of(table, *ent, h, fpo_sample_screen_look_key(seed_key),
                                                             fpo_sample_screen_frame_key(seed_key, frame), px, py, dim);
-  fpo_sample_2d_screen_state(table, ent, &d, index, out_xy);
+  fpo_sample_2d_screen_state(table, *ent, &d, index, out_xy);
 }
 
 /* 2D sample `index` of pixel (px, py), dimension dim, frame `frame` under
@@ -755,7 +758,7 @@ FPO_HOST_DEVICE FPO_SAMPLE_INLINE static inline void fpo_sample_2d_seeded(const 
                                                                           uint32_t index, uint32_t dim, uint32_t frame,
                                                                           float* out_xy) {
   if (ent.flags & FPO_SAMPLE_FLAG_SCREEN) {
-    fpo_sample_2d_screen_seeded(table, ent, seed_key, px, py, index, dim, frame, out_xy);
+    fpo_sample_2d_screen_seeded(table, &ent, seed_key, px, py, index, dim, frame, out_xy);
     return;
   }
   fpo_sample_2d_dim_keyed(table, ent, fpo_sample_dim_key(fpo_sample_pixel_key_seeded(seed_key, px, py), dim), dim,
