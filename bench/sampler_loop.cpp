@@ -95,7 +95,11 @@ int main(int argc, char** argv) {
     const fpo::Store store = fpo::Store::open(path);
     fpo::SamplerOptions options(spp);
     options.seed(7);
-    if (mode == "strata") options.strata(FPO_STRATA_ALL);
+    // The configuration named, so the loop measures the same path whatever the defaults are.
+    if (mode == "strata")
+      options.strata(FPO_STRATA_ALL).method("fpo-nrooks");
+    else
+      options.strata(FPO_STRATA_NONE).method("fpo-global");
     const fpo::Sampler sampler(store, options);
     if (mode == "c2d") c2d(sampler.handle(), spp, count);
     if (mode == "c1d") c1d(sampler.handle(), spp, count);
