@@ -267,6 +267,7 @@ int find_nested(const fpo_store* store, const fpo_query& q, uint32_t n, std::uni
   std::vector<uint32_t> order;
   const std::string error = fpo::internal::decode_permutation(blob, bytes, n, order);
   if (!error.empty()) return store_fail(store, FPO_CORRUPT, where + error);
+  out->order_id = sqlite3_column_int64(use.get(), 6);
   std::vector<double> points(out->points.size());
   std::vector<float> points_f32(out->points_f32.size());
   for (size_t i = 0; i < n; ++i) {

@@ -144,10 +144,9 @@ int append_sets(fpo_store* store, const fpo_sampler_options& o, uint32_t k, uint
   return FPO_OK;
 }
 
-// The nested order fpo_store_lookup() chose for `set` (looked up nested):
-// the first of its set and order method by worst_prefix_delta_min, then
-// order_id, as kNestedSql ranks them within a seed. `known` is false for a
-// store before version 5 (no worst_prefix_balance) or a NULL there.
+// The nested order fpo_store_lookup() chose for `set` (looked up nested:
+// set.order_id) and its stored balance. `known` is false for a store before
+// version 5 (no worst_prefix_balance) or a NULL there.
 struct ChosenOrder {
   int64_t order_id = 0;
   bool known = false;
@@ -156,26 +155,23 @@ struct ChosenOrder {
 
 int read_chosen_order(fpo_store* store, const fpo_set& set, ChosenOrder& out) {
   out = ChosenOrder{};
-  const bool has_balance = store->schema_version >= 5;
-  const std::string sql = std::string("SELECT order_id, ") + (has_balance ? "worst_prefix_balance" : "NULL") +
-                          " FROM point_order WHERE set_id = ?1 AND method = ?2"
-                          " ORDER BY worst_prefix_delta_min DESC, order_id ASC LIMIT 1";
+  out.order_id = set.order_id;
+  if (store->schema_version < 5) return FPO_OK;
   return fpo::internal::with_db_locked(store, [&]() -> int {
     sqlite3_stmt* raw = nullptr;
-    int rc = sqlite3_prepare_v2(store->db, sql.c_str(), -1, &raw, nullptr);
+    int rc = sqlite3_prepare_v2(store->db, "SELECT worst_prefix_balance FROM point_order WHERE order_id = ?1", -1, &raw,
+                                nullptr);
     const std::unique_ptr<sqlite3_stmt, int (*)(sqlite3_stmt*)> stmt(raw, sqlite3_finalize);
     if (rc == SQLITE_OK) {
-      sqlite3_bind_int64(raw, 1, set.set_id);
-      sqlite3_bind_text(raw, 2, set.order_method.c_str(), -1, SQLITE_TRANSIENT);
+      sqlite3_bind_int64(raw, 1, set.order_id);
       rc = sqlite3_step(raw);
     }
     if (rc != SQLITE_ROW)
       return store_fail(store, fpo::internal::from_sqlite(rc == SQLITE_DONE ? SQLITE_INTERNAL : rc),
                         "nested order of set " + std::to_string(set.set_id) + ": SQLite: " + sqlite3_errmsg(store->db));
-    out.order_id = sqlite3_column_int64(raw, 0);
-    const int type = sqlite3_column_type(raw, 1);
+    const int type = sqlite3_column_type(raw, 0);
     if (type == SQLITE_NULL) return FPO_OK;
-    out.balance = sqlite3_column_double(raw, 1);
+    out.balance = sqlite3_column_double(raw, 0);
     if ((type != SQLITE_FLOAT && type != SQLITE_INTEGER) || !(out.balance >= 0))
       return store_fail(store, FPO_CORRUPT,
                         "nested order " + std::to_string(out.order_id) + ": worst_prefix_balance is not a number >= 0");

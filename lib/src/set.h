@@ -24,6 +24,7 @@ struct fpo_set {
   std::string method;
   std::string partition_method;  // "" for k = 1
   std::string order_method;      // "" unless looked up nested
+  int64_t order_id = 0;          // that nested order's point_order.order_id; 0 unless looked up nested
 
   // What the cache charges for the set: its arrays and strings.
   size_t bytes() const noexcept {

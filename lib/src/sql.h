@@ -48,9 +48,9 @@ inline constexpr char kNearestSql[] = "SELECT (SELECT max(n) FROM point_set WHER
 
 // The nested order at seed index ?3 of (n ?1, set method ?2, order method ?4
 // NULL: any): one best order per seed, by its worst prefix; the set's columns
-// as kFindSql, then the order's method and permutation.
+// as kFindSql, then the order's method, permutation and order_id.
 inline constexpr char kNestedSql[] =
-    "SELECT s.set_id, s.seed, s.method, s.points, o.method, o.permutation"
+    "SELECT s.set_id, s.seed, s.method, s.points, o.method, o.permutation, o.order_id"
     " FROM point_order AS o JOIN point_set AS s USING (set_id) WHERE o.order_id = ("
     " SELECT order_id FROM ("
     "  SELECT o.order_id, s.seed, row_number() OVER ("
